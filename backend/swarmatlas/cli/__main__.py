@@ -1,0 +1,5 @@
+import sys
+
+from swarmatlas.cli import main
+
+sys.exit(main())

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Idempotent set-up on a fresh machine: a virtualenv with SwarmAtlas and its dev tools (.venv),
+# the frontend's npm packages, and the built frontend. Re-runs skip what is already up to date.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+PYTHON=${PYTHON:-$(command -v python3.11 || command -v python3)}
+if ! "$PYTHON" -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))'; then
+  echo "SwarmAtlas needs Python 3.11 (found $("$PYTHON" --version 2>&1)); set PYTHON=..." >&2
+  exit 1
+fi
+
+if [ ! -x .venv/bin/python ]; then
+  echo "==> creating .venv"
+  "$PYTHON" -m venv .venv
+fi
+stamp=.venv/.swarmatlas-installed
+want=$(cat pyproject.toml | sha256sum | cut -d' ' -f1)
+if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+  echo "==> installing SwarmAtlas and its Python dependencies into .venv"
+  .venv/bin/python -m pip install --quiet --upgrade pip
+  .venv/bin/python -m pip install --quiet -e ".[dev]"
+  echo "$want" > "$stamp"
+fi
+
+if ! command -v npm >/dev/null 2>&1; then
+  echo "npm is needed to build the frontend (apt-get install nodejs npm)" >&2
+  exit 1
+fi
+lock=$(sha256sum package-lock.json | cut -d' ' -f1)
+if [ ! -f node_modules/.swarmatlas-lock ] || [ "$(cat node_modules/.swarmatlas-lock)" != "$lock" ]; then
+  echo "==> installing frontend packages (npm ci)"
+  npm ci --no-audit --no-fund --loglevel=error
+  echo "$lock" > node_modules/.swarmatlas-lock
+fi
+echo "==> building the frontend"
+npm run --silent build >/dev/null

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Quickstart 2: set up (first run only) and run every test: lint, type checks, the Python suite
+# (unit, slow, real server processes, end-to-end in Chromium), a JIT-off run of the kernels and the
+# frontend unit tests.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+bash scripts/setup.sh
+
+if ! command -v chromium >/dev/null 2>&1; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+    echo "==> installing Debian's chromium for the end-to-end tests"
+    apt-get update -qq >/dev/null
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+  else
+    echo "chromium is needed for the end-to-end tests: apt-get install chromium" >&2
+    exit 1
+  fi
+fi
+
+export PATH="$PWD/.venv/bin:$PATH"
+echo "==> ruff"
+ruff check backend tests benchmarks
+echo "==> mypy"
+mypy
+echo "==> frontend unit tests (vitest)"
+npm test --silent
+echo "==> kernels with the JIT off (NUMBA_DISABLE_JIT=1)"
+NUMBA_DISABLE_JIT=1 python -m pytest -q -p no:cacheprovider tests/sim/test_simulate.py \
+  -k "naive or by_hand or sensor or walls" "$@"
+echo "==> Python test suite"
+python -m pytest -q "$@"

@@ -1,0 +1,75 @@
+"""``swarmatlas simulate`` and ``swarmatlas gallery`` through the real console script."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from swarmatlas.sim.simulate import simulate
+
+CYCLIC = "-0.7,0.3,1.0,1.0,-0.7,0.3,1.0,1.0,0.5"
+
+
+def _run(*args, check=True):
+    exe = shutil.which("swarmatlas")
+    cmd = [exe] if exe else [sys.executable, "-m", "swarmatlas.cli"]
+    return subprocess.run([*cmd, *args], capture_output=True, text=True, check=check, timeout=300)
+
+
+def test_json_output_has_the_documented_fields_in_input_order():
+    out = _run("simulate", "--genome", CYCLIC, "--genome",
+               "[0.5, -0.7, 0.9, -0.5, 0.7, 1.0, 1.0, 0.5, 8/24]", "--seed", "0,3",
+               "--steps", "200", "--json")
+    rows = [json.loads(line) for line in out.stdout.splitlines()]
+    assert [(r["seed"], r["counts"]) for r in rows] == [(0, [12, 12]), (3, [12, 12]),
+                                                        (0, [8, 16]), (3, [8, 16])]
+    r = rows[1]
+    assert set(r) == {"genome", "seed", "steps", "n_agents", "counts", "features", "final"}
+    assert r["steps"] == 200 and r["n_agents"] == 24
+    assert len(r["genome"]) == 9 and len(r["features"]["agnostic"]) == 5
+    assert len(r["features"]["aware"]) == 15
+    assert len(r["final"]["positions"]) == 24 and len(r["final"]["headings"]) == 24
+    assert r["final"]["types"] == [0] * 12 + [1] * 12
+    direct = simulate([float(x) for x in CYCLIC.split(",")], 3, steps=200)
+    assert r["features"]["aware"] == direct.aware.tolist()
+    np.testing.assert_array_equal(r["final"]["positions"], direct.final_positions)
+
+
+def test_genomes_csv_with_a_header(tmp_path):
+    f = tmp_path / "g.csv"
+    f.write_text("vA_l0,vA_r0,vA_l1,vA_r1,vB_l0,vB_r0,vB_l1,vB_r1,eta\n" + CYCLIC + "\n")
+    out = _run("simulate", "--genomes", str(f), "--steps", "50", "--agents", "10", "--json")
+    row = json.loads(out.stdout)
+    assert row["n_agents"] == 10 and row["counts"] == [5, 5]
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--genome", "0.1,0.2"], "exactly 9 genes"),
+        (["--genome", "0,0,0,0,0,0,0,2,0.5"], "gene 7"),
+        (["--genome", "0,0,0,0,0,0,0,0,nan"], "finite"),
+        (["--genome", CYCLIC, "--steps", "0"], "--steps must be in"),
+        (["--genome", CYCLIC, "--agents", "1"], "--agents must be in"),
+        (["--genome", CYCLIC, "--seed", "x"], "--seed takes"),
+        ([], "at least one --genome"),
+    ],
+)
+def test_bad_input_prints_one_line_and_exits_non_zero(args, message):
+    out = _run("simulate", *args, check=False)
+    assert out.returncode != 0
+    assert message in out.stderr
+    assert out.stdout == ""
+    assert len(out.stderr.strip().splitlines()) <= 3  # argparse adds a usage line
+
+
+def test_gif_and_png_are_written(tmp_path):
+    gif, png = tmp_path / "run.gif", tmp_path / "run.png"
+    _run("simulate", "--genome", CYCLIC, "--steps", "120", "--gif", str(gif), "--png", str(png))
+    assert gif.read_bytes()[:6] in (b"GIF89a", b"GIF87a")
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
