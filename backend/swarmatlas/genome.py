@@ -138,6 +138,10 @@ def parse_genome(text: str) -> np.ndarray:
     parts = body.split(",") if "," in body else body.split()
     values: list[float] = []
     for i, part in enumerate(parts):
+        special = part.strip().lower()
+        if special in ("nan", "inf", "+inf", "-inf", "infinity", "-infinity"):
+            values.append(float(special))
+            continue
         m = _NUMBER.match(part)
         if not m:
             raise GenomeError(f"gene {i}: {part.strip()!r} is not a number or a fraction a/b")

@@ -63,9 +63,10 @@ def test_genomes_csv_with_a_header(tmp_path):
 def test_bad_input_prints_one_line_and_exits_non_zero(args, message):
     out = _run("simulate", *args, check=False)
     assert out.returncode != 0
-    assert message in out.stderr
+    last = out.stderr.strip().splitlines()[-1]  # argparse may print its usage above
+    assert message in last
     assert out.stdout == ""
-    assert len(out.stderr.strip().splitlines()) <= 3  # argparse adds a usage line
+    assert "Traceback" not in out.stderr
 
 
 def test_gif_and_png_are_written(tmp_path):

@@ -29,10 +29,31 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: Options whose value may start with "-" (a genome such as "-0.7,0.3,...").
+_GENOME_OPTIONS = ("--genome",)
+
+
+def _join_negative_values(argv: Sequence[str]) -> list[str]:
+    """Turn ``--genome -0.7,...`` into ``--genome=-0.7,...`` so argparse does not see an option."""
+    out: list[str] = []
+    tokens = list(argv)
+    i = 0
+    while i < len(tokens):
+        tok = tokens[i]
+        nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+        if tok in _GENOME_OPTIONS and nxt is not None and nxt[:2] in ("-0", "-1", "-."):
+            out.append(f"{tok}={nxt}")
+            i += 2
+            continue
+        out.append(tok)
+        i += 1
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``swarmatlas`` console script; returns the exit code."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else argv))
     try:
         return int(args.func(args) or 0)
     except KeyboardInterrupt:

@@ -63,10 +63,18 @@ def read_genomes_csv(path: Path) -> list[np.ndarray]:
             try:
                 genomes.append(parse_genome(",".join(cells)))
             except GenomeError as exc:
-                if line_no == 1 and not any(ch.isdigit() for ch in cells[0]):
-                    continue  # header
+                if line_no == 1 and not _numeric(cells[0]):
+                    continue  # a header row
                 raise GenomeError(f"{path}:{line_no}: {exc}") from None
     return genomes
+
+
+def _numeric(cell: str) -> bool:
+    try:
+        float(cell.split("/")[0])
+    except ValueError:
+        return False
+    return True
 
 
 def _numbered(path: Path, index: int, many: bool) -> Path:
