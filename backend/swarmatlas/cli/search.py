@@ -1,0 +1,255 @@
+"""CLI subcommands ``search novelty``, ``search random`` and ``cluster``.
+
+``add_search_parser(subparsers)`` and ``add_cluster_parser(subparsers)`` register them on an
+argparse subparsers object; each sets ``func=`` to a handler taking the parsed args and
+returning an exit code (0 done, 2 bad input, 1 failure).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
+
+DEFAULT_REPRESENTATION = "handcrafted-aware"
+
+
+def _pool(workers: int, n_agents: int, steps: int) -> Any:
+    from swarmatlas.workers.pool import SerialPool, WorkerPool
+
+    if workers < 0:
+        raise ValueError(f"--workers must be >= 0 (0 = in-process), got {workers}")
+    if workers == 0:
+        return SerialPool(n_agents=n_agents, steps=steps)
+    pool = WorkerPool(workers, n_agents=n_agents, steps=steps)
+    pool.warm()
+    return pool
+
+
+def _progress(total: int, initial: int, desc: str, enabled: bool) -> Any:
+    from tqdm import tqdm
+
+    return tqdm(
+        total=total,
+        initial=initial,
+        desc=desc,
+        unit="gen",
+        disable=not enabled,
+        file=sys.stderr,
+        dynamic_ncols=True,
+    )
+
+
+def _fail(message: str) -> int:
+    print(f"swarmatlas: error: {message}", file=sys.stderr)
+    return 2
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--representation",
+        default=DEFAULT_REPRESENTATION,
+        help="behaviour representation (default: %(default)s)",
+    )
+    p.add_argument("--seed", type=int, default=0, help="run seed (default: %(default)s)")
+    p.add_argument("--out", required=True, metavar="RUN", help="run folder to write")
+    p.add_argument("--agents", type=int, default=DEFAULT_AGENTS, help="swarm size N")
+    p.add_argument("--steps", type=int, default=DEFAULT_STEPS, help="ticks per simulation")
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=0,
+        help="worker processes; 0 = in-process numba threads (default)",
+    )
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue an interrupted run in RUN (same settings required)",
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def add_search_parser(subparsers: Any) -> argparse.ArgumentParser:
+    """Register ``search novelty`` and ``search random``."""
+    search = subparsers.add_parser("search", help="build an archive: novelty search or random")
+    sub = search.add_subparsers(dest="search_kind", required=True, metavar="{novelty,random}")
+
+    nov = sub.add_parser("novelty", help="novelty search (paper defaults)")
+    _common(nov)
+    nov.add_argument("--population", type=int, default=100)
+    nov.add_argument("--generations", type=int, default=50)
+    nov.add_argument("--k", type=int, default=14, help="novelty neighbours (default: 14)")
+    nov.add_argument("--crossover-rate", type=float, default=0.7)
+    nov.add_argument("--mutation-rate", type=float, default=0.15)
+    nov.add_argument("--tournament-size", type=int, default=10)
+    nov.set_defaults(func=run_novelty_command)
+
+    rnd = sub.add_parser("random", help="random archive, uniform over the discrete domain")
+    _common(rnd)
+    rnd.add_argument("--samples", type=int, default=5000)
+    rnd.set_defaults(func=run_random_command)
+    return search
+
+
+def run_novelty_command(args: argparse.Namespace) -> int:
+    from swarmatlas.search.novelty import NoveltyConfig
+    from swarmatlas.search.runs import run_novelty
+
+    try:
+        config = NoveltyConfig(
+            population=args.population,
+            generations=args.generations,
+            k=args.k,
+            crossover_rate=args.crossover_rate,
+            mutation_rate=args.mutation_rate,
+            tournament_size=args.tournament_size,
+            representation=args.representation,
+            n_agents=args.agents,
+            steps=args.steps,
+        )
+        with _pool(args.workers, args.agents, args.steps) as pool:
+            bar = _progress(config.generations, 0, "novelty search", not args.no_progress)
+
+            def tick(search: Any) -> None:
+                bar.n = search.generation
+                best = float(search.reports[-1].novelty.max())
+                bar.set_postfix(evaluations=len(search.archive), best=f"{best:.3g}")
+                bar.refresh()
+
+            with bar:
+                run_novelty(
+                    config,
+                    args.seed,
+                    args.out,
+                    pool.evaluate,
+                    resume=args.resume,
+                    on_generation=tick,
+                )
+    except ValueError as exc:
+        return _fail(str(exc))
+    print(f"wrote {Path(args.out) / 'archive.jsonl'} and top3.jsonl", file=sys.stderr)
+    return 0
+
+
+def run_random_command(args: argparse.Namespace) -> int:
+    from swarmatlas.representations import get_representation
+    from swarmatlas.search.runs import run_random
+
+    try:
+        get_representation(args.representation)
+        with _pool(args.workers, args.agents, args.steps) as pool:
+            total = -(-args.samples // 100) if args.samples > 0 else 0
+            bar = _progress(total, 0, "random archive", not args.no_progress)
+
+            def tick(search: Any) -> None:
+                bar.n = search.generation
+                bar.set_postfix(evaluations=len(search.archive))
+                bar.refresh()
+
+            with bar:
+                run_random(
+                    args.seed,
+                    args.samples,
+                    args.representation,
+                    args.out,
+                    pool.evaluate,
+                    n_agents=args.agents,
+                    steps=args.steps,
+                    resume=args.resume,
+                    on_block=tick,
+                )
+    except ValueError as exc:
+        return _fail(str(exc))
+    print(f"wrote {Path(args.out) / 'archive.jsonl'}", file=sys.stderr)
+    return 0
+
+
+def add_cluster_parser(subparsers: Any) -> argparse.ArgumentParser:
+    """Register ``cluster RUN --method kmedoids|hierarchical|spectral --k 20 --out DIR``."""
+    from swarmatlas.clustering.methods import METHODS
+
+    p = subparsers.add_parser("cluster", help="cluster a run's archive into a taxonomy")
+    p.add_argument("run", metavar="RUN", help="run folder written by 'swarmatlas search'")
+    p.add_argument("--method", choices=METHODS, default="kmedoids")
+    p.add_argument("--k", type=int, default=20, help="number of clusters (default: 20)")
+    p.add_argument("--seed", type=int, default=0, help="clustering seed (default: 0)")
+    p.add_argument(
+        "--rule",
+        choices=("medoid", "mean"),
+        default=None,
+        help="representative: medoid (k-medoids default) or nearest the mean",
+    )
+    p.add_argument("--out", required=True, metavar="DIR", help="folder for the taxonomy")
+    p.add_argument("--workers", type=int, default=0, help="render processes; 0 = in-process")
+    p.add_argument("--size", type=int, default=300, help="GIF side in pixels")
+    p.add_argument("--frame-every", type=int, default=10, help="ticks between GIF frames")
+    p.set_defaults(func=run_cluster_command)
+    return p
+
+
+def run_cluster_command(args: argparse.Namespace) -> int:
+    from swarmatlas.clustering.report import write_index_html
+    from swarmatlas.clustering.representatives import taxonomy
+    from swarmatlas.search.runs import read_archive, read_meta
+
+    try:
+        meta = read_meta(args.run)
+        archive = read_archive(args.run)
+        config = meta.get("config", {})
+        n_agents = int(config.get("n_agents", DEFAULT_AGENTS))
+        steps = int(config.get("steps", DEFAULT_STEPS))
+        clustering, members = taxonomy(
+            archive, args.method, k=args.k, seed=args.seed, rule=args.rule
+        )
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        rows = []
+        with _pool(args.workers, n_agents, steps) as pool:
+            futures = []
+            for m in members:
+                stem = f"cluster_{m.representative.cluster:02d}"
+                futures.append(
+                    pool.submit_render(
+                        m.entry.genome,
+                        m.entry.seed,
+                        gif_path=str(out / f"{stem}.gif"),
+                        png_path=str(out / f"{stem}.png"),
+                        size=args.size,
+                        frame_every=args.frame_every,
+                    )
+                )
+                rows.append({**m.to_json(), "gif": f"{stem}.gif", "png": f"{stem}.png"})
+            for fut in futures:
+                fut.result()
+        summary = _summary(args, meta, clustering.method, clustering.k, rows)
+        (out / "representatives.json").write_text(
+            json.dumps(summary, indent=2) + "\n", encoding="utf-8"
+        )
+        subtitle = (
+            f"{len(rows)} representatives of {len(archive)} evaluations in {args.run}; "
+            f"{clustering.method}, k = {clustering.k}, seed {args.seed}, "
+            f"representation {config.get('representation', '?')}"
+        )
+        write_index_html(out / "index.html", "SwarmAtlas taxonomy", subtitle, rows)
+    except (ValueError, OSError) as exc:
+        return _fail(str(exc))
+    print(f"wrote {len(rows)} representatives to {out / 'index.html'}", file=sys.stderr)
+    return 0
+
+
+def _summary(
+    args: argparse.Namespace, meta: dict[str, Any], method: str, k: int, rows: list[dict[str, Any]]
+) -> dict[str, Any]:
+    return {
+        "run": str(args.run),
+        "run_kind": meta.get("kind"),
+        "method": method,
+        "k": k,
+        "seed": args.seed,
+        "rule": args.rule or ("medoid" if method == "kmedoids" else "mean"),
+        "members": rows,
+    }

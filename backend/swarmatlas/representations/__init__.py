@@ -1,0 +1,21 @@
+"""Behaviour representations behind one Protocol and a registry of names."""
+
+from swarmatlas.representations.base import REQUIREMENTS, Representation, RepresentationError
+from swarmatlas.representations.registry import (
+    DEFAULT_REPRESENTATION,
+    get_representation,
+    register,
+    register_factory,
+    representation_names,
+)
+
+__all__ = [
+    "DEFAULT_REPRESENTATION",
+    "REQUIREMENTS",
+    "Representation",
+    "RepresentationError",
+    "get_representation",
+    "register",
+    "register_factory",
+    "representation_names",
+]

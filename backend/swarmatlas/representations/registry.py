@@ -1,0 +1,93 @@
+"""The registry of behaviour representations, by name.
+
+Built-ins (``handcrafted``, ``handcrafted-aware``) are registered on import. Heavy
+representations (learned CNN, ResNet18 with torch) should use :func:`register_factory`, so their
+names are listed without importing torch until one is actually requested.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from swarmatlas.representations.base import REQUIREMENTS, Representation, RepresentationError
+from swarmatlas.representations.handcrafted import HANDCRAFTED, HANDCRAFTED_AWARE
+
+DEFAULT_REPRESENTATION = "handcrafted-aware"
+
+_instances: dict[str, Representation] = {}
+_factories: dict[str, Callable[[], Representation]] = {}
+
+
+def _check(rep: Representation) -> None:
+    if not isinstance(rep.name, str) or not rep.name:
+        raise RepresentationError(f"a representation needs a non-empty name, got {rep.name!r}")
+    if not isinstance(rep.dim, int) or rep.dim < 1:
+        raise RepresentationError(f"representation {rep.name!r}: dim must be an int >= 1")
+    unknown = set(rep.requires) - REQUIREMENTS
+    if unknown:
+        raise RepresentationError(
+            f"representation {rep.name!r}: requires {sorted(unknown)} unknown; "
+            f"allowed: {sorted(REQUIREMENTS)}"
+        )
+
+
+def register(rep: Representation, *, replace: bool = False) -> Representation:
+    """Register a ready representation under ``rep.name``; returns it.
+
+    Raises:
+        RepresentationError: the name is taken (unless ``replace``) or the object is malformed.
+    """
+    _check(rep)
+    if not replace and (rep.name in _instances or rep.name in _factories):
+        raise RepresentationError(f"representation {rep.name!r} is already registered")
+    _factories.pop(rep.name, None)
+    _instances[rep.name] = rep
+    return rep
+
+
+def register_factory(
+    name: str, factory: Callable[[], Representation], *, replace: bool = False
+) -> None:
+    """Register a representation built lazily on first :func:`get_representation`."""
+    if not replace and (name in _instances or name in _factories):
+        raise RepresentationError(f"representation {name!r} is already registered")
+    _instances.pop(name, None)
+    _factories[name] = factory
+
+
+def unregister(name: str) -> None:
+    """Remove a representation (tests use this to clean up what they registered)."""
+    _instances.pop(name, None)
+    _factories.pop(name, None)
+
+
+def representation_names() -> list[str]:
+    """All registered names, sorted."""
+    return sorted(set(_instances) | set(_factories))
+
+
+def get_representation(name: str) -> Representation:
+    """The representation called ``name``.
+
+    Raises:
+        RepresentationError: unknown name; the message lists the registered names.
+    """
+    rep = _instances.get(name)
+    if rep is not None:
+        return rep
+    factory = _factories.get(name)
+    if factory is None:
+        raise RepresentationError(
+            f"unknown representation {name!r}; registered: {', '.join(representation_names())}"
+        )
+    rep = factory()
+    if rep.name != name:
+        raise RepresentationError(f"factory for {name!r} built a representation named {rep.name!r}")
+    _check(rep)
+    _instances[name] = rep
+    del _factories[name]
+    return rep
+
+
+register(HANDCRAFTED)
+register(HANDCRAFTED_AWARE)

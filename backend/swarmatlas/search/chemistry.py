@@ -1,0 +1,286 @@
+"""Swarm Chemistry breeding (spec §10 and the decisions table), as a tree of generations.
+
+Genomes keep SwarmAtlas's layout ``[A(4), B(4), eta]``: velocities are continuous in [-1, 1],
+eta is one of the ordered ``ETA_DOMAIN`` values. Every generation is a node with 8 tiles (genome
++ simulation seed) and a link to the generation it came from, so the history is a tree and Back
+is exact. The randomness of node j comes from ``default_rng([seed, j, purpose])``; tile seeds
+are drawn the same way, except that parents copied into a child keep their own seed (the person
+sees the very animation they picked).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+
+from swarmatlas.genome import (
+    DEFAULT_AGENTS,
+    ETA_DOMAIN,
+    ETA_INDEX,
+    GENOME_LENGTH,
+    MAX_AGENTS,
+    N_VELOCITY_GENES,
+    GenomeError,
+    domain_index,
+    validate_genomes,
+)
+from swarmatlas.search.novelty import check_seed, derive_rng, derive_seeds
+
+TILES = 8
+SIGMA = 0.2
+PURPOSE_CHEM_BREED = 30
+PURPOSE_CHEM_SEEDS = 31
+Origin = Literal["initial", "advance", "skip"]
+ORIGINS: tuple[str, ...] = ("initial", "advance", "skip")
+
+
+class ChemistryError(ValueError):
+    """A Swarm Chemistry action that cannot be done (unknown node, Back from the first one...)."""
+
+
+class SelectionError(ChemistryError):
+    """Advance with a selection other than 1 or 2 distinct tiles in 0..7."""
+
+
+# -- operators (pure, Generator in) -----------------------------------------------------------
+def random_controller(rng: np.random.Generator) -> np.ndarray:
+    """§10.2: 8 velocities ~ U(-1, 1) scaled so the largest magnitude is 1; eta from the list."""
+    out = np.empty(GENOME_LENGTH)
+    v = rng.uniform(-1.0, 1.0, size=N_VELOCITY_GENES)
+    out[:N_VELOCITY_GENES] = v / np.max(np.abs(v))
+    out[ETA_INDEX] = ETA_DOMAIN[rng.integers(0, ETA_DOMAIN.size)]
+    return out
+
+
+def mutate_controller(rng: np.random.Generator, genome: np.ndarray) -> np.ndarray:
+    """§10.3: every velocity += N(0, 0.2), redrawn until strictly inside (-1, 1); eta one step
+    up or down its ordered list (50/50), reflected at the ends. Returns a new ``(9,)`` array."""
+    out = np.array(genome, dtype=np.float64, copy=True)
+    for i in range(N_VELOCITY_GENES):
+        while True:
+            value = out[i] + SIGMA * rng.standard_normal()
+            if -1.0 < value < 1.0:
+                out[i] = value
+                break
+    idx = domain_index(out[ETA_INDEX], ETA_DOMAIN)
+    if idx < 0:
+        raise GenomeError(f"eta {out[ETA_INDEX]:g} is not in {np.round(ETA_DOMAIN, 4).tolist()}")
+    idx += 1 if rng.random() < 0.5 else -1
+    if idx < 0:
+        idx = 1
+    elif idx >= ETA_DOMAIN.size:
+        idx = ETA_DOMAIN.size - 2
+    out[ETA_INDEX] = ETA_DOMAIN[idx]
+    return out
+
+
+def breed_controllers(rng: np.random.Generator, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """§10.4 breeding: mutate both; pick a target (50/50) and mutate both again; copy one
+    random species block of the supplement into the target except one random position."""
+    ma, mb = mutate_controller(rng, a), mutate_controller(rng, b)
+    target, supplement = (ma, mb) if rng.random() < 0.5 else (mb, ma)
+    target, supplement = mutate_controller(rng, target), mutate_controller(rng, supplement)
+    start = 4 * int(rng.integers(0, 2))
+    keep = start + int(rng.integers(0, 4))
+    child = target.copy()
+    child[start : start + 4] = supplement[start : start + 4]
+    child[keep] = target[keep]
+    return child
+
+
+# -- the tree ----------------------------------------------------------------------------------
+@dataclass
+class ChemistryNode:
+    """One generation of 8 tiles.
+
+    Attributes:
+        id: node id (0 = the initial generation; ids grow by 1 per new node).
+        parent_id: the generation it came from (None for the initial one).
+        genomes: ``(8, 9) float64``; seeds: ``(8,) int64`` simulation seeds of the tiles.
+        origin: ``"initial"``, ``"advance"`` (bred from the parent) or ``"skip"`` (8 random).
+        selected: the parent's tiles it was bred from (empty unless origin is ``"advance"``).
+    """
+
+    id: int
+    parent_id: int | None
+    genomes: np.ndarray
+    seeds: np.ndarray
+    origin: str
+    selected: list[int] = field(default_factory=list)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "id": self.id,
+            "parent_id": self.parent_id,
+            "genomes": [[float(x) for x in row] for row in self.genomes],
+            "seeds": [int(s) for s in self.seeds],
+            "origin": self.origin,
+            "selected": list(self.selected),
+        }
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> ChemistryNode:
+        try:
+            genomes = validate_genomes(data["genomes"])
+            seeds = np.array(data["seeds"], dtype=np.int64)
+            node = cls(
+                id=int(data["id"]),
+                parent_id=None if data["parent_id"] is None else int(data["parent_id"]),
+                genomes=genomes,
+                seeds=seeds,
+                origin=str(data["origin"]),
+                selected=[int(s) for s in data["selected"]],
+            )
+        except KeyError as exc:
+            raise ChemistryError(f"a chemistry node needs the field {exc.args[0]!r}") from None
+        except (TypeError, ValueError) as exc:
+            raise ChemistryError(f"bad chemistry node: {exc}") from None
+        if genomes.shape != (TILES, GENOME_LENGTH) or seeds.shape != (TILES,):
+            raise ChemistryError(f"node {node.id}: needs {TILES} genomes and {TILES} seeds")
+        if node.origin not in ORIGINS:
+            raise ChemistryError(f"node {node.id}: origin must be one of {ORIGINS}")
+        return node
+
+
+class ChemistryTree:
+    """The whole Swarm Chemistry history of one session.
+
+    ``advance``/``skip`` add a child of the given node and return it; ``back`` returns the
+    parent node itself (same genomes, same seeds). Nothing is ever removed.
+    """
+
+    def __init__(self, seed: int, *, n_agents: int = DEFAULT_AGENTS) -> None:
+        self.seed = check_seed(seed)
+        if not isinstance(n_agents, int) or not 2 <= n_agents <= MAX_AGENTS:
+            raise ChemistryError(f"n_agents must be an integer in [2, {MAX_AGENTS}]")
+        self.n_agents = n_agents
+        self.nodes: dict[int, ChemistryNode] = {}
+        rng = derive_rng(self.seed, 0, PURPOSE_CHEM_BREED)
+        genomes = np.stack([random_controller(rng) for _ in range(TILES)])
+        self._add(None, genomes, self._fresh_seeds(0), "initial", [])
+
+    @property
+    def root(self) -> ChemistryNode:
+        return self.nodes[0]
+
+    def node(self, node_id: int) -> ChemistryNode:
+        try:
+            return self.nodes[node_id]
+        except KeyError:
+            raise ChemistryError(
+                f"no generation with id {node_id}; ids are 0..{len(self.nodes) - 1}"
+            ) from None
+
+    def children(self, node_id: int) -> list[ChemistryNode]:
+        self.node(node_id)
+        return [n for n in self.nodes.values() if n.parent_id == node_id]
+
+    def depth(self, node_id: int) -> int:
+        """Generation number: 0 for the initial node, parent's + 1 otherwise."""
+        d, node = 0, self.node(node_id)
+        while node.parent_id is not None:
+            d, node = d + 1, self.nodes[node.parent_id]
+        return d
+
+    def _fresh_seeds(self, node_id: int) -> np.ndarray:
+        return derive_seeds(self.seed, node_id, PURPOSE_CHEM_SEEDS, n=TILES)
+
+    def _add(
+        self,
+        parent_id: int | None,
+        genomes: np.ndarray,
+        seeds: np.ndarray,
+        origin: str,
+        selected: list[int],
+    ) -> ChemistryNode:
+        node = ChemistryNode(len(self.nodes), parent_id, genomes, seeds, origin, selected)
+        self.nodes[node.id] = node
+        return node
+
+    def advance(self, node_id: int, selected: list[int]) -> ChemistryNode:
+        """Breed the next generation from 1 or 2 selected tiles of ``node_id`` (§10.4).
+
+        One tile c: 6 mutants of c, c, 1 random. Two tiles c1, c2: 5 offspring, c1, c2, 1 random.
+
+        Raises:
+            SelectionError: not 1 or 2 distinct tile indices in 0..7.
+        """
+        parent = self.node(node_id)
+        sel = _check_selection(selected)
+        new_id = len(self.nodes)
+        rng = derive_rng(self.seed, new_id, PURPOSE_CHEM_BREED)
+        seeds = self._fresh_seeds(new_id)
+        chosen = [parent.genomes[i] for i in sel]
+        if len(sel) == 1:
+            rows = [mutate_controller(rng, chosen[0]) for _ in range(6)]
+        else:
+            rows = [breed_controllers(rng, chosen[0], chosen[1]) for _ in range(5)]
+        rows += chosen
+        for j, tile in enumerate(sel):
+            seeds[len(rows) - len(sel) + j] = parent.seeds[tile]
+        rows.append(random_controller(rng))
+        return self._add(parent.id, np.stack(rows), seeds, "advance", sel)
+
+    def skip(self, node_id: int) -> ChemistryNode:
+        """A child of ``node_id`` with 8 fresh random controllers."""
+        parent = self.node(node_id)
+        new_id = len(self.nodes)
+        rng = derive_rng(self.seed, new_id, PURPOSE_CHEM_BREED)
+        genomes = np.stack([random_controller(rng) for _ in range(TILES)])
+        return self._add(parent.id, genomes, self._fresh_seeds(new_id), "skip", [])
+
+    def back(self, node_id: int) -> ChemistryNode:
+        """The generation ``node_id`` came from, unchanged.
+
+        Raises:
+            ChemistryError: ``node_id`` is the initial generation.
+        """
+        node = self.node(node_id)
+        if node.parent_id is None:
+            raise ChemistryError("the initial generation has no previous generation to go back to")
+        return self.nodes[node.parent_id]
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "seed": self.seed,
+            "n_agents": self.n_agents,
+            "nodes": [self.nodes[i].to_json() for i in sorted(self.nodes)],
+        }
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> ChemistryTree:
+        """Rebuild a tree saved with :meth:`to_json`; new nodes continue deterministically."""
+        try:
+            tree = cls(int(data["seed"]), n_agents=int(data.get("n_agents", DEFAULT_AGENTS)))
+            raw_nodes = list(data["nodes"])
+        except (KeyError, TypeError) as exc:
+            raise ChemistryError(f"a chemistry tree needs 'seed' and 'nodes': {exc}") from None
+        nodes = [ChemistryNode.from_json(n) for n in raw_nodes]
+        if [n.id for n in nodes] != list(range(len(nodes))) or not nodes:
+            raise ChemistryError("chemistry node ids must be 0, 1, 2, ... in order")
+        for n in nodes:
+            if (n.parent_id is None) != (n.id == 0) or (
+                n.parent_id is not None and not 0 <= n.parent_id < n.id
+            ):
+                raise ChemistryError(f"node {n.id}: parent_id must point at an earlier node")
+        tree.nodes = {n.id: n for n in nodes}
+        return tree
+
+
+def _check_selection(selected: list[int]) -> list[int]:
+    items = list(selected) if isinstance(selected, list | tuple | np.ndarray) else None
+    if items is None or not all(
+        isinstance(s, int | np.integer) and not isinstance(s, bool) for s in items
+    ):
+        raise SelectionError(f"selected must be a list of tile indices, got {selected!r}")
+    sel = [int(s) for s in items]
+    if not 1 <= len(sel) <= 2:
+        raise SelectionError(f"select 1 or 2 tiles to advance, got {len(sel)}")
+    if len(set(sel)) != len(sel):
+        raise SelectionError(f"select 2 different tiles, got {sel}")
+    bad = [s for s in sel if not 0 <= s < TILES]
+    if bad:
+        raise SelectionError(f"tile indices must be in 0..{TILES - 1}, got {bad}")
+    return sel

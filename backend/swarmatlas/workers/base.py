@@ -1,0 +1,85 @@
+"""What every evaluation pool offers, and the input checks they share."""
+
+from __future__ import annotations
+
+from concurrent.futures import Future
+from typing import Any, Protocol
+
+import numpy as np
+
+from swarmatlas.genome import GenomeError, validate_genomes
+from swarmatlas.representations.registry import get_representation
+from swarmatlas.sim.simulate import check_run_size
+
+
+class EvaluationPool(Protocol):
+    """What the search, the CLI and the web backend need from a pool."""
+
+    n_agents: int
+    steps: int
+
+    def warm(self) -> list[int]: ...
+
+    def evaluate(
+        self,
+        genomes: np.ndarray,
+        seeds: np.ndarray,
+        representation: str,
+        *,
+        n_agents: int | None = None,
+        steps: int | None = None,
+    ) -> np.ndarray: ...
+
+    def submit_evaluate(
+        self,
+        genomes: np.ndarray,
+        seeds: np.ndarray,
+        representation: str,
+        *,
+        n_agents: int | None = None,
+        steps: int | None = None,
+    ) -> Future[np.ndarray]: ...
+
+    def render(
+        self,
+        genome: np.ndarray,
+        seed: int,
+        *,
+        n_agents: int | None = None,
+        steps: int | None = None,
+        **kwargs: Any,
+    ) -> dict[str, Any]: ...
+
+    def submit_render(
+        self,
+        genome: np.ndarray,
+        seed: int,
+        *,
+        n_agents: int | None = None,
+        steps: int | None = None,
+        **kwargs: Any,
+    ) -> Future[dict[str, Any]]: ...
+
+    def close(self) -> None: ...
+
+
+def call_size(pool: Any, n_agents: int | None, steps: int | None) -> tuple[int, int]:
+    """Per-call swarm size and run length, defaulting to the pool's; validated."""
+    n = pool.n_agents if n_agents is None else n_agents
+    t = pool.steps if steps is None else steps
+    check_run_size(n, t)
+    return int(n), int(t)
+
+
+def check_batch(
+    genomes: np.ndarray, seeds: np.ndarray, representation: str
+) -> tuple[np.ndarray, np.ndarray]:
+    """Validate in the caller's process, so bad input fails fast with a clear message."""
+    get_representation(representation)
+    g = validate_genomes(genomes)
+    s = np.asarray(seeds)
+    if s.shape != (g.shape[0],) or (s.size and not np.issubdtype(s.dtype, np.integer)):
+        raise GenomeError(f"need {g.shape[0]} integer seeds, got shape {s.shape} {s.dtype}")
+    if s.size and s.min() < 0:
+        raise GenomeError("seeds must be non-negative integers")
+    return g, s.astype(np.int64)

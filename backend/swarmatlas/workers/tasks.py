@@ -1,0 +1,120 @@
+"""Pure, top-level task functions a worker process runs (picklable by reference, no state).
+
+Every task takes plain arrays, ints and strings and returns arrays or small dicts; the
+representation travels by *name* and is looked up in the worker's own registry.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from typing import Any, Literal
+
+import numpy as np
+
+from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, GenomeError
+from swarmatlas.representations.base import Representation, check_vectors, needs_trajectory
+from swarmatlas.representations.registry import get_representation
+
+
+def _resolve(representation: str | Representation) -> Representation:
+    return get_representation(representation) if isinstance(representation, str) else representation
+
+
+def evaluate(
+    genomes: np.ndarray,
+    seeds: np.ndarray,
+    representation: str | Representation,
+    n_agents: int = DEFAULT_AGENTS,
+    steps: int = DEFAULT_STEPS,
+    *,
+    threads: int | None = None,
+) -> np.ndarray:
+    """Simulate B (genome, seed) pairs and embed them: ``(B, 9), (B,) -> (B, D) float64``.
+
+    Args:
+        representation: a registered name (what crosses process boundaries) or an object.
+        threads: numba threads for the batch (None = the process's setting; workers use 1).
+    """
+    from swarmatlas.sim.simulate import simulate_batch
+
+    rep = _resolve(representation)
+    g = np.asarray(genomes, dtype=np.float64)
+    if g.ndim != 2:
+        raise GenomeError(f"genomes must have shape (B, 9), got {g.shape}")
+    if g.shape[0] == 0:
+        return np.zeros((0, rep.dim))
+    batch = simulate_batch(
+        g,
+        np.asarray(seeds, dtype=np.int64),
+        n_agents=n_agents,
+        steps=steps,
+        trajectory=needs_trajectory(rep),
+        threads=threads,
+    )
+    return check_vectors(rep, rep.embed(batch), g.shape[0])
+
+
+def render(
+    genome: np.ndarray,
+    seed: int,
+    n_agents: int = DEFAULT_AGENTS,
+    steps: int = DEFAULT_STEPS,
+    gif_path: str | None = None,
+    png_path: str | None = None,
+    *,
+    size: int = 300,
+    frame_every: int = 10,
+    theme: Literal["light", "dark"] = "light",
+) -> dict[str, Any]:
+    """Simulate one (genome, seed) with its trajectory and write a GIF and/or a PNG.
+
+    Returns:
+        ``{"gif": path or None, "png": path or None, "gif_bytes": int, "png_bytes": int}``.
+    """
+    from swarmatlas.render.gif import render_gif, render_png
+    from swarmatlas.sim.simulate import simulate
+
+    res = simulate(genome, int(seed), n_agents=n_agents, steps=steps, trajectory=True)
+    out: dict[str, Any] = {"gif": None, "png": None, "gif_bytes": 0, "png_bytes": 0}
+    if gif_path is not None:
+        data = render_gif(
+            res.trajectory,
+            gif_path,
+            size=size,
+            frame_every=frame_every,
+            theme=theme,
+        )
+        out["gif"], out["gif_bytes"] = str(gif_path), len(data)
+    if png_path is not None:
+        data = render_png(res.trajectory, png_path, size=size, theme=theme)
+        out["png"], out["png_bytes"] = str(png_path), len(data)
+    return out
+
+
+def warm_up(hold: float = 0.0) -> int:
+    """Run a tiny simulation so numba's kernels are loaded/compiled; returns this process id.
+
+    ``hold`` keeps the worker busy that many seconds, so a round of warm-up tasks spreads over
+    all the pool's workers instead of one fast worker taking them all.
+    """
+    from swarmatlas.sim.simulate import simulate_batch
+
+    genome = np.array([[0.5, -0.5, 1.0, 0.2, -0.3, 0.4, 0.9, -1.0, 0.5]])
+    simulate_batch(genome, np.array([0]), n_agents=4, steps=3, trajectory=True)
+    if hold > 0:
+        time.sleep(hold)
+    return os.getpid()
+
+
+def init_worker() -> None:
+    """Process-pool initializer: one numba thread per worker (a worker is one core), then warm."""
+    import numba
+
+    numba.set_num_threads(1)
+    warm_up()
+
+
+def worker_pid() -> int:
+    """This process id (used by tests to find a busy worker)."""
+    return os.getpid()
