@@ -30,8 +30,10 @@ def main() -> None:
     seeds = np.arange(args.genomes)
     simulate_batch(genomes[:4], seeds[:4], steps=50)  # compile (or load the cache)
     cores = os.cpu_count() or 1
-    print(f"machine: {platform.processor() or platform.machine()}, {cores} cores, "
-          f"numba {numba.__version__}, {args.genomes} random genomes from the search domain")
+    print(
+        f"machine: {platform.processor() or platform.machine()}, {cores} cores, "
+        f"numba {numba.__version__}, {args.genomes} random genomes from the search domain"
+    )
     per_thread = {}
     for threads in sorted({1, cores}):
         best = float("inf")
@@ -41,9 +43,11 @@ def main() -> None:
             best = min(best, time.perf_counter() - t0)
         per_sim = best / args.genomes
         per_thread[threads] = per_sim
-        print(f"{threads} thread(s): {args.genomes / best:8.0f} simulations/s, "
-              f"{per_sim * 1e3:.3f} ms per simulation, {per_sim * threads * 1e3:.3f} ms per "
-              f"simulation per core, {REFERENCE_SECONDS / per_sim:,.0f}x the reference")
+        print(
+            f"{threads} thread(s): {args.genomes / best:8.0f} simulations/s, "
+            f"{per_sim * 1e3:.3f} ms per simulation, {per_sim * threads * 1e3:.3f} ms per "
+            f"simulation per core, {REFERENCE_SECONDS / per_sim:,.0f}x the reference"
+        )
     if cores > 1:
         print(f"scaling 1 -> {cores} threads: {per_thread[1] / per_thread[cores]:.2f}x")
 

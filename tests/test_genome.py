@@ -28,10 +28,20 @@ def test_domains_are_the_papers():
     assert list(ETA_DOMAIN * 24) == [12, 8, 6, 3, 1]  # the order mutation steps along
 
 
-@pytest.mark.parametrize(("eta", "expected"), [(12 / 24, (12, 12)), (8 / 24, (8, 16)),
-                                               (6 / 24, (6, 18)), (3 / 24, (3, 21)),
-                                               (1 / 24, (1, 23)), (4 / 24, (4, 20)),
-                                               (0.01, (1, 23)), (0.99, (23, 1)), (0.7, (17, 7))])
+@pytest.mark.parametrize(
+    ("eta", "expected"),
+    [
+        (12 / 24, (12, 12)),
+        (8 / 24, (8, 16)),
+        (6 / 24, (6, 18)),
+        (3 / 24, (3, 21)),
+        (1 / 24, (1, 23)),
+        (4 / 24, (4, 20)),
+        (0.01, (1, 23)),
+        (0.99, (23, 1)),
+        (0.7, (17, 7)),
+    ],
+)
 def test_agent_counts_always_sum_to_n_with_at_least_one_of_each(eta, expected):
     assert agent_counts(eta, 24) == expected
     for n in (2, 3, 24, 30, 31):

@@ -44,4 +44,6 @@ def find_behaviour(key: str) -> GalleryBehaviour:
     for b in gallery():
         if k in (b.slug, b.name.lower()):
             return b
-    raise KeyError(f"unknown behaviour {key!r}; choose one of: {', '.join(b.slug for b in gallery())}")
+    raise KeyError(
+        f"unknown behaviour {key!r}; choose one of: {', '.join(b.slug for b in gallery())}"
+    )

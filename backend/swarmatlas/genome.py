@@ -62,8 +62,7 @@ def validate_genome(genome: Sequence[float] | np.ndarray) -> np.ndarray:
     if arr.ndim != 1 or arr.shape[0] != GENOME_LENGTH:
         got = arr.shape[0] if arr.ndim == 1 else f"shape {arr.shape}"
         raise GenomeError(
-            f"genome must have exactly {GENOME_LENGTH} genes "
-            f"[{', '.join(GENE_NAMES)}], got {got}"
+            f"genome must have exactly {GENOME_LENGTH} genes [{', '.join(GENE_NAMES)}], got {got}"
         )
     for i, value in enumerate(arr):
         name = GENE_NAMES[i]
@@ -77,7 +76,7 @@ def validate_genome(genome: Sequence[float] | np.ndarray) -> np.ndarray:
     return arr
 
 
-def validate_genomes(genomes: Sequence[Sequence[float]] | np.ndarray) -> np.ndarray:
+def validate_genomes(genomes: Sequence[Sequence[float] | np.ndarray] | np.ndarray) -> np.ndarray:
     """Validate many genomes; returns ``(B, 9) float64``. Errors name the genome's index."""
     rows = list(genomes)
     out = np.empty((len(rows), GENOME_LENGTH), dtype=np.float64)

@@ -22,12 +22,25 @@ def _run(*args, check=True):
 
 
 def test_json_output_has_the_documented_fields_in_input_order():
-    out = _run("simulate", "--genome", CYCLIC, "--genome",
-               "[0.5, -0.7, 0.9, -0.5, 0.7, 1.0, 1.0, 0.5, 8/24]", "--seed", "0,3",
-               "--steps", "200", "--json")
+    out = _run(
+        "simulate",
+        "--genome",
+        CYCLIC,
+        "--genome",
+        "[0.5, -0.7, 0.9, -0.5, 0.7, 1.0, 1.0, 0.5, 8/24]",
+        "--seed",
+        "0,3",
+        "--steps",
+        "200",
+        "--json",
+    )
     rows = [json.loads(line) for line in out.stdout.splitlines()]
-    assert [(r["seed"], r["counts"]) for r in rows] == [(0, [12, 12]), (3, [12, 12]),
-                                                        (0, [8, 16]), (3, [8, 16])]
+    assert [(r["seed"], r["counts"]) for r in rows] == [
+        (0, [12, 12]),
+        (3, [12, 12]),
+        (0, [8, 16]),
+        (3, [8, 16]),
+    ]
     r = rows[1]
     assert set(r) == {"genome", "seed", "steps", "n_agents", "counts", "features", "final"}
     assert r["steps"] == 200 and r["n_agents"] == 24

@@ -94,9 +94,13 @@ def naive_simulate(genome, x, y, theta, n_a: int, steps: int, window: int = 100)
         thetas.append(state["theta"].copy())
         if t >= steps - window:
             p, v = state["pos"], state["vel"]
-            feats.append(np.concatenate([
-                naive_features(p[:n_a], v[:n_a]),
-                naive_features(p[n_a:], v[n_a:]),
-                naive_features(p, v),
-            ]))
+            feats.append(
+                np.concatenate(
+                    [
+                        naive_features(p[:n_a], v[:n_a]),
+                        naive_features(p[n_a:], v[n_a:]),
+                        naive_features(p, v),
+                    ]
+                )
+            )
     return np.mean(feats, axis=0), np.array(history), np.array(thetas)

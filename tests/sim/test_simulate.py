@@ -28,8 +28,9 @@ def _kernel_run(genome, x, y, theta, n_a, steps, window=100):
     pos = np.zeros((steps + 1, n, 2), dtype=np.float32)
     head = np.zeros((steps + 1, n), dtype=np.float32)
     sens = np.zeros((steps + 1, n), dtype=np.uint8)
-    kernels.run(g[:8].reshape(2, 4).copy(), types, n_a, xs, ys, ts, steps, window, aware, pos,
-                head, sens)
+    kernels.run(
+        g[:8].reshape(2, 4).copy(), types, n_a, xs, ys, ts, steps, window, aware, pos, head, sens
+    )
     return aware, np.stack([xs, ys], axis=1), ts, pos
 
 
@@ -101,8 +102,9 @@ def test_positions_stay_finite_and_inside_the_world_and_counts_sum_to_n():
     rng = np.random.default_rng(3)
     genomes = random_genomes(rng, 40)
     for n_agents in (2, 7, 24, 31):
-        batch = simulate_batch(genomes, np.arange(40), n_agents=n_agents, steps=300,
-                               trajectory=True)
+        batch = simulate_batch(
+            genomes, np.arange(40), n_agents=n_agents, steps=300, trajectory=True
+        )
         assert (batch.counts.sum(axis=1) == n_agents).all()
         assert ((batch.types == 0).sum(axis=1) == batch.counts[:, 0]).all()
         for traj in batch.trajectories:
@@ -173,8 +175,14 @@ def test_kernels_run_the_same_with_the_jit_disabled():
         "print(json.dumps({'aware': r.aware.tolist(), 'pos': r.final_positions.tolist()}))\n"
     )
     env = dict(os.environ, NUMBA_DISABLE_JIT="1")
-    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
-                         check=True, timeout=300)
+    out = subprocess.run(
+        [sys.executable, "-c", code],
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=300,
+    )
     got = json.loads(out.stdout)
     jit = simulate(GALLERY[5], 4, steps=60)
     np.testing.assert_allclose(got["aware"], jit.aware, rtol=1e-12, atol=1e-14)

@@ -18,11 +18,20 @@ def add_gallery_parser(sub: argparse._SubParsersAction) -> None:
         description="Simulate each of the paper's 23 appendix genomes and render it.",
     )
     p.add_argument("--out", type=Path, required=True, metavar="DIR")
-    p.add_argument("--seed", type=parse_seeds, default=[0], metavar="0[,1,...]",
-                   help="seeds to render each behaviour with (default 0)")
+    p.add_argument(
+        "--seed",
+        type=parse_seeds,
+        default=[0],
+        metavar="0[,1,...]",
+        help="seeds to render each behaviour with (default 0)",
+    )
     p.add_argument("--steps", type=positive_int("--steps", 1, MAX_STEPS), default=DEFAULT_STEPS)
-    p.add_argument("--size", type=positive_int("--size", 50, 1000), default=300,
-                   help="picture size in pixels (default 300)")
+    p.add_argument(
+        "--size",
+        type=positive_int("--size", 50, 1000),
+        default=300,
+        help="picture size in pixels (default 300)",
+    )
     p.set_defaults(func=run_gallery)
 
 
@@ -45,12 +54,19 @@ def run_gallery(args: argparse.Namespace) -> int:
         traj = batch.trajectories[k]
         render_gif(traj, out / f"{stem}.gif", size=args.size)
         render_png(traj, out / f"{stem}.png", size=args.size)
-        entries.append({
-            "slug": b.slug, "name": b.name, "description": b.description, "seed": seed,
-            "genome": list(genome), "counts": [int(c) for c in batch.counts[k]],
-            "gif": f"{stem}.gif", "png": f"{stem}.png",
-            "aware": [round(float(x), 5) for x in batch.aware[k]],
-        })
+        entries.append(
+            {
+                "slug": b.slug,
+                "name": b.name,
+                "description": b.description,
+                "seed": seed,
+                "genome": list(genome),
+                "counts": [int(c) for c in batch.counts[k]],
+                "gif": f"{stem}.gif",
+                "png": f"{stem}.png",
+                "aware": [round(float(x), 5) for x in batch.aware[k]],
+            }
+        )
     (out / "gallery.json").write_text(json.dumps(entries, indent=1))
     (out / "index.html").write_text(_index_html(entries, args.steps))
     print(f"rendered {len(entries)} behaviours into {out}/index.html")
@@ -61,11 +77,12 @@ def _index_html(entries: list[dict], steps: int) -> str:
     cards = []
     for e in entries:
         cards.append(
-            f'<figure><img src="{e["gif"]}" width="300" height="300" alt="{html.escape(e["name"])}">'
-            f'<figcaption><b>{html.escape(e["name"])}</b> <small>seed {e["seed"]}, '
-            f'{e["counts"][0]} A + {e["counts"][1]} B</small><br>'
-            f'<code>{html.escape(format_genome(e["genome"]))}</code>'
-            f'<p>{html.escape(e["description"])}</p></figcaption></figure>'
+            f'<figure><img src="{e["gif"]}" width="300" height="300" '
+            f'alt="{html.escape(e["name"])}">'
+            f"<figcaption><b>{html.escape(e['name'])}</b> <small>seed {e['seed']}, "
+            f"{e['counts'][0]} A + {e['counts'][1]} B</small><br>"
+            f"<code>{html.escape(format_genome(e['genome']))}</code>"
+            f"<p>{html.escape(e['description'])}</p></figcaption></figure>"
         )
     return (
         "<!doctype html><meta charset=utf-8><title>SwarmAtlas gallery</title>"

@@ -33,19 +33,36 @@ def add_simulate_parser(sub: argparse._SubParsersAction) -> None:
             "[0.5, -0.7, ..., 8/24] is accepted too."
         ),
     )
-    p.add_argument("--genome", action="append", default=[], metavar="G0,...,G8",
-                   help="a genome (repeatable)")
-    p.add_argument("--genomes", type=Path, metavar="FILE.csv",
-                   help="a CSV file with one genome (9 numbers) per row; a header row is skipped")
-    p.add_argument("--seed", type=parse_seeds, default=[0], metavar="0[,1,...]",
-                   help="seeds of the initial placement (comma list or range a-b; default 0)")
+    p.add_argument(
+        "--genome", action="append", default=[], metavar="G0,...,G8", help="a genome (repeatable)"
+    )
+    p.add_argument(
+        "--genomes",
+        type=Path,
+        metavar="FILE.csv",
+        help="a CSV file with one genome (9 numbers) per row; a header row is skipped",
+    )
+    p.add_argument(
+        "--seed",
+        type=parse_seeds,
+        default=[0],
+        metavar="0[,1,...]",
+        help="seeds of the initial placement (comma list or range a-b; default 0)",
+    )
     p.add_argument("--steps", type=positive_int("--steps", 1, MAX_STEPS), default=DEFAULT_STEPS)
-    p.add_argument("--agents", type=positive_int("--agents", 2, MAX_AGENTS),
-                   default=DEFAULT_AGENTS)
-    p.add_argument("--gif", type=Path, metavar="PATH",
-                   help="write an animated GIF (with several runs: PATH-<run>.gif)")
-    p.add_argument("--png", type=Path, metavar="PATH",
-                   help="write a PNG of the last frame (with several runs: PATH-<run>.png)")
+    p.add_argument("--agents", type=positive_int("--agents", 2, MAX_AGENTS), default=DEFAULT_AGENTS)
+    p.add_argument(
+        "--gif",
+        type=Path,
+        metavar="PATH",
+        help="write an animated GIF (with several runs: PATH-<run>.gif)",
+    )
+    p.add_argument(
+        "--png",
+        type=Path,
+        metavar="PATH",
+        help="write a PNG of the last frame (with several runs: PATH-<run>.png)",
+    )
     p.add_argument("--json", action="store_true", help="print one JSON object per run")
     p.set_defaults(func=run_simulate)
 
@@ -95,8 +112,13 @@ def run_simulate(args: argparse.Namespace) -> int:
     pairs = [(g, s) for g in genomes for s in args.seed]
     want_traj = args.gif is not None or args.png is not None
     try:
-        batch = simulate_batch([g for g, _ in pairs], [s for _, s in pairs],
-                               n_agents=args.agents, steps=args.steps, trajectory=want_traj)
+        batch = simulate_batch(
+            [g for g, _ in pairs],
+            [s for _, s in pairs],
+            n_agents=args.agents,
+            steps=args.steps,
+            trajectory=want_traj,
+        )
     except GenomeError as exc:
         return fail(str(exc))
     many = len(pairs) > 1
@@ -116,7 +138,8 @@ def run_simulate(args: argparse.Namespace) -> int:
             out.write(json.dumps(result_json(res)) + "\n")
         else:
             out.write(
-                f"{format_genome(res.genome)} seed={res.seed} counts={res.counts[0]}+{res.counts[1]}"
+                f"{format_genome(res.genome)} seed={res.seed} "
+                f"counts={res.counts[0]}+{res.counts[1]}"
                 f"\n  agnostic {_fmt(res.agnostic)}\n  aware    {_fmt(res.aware)}\n"
             )
     return 0

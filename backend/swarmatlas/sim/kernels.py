@@ -1,8 +1,9 @@
 """Pure numba kernels of the simulator: one tick, the sensor, collisions and the features.
 
-Every kernel takes arrays and scalars and returns or fills arrays: no globals, no objects, no I/O, no
-random numbers. Coordinates are world units (the 500 x 500 arena), x to the right, y DOWN, headings
-in radians (never wrapped). Agents are processed in list order, type A first (reference spec §2.2).
+Every kernel takes arrays and scalars and returns or fills arrays: no globals, no objects, no
+I/O, no random numbers. Coordinates are world units (the 500 x 500 arena), x to the right, y
+DOWN, headings in radians (never wrapped). Agents are processed in list order, type A first
+(reference spec §2.2).
 """
 
 from __future__ import annotations
@@ -87,7 +88,9 @@ def _collide(i, px, py, x, y, box_x, box_y):
     by = box_y[i]
     n_candidates = 0
     for j in range(n):
-        n_candidates += (abs(box_y[j] - by) < COLLISION_DIST) & (abs(box_x[j] - bx) < COLLISION_DIST)
+        n_candidates += (abs(box_y[j] - by) < COLLISION_DIST) & (
+            abs(box_x[j] - bx) < COLLISION_DIST
+        )
     if n_candidates <= 1:  # only agent i itself
         return px, py
     for _ in range(COLLISION_PASSES):
@@ -198,7 +201,7 @@ def run(controllers, types, n_a, x, y, theta, steps, window, aware, traj_pos, tr
         controllers: ``(2, 4) float64``; types: ``(N,) int8``; n_a: number of type-A agents (first).
         x, y, theta: ``(N,) float64`` initial poses; hold the final poses on return.
         steps: number of ticks; window: features are the mean over the last ``window`` ticks.
-        aware: ``(15,) float64`` output, [A(5), B(5), all(5)]; the agnostic vector is ``aware[10:]``.
+        aware: ``(15,) float64`` output, [A(5), B(5), all(5)]; agnostic = ``aware[10:]``.
         traj_pos: ``(steps + 1, N, 2) float32`` or ``(0, N, 2)`` to skip recording; frame 0 is the
             initial placement and frame t the state after tick t. traj_head ``(steps + 1, N)``,
             traj_sens ``(steps + 1, N) uint8`` likewise.
@@ -223,8 +226,7 @@ def run(controllers, types, n_a, x, y, theta, steps, window, aware, traj_pos, tr
     aware[:] = 0.0
     first = max(steps - window, 0)
     for t in range(steps):
-        step_tick(x, y, theta, cos_h, sin_h, sensor, box_x, box_y, vel_x, vel_y, controllers,
-                  types)
+        step_tick(x, y, theta, cos_h, sin_h, sensor, box_x, box_y, vel_x, vel_y, controllers, types)
         if t >= first:
             group_features(x, y, vel_x, vel_y, 0, n_a, aware, 0)
             group_features(x, y, vel_x, vel_y, n_a, n, aware, 5)
@@ -248,12 +250,26 @@ def _record(traj_pos, traj_head, traj_sens, frame, x, y, theta, sensor):
 
 
 @njit(cache=True, parallel=True)
-def run_batch(controllers, types, n_a, x, y, theta, steps, window, aware, sensors, traj_pos,
-              traj_head, traj_sens):
+def run_batch(
+    controllers,
+    types,
+    n_a,
+    x,
+    y,
+    theta,
+    steps,
+    window,
+    aware,
+    sensors,
+    traj_pos,
+    traj_head,
+    traj_sens,
+):
     """:func:`run` over a batch, in parallel over simulations (each one sequential inside).
 
     Args:
-        controllers: ``(B, 2, 4)``; types ``(B, N) int8``; n_a ``(B,) int64``; x, y, theta ``(B, N)``
+        controllers: ``(B, 2, 4)``; types ``(B, N) int8``; n_a ``(B,) int64``;
+            x, y, theta ``(B, N)``
             initial poses, final on return; aware ``(B, 15)`` output; sensors ``(B, N) int64``
             output; traj_* ``(B, steps + 1, N, ...)`` or with a leading 0 to skip recording.
 
@@ -263,9 +279,32 @@ def run_batch(controllers, types, n_a, x, y, theta, steps, window, aware, sensor
     record = traj_pos.shape[0] > 0
     for b in prange(batch):
         if record:
-            sensors[b] = run(controllers[b], types[b], n_a[b], x[b], y[b], theta[b], steps,
-                             window, aware[b], traj_pos[b], traj_head[b], traj_sens[b])
+            sensors[b] = run(
+                controllers[b],
+                types[b],
+                n_a[b],
+                x[b],
+                y[b],
+                theta[b],
+                steps,
+                window,
+                aware[b],
+                traj_pos[b],
+                traj_head[b],
+                traj_sens[b],
+            )
         else:
-            sensors[b] = run(controllers[b], types[b], n_a[b], x[b], y[b], theta[b], steps,
-                             window, aware[b], traj_pos[0:0, 0], traj_head[0:0, 0],
-                             traj_sens[0:0, 0])
+            sensors[b] = run(
+                controllers[b],
+                types[b],
+                n_a[b],
+                x[b],
+                y[b],
+                theta[b],
+                steps,
+                window,
+                aware[b],
+                traj_pos[0:0, 0],
+                traj_head[0:0, 0],
+                traj_sens[0:0, 0],
+            )

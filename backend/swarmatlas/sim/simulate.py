@@ -1,8 +1,8 @@
 """Public simulator API: ``simulate`` one (genome, seed) or ``simulate_batch`` many at once.
 
 Batch first: one call simulates B swarms in parallel (numba threads over simulations) and returns
-behaviour vectors with no Python work per tick. The same (genome, seed, n_agents, steps) always gives
-the same numbers, alone or inside any batch, on any number of threads.
+behaviour vectors with no Python work per tick. The same (genome, seed, n_agents, steps) always
+gives the same numbers, alone or inside any batch, on any number of threads.
 """
 
 from __future__ import annotations
@@ -142,7 +142,8 @@ def _threads(n: int | None) -> Iterator[None]:
         yield
         return
     previous = numba.get_num_threads()
-    numba.set_num_threads(max(1, min(int(n), numba.config.NUMBA_NUM_THREADS)))
+    limit = int(numba.config.NUMBA_NUM_THREADS)  # type: ignore[attr-defined]
+    numba.set_num_threads(max(1, min(int(n), limit)))
     try:
         yield
     finally:
@@ -150,7 +151,7 @@ def _threads(n: int | None) -> Iterator[None]:
 
 
 def simulate_batch(
-    genomes: Sequence[Sequence[float]] | np.ndarray,
+    genomes: Sequence[Sequence[float] | np.ndarray] | np.ndarray,
     seeds: Sequence[int] | np.ndarray,
     *,
     n_agents: int = DEFAULT_AGENTS,
@@ -198,9 +199,21 @@ def simulate_batch(
     sensors = np.zeros((batch, n_agents), dtype=np.int64)
     if batch:
         with _threads(threads):
-            kernels.run_batch(controllers, types, n_a, x, y, theta, steps,
-                              kernels.FEATURE_WINDOW, aware, sensors, traj_pos, traj_head,
-                              traj_sens)
+            kernels.run_batch(
+                controllers,
+                types,
+                n_a,
+                x,
+                y,
+                theta,
+                steps,
+                kernels.FEATURE_WINDOW,
+                aware,
+                sensors,
+                traj_pos,
+                traj_head,
+                traj_sens,
+            )
     trajectories = None
     if trajectory:
         trajectories = [
@@ -231,5 +244,6 @@ def simulate(
     trajectory: bool = False,
 ) -> SimulationResult:
     """Simulate one (genome, seed); same numbers as the same pair inside any batch."""
-    return simulate_batch([genome], [seed], n_agents=n_agents, steps=steps,
-                          trajectory=trajectory, threads=1).result(0)
+    return simulate_batch(
+        [genome], [seed], n_agents=n_agents, steps=steps, trajectory=trajectory, threads=1
+    ).result(0)
