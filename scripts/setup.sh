@@ -14,12 +14,14 @@ if [ ! -x .venv/bin/python ]; then
   echo "==> creating .venv"
   "$PYTHON" -m venv .venv
 fi
+# extras: "dev" by default; the test command adds "torch" (the CPU build of PyTorch 2.13.0)
+extras=${SWARMATLAS_EXTRAS:-dev}
 stamp=.venv/.swarmatlas-installed
-want=$(cat pyproject.toml | sha256sum | cut -d' ' -f1)
+want="$extras $(sha256sum pyproject.toml | cut -d' ' -f1)"
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
-  echo "==> installing SwarmAtlas and its Python dependencies into .venv"
+  echo "==> installing SwarmAtlas and its Python dependencies ($extras) into .venv"
   .venv/bin/python -m pip install --quiet --upgrade pip
-  .venv/bin/python -m pip install --quiet -e ".[dev]"
+  .venv/bin/python -m pip install --quiet -e ".[$extras]"
   echo "$want" > "$stamp"
 fi
 
