@@ -1,11 +1,110 @@
-// Placeholder until the browser-app issue: shows the server's health and links to the API docs.
-const app = document.querySelector<HTMLDivElement>("#app")!;
-app.innerHTML = `<main style="font:16px system-ui;margin:2rem">
-  <h1>SwarmAtlas</h1>
-  <p id="health">Checking the server...</p>
-  <p><a href="/docs">API documentation</a></p>
-</main>`;
-fetch("/api/health")
-  .then((r) => r.json())
-  .then((h) => { document.querySelector("#health")!.textContent = `Server: ${JSON.stringify(h)}`; })
-  .catch((e) => { document.querySelector("#health")!.textContent = `Server unreachable: ${e}`; });
+// Bootstrap: the navigation bar, the current taxonomy, client-side routing between screens.
+
+import "./styles.css";
+import { parseRoute, routePath, SCREENS, type Route } from "./lib/router";
+import { createContext, type View } from "./ui/context";
+import { h, replace } from "./ui/dom";
+import { automatedView } from "./views/automated";
+import { chemistryView } from "./views/chemistry";
+import { galleryView } from "./views/gallery";
+import { hilNsView } from "./views/hilns";
+import { hilRandView } from "./views/hilrand";
+import { playgroundView } from "./views/playground";
+import { taxonomyView } from "./views/taxonomy";
+
+const ctx = createContext((path, replaceState = false) => {
+  if (replaceState) history.replaceState(null, "", path);
+  else history.pushState(null, "", path);
+  show();
+});
+
+const main = h("main", { id: "main", class: "main" });
+const navLinks = SCREENS.map((s) => h("a", { href: s.path, class: "nav-link", "data-view": s.view }, s.title));
+const taxLabel = h("a", { class: "nav-taxonomy", href: "/taxonomy", title: "The taxonomy discoveries are saved into" });
+const health = h("span", { class: "health", title: "server" });
+const header = h(
+  "header",
+  { class: "topbar" },
+  h("a", { class: "brand", href: "/", "aria-label": "SwarmAtlas home" }, h("span", { class: "brand-mark", "aria-hidden": "true" }), "SwarmAtlas"),
+  h("nav", { "aria-label": "Screens" }, navLinks),
+  h("span", { class: "spacer" }),
+  taxLabel,
+  health,
+);
+
+let view: View | null = null;
+
+function mount(route: Route): View {
+  switch (route.view) {
+    case "hil-ns":
+      return hilNsView(ctx, route);
+    case "swarm-chemistry":
+      return chemistryView(ctx, route);
+    case "hil-rand":
+      return hilRandView(ctx, route);
+    case "automated":
+      return automatedView(ctx, route);
+    case "taxonomy":
+      return taxonomyView(ctx, route);
+    case "gallery":
+      return galleryView(ctx);
+    case "playground":
+      return playgroundView(ctx, route.query);
+    default:
+      return { el: h("div", { class: "screen panel" }, h("h2", {}, "Not found"), h("p", {}, `There is no screen at ${route.path}. `, h("a", { href: routePath("gallery") }, "Go to the gallery"), ".")) };
+  }
+}
+
+function show(): void {
+  const route = parseRoute(location.pathname, location.search);
+  view?.destroy?.();
+  view = mount(route);
+  replace(main, view.el);
+  for (const a of navLinks) {
+    if (a.dataset.view === route.view) a.setAttribute("aria-current", "page");
+    else a.removeAttribute("aria-current");
+  }
+  const title = SCREENS.find((s) => s.view === route.view)?.title ?? "Not found";
+  document.title = `${title} · SwarmAtlas`;
+  main.focus({ preventScroll: true });
+  window.scrollTo(0, 0);
+}
+
+function renderTaxonomy(): void {
+  const t = ctx.taxonomies.current;
+  taxLabel.textContent = t ? `Taxonomy: ${t.name} (${t.discovery_count})` : "No taxonomy";
+}
+
+// Same-origin links navigate without a page load.
+document.addEventListener("click", (e) => {
+  const a = (e.target as HTMLElement).closest("a");
+  if (!a || e.defaultPrevented || e.button !== 0 || e.metaKey || e.ctrlKey || e.shiftKey || a.hasAttribute("download") || a.target) return;
+  const url = new URL(a.href, location.href);
+  if (url.origin !== location.origin || url.pathname.startsWith("/api") || url.pathname.startsWith("/docs")) return;
+  e.preventDefault();
+  ctx.navigate(url.pathname + url.search);
+});
+window.addEventListener("popstate", show);
+
+async function boot(): Promise<void> {
+  const app = document.querySelector<HTMLDivElement>("#app")!;
+  main.tabIndex = -1;
+  replace(app, header, main);
+  document.body.append(ctx.notify.el);
+  ctx.taxonomies.onChange(renderTaxonomy);
+  try {
+    await ctx.taxonomies.refresh();
+    const hl = await ctx.api.health();
+    health.textContent = "";
+    health.title = `server ${hl.version}, ${hl.workers} workers`;
+    health.className = "health ok";
+  } catch (e) {
+    health.className = "health down";
+    ctx.notify.error(e, "The server is not answering");
+  }
+  show();
+}
+
+// A handle for the end-to-end tests and the browser console.
+(window as unknown as { swarmatlas: unknown }).swarmatlas = { ctx, currentView: () => view };
+void boot();

@@ -24,3 +24,18 @@ describe("formatGenome", () => {
     expect(formatGenome(parseGenome(text))).toBe(text);
   });
 });
+
+describe("agentCounts and genomeParam", () => {
+  it("matches the backend's rounding and clamping", async () => {
+    const { agentCounts } = await import("./genome");
+    expect(agentCounts(8 / 24)).toEqual([8, 16]);
+    expect(agentCounts(0.001)).toEqual([1, 23]);
+    expect(agentCounts(0.999, 10)).toEqual([9, 1]);
+  });
+  it("writes a genome into a URL value parseGenome reads back", async () => {
+    const { genomeParam } = await import("./genome");
+    const g = [0.9, 1.0, 0.7, 0.7, 0.9, -0.7, 1.0, 0.8, 8 / 24];
+    expect(genomeParam(g)).toBe("[0.9,1.0,0.7,0.7,0.9,-0.7,1.0,0.8,8/24]");
+    expect(parseGenome(genomeParam(g))).toEqual(g);
+  });
+});

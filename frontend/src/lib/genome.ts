@@ -43,3 +43,29 @@ export function formatGenome(genome: readonly number[]): string {
   const eta = Math.abs(n24 - Math.round(n24)) < 1e-9 ? `${Math.round(n24)}/24` : String(Number(genome[8].toFixed(4)));
   return `[${[...vel, eta].join(", ")}]`;
 }
+
+export const DEFAULT_AGENTS = 24;
+export const DEFAULT_STEPS = 1200;
+
+/** (n_A, n_B) for a type-A fraction eta and N agents, as the backend computes them. */
+export function agentCounts(eta: number, nAgents = DEFAULT_AGENTS): [number, number] {
+  const nA = Math.min(Math.max(Math.round(nAgents * eta), 1), nAgents - 1);
+  return [nA, nAgents - nA];
+}
+
+/** A genome as a URL query value (the paper's notation, which parseGenome reads back). */
+export function genomeParam(genome: readonly number[]): string {
+  return formatGenome(genome).replace(/\s+/g, "");
+}
+
+/** The default playground genome: the paper's Eye behaviour. */
+export const EXAMPLE_GENOME: readonly number[] = [0.9, 1.0, 0.7, 0.7, 0.9, -0.7, 1.0, 0.8, 8 / 24];
+
+/** Human name of a gene: "type A, wheel left, sensor off" etc. */
+export function geneDescription(index: number): string {
+  if (index === 8) return "eta: fraction of type-A agents";
+  const type = index < 4 ? "A" : "B";
+  const wheel = index % 2 === 0 ? "left" : "right";
+  const sensor = index % 4 < 2 ? "nothing seen" : "agent seen";
+  return `type ${type}, ${wheel} wheel, ${sensor}`;
+}

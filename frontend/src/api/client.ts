@@ -1,0 +1,171 @@
+// The typed REST client. Request and response types come from the generated schema.d.ts
+// (npm run gen:api), never written by hand.
+
+import type { components, paths } from "./schema";
+import { errorDetail } from "../lib/format";
+
+export type Schemas = components["schemas"];
+export type SessionPublic = Schemas["SessionPublic"];
+export type TilePublic = Schemas["TilePublic"];
+export type TaxonomyPublic = Schemas["TaxonomyPublic"];
+export type TaxonomyDetail = Schemas["TaxonomyDetail"];
+export type DiscoveryPublic = Schemas["DiscoveryPublic"];
+export type GalleryItem = Schemas["GalleryItem"];
+export type SimulationPublic = Schemas["SimulationPublic"];
+export type SimulationCreate = Schemas["SimulationCreate"];
+export type HealthPublic = Schemas["HealthPublic"];
+export type ProgressPublic = Schemas["ProgressPublic"];
+export type SessionCreate =
+  | Schemas["HilNsCreate"]
+  | Schemas["ChemistryCreate"]
+  | Schemas["HilRandCreate"]
+  | Schemas["AutomatedCreate"];
+export type DiscoveryCreate = Schemas["DiscoveryCreate"];
+export type DiscoveryUpdate = Schemas["DiscoveryUpdate"];
+
+type Method = "get" | "post" | "patch" | "delete";
+type Json<R> = R extends { content: { "application/json": infer T } } ? T : void;
+/** The JSON body of the success response (200, 201 or 204) of an operation. */
+type Ok<Op> = Op extends { responses: infer Rs }
+  ? Rs extends { 200: infer R }
+    ? Json<R>
+    : Rs extends { 201: infer R }
+      ? Json<R>
+      : void
+  : never;
+type Body<Op> = Op extends { requestBody: { content: { "application/json": infer B } } } ? B : never;
+type OpOf<P extends keyof paths, M extends Method> = paths[P][M];
+
+/** An error the server (or the network) gave; ``message`` is a sentence a person can act on. */
+export class ApiError extends Error {
+  constructor(
+    message: string,
+    readonly status: number,
+    readonly path: string,
+  ) {
+    super(message);
+    this.name = "ApiError";
+  }
+}
+
+export type FetchLike = (input: string, init?: RequestInit) => Promise<Response>;
+
+/** Fill ``{name}`` placeholders of an OpenAPI path. */
+export function fillPath(template: string, params: Record<string, string | number> = {}): string {
+  return template.replace(/\{(\w+)\}/g, (_, name: string) => {
+    if (!(name in params)) throw new Error(`path ${template} needs ${name}`);
+    return encodeURIComponent(String(params[name]));
+  });
+}
+
+export class Api {
+  constructor(private readonly fetcher: FetchLike = (i, init) => fetch(i, init)) {}
+
+  /** One typed call: ``call("/api/sessions/{session_id}", "get", {session_id: 3})``. */
+  async call<P extends keyof paths, M extends Method & keyof paths[P]>(
+    template: P,
+    method: M,
+    params: Record<string, string | number> = {},
+    body?: Body<OpOf<P, M>>,
+    query?: Record<string, string>,
+  ): Promise<Ok<OpOf<P, M>>> {
+    let path = fillPath(template as string, params);
+    if (query) path += `?${new URLSearchParams(query).toString()}`;
+    return (await this.raw(path, method.toUpperCase(), body)) as Ok<OpOf<P, M>>;
+  }
+
+  /** An untyped call for routes the schema does not (yet) have; same errors. */
+  async raw(path: string, method = "GET", body?: unknown): Promise<unknown> {
+    let res: Response;
+    try {
+      res = await this.fetcher(path, {
+        method,
+        headers: body === undefined ? {} : { "content-type": "application/json" },
+        body: body === undefined ? undefined : JSON.stringify(body),
+      });
+    } catch (e) {
+      throw new ApiError(`Cannot reach the server (${method} ${path}): ${(e as Error).message}`, 0, path);
+    }
+    const text = await res.text();
+    let data: unknown = undefined;
+    if (text) {
+      try {
+        data = JSON.parse(text);
+      } catch {
+        data = text;
+      }
+    }
+    if (!res.ok) {
+      const fallback = typeof data === "string" && data.length < 300 ? data : `${res.status} ${res.statusText}`;
+      throw new ApiError(errorDetail(res.status, data, fallback), res.status, path);
+    }
+    return data;
+  }
+
+  health() {
+    return this.call("/api/health", "get");
+  }
+  gallery() {
+    return this.call("/api/gallery", "get");
+  }
+  simulate(body: SimulationCreate) {
+    return this.call("/api/simulations", "post", {}, body);
+  }
+  taxonomies() {
+    return this.call("/api/taxonomies", "get");
+  }
+  taxonomy(id: number) {
+    return this.call("/api/taxonomies/{taxonomy_id}", "get", { taxonomy_id: id });
+  }
+  createTaxonomy(name: string) {
+    return this.call("/api/taxonomies", "post", {}, { name });
+  }
+  addLabel(taxonomyId: number, label: string) {
+    return this.call("/api/taxonomies/{taxonomy_id}/labels", "post", { taxonomy_id: taxonomyId }, { label });
+  }
+  renameLabel(taxonomyId: number, label: string, name: string) {
+    return this.call("/api/taxonomies/{taxonomy_id}/labels/{label}", "patch", { taxonomy_id: taxonomyId, label }, { name });
+  }
+  deleteLabel(taxonomyId: number, label: string) {
+    return this.call("/api/taxonomies/{taxonomy_id}/labels/{label}", "delete", { taxonomy_id: taxonomyId, label });
+  }
+  mergeLabels(taxonomyId: number, sources: string[], into: string) {
+    return this.call("/api/taxonomies/{taxonomy_id}/labels/merge", "post", { taxonomy_id: taxonomyId }, { sources, into });
+  }
+  saveDiscovery(taxonomyId: number, body: DiscoveryCreate) {
+    return this.call("/api/taxonomies/{taxonomy_id}/discoveries", "post", { taxonomy_id: taxonomyId }, body);
+  }
+  updateDiscovery(id: number, body: DiscoveryUpdate) {
+    return this.call("/api/discoveries/{discovery_id}", "patch", { discovery_id: id }, body);
+  }
+  deleteDiscovery(id: number) {
+    return this.call("/api/discoveries/{discovery_id}", "delete", { discovery_id: id });
+  }
+  sessions() {
+    return this.call("/api/sessions", "get");
+  }
+  session(id: number) {
+    return this.call("/api/sessions/{session_id}", "get", { session_id: id });
+  }
+  createSession(body: SessionCreate) {
+    return this.call("/api/sessions", "post", {}, body);
+  }
+  advance(id: number, selected: number[]) {
+    return this.call("/api/sessions/{session_id}/advance", "post", { session_id: id }, { selected });
+  }
+  back(id: number) {
+    return this.call("/api/sessions/{session_id}/back", "post", { session_id: id });
+  }
+  skip(id: number) {
+    return this.call("/api/sessions/{session_id}/skip", "post", { session_id: id });
+  }
+  next(id: number) {
+    return this.call("/api/sessions/{session_id}/next", "post", { session_id: id });
+  }
+  /** The URL of a taxonomy export (the browser downloads it). */
+  exportUrl(taxonomyId: number, format: "json" | "csv"): string {
+    return `${fillPath("/api/taxonomies/{taxonomy_id}/export", { taxonomy_id: taxonomyId })}?format=${format}`;
+  }
+}
+
+export const api = new Api();

@@ -1,0 +1,42 @@
+import { describe, expect, it } from "vitest";
+import { filterLabels, labelError, labelOptions, moveHighlight } from "./labels";
+
+const LABELS = ["Nested Cycles", "Eye", "Cyclic Pursuit", "Milling", "Mill-Followers", "Milling + Disp.", "Dispersal"];
+
+describe("filterLabels", () => {
+  it("ranks prefix matches, then word starts, then substrings", () => {
+    expect(filterLabels(LABELS, "mill")).toEqual(["Milling", "Mill-Followers", "Milling + Disp."]);
+    expect(filterLabels(LABELS, "disp")).toEqual(["Dispersal", "Milling + Disp."]);
+    expect(filterLabels(LABELS, "cycl")).toEqual(["Cyclic Pursuit", "Nested Cycles"]);
+    expect(filterLabels(LABELS, "ye")).toEqual(["Eye"]);
+  });
+  it("returns every label for an empty query, in order", () => {
+    expect(filterLabels(LABELS, "  ")).toEqual(LABELS);
+  });
+});
+
+describe("labelOptions", () => {
+  it("offers a new label when the text matches no label exactly", () => {
+    const opts = labelOptions(LABELS, "  zig   zag ");
+    expect(opts).toEqual([{ label: "zig zag", isNew: true }]);
+  });
+  it("does not offer a new label for an existing one in another case", () => {
+    const opts = labelOptions(LABELS, "eye");
+    expect(opts).toEqual([{ label: "Eye", isNew: false }]);
+  });
+});
+
+describe("labelError and moveHighlight", () => {
+  it("names what is wrong with a label", () => {
+    expect(labelError("  ")).toMatch(/at least one character/);
+    expect(labelError("x".repeat(81))).toMatch(/at most 80 characters, this one has 81/);
+    expect(labelError("Eye")).toBeNull();
+  });
+  it("wraps around and starts at the ends", () => {
+    expect(moveHighlight(-1, 1, 3)).toBe(0);
+    expect(moveHighlight(-1, -1, 3)).toBe(2);
+    expect(moveHighlight(2, 1, 3)).toBe(0);
+    expect(moveHighlight(0, -1, 3)).toBe(2);
+    expect(moveHighlight(0, 1, 0)).toBe(-1);
+  });
+});

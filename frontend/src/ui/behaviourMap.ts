@@ -1,0 +1,141 @@
+// The behaviour map: an archive projected to 2-D (PCA), coloured by generation or cluster,
+// saved discoveries ringed; clicking a point plays that swarm.
+
+import { fitPoints, nearestPoint, pca2d } from "../lib/pca";
+import { h, replace } from "./dom";
+import { gifImage } from "./tile";
+
+export interface MapPoint {
+  /** The vector projected (behaviour vector, or the genome when no vector is known). */
+  vector: number[];
+  group: number;
+  saved: boolean;
+  title: string;
+  genome: number[];
+  seed: number;
+  gifUrl?: string;
+}
+
+export interface MapOptions {
+  colourBy: "generation" | "cluster";
+  /** Resolves a point without a GIF URL to one (e.g. through POST /api/simulations). */
+  resolveGif?: (p: MapPoint) => Promise<string>;
+  onError?: (e: unknown) => void;
+}
+
+const W = 420;
+const H = 260;
+const CATEGORICAL = ["#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f", "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"];
+
+/** Colour of a group: a blue-to-yellow ramp for generations, a categorical palette for clusters. */
+export function groupColour(group: number, maxGroup: number, by: MapOptions["colourBy"]): string {
+  if (by === "cluster") return CATEGORICAL[((group % CATEGORICAL.length) + CATEGORICAL.length) % CATEGORICAL.length];
+  const t = maxGroup > 0 ? group / maxGroup : 0;
+  const hue = 250 - 190 * t; // blue (early) to yellow-green (late)
+  return `hsl(${hue.toFixed(0)} 70% ${(42 + 12 * t).toFixed(0)}%)`;
+}
+
+export class BehaviourMap {
+  readonly el: HTMLElement;
+  private readonly canvas: HTMLCanvasElement;
+  private readonly caption: HTMLElement;
+  private readonly preview: HTMLElement;
+  private points: MapPoint[] = [];
+  private screen: [number, number][] = [];
+
+  constructor(private readonly opts: MapOptions) {
+    this.canvas = h("canvas", { class: "map-canvas", width: W, height: H, role: "img", "aria-label": "Behaviour map" });
+    this.caption = h("p", { class: "map-caption" }, "No behaviours yet.");
+    this.preview = h("div", { class: "map-preview" }, h("p", { class: "muted" }, "Click a point to play that swarm."));
+    this.el = h(
+      "section",
+      { class: "panel map", "aria-label": "Behaviour map" },
+      h("h3", {}, "Behaviour map"),
+      h("div", { class: "map-body" }, this.canvas, h("div", { class: "map-side" }, this.caption, this.preview)),
+    );
+    this.canvas.addEventListener("click", (e) => this.click(e));
+    this.canvas.addEventListener("mousemove", (e) => {
+      const i = this.hit(e);
+      this.canvas.title = i >= 0 ? this.points[i].title : "";
+      this.canvas.style.cursor = i >= 0 ? "pointer" : "default";
+    });
+  }
+
+  setPoints(points: MapPoint[], note = ""): void {
+    this.points = points;
+    const n = points.length;
+    const dims = points[0]?.vector.length ?? 0;
+    let explained: [number, number] = [0, 0];
+    this.screen = [];
+    if (n >= 2) {
+      const proj = pca2d(points.map((p) => p.vector));
+      explained = proj.explained;
+      this.screen = fitPoints(proj.points, W, H);
+    } else if (n === 1) this.screen = [[W / 2, H / 2]];
+    this.draw();
+    const saved = points.filter((p) => p.saved).length;
+    const pct = (x: number): string => `${Math.round(100 * x)}%`;
+    this.caption.textContent = n
+      ? `${n} behaviours (${dims}-d, PCA: ${pct(explained[0])} + ${pct(explained[1])} of variance), coloured by ${this.opts.colourBy}; ${saved} saved (ringed).${note ? ` ${note}` : ""}`
+      : `No behaviours yet.${note ? ` ${note}` : ""}`;
+    this.canvas.setAttribute("aria-label", `Behaviour map of ${n} behaviours`);
+    this.canvas.dataset.points = String(n);
+  }
+
+  private draw(): void {
+    const ctx = this.canvas.getContext("2d");
+    if (!ctx) return;
+    ctx.clearRect(0, 0, W, H);
+    ctx.fillStyle = "#fbfbfd";
+    ctx.fillRect(0, 0, W, H);
+    const maxGroup = Math.max(0, ...this.points.map((p) => p.group));
+    this.points.forEach((p, i) => {
+      const [x, y] = this.screen[i];
+      ctx.beginPath();
+      ctx.arc(x, y, p.saved ? 5 : 3.5, 0, 2 * Math.PI);
+      ctx.fillStyle = groupColour(p.group, maxGroup, this.opts.colourBy);
+      ctx.globalAlpha = 0.85;
+      ctx.fill();
+      ctx.globalAlpha = 1;
+      if (p.saved) {
+        ctx.lineWidth = 2;
+        ctx.strokeStyle = "#111";
+        ctx.beginPath();
+        ctx.arc(x, y, 8, 0, 2 * Math.PI);
+        ctx.stroke();
+      }
+    });
+  }
+
+  private hit(e: MouseEvent): number {
+    const r = this.canvas.getBoundingClientRect();
+    const x = ((e.clientX - r.left) * W) / r.width;
+    const y = ((e.clientY - r.top) * H) / r.height;
+    return nearestPoint(this.screen, x, y, 9);
+  }
+
+  /** Play point ``i`` in the preview (public so keyboard users and tests can reach it). */
+  async play(i: number): Promise<void> {
+    const p = this.points[i];
+    if (!p) return;
+    let url = p.gifUrl;
+    if (!url && this.opts.resolveGif) {
+      replace(this.preview, h("p", { class: "muted" }, "Simulating that swarm…"));
+      try {
+        url = await this.opts.resolveGif(p);
+        p.gifUrl = url;
+      } catch (e) {
+        replace(this.preview, h("p", { class: "error-text" }, "Could not play it."));
+        this.opts.onError?.(e);
+        return;
+      }
+    }
+    if (!url) return;
+    replace(this.preview, gifImage(url, p.title, 160), h("p", { class: "map-title" }, p.title));
+  }
+
+  private click(e: MouseEvent): void {
+    const i = this.hit(e);
+    if (i >= 0) void this.play(i);
+  }
+}

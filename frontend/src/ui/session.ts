@@ -1,0 +1,128 @@
+// A session screen's connection: load the session, follow its live events, catch up after a
+// reconnect, save tiles as discoveries.
+
+import type { SessionPublic } from "../api/client";
+import { SessionSocket, type ConnectionState, type SessionEvent } from "../api/events";
+import { routePath, screenTitle, type SessionMode } from "../lib/router";
+import type { AppContext } from "./context";
+import { h } from "./dom";
+import { pickLabel } from "./labelPicker";
+
+export interface SessionHooks {
+  onSession: (s: SessionPublic) => void;
+  onEvent?: (e: SessionEvent) => void;
+}
+
+export class SessionLink {
+  session: SessionPublic | null = null;
+  readonly status: HTMLElement;
+  private socket: SessionSocket | null = null;
+  private closed = false;
+
+  constructor(
+    private readonly ctx: AppContext,
+    readonly id: number,
+    readonly mode: SessionMode,
+    private readonly hooks: SessionHooks,
+  ) {
+    this.status = h("span", { class: "conn conn-connecting", role: "status", title: "live connection" }, "connecting…");
+  }
+
+  /** Fetch the session (and redirect when the id belongs to another mode); then go live. */
+  async start(): Promise<SessionPublic | null> {
+    const s = await this.reload();
+    if (!s) return null;
+    if (s.mode !== this.mode) {
+      this.ctx.notify.show(`Session ${s.id} is a ${screenTitle(s.mode as SessionMode)} session; opened it there.`);
+      this.ctx.navigate(routePath(s.mode as SessionMode, s.id), true);
+      return null;
+    }
+    this.socket = new SessionSocket(this.id, {
+      onEvent: (e) => this.event(e),
+      onReconnect: () => void this.reload(),
+      onState: (st, detail) => this.connState(st, detail),
+    });
+    return s;
+  }
+
+  async reload(): Promise<SessionPublic | null> {
+    try {
+      const s = await this.ctx.api.session(this.id);
+      if (this.closed) return null;
+      this.apply(s);
+      return s;
+    } catch (e) {
+      this.ctx.notify.error(e, `Loading session ${this.id}`);
+      return null;
+    }
+  }
+
+  /** Adopt a session state returned by an action (advance, next, …). */
+  apply(s: SessionPublic): void {
+    this.session = s;
+    this.hooks.onSession(s);
+  }
+
+  private event(e: SessionEvent): void {
+    if (this.closed) return;
+    if (e.type === "error") this.ctx.notify.show(`Session ${this.id} failed: ${e.detail}`, "error");
+    if (e.type === "discoveries" && this.session) this.session.discovery_count = e.discovery_count;
+    this.hooks.onEvent?.(e);
+  }
+
+  private connState(st: ConnectionState, detail?: string): void {
+    const text = { connecting: "connecting…", open: "live", reconnecting: "reconnecting…", closed: "offline" }[st];
+    this.status.textContent = text;
+    this.status.className = `conn conn-${st}`;
+    this.status.title = detail ?? "live connection to the server";
+    if (st === "closed" && detail) this.ctx.notify.show(detail, "error");
+  }
+
+  /** Drop the live connection (it comes back by itself); for tests of the reconnect. */
+  dropConnection(): void {
+    this.socket?.drop();
+  }
+
+  /** Ask for a label and save tile ``tile`` of ``generation``; returns the label or null. */
+  async saveTile(generation: number, tile: number, title: string, imageUrl?: string): Promise<string | null> {
+    const s = this.session;
+    if (!s) return null;
+    await this.ctx.taxonomies.refresh().catch(() => undefined);
+    const picked = await pickLabel({ title, labels: this.ctx.taxonomies.labels(s.taxonomy_id), imageUrl });
+    if (!picked) return null;
+    try {
+      await this.ctx.api.saveDiscovery(s.taxonomy_id, { session_id: s.id, generation, tile, label: picked.label, note: picked.note });
+    } catch (e) {
+      this.ctx.notify.error(e, "Could not save");
+      return null;
+    }
+    this.ctx.notify.success(`Saved as “${picked.label}”${picked.isNew ? " (new label)" : ""}.`);
+    void this.ctx.taxonomies.refresh().catch(() => undefined);
+    await this.reload();
+    return picked.label;
+  }
+
+  close(): void {
+    this.closed = true;
+    this.socket?.close();
+  }
+}
+
+/** "HIL-NS session 3 · seed 0 · into Paper behaviours" and the live indicator. */
+export function sessionHeader(ctx: AppContext, s: SessionPublic, link: SessionLink, count: HTMLElement): HTMLElement {
+  const tax = ctx.taxonomies.byId(s.taxonomy_id);
+  return h(
+    "div",
+    { class: "session-head" },
+    h("h2", {}, `${screenTitle(s.mode as SessionMode)} session ${s.id}`),
+    h("span", { class: "muted" }, `seed ${s.seed}`, tax ? ` · saving into ${tax.name}` : ""),
+    h("span", { class: "spacer" }),
+    count,
+    link.status,
+    h("a", { href: routePath(s.mode as SessionMode), class: "button subtle" }, "All sessions"),
+  );
+}
+
+export function discoveryCount(n: number): HTMLElement {
+  return h("span", { class: "count", "data-testid": "discovery-count" }, h("strong", {}, String(n)), n === 1 ? " distinct behaviour found" : " distinct behaviours found");
+}

@@ -1,0 +1,236 @@
+// Swarm Chemistry: 8 animated tiles (4 x 2); select 1 or 2 and Advance, or Back, or Skip; a
+// history tree of generations where clicking an earlier one returns to it.
+
+import type { SessionPublic, TilePublic } from "../api/client";
+import type { SessionEvent } from "../api/events";
+import { describeNode, HistoryTree } from "../lib/history";
+import { digitShortcuts, parseAction, type Shortcut } from "../lib/keys";
+import type { Route } from "../lib/router";
+import { canAdvance, toggleTile } from "../lib/selection";
+import { shortcutBar, type AppContext, type View } from "../ui/context";
+import { h, kbd, replace } from "../ui/dom";
+import { busy } from "../ui/notify";
+import { SessionScreen } from "../ui/sessionScreen";
+import { sessionStartPanel } from "../ui/sessionStart";
+import { gifImage } from "../ui/tile";
+
+const SHORTCUTS: Shortcut[] = [
+  ...digitShortcuts(8, "toggle", "select / deselect a swarm"),
+  { keys: ["Enter"], action: "advance", description: "Advance" },
+  { keys: ["b"], action: "back", description: "Back" },
+  { keys: ["k"], action: "skip", description: "Skip" },
+];
+
+const INTRO =
+  "Eight swarms at a time. Pick one or two you find interesting and Advance: one is mutated, two are bred. Back returns to the previous generation exactly; Skip shows eight new random swarms.";
+
+type Action = "advance" | "back" | "skip";
+
+class ChemistryScreen extends SessionScreen {
+  private readonly tree: HistoryTree;
+  private shown: number | null = null; // the generation whose tiles are displayed
+  private tiles: TilePublic[] = [];
+  private selected: number[] = [];
+  private loading = false;
+  private readonly grid = h("div", { class: "chem-grid", "aria-label": "Swarms of this generation", "data-testid": "chem-grid" });
+  private readonly message = h("p", { class: "message", role: "alert", "aria-live": "assertive" });
+  private readonly genTitle = h("h3", { class: "gen-title", "data-testid": "generation" });
+  private readonly selInfo = h("p", { class: "muted" });
+  private readonly loadInfo = h("p", { class: "load-info muted", "aria-live": "polite" });
+  private readonly history = h("ol", { class: "history", "aria-label": "History of generations" });
+  private readonly buttons: Record<Action, HTMLButtonElement> = {
+    advance: h("button", { type: "button", class: "primary", onclick: () => void this.act("advance") }, "Advance"),
+    back: h("button", { type: "button", onclick: () => void this.act("back") }, "Back"),
+    skip: h("button", { type: "button", onclick: () => void this.act("skip") }, "Skip"),
+  };
+
+  constructor(ctx: AppContext, id: number) {
+    super(ctx, id, "swarm-chemistry", SHORTCUTS);
+    this.tree = HistoryTree.fromJSON(JSON.parse(localStorage.getItem(this.treeKey) ?? "[]"));
+  }
+
+  private get treeKey(): string {
+    return `swarmatlas.chemistry.${this.id}.tree`;
+  }
+
+  private saveTree(): void {
+    localStorage.setItem(this.treeKey, JSON.stringify(this.tree.toJSON()));
+  }
+
+  protected body(): HTMLElement {
+    const b = this.buttons;
+    const side = h(
+      "aside",
+      { class: "panel side" },
+      this.genTitle,
+      this.selInfo,
+      this.message,
+      h("div", { class: "side-actions" },
+        h("div", { class: "action-row" }, b.advance, kbd("Enter")),
+        h("div", { class: "action-row" }, b.back, kbd("B")),
+        h("div", { class: "action-row" }, b.skip, kbd("K"))),
+      this.loadInfo,
+      h("h3", {}, "History"),
+      this.history,
+    );
+    return h("div", { class: "chem-layout" }, h("div", { class: "chem-main" }, this.grid, shortcutBar(SHORTCUTS)), side);
+  }
+
+  /** Show a session state: preload its 8 GIFs (the old tiles keep playing), then swap. */
+  protected async adopt(s: SessionPublic): Promise<void> {
+    this.tree.ensure(s.generation);
+    this.saveTree();
+    if (s.generation === this.shown || !s.current) {
+      this.supersede();
+      this.loading = false;
+      this.renderStatic();
+      return;
+    }
+    this.loading = true;
+    this.controls();
+    const next = s.current.tiles;
+    if (!(await this.preload(next.map((t) => t.gif_url), this.loadInfo, "animations"))) return;
+    this.shown = s.generation;
+    this.tiles = next;
+    this.selected = [];
+    this.loading = false;
+    this.renderTiles();
+    this.grid.dataset.ready = "true";
+    this.renderStatic();
+  }
+
+  private controls(): void {
+    const b = this.buttons;
+    b.advance.disabled = this.loading || !canAdvance(this.selected);
+    b.back.disabled = this.loading || !this.link.session?.can_back;
+    b.skip.disabled = this.loading;
+    this.selInfo.textContent = this.selected.length
+      ? `Selected: swarm${this.selected.length > 1 ? "s" : ""} ${this.selected.map((t) => t + 1).join(" and ")}`
+      : "Select 1 or 2 swarms to advance.";
+    this.grid.querySelectorAll<HTMLButtonElement>("button.tile-select").forEach((btn) => {
+      btn.setAttribute("aria-pressed", String(this.selected.includes(Number(btn.dataset.tile))));
+      btn.disabled = this.loading;
+    });
+    this.grid.querySelectorAll<HTMLButtonElement>("button.tile-save").forEach((btn) => {
+      btn.disabled = this.loading;
+    });
+  }
+
+  private renderHistory(): void {
+    const current = this.shown;
+    if (current === null) return;
+    const rows = this.tree.rows(current).map((row) => {
+      const backs = this.tree.backsTo(current, row.node.id);
+      const reachable = backs !== null && backs > 0;
+      const title = row.current ? "shown now" : reachable ? "return to this generation" : "not on the path to the shown generation: the server can only step back along it";
+      const btn = h(
+        "button",
+        { type: "button", class: `history-node${row.current ? " current" : ""}${row.onPath ? " on-path" : ""}`, disabled: !reachable || this.loading, "aria-current": row.current ? "step" : undefined, title, onclick: () => void this.returnTo(row.node.id) },
+        h("span", { class: "history-gen" }, this.tree.label(row.node.id)),
+        h("span", { class: "history-desc" }, describeNode(row.node)),
+      );
+      return h("li", { style: `--depth:${row.depth}` }, btn);
+    });
+    replace(this.history, rows);
+  }
+
+  private renderTiles(): void {
+    const tiles = this.tiles.map((t, i) => {
+      const sel = h(
+        "button",
+        { type: "button", class: "tile-select", "aria-pressed": "false", "aria-label": `Select swarm ${i + 1}`, dataset: { tile: String(i), shortcutEnter: "true" }, onclick: () => this.toggle(i) },
+        gifImage(t.gif_url, `Swarm ${i + 1}`),
+        h("span", { class: "tile-num", "aria-hidden": "true" }, String(i + 1)),
+      );
+      const save = h("button", { type: "button", class: "tile-save subtle", onclick: () => void this.saveTile(i) }, `Save swarm ${i + 1}`);
+      return h("div", { class: "tile", "data-key": t.key }, sel, save);
+    });
+    replace(this.grid, tiles);
+    this.grid.dataset.generation = String(this.shown);
+  }
+
+  private renderStatic(): void {
+    if (this.shown === null) return;
+    this.genTitle.textContent = this.tree.label(this.shown);
+    this.updateCount();
+    this.renderHistory();
+    this.controls();
+  }
+
+  private toggle(i: number): void {
+    if (this.loading) return;
+    const r = toggleTile(this.selected, i, this.tiles.length || 8);
+    this.selected = r.selected;
+    this.showMessage(r.refused ?? "");
+    this.controls();
+  }
+
+  private showMessage(text: string): void {
+    this.message.textContent = text;
+    this.message.classList.toggle("visible", Boolean(text));
+  }
+
+  private async act(kind: Action): Promise<void> {
+    const from = this.shown;
+    if (from === null || this.loading) return;
+    if (kind === "advance" && !canAdvance(this.selected)) {
+      this.showMessage("Select 1 or 2 swarms first, then Advance.");
+      return;
+    }
+    this.showMessage("");
+    const sel = [...this.selected];
+    const api = this.ctx.api;
+    this.grid.dataset.ready = "false";
+    const s = await busy(Object.values(this.buttons), this.ctx.notify, `Could not ${kind}`, () =>
+      kind === "advance" ? api.advance(this.id, sel) : kind === "back" ? api.back(this.id) : api.skip(this.id),
+    );
+    if (!s) {
+      this.grid.dataset.ready = "true";
+      this.controls();
+      return;
+    }
+    if (kind === "back") this.tree.recordBack(from, s.generation);
+    else this.tree.addChild(from, s.generation, kind, kind === "advance" ? sel : []);
+    this.saveTree();
+    this.link.apply(s);
+  }
+
+  /** Return to an earlier generation on the shown one's path (one Back per step). */
+  private async returnTo(target: number): Promise<void> {
+    if (this.shown === null) return;
+    const n = this.tree.backsTo(this.shown, target);
+    if (!n) return;
+    let s: SessionPublic | undefined;
+    for (let i = 0; i < n; i++) {
+      const before: number = s ? s.generation : this.shown;
+      s = await busy(Object.values(this.buttons), this.ctx.notify, "Could not go back", () => this.ctx.api.back(this.id));
+      if (!s) break;
+      this.tree.recordBack(before, s.generation);
+    }
+    this.saveTree();
+    if (s) this.link.apply(s);
+  }
+
+  private async saveTile(i: number): Promise<void> {
+    if (this.shown === null || !this.tiles[i]) return;
+    await this.link.saveTile(this.shown, i, `Save swarm ${i + 1}`, this.tiles[i].gif_url);
+  }
+
+  protected onEvent(e: SessionEvent): void {
+    if (e.type === "discoveries") this.renderStatic();
+    // Another tab moved the session: catch up.
+    const moved = e.type === "generation-ready" && e.generation !== this.shown && this.link.session?.generation === this.shown;
+    if (moved && !this.loading) void this.link.reload();
+  }
+
+  protected onShortcut(action: string): void {
+    const [name, arg] = parseAction(action);
+    if (name === "toggle" && arg !== null) this.toggle(arg);
+    else if (name === "advance" || name === "back" || name === "skip") void this.act(name);
+  }
+}
+
+export function chemistryView(ctx: AppContext, route: Route): View {
+  if (route.id === null) return { el: h("div", { class: "screen" }, sessionStartPanel(ctx, "swarm-chemistry", INTRO)) };
+  return new ChemistryScreen(ctx, route.id).start();
+}
