@@ -1,0 +1,117 @@
+"""Automated discovery: a novelty or random archive, clustered, its k representatives labelled.
+
+Records: one ``generation_record`` per finished archive block (genomes, seeds, vectors), so a
+restart resumes the archive where it stopped; when it is complete the clustering runs (off the
+event loop) and the representatives become the session's only "generation" (index 0), kept in
+``state["representatives"]``. The discovery count is the number of distinct labels given to
+them, the paper's Table I figure.
+"""
+
+from __future__ import annotations
+
+import asyncio
+from typing import Any
+
+import numpy as np
+
+from swarmatlas.clustering import taxonomy
+from swarmatlas.search.novelty import NoveltySearch
+from swarmatlas.search.random_archive import RandomSearch
+from swarmatlas.sessions.base import BaseSession, tile_dicts
+from swarmatlas.sessions.hil_ns import novelty_config
+
+
+class AutomatedSession(BaseSession):
+    mode = "automated"
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.search: NoveltySearch | RandomSearch
+        if self.params["source"] == "novelty":
+            p = dict(self.params)
+            p["generations"] = -(-int(p["samples"]) // int(p["population"]))
+            p["top"] = 1
+            self.search = NoveltySearch(novelty_config(p), self.seed)
+        else:
+            self.search = RandomSearch(self.seed, int(self.params["samples"]))
+        self._blocks = 0
+
+    @property
+    def total_blocks(self) -> int:
+        if isinstance(self.search, NoveltySearch):
+            return self.search.config.generations
+        return self.search.generations
+
+    async def start(self) -> None:
+        if "representatives" in self.state:
+            self._blocks = self.total_blocks
+            self._queue_renders()
+            return
+        for rec in self.load_generations():
+            if "vectors" not in rec:  # the representatives' page
+                continue
+            self.search.ask()
+            self.search.tell(np.asarray(rec["vectors"], dtype=np.float64))
+            self._blocks += 1
+        self.spawn(self._run())
+
+    async def _run(self) -> None:
+        while not self.search.done:
+            genomes, seeds = self.search.ask()
+            block = self._blocks
+            vectors = await self.ctx.compute.evaluate(
+                genomes,
+                seeds,
+                n_agents=self.n_agents,
+                steps=self.steps,
+                representation=self.params["representation"],
+            )
+            self.search.tell(vectors)
+            self.save_generation(
+                block + 1,
+                {  # index 0 is the representatives' page
+                    "genomes": genomes.tolist(),
+                    "seeds": seeds.tolist(),
+                    "vectors": np.asarray(vectors).tolist(),
+                },
+            )
+            self._blocks = block + 1
+            self.publish("progress", **self.progress())
+        self.publish("progress", **self.progress(phase="clustering"))
+        archive = self.search.archive
+        _, members = await asyncio.to_thread(
+            taxonomy, archive, self.params["clustering"], k=int(self.params["k"]), seed=self.seed
+        )
+        tiles = tile_dicts(
+            np.stack([m.entry.genome for m in members]),
+            [m.entry.seed for m in members],
+            [float(m.representative.size) for m in members],
+        )
+        jobs = self.render_jobs(tiles)
+        await asyncio.gather(*(self.ctx.renders.ensure(job) for job in jobs))
+        self.save_generation(
+            0, {"tiles": tiles, "archive_index": [m.representative.index for m in members]}
+        )
+        self.state["representatives"] = tiles
+        self.state["shown"] = 0
+        self.persist(status="ready")
+        self.publish("generation-ready", generation=0, tiles=self.public_tiles(tiles))
+        self.publish("progress", **self.progress())
+
+    def _queue_renders(self) -> None:
+        for job in self.render_jobs(self.state["representatives"]):
+            self.ctx.renders.ensure_soon(job)
+
+    def current_tiles(self) -> list[dict[str, Any]] | None:
+        reps = self.state.get("representatives")
+        return None if reps is None else list(reps)
+
+    def progress(self, phase: str | None = None) -> dict[str, Any]:
+        if phase is None:
+            phase = "done" if "representatives" in self.state else "simulating"
+        return {
+            "generations_done": self._blocks,
+            "generations_total": self.total_blocks,
+            "simulations_done": len(self.search.archive),
+            "phase": phase,
+        }

@@ -1,0 +1,107 @@
+"""SQLModel tables: taxonomies, discoveries, sessions, generations, decision events, renders.
+
+Only the API process writes these tables; worker processes never open the database.
+Timestamps are UTC ``datetime`` values; genomes are stored as JSON lists of 9 floats.
+"""
+
+from __future__ import annotations
+
+from datetime import UTC, datetime
+from typing import Any
+
+from sqlalchemy import JSON, Column, UniqueConstraint
+from sqlmodel import Field, SQLModel
+
+
+def utcnow() -> datetime:
+    """Current UTC time (naive-free, with tzinfo)."""
+    return datetime.now(UTC)
+
+
+class Taxonomy(SQLModel, table=True):
+    """A named, ordered set of behaviour labels that discoveries are saved into."""
+
+    id: int | None = Field(default=None, primary_key=True)
+    name: str = Field(index=True)
+    labels: list[str] = Field(default_factory=list, sa_column=Column(JSON, nullable=False))
+    created_at: datetime = Field(default_factory=utcnow)
+
+
+class Discovery(SQLModel, table=True):
+    """A saved behaviour: genome + seed + counts, its label and where it came from."""
+
+    id: int | None = Field(default=None, primary_key=True)
+    taxonomy_id: int = Field(foreign_key="taxonomy.id", index=True)
+    genome: list[float] = Field(sa_column=Column(JSON, nullable=False))
+    seed: int
+    n_agents: int
+    steps: int
+    label: str = ""
+    note: str = ""
+    session_id: int | None = Field(default=None, index=True)
+    mode: str | None = None
+    generation: int | None = None
+    tile: int | None = None
+    created_at: datetime = Field(default_factory=utcnow)
+
+
+class DiscoverySession(SQLModel, table=True):
+    """One discovery session and its full, JSON-serialised engine state."""
+
+    __tablename__ = "discovery_session"
+
+    id: int | None = Field(default=None, primary_key=True)
+    mode: str = Field(index=True)
+    seed: int
+    taxonomy_id: int = Field(foreign_key="taxonomy.id")
+    params: dict[str, Any] = Field(default_factory=dict, sa_column=Column(JSON, nullable=False))
+    state: dict[str, Any] = Field(default_factory=dict, sa_column=Column(JSON, nullable=False))
+    status: str = "running"
+    error: str | None = None
+    created_at: datetime = Field(default_factory=utcnow)
+    updated_at: datetime = Field(default_factory=utcnow)
+
+
+class GenerationRecord(SQLModel, table=True):
+    """A finished generation of a session (genomes, seeds, scores and what was shown)."""
+
+    __tablename__ = "generation_record"
+    __table_args__ = (UniqueConstraint("session_id", "index"),)
+
+    id: int | None = Field(default=None, primary_key=True)
+    session_id: int = Field(foreign_key="discovery_session.id", index=True)
+    index: int
+    payload: dict[str, Any] = Field(default_factory=dict, sa_column=Column(JSON, nullable=False))
+    created_at: datetime = Field(default_factory=utcnow)
+
+
+class DecisionEvent(SQLModel, table=True):
+    """One human decision: shown, saved, unsaved, selected, advanced, back, skipped, labelled..."""
+
+    __tablename__ = "decision_event"
+
+    id: int | None = Field(default=None, primary_key=True)
+    session_id: int | None = Field(default=None, index=True)
+    taxonomy_id: int | None = None
+    kind: str = Field(index=True)
+    generation: int | None = None
+    tile: int | None = None
+    discovery_id: int | None = None
+    label: str | None = None
+    since_shown_s: float | None = None
+    detail: dict[str, Any] = Field(default_factory=dict, sa_column=Column(JSON, nullable=False))
+    created_at: datetime = Field(default_factory=utcnow, index=True)
+
+
+class RenderSpec(SQLModel, table=True):
+    """What a content-addressed render key stands for, so a missing file can be re-rendered."""
+
+    __tablename__ = "render_spec"
+
+    key: str = Field(primary_key=True)
+    genome: list[float] = Field(sa_column=Column(JSON, nullable=False))
+    seed: int
+    n_agents: int
+    steps: int
+    settings: dict[str, Any] = Field(default_factory=dict, sa_column=Column(JSON, nullable=False))
+    created_at: datetime = Field(default_factory=utcnow)

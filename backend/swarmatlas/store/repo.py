@@ -1,0 +1,254 @@
+"""Keyword-only data access: every read and write of the tables goes through these functions.
+
+Errors: :class:`NotFoundError` (an unknown id, the message names it) and :class:`StoreError`
+(a request that contradicts the stored data, e.g. renaming a label that does not exist).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from datetime import datetime
+
+from sqlmodel import Session, col, func, select
+
+from swarmatlas.config import LIMITS, PAPER_LABELS
+from swarmatlas.store.models import (
+    Discovery,
+    Taxonomy,
+    utcnow,
+)
+
+DEFAULT_TAXONOMY_NAME = "Paper behaviours"
+
+
+class StoreError(ValueError):
+    """A request that the stored data does not allow; the message says why."""
+
+
+class NotFoundError(LookupError):
+    """An id that does not exist; the message names it."""
+
+
+def clean_label(label: str, *, field: str = "label") -> str:
+    """Strip a label and check its length (1..LIMITS.label_length characters)."""
+    text = label.strip()
+    if not text:
+        raise StoreError(f"{field} must be a non-empty text")
+    if len(text) > LIMITS.label_length:
+        raise StoreError(f"{field} must be at most {LIMITS.label_length} characters")
+    return text
+
+
+def _unique_labels(labels: Sequence[str]) -> list[str]:
+    out: list[str] = []
+    for raw in labels:
+        text = clean_label(raw, field="labels")
+        if text not in out:
+            out.append(text)
+    if len(out) > LIMITS.labels_per_taxonomy:
+        raise StoreError(f"a taxonomy holds at most {LIMITS.labels_per_taxonomy} labels")
+    return out
+
+
+# --- taxonomies ------------------------------------------------------------------------------
+
+
+def create_taxonomy(db: Session, *, name: str, labels: Sequence[str] | None = None) -> Taxonomy:
+    """A new taxonomy; ``labels=None`` seeds it with the paper's 23 behaviours plus "Random"."""
+    name = name.strip()
+    if not name:
+        raise StoreError("name must be a non-empty text")
+    tax = Taxonomy(name=name, labels=_unique_labels(PAPER_LABELS if labels is None else labels))
+    db.add(tax)
+    db.commit()
+    db.refresh(tax)
+    return tax
+
+
+def ensure_default_taxonomy(db: Session) -> Taxonomy:
+    """The first taxonomy, created (seeded with the paper's labels) when the store is empty."""
+    first = db.exec(select(Taxonomy).order_by(col(Taxonomy.id))).first()
+    return first if first is not None else create_taxonomy(db, name=DEFAULT_TAXONOMY_NAME)
+
+
+def list_taxonomies(db: Session) -> list[Taxonomy]:
+    return list(db.exec(select(Taxonomy).order_by(col(Taxonomy.id))).all())
+
+
+def get_taxonomy(db: Session, *, taxonomy_id: int) -> Taxonomy:
+    tax = db.get(Taxonomy, taxonomy_id)
+    if tax is None:
+        raise NotFoundError(f"taxonomy {taxonomy_id} does not exist")
+    return tax
+
+
+def _set_labels(db: Session, tax: Taxonomy, labels: list[str]) -> Taxonomy:
+    tax.labels = list(labels)  # a new list so SQLAlchemy sees the change
+    db.add(tax)
+    db.commit()
+    db.refresh(tax)
+    return tax
+
+
+def add_label(db: Session, *, taxonomy_id: int, label: str) -> Taxonomy:
+    """Append a label (no-op when present)."""
+    tax = get_taxonomy(db, taxonomy_id=taxonomy_id)
+    text = clean_label(label)
+    if text in tax.labels:
+        return tax
+    return _set_labels(db, tax, _unique_labels([*tax.labels, text]))
+
+
+def rename_label(db: Session, *, taxonomy_id: int, old: str, new: str) -> Taxonomy:
+    """Rename a label in place (keeps its position) and on every discovery that carries it."""
+    tax = get_taxonomy(db, taxonomy_id=taxonomy_id)
+    new_text = clean_label(new, field="name")
+    if old not in tax.labels:
+        raise StoreError(f"label {old!r} is not in taxonomy {taxonomy_id}; labels: {tax.labels}")
+    if new_text != old and new_text in tax.labels:
+        raise StoreError(f"label {new_text!r} already exists; merge the labels instead")
+    for disc in db.exec(
+        select(Discovery).where(Discovery.taxonomy_id == taxonomy_id, Discovery.label == old)
+    ):
+        disc.label = new_text
+        db.add(disc)
+    labels = [new_text if x == old else x for x in tax.labels]
+    return _set_labels(db, tax, labels)
+
+
+def merge_labels(db: Session, *, taxonomy_id: int, sources: Sequence[str], into: str) -> Taxonomy:
+    """Relabel every discovery of ``sources`` as ``into`` and drop the sources from the set."""
+    tax = get_taxonomy(db, taxonomy_id=taxonomy_id)
+    target = clean_label(into, field="into")
+    missing = [s for s in sources if s not in tax.labels]
+    if missing:
+        raise StoreError(f"sources {missing} are not labels of taxonomy {taxonomy_id}")
+    if not sources:
+        raise StoreError("sources must list at least one label")
+    for disc in db.exec(
+        select(Discovery).where(
+            Discovery.taxonomy_id == taxonomy_id, col(Discovery.label).in_(list(sources))
+        )
+    ):
+        disc.label = target
+        db.add(disc)
+    labels = list(tax.labels)
+    if target not in labels:
+        labels.insert(labels.index(sources[0]), target)
+    labels = [x for x in labels if x == target or x not in sources]
+    return _set_labels(db, tax, labels)
+
+
+def delete_label(db: Session, *, taxonomy_id: int, label: str) -> Taxonomy:
+    """Remove an unused label; a label still carried by discoveries must be merged instead."""
+    tax = get_taxonomy(db, taxonomy_id=taxonomy_id)
+    if label not in tax.labels:
+        raise NotFoundError(f"label {label!r} is not in taxonomy {taxonomy_id}")
+    used = db.exec(
+        select(func.count())
+        .select_from(Discovery)
+        .where(Discovery.taxonomy_id == taxonomy_id, Discovery.label == label)
+    ).one()
+    if used:
+        raise StoreError(f"label {label!r} is used by {used} discoveries; merge it instead")
+    return _set_labels(db, tax, [x for x in tax.labels if x != label])
+
+
+# --- discoveries -----------------------------------------------------------------------------
+
+
+def create_discovery(
+    db: Session,
+    *,
+    taxonomy_id: int,
+    genome: Sequence[float],
+    seed: int,
+    n_agents: int,
+    steps: int,
+    label: str = "",
+    note: str = "",
+    session_id: int | None = None,
+    mode: str | None = None,
+    generation: int | None = None,
+    tile: int | None = None,
+    created_at: datetime | None = None,
+) -> Discovery:
+    """Save a behaviour; a new label is appended to the taxonomy's label set."""
+    tax = get_taxonomy(db, taxonomy_id=taxonomy_id)
+    text = clean_label(label) if label.strip() else ""
+    if text and text not in tax.labels:
+        tax.labels = _unique_labels([*tax.labels, text])
+        db.add(tax)
+    disc = Discovery(
+        taxonomy_id=taxonomy_id,
+        genome=[float(x) for x in genome],
+        seed=int(seed),
+        n_agents=int(n_agents),
+        steps=int(steps),
+        label=text,
+        note=note,
+        session_id=session_id,
+        mode=mode,
+        generation=generation,
+        tile=tile,
+        created_at=created_at or utcnow(),
+    )
+    db.add(disc)
+    db.commit()
+    db.refresh(disc)
+    return disc
+
+
+def get_discovery(db: Session, *, discovery_id: int) -> Discovery:
+    disc = db.get(Discovery, discovery_id)
+    if disc is None:
+        raise NotFoundError(f"discovery {discovery_id} does not exist")
+    return disc
+
+
+def update_discovery(
+    db: Session, *, discovery_id: int, label: str | None = None, note: str | None = None
+) -> Discovery:
+    """Change a discovery's label and/or note; a new label joins the taxonomy."""
+    disc = get_discovery(db, discovery_id=discovery_id)
+    if label is not None:
+        text = clean_label(label) if label.strip() else ""
+        tax = get_taxonomy(db, taxonomy_id=disc.taxonomy_id)
+        if text and text not in tax.labels:
+            tax.labels = _unique_labels([*tax.labels, text])
+            db.add(tax)
+        disc.label = text
+    if note is not None:
+        disc.note = note
+    db.add(disc)
+    db.commit()
+    db.refresh(disc)
+    return disc
+
+
+def delete_discovery(db: Session, *, discovery_id: int) -> Discovery:
+    disc = get_discovery(db, discovery_id=discovery_id)
+    db.delete(disc)
+    db.commit()
+    return disc
+
+
+def list_discoveries(
+    db: Session, *, taxonomy_id: int | None = None, session_id: int | None = None
+) -> list[Discovery]:
+    query = select(Discovery).order_by(col(Discovery.id))
+    if taxonomy_id is not None:
+        query = query.where(Discovery.taxonomy_id == taxonomy_id)
+    if session_id is not None:
+        query = query.where(Discovery.session_id == session_id)
+    return list(db.exec(query).all())
+
+
+def distinct_labels(db: Session, *, session_id: int) -> list[str]:
+    """The distinct non-empty labels saved from one session (its discovery count is the length)."""
+    rows = db.exec(
+        select(Discovery.label)
+        .where(Discovery.session_id == session_id, Discovery.label != "")
+        .distinct()
+    ).all()
+    return sorted(rows)

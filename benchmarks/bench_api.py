@@ -1,0 +1,162 @@
+"""API latency benchmarks against a real server (prints figures; nothing is asserted).
+
+1. Swarm Chemistry: ``advance`` until all 8 GIFs are fetchable (goal p50 < 1.0 s).
+2. HIL-NS: ``next`` until the next generation's 3 GIFs are pushed and fetchable, with the search
+   running ahead (goal p50 < 0.3 s) and without a generation ready in advance (goal < 2 s).
+3. 8 clients advancing 8 Swarm Chemistry sessions at once: latency distribution, failures.
+
+Run: ``python benchmarks/bench_api.py [--workers 2] [--rounds 15]`` (paper-size runs: 24 agents,
+1200 steps, 300 px GIFs every 10 ticks; HIL-NS population 100).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import sys
+import tempfile
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import httpx
+from websockets.sync.client import connect
+
+sys.path.insert(0, str(Path(__file__).parent))
+from bench_api_support import BenchServer, summary  # noqa: E402
+
+
+def fetch_all(client: httpx.Client, urls: list[str]) -> None:
+    with ThreadPoolExecutor(max_workers=len(urls)) as ex:
+        for r in ex.map(client.get, urls):
+            r.raise_for_status()
+
+
+def bench_chemistry(url: str, rounds: int) -> list[float]:
+    times = []
+    with httpx.Client(base_url=url, timeout=120) as c:
+        sid = c.post("/api/sessions", json={"mode": "swarm-chemistry", "seed": 1}).json()["id"]
+        first = c.get(f"/api/sessions/{sid}").json()
+        fetch_all(c, [t["gif_url"] for t in first["current"]["tiles"]])
+        for i in range(rounds):
+            t0 = time.perf_counter()
+            body = c.post(f"/api/sessions/{sid}/advance", json={"selected": [i % 8]}).json()
+            fetch_all(c, [t["gif_url"] for t in body["current"]["tiles"]])
+            times.append(time.perf_counter() - t0)
+    return times
+
+
+def _next_until_pushed(c: httpx.Client, ws_url: str, sid: int, think: float) -> float:
+    """One person step: wait ``think`` s, POST next, wait for the generation and its 3 GIFs."""
+    with connect(f"{ws_url}/api/sessions/{sid}/events") as ws:
+        ws.recv()  # hello
+        time.sleep(think)
+        t0 = time.perf_counter()
+        body = c.post(f"/api/sessions/{sid}/next").json()
+        tiles = body["current"]["tiles"] if body["current"] else None
+        while tiles is None:
+            msg = json.loads(ws.recv())
+            if msg["type"] == "generation-ready" and msg["generation"] == body["generation"]:
+                tiles = msg["tiles"]
+        fetch_all(c, [t["gif_url"] for t in tiles])
+        return time.perf_counter() - t0
+
+
+def bench_hil_ns(url: str, ws_url: str, rounds: int, think: float) -> list[float]:
+    times = []
+    with httpx.Client(base_url=url, timeout=120) as c:
+        sid = c.post(
+            "/api/sessions", json={"mode": "hil-ns", "seed": 2, "generations": rounds + 1}
+        ).json()["id"]
+        deadline = time.monotonic() + 300
+        while c.get(f"/api/sessions/{sid}").json()["current"] is None:
+            if time.monotonic() > deadline:
+                raise RuntimeError("first generation never came")
+            time.sleep(0.05)
+        for _ in range(rounds):
+            times.append(_next_until_pushed(c, ws_url, sid, think))
+    return times
+
+
+def bench_concurrent(url: str, clients: int, rounds: int) -> tuple[list[float], list[float], int]:
+    advance, to_gifs, failures = [], [], 0
+    lock = threading.Lock()
+    barrier = threading.Barrier(clients)
+
+    def run(seed: int) -> None:
+        nonlocal failures
+        with httpx.Client(base_url=url, timeout=300) as c:
+            sid = c.post(
+                "/api/sessions", json={"mode": "swarm-chemistry", "seed": 100 + seed}
+            ).json()["id"]
+            for i in range(rounds):
+                barrier.wait()
+                t0 = time.perf_counter()
+                r = c.post(f"/api/sessions/{sid}/advance", json={"selected": [i % 8]})
+                t1 = time.perf_counter()
+                ok = r.status_code == 200
+                if ok:
+                    try:
+                        fetch_all(c, [t["gif_url"] for t in r.json()["current"]["tiles"]])
+                    except httpx.HTTPError:
+                        ok = False
+                with lock:
+                    advance.append(t1 - t0)
+                    to_gifs.append(time.perf_counter() - t0)
+                    failures += 0 if ok else 1
+
+    with ThreadPoolExecutor(max_workers=clients) as ex:
+        list(ex.map(run, range(clients)))
+    return advance, to_gifs, failures
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--rounds", type=int, default=15)
+    parser.add_argument(
+        "--think", type=float, default=1.5, help="seconds the person looks at a HIL-NS generation"
+    )
+    args = parser.parse_args()
+    print(
+        f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cpus, "
+        f"python {platform.python_version()}, workers={args.workers}"
+    )
+    with tempfile.TemporaryDirectory() as tmp:
+        server = BenchServer(Path(tmp) / "a", args.workers)
+        try:
+            print(
+                summary(
+                    "chemistry advance -> 8 GIFs fetchable",
+                    bench_chemistry(server.url, args.rounds),
+                )
+            )
+            print(
+                summary(
+                    f"HIL-NS next -> 3 GIFs pushed+fetched (ahead, think {args.think}s)",
+                    bench_hil_ns(server.url, server.ws_url, args.rounds, args.think),
+                )
+            )
+            adv, gifs, fails = bench_concurrent(server.url, 8, 5)
+            print(summary("8 concurrent clients: advance response", adv))
+            print(summary("8 concurrent clients: advance -> 8 GIFs", gifs))
+            print(f"8 concurrent clients: failures={fails} of {len(adv)}")
+        finally:
+            server.stop()
+        cold = BenchServer(Path(tmp) / "b", args.workers, {"SWARMATLAS_HIL_NS_LOOKAHEAD": "0"})
+        try:
+            print(
+                summary(
+                    "HIL-NS next -> 3 GIFs pushed+fetched (nothing computed ahead)",
+                    bench_hil_ns(cold.url, cold.ws_url, max(5, args.rounds // 2), 0.0),
+                )
+            )
+        finally:
+            cold.stop()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,58 @@
+"""Shared helpers of the web-backend tests: an app on a temporary data folder, polling."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+from fastapi.testclient import TestClient
+
+from swarmatlas.api.app import create_app
+from swarmatlas.config import Settings
+
+SMALL_STEPS = 200
+
+
+def make_settings(data_dir: Path, **overrides: Any) -> Settings:
+    base: dict[str, Any] = {
+        "data_dir": data_dir,
+        "workers": 0,
+        "render_size": 64,
+        "render_frame_every": 20,
+        "static_dir": data_dir / "no-frontend",
+    }
+    base.update(overrides)
+    return Settings(**base)
+
+
+@contextmanager
+def running_client(data_dir: Path, **overrides: Any) -> Iterator[TestClient]:
+    """A TestClient whose lifespan (engine, pool, resume) runs for the ``with`` block."""
+    with TestClient(create_app(make_settings(data_dir, **overrides))) as client:
+        yield client
+
+
+def wait_for(predicate: Callable[[], Any], *, timeout: float = 60.0, every: float = 0.05) -> Any:
+    """Poll until ``predicate()`` is truthy; returns its value (fails after ``timeout`` s)."""
+    deadline = time.monotonic() + timeout
+    while True:
+        value = predicate()
+        if value:
+            return value
+        if time.monotonic() > deadline:
+            raise AssertionError(f"condition not met within {timeout} s")
+        time.sleep(every)
+
+
+def session_ready(client: TestClient, session_id: int) -> Callable[[], dict[str, Any] | None]:
+    def check() -> dict[str, Any] | None:
+        body = client.get(f"/api/sessions/{session_id}").json()
+        return body if body["current"] is not None else None
+
+    return check
+
+
+GOOD_GENOME = [-0.7, 0.3, 1.0, 1.0, -0.7, 0.3, 1.0, 1.0, 0.5]

@@ -1,0 +1,154 @@
+"""Run a real ``swarmatlas serve`` process on a free port and talk to it over HTTP."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import httpx
+
+# The serve subcommand exactly as the CLI registers it (independent of the other commands).
+SERVE = (
+    "import argparse, sys\n"
+    "from swarmatlas.cli.serve import add_serve_parser\n"
+    "parser = argparse.ArgumentParser(prog='swarmatlas')\n"
+    "add_serve_parser(parser.add_subparsers())\n"
+    "args = parser.parse_args(sys.argv[1:])\n"
+    "sys.exit(args.func(args))\n"
+)
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+class Server:
+    """One server process; ``start()`` waits for /api/health, ``kill()`` sends SIGKILL."""
+
+    def __init__(self, data_dir: Path, *, workers: int = 1, env: dict[str, str] | None = None):
+        self.data_dir = data_dir
+        self.workers = workers
+        self.port = free_port()
+        self.env = {
+            **os.environ,
+            "SWARMATLAS_RENDER_SIZE": "64",
+            "SWARMATLAS_RENDER_FRAME_EVERY": "20",
+            **(env or {}),
+        }
+        self.proc: subprocess.Popen[bytes] | None = None
+        self.log = data_dir.parent / f"server-{self.port}.log"
+
+    @property
+    def url(self) -> str:
+        return f"http://127.0.0.1:{self.port}"
+
+    def start(self, timeout: float = 120.0) -> Server:
+        self.data_dir.mkdir(parents=True, exist_ok=True)
+        with open(self.log, "ab") as log:
+            self.proc = subprocess.Popen(
+                [
+                    sys.executable,
+                    "-c",
+                    SERVE,
+                    "serve",
+                    "--port",
+                    str(self.port),
+                    "--data-dir",
+                    str(self.data_dir),
+                    "--workers",
+                    str(self.workers),
+                    "--log-level",
+                    "warning",
+                ],
+                stdout=log,
+                stderr=subprocess.STDOUT,
+                env=self.env,
+            )
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                raise AssertionError(f"server exited: {self.log.read_text()[-2000:]}")
+            try:
+                if httpx.get(f"{self.url}/api/health", timeout=1).status_code == 200:
+                    return self
+            except httpx.HTTPError:
+                pass
+            time.sleep(0.1)
+        raise AssertionError("server did not come up")
+
+    def kill(self) -> None:
+        assert self.proc is not None
+        self.proc.send_signal(signal.SIGKILL)
+        self.proc.wait(timeout=30)
+        for pid in self.children():  # orphaned pool workers of the killed server
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            kids = self.children()
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(timeout=30)
+            for pid in kids:
+                with contextlib.suppress(ProcessLookupError):
+                    os.kill(pid, signal.SIGKILL)
+
+    def children(self) -> list[int]:
+        """Process ids whose parent is the server (pool workers, resource tracker)."""
+        assert self.proc is not None
+        out = []
+        for entry in Path("/proc").iterdir():
+            if not entry.name.isdigit():
+                continue
+            try:
+                stat = (entry / "stat").read_text()
+            except OSError:
+                continue
+            ppid = int(stat.rsplit(")", 1)[1].split()[1])
+            if ppid == self.proc.pid:
+                out.append(int(entry.name))
+        return out
+
+    def worker_pids(self) -> list[int]:
+        pids = []
+        for pid in self.children():
+            try:
+                cmd = Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ")
+            except OSError:
+                continue
+            if b"spawn_main" in cmd:
+                pids.append(pid)
+        return pids
+
+    def get(self, path: str) -> Any:
+        r = httpx.get(self.url + path, timeout=60)
+        assert r.status_code == 200, r.text
+        return r.json()
+
+    def post(self, path: str, body: Any = None, status: int | None = None) -> Any:
+        r = httpx.post(self.url + path, json=body, timeout=60)
+        assert r.status_code == (status or r.status_code) and r.status_code < 400, r.text
+        return r.json()
+
+
+def wait_until(fn: Any, timeout: float = 120.0) -> Any:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = fn()
+        if value:
+            return value
+        time.sleep(0.05)
+    raise AssertionError(f"condition not met within {timeout} s")

@@ -1,0 +1,76 @@
+"""RenderStore: content addresses, one render per key even when asked concurrently, safety."""
+
+from __future__ import annotations
+
+import asyncio
+from pathlib import Path
+
+import pytest
+
+from swarmatlas.sessions.renders import RenderJob, RenderStore, render_key
+
+
+class CountingRenderer:
+    def __init__(self, fail: bool = False) -> None:
+        self.calls = 0
+        self.fail = fail
+
+    async def render(self, job: RenderJob, gif_path: Path, png_path: Path) -> None:
+        self.calls += 1
+        await asyncio.sleep(0.01)
+        if self.fail:
+            raise RuntimeError("renderer broke")
+        gif_path.write_bytes(b"GIF89a" + job.key.encode())
+        png_path.write_bytes(b"\x89PNG" + job.key.encode())
+
+
+GENOME = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.5]
+
+
+def test_key_depends_on_every_input() -> None:
+    base = render_key(GENOME, 1, 24, 100, {"size": 300})
+    assert len(base) == 32
+    assert render_key(GENOME, 1, 24, 100, {"size": 300}) == base
+    assert render_key([*GENOME[:8], 0.25], 1, 24, 100, {"size": 300}) != base
+    assert render_key(GENOME, 2, 24, 100, {"size": 300}) != base
+    assert render_key(GENOME, 1, 30, 100, {"size": 300}) != base
+    assert render_key(GENOME, 1, 24, 101, {"size": 300}) != base
+    assert render_key(GENOME, 1, 24, 100, {"size": 301}) != base
+
+
+def test_concurrent_requests_share_one_render(tmp_path: Path) -> None:
+    renderer = CountingRenderer()
+    store = RenderStore(tmp_path, renderer, {"size": 64})
+    job = store.job(GENOME, 1, 24, 100)
+
+    async def go() -> list[str]:
+        return await asyncio.gather(*(store.ensure(job) for _ in range(10)))
+
+    keys = asyncio.run(go())
+    assert set(keys) == {job.key}
+    assert renderer.calls == 1
+    assert store.path(job.key, "gif").read_bytes().startswith(b"GIF89a")
+    asyncio.run(go())
+    assert renderer.calls == 1  # files exist: nothing re-rendered
+    assert sorted(p.name for p in tmp_path.iterdir()) == [f"{job.key}.gif", f"{job.key}.png"]
+
+
+def test_a_failed_render_leaves_no_file_and_can_be_retried(tmp_path: Path) -> None:
+    renderer = CountingRenderer(fail=True)
+    store = RenderStore(tmp_path, renderer, {"size": 64})
+    job = store.job(GENOME, 1, 24, 100)
+    with pytest.raises(RuntimeError, match="renderer broke"):
+        asyncio.run(store.ensure(job))
+    assert list(tmp_path.iterdir()) == []
+    renderer.fail = False
+    asyncio.run(store.ensure(job))
+    assert store.exists(job.key)
+
+
+@pytest.mark.parametrize("key", ["../etc/passwd", "a" * 31, "A" * 32, "g" * 32, ""])
+def test_paths_never_leave_the_render_folder(tmp_path: Path, key: str) -> None:
+    store = RenderStore(tmp_path, CountingRenderer(), {})
+    with pytest.raises(ValueError, match="hex"):
+        store.path(key, "gif")
+    with pytest.raises(ValueError):
+        store.path("a" * 32, "exe")

@@ -1,0 +1,129 @@
+"""Store: WAL mode, labels, discoveries, decision log, render specs."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from sqlalchemy import text
+from sqlmodel import Session
+
+from swarmatlas.config import PAPER_LABELS
+from swarmatlas.store import exchange, records, repo
+from swarmatlas.store.db import init_db, make_engine
+
+GENOME = [-0.7, 0.3, 1.0, 1.0, -0.7, 0.3, 1.0, 1.0, 0.5]
+
+
+@pytest.fixture
+def db(tmp_path: Path) -> Iterator[Session]:
+    engine = make_engine(f"sqlite:///{tmp_path / 'db' / 'x.db'}")
+    init_db(engine)
+    with Session(engine) as session:
+        yield session
+    engine.dispose()
+
+
+def test_sqlite_runs_in_wal_mode_with_full_sync(db: Session) -> None:
+    assert db.exec(text("PRAGMA journal_mode")).one()[0] == "wal"  # type: ignore[call-overload]
+    assert db.exec(text("PRAGMA synchronous")).one()[0] == 2  # type: ignore[call-overload]
+
+
+def test_default_taxonomy_is_created_once(db: Session) -> None:
+    a = repo.ensure_default_taxonomy(db)
+    b = repo.ensure_default_taxonomy(db)
+    assert a.id == b.id
+    assert a.labels == list(PAPER_LABELS)
+    assert len(a.labels) == 24
+
+
+def test_labels_are_cleaned_and_checked(db: Session) -> None:
+    with pytest.raises(repo.StoreError, match="non-empty"):
+        repo.create_taxonomy(db, name="t", labels=["  "])
+    with pytest.raises(repo.StoreError, match="at most 80"):
+        repo.create_taxonomy(db, name="t", labels=["x" * 81])
+    tax = repo.create_taxonomy(db, name="t", labels=[" a ", "b"])
+    assert tax.labels == ["a", "b"]
+    assert tax.id is not None
+    with pytest.raises(repo.StoreError, match="already exists"):
+        repo.rename_label(db, taxonomy_id=tax.id, old="a", new="b")
+
+
+def test_merge_keeps_the_targets_position(db: Session) -> None:
+    tax = repo.create_taxonomy(db, name="t", labels=["a", "b", "c", "d"])
+    assert tax.id is not None
+    repo.create_discovery(
+        db, taxonomy_id=tax.id, genome=GENOME, seed=1, n_agents=24, steps=10, label="c"
+    )
+    out = repo.merge_labels(db, taxonomy_id=tax.id, sources=["c", "a"], into="b")
+    assert out.labels == ["b", "d"]
+    assert [d.label for d in repo.list_discoveries(db, taxonomy_id=tax.id)] == ["b"]
+
+
+def test_event_since_shown_counts_from_the_latest_show(db: Session) -> None:
+    tax = repo.ensure_default_taxonomy(db)
+    assert tax.id is not None
+    row = records.create_session_row(db, mode="hil-rand", seed=0, taxonomy_id=tax.id, params={})
+    assert row.id is not None
+    records.log_event(db, kind="shown", session_id=row.id, generation=0, tile=1)
+    time.sleep(0.02)
+    saved = records.log_event(db, kind="saved", session_id=row.id, generation=0, tile=1)
+    other = records.log_event(db, kind="saved", session_id=row.id, generation=0, tile=2)
+    assert saved.since_shown_s is not None and saved.since_shown_s >= 0.02
+    assert other.since_shown_s is None
+    with pytest.raises(repo.StoreError, match="kind must be one of"):
+        records.log_event(db, kind="danced", session_id=row.id)
+
+
+def test_unknown_ids_raise_not_found_naming_them(db: Session) -> None:
+    with pytest.raises(repo.NotFoundError, match="taxonomy 7"):
+        repo.get_taxonomy(db, taxonomy_id=7)
+    with pytest.raises(repo.NotFoundError, match="discovery 8"):
+        repo.get_discovery(db, discovery_id=8)
+    with pytest.raises(repo.NotFoundError, match="session 9"):
+        records.get_session_row(db, session_id=9)
+
+
+def test_committed_discovery_survives_a_new_engine(tmp_path: Path) -> None:
+    url = f"sqlite:///{tmp_path / 'y.db'}"
+    engine = make_engine(url)
+    init_db(engine)
+    with Session(engine) as db:
+        tax = repo.ensure_default_taxonomy(db)
+        assert tax.id is not None
+        repo.create_discovery(
+            db, taxonomy_id=tax.id, genome=GENOME, seed=3, n_agents=24, steps=5, label="Milling"
+        )
+    engine2 = make_engine(url)  # a second process's view: no close of the first engine
+    with Session(engine2) as db:
+        assert [d.label for d in repo.list_discoveries(db)] == ["Milling"]
+    engine.dispose()
+    engine2.dispose()
+
+
+def test_export_import_round_trip_in_the_store(db: Session) -> None:
+    tax = repo.create_taxonomy(db, name="t", labels=["a"])
+    assert tax.id is not None
+    repo.create_discovery(
+        db,
+        taxonomy_id=tax.id,
+        genome=GENOME,
+        seed=3,
+        n_agents=30,
+        steps=5,
+        label="a",
+        mode="hil-ns",
+        session_id=4,
+        generation=2,
+        tile=1,
+        note="n",
+    )
+    doc = exchange.export_json(db, taxonomy_id=tax.id)
+    new = exchange.import_json(db, payload=doc)
+    assert new.id is not None
+    again = exchange.export_json(db, taxonomy_id=new.id)
+    strip = [{k: v for k, v in d.items() if k != "id"} for d in doc["discoveries"]]
+    assert [{k: v for k, v in d.items() if k != "id"} for d in again["discoveries"]] == strip
+    assert again["discoveries"][0]["n_a"] == 15
