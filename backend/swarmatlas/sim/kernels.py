@@ -271,40 +271,22 @@ def run_batch(
         controllers: ``(B, 2, 4)``; types ``(B, N) int8``; n_a ``(B,) int64``;
             x, y, theta ``(B, N)``
             initial poses, final on return; aware ``(B, 15)`` output; sensors ``(B, N) int64``
-            output; traj_* ``(B, steps + 1, N, ...)`` or with a leading 0 to skip recording.
+            output; traj_* ``(B, steps + 1, N, ...)``, or ``(B, 0, N, ...)`` to skip recording.
 
     Each simulation only touches its own rows, so results do not depend on the thread count.
     """
-    batch = x.shape[0]
-    record = traj_pos.shape[0] > 0
-    for b in prange(batch):
-        if record:
-            sensors[b] = run(
-                controllers[b],
-                types[b],
-                n_a[b],
-                x[b],
-                y[b],
-                theta[b],
-                steps,
-                window,
-                aware[b],
-                traj_pos[b],
-                traj_head[b],
-                traj_sens[b],
-            )
-        else:
-            sensors[b] = run(
-                controllers[b],
-                types[b],
-                n_a[b],
-                x[b],
-                y[b],
-                theta[b],
-                steps,
-                window,
-                aware[b],
-                traj_pos[0:0, 0],
-                traj_head[0:0, 0],
-                traj_sens[0:0, 0],
-            )
+    for b in prange(x.shape[0]):
+        sensors[b] = run(
+            controllers[b],
+            types[b],
+            n_a[b],
+            x[b],
+            y[b],
+            theta[b],
+            steps,
+            window,
+            aware[b],
+            traj_pos[b],
+            traj_head[b],
+            traj_sens[b],
+        )

@@ -190,11 +190,10 @@ def simulate_batch(
         counts[b] = (a, bb)
         types[b, :a] = 0
         x[b], y[b], theta[b] = initial_poses(int(s[b]), n_agents)
-    frames = steps + 1 if trajectory else 1
-    lead = batch if trajectory else 0
-    traj_pos = np.zeros((lead, frames, n_agents, 2), dtype=np.float32)
-    traj_head = np.zeros((lead, frames, n_agents), dtype=np.float32)
-    traj_sens = np.zeros((lead, frames, n_agents), dtype=np.uint8)
+    frames = steps + 1 if trajectory else 0  # 0 frames: the kernel records nothing
+    traj_pos = np.zeros((batch, frames, n_agents, 2), dtype=np.float32)
+    traj_head = np.zeros((batch, frames, n_agents), dtype=np.float32)
+    traj_sens = np.zeros((batch, frames, n_agents), dtype=np.uint8)
     aware = np.zeros((batch, kernels.N_AWARE_FEATURES))
     sensors = np.zeros((batch, n_agents), dtype=np.int64)
     if batch:
