@@ -32,6 +32,11 @@ const header = h(
   health,
 );
 
+// What older builds kept client-side (seen tiles, the Chemistry tree) now comes from the server.
+for (const key of Object.keys(localStorage)) {
+  if (/^swarmatlas\.(hil-ns|automated)\.\d+\.seen$|^swarmatlas\.chemistry\.\d+\.tree$/.test(key)) localStorage.removeItem(key);
+}
+
 let view: View | null = null;
 
 function mount(route: Route): View {

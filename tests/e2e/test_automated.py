@@ -25,6 +25,9 @@ def test_label_the_cluster_representatives_one_by_one(page: Any) -> None:
     title.wait_for(timeout=120_000)
     assert title.inner_text() == "Cluster 1 of 4"
     assert page.get_by_role("region", name="Behaviour map").is_visible()
+    # the whole clustered archive is on the map, coloured by cluster
+    page.get_by_role("img", name="Behaviour map of 40 behaviours").wait_for()
+    assert "coloured by cluster" in page.locator(".map-caption").inner_text()
     screenshot(page, "automated")
     page.keyboard.press("Enter")
     page.get_by_role("dialog").get_by_label("Label").fill("Aggregation")

@@ -8,11 +8,12 @@ from typing import Any
 
 import pytest
 
-from tests.e2e.support import GIFS_SHOWN, screenshot
+from tests.e2e.support import GIFS_SHOWN, VIEWPORT, screenshot
 
 pytestmark = pytest.mark.e2e
 
 GRID = "[data-testid=chem-grid]"
+SHOWN = "([sel, g]) => document.querySelector(sel)?.dataset.generation === g"
 
 
 def start_session(page: Any, seed: int = 5, steps: int = 300) -> int:
@@ -166,3 +167,55 @@ def test_live_connection_reconnects_by_itself(page: Any) -> None:
         "() => document.querySelector('.session-head .conn').textContent !== 'live'", polling=20
     )
     status.filter(has_text="live").wait_for(timeout=15_000)
+
+
+def test_history_comes_from_the_server_after_a_reload_in_a_fresh_browser(
+    page: Any, browser: Any, base_url: str
+) -> None:
+    sid = start_session(page, seed=21)
+    api = f"/api/sessions/{sid}"
+    # 0 -advance-> 1 -skip-> 2; Back to 1; 1 -advance-> 3 (shown): made by another client
+    for path, body in [("advance", {"selected": [0]}), ("skip", None), ("back", None)]:
+        assert page.request.post(f"{api}/{path}", data=body).ok
+    assert page.request.post(f"{api}/advance", data={"selected": [1, 2]}).ok
+
+    fresh = browser.new_context(viewport=VIEWPORT, base_url=base_url)  # no localStorage
+    try:
+        other = fresh.new_page()
+        errors: list[str] = []
+        other.on("pageerror", lambda e: errors.append(str(e)))
+        other.goto(f"/swarm-chemistry/{sid}")
+        other.wait_for_function(GIFS_SHOWN, arg=[GRID, 8])
+        other.wait_for_function("() => document.querySelectorAll('ol.history li').length === 4")
+        assert other.get_by_test_id("generation").inner_text() == "Generation 3"
+        rows = other.locator("ol.history li")
+        assert [r.get_attribute("style") for r in rows.all()] == [
+            "--depth:0",
+            "--depth:1",
+            "--depth:2",
+            "--depth:2",
+        ]
+        labels = other.locator("ol.history .history-gen").all_inner_texts()
+        assert labels == ["Generation 1", "Generation 2", "Generation 3", "Generation 3"]
+        buttons = other.locator("ol.history button")
+        assert [b.is_enabled() for b in buttons.all()] == [True, True, True, False]
+        screenshot(other, "chemistry-history-reload")
+        # node 2 is on the other branch: no chain of Backs reaches it, goto does
+        other.locator("ol.history button[data-node='2']").click()
+        other.wait_for_function(SHOWN, arg=[GRID, "2"])
+        other.wait_for_function(GIFS_SHOWN, arg=[GRID, 8])
+        assert other.get_by_test_id("generation").inner_text() == "Generation 3"
+        assert "8 new random swarms" in other.locator("ol.history .current").inner_text()
+        other.locator("ol.history button[data-node='0']").click()
+        other.wait_for_function(SHOWN, arg=[GRID, "0"])
+        other.wait_for_function(GIFS_SHOWN, arg=[GRID, 8])
+        assert other.get_by_test_id("generation").inner_text() == "Generation 1"
+        assert other.get_by_role("button", name="Back", exact=True).is_disabled()
+        events = other.request.get(f"{api}/events/export").json()["events"]
+        assert [(e["generation"], e["detail"]["to"]) for e in events if e["kind"] == "goto"] == [
+            (3, 2),
+            (2, 0),
+        ]
+        assert not errors, errors
+    finally:
+        fresh.close()

@@ -51,11 +51,16 @@ def test_hil_ns_two_generations_and_save_a_behaviour(page: Any) -> None:
     page.keyboard.press("Enter")
     page.locator(f"{ROW} figure").nth(1).locator(".badge").filter(has_text="Dispersal").wait_for()
     page.get_by_test_id("discovery-count").filter(has_text="1 distinct behaviour").wait_for()
-    # The behaviour map shows the generations seen, the saved one ringed; a click plays one.
-    canvas = page.get_by_role("img", name=re.compile(r"Behaviour map of \d+ behaviours"))
-    canvas.wait_for()
-    assert int(canvas.get_attribute("data-points")) >= 6
-    assert "1 saved" in page.locator(".map-caption").inner_text()
+    # The behaviour map shows every evaluated genome of the finished generations (the search
+    # runs 2 ahead, so all 3 x 12), the saved one ringed; a click plays one.
+    sid = int(page.url.rsplit("/", 1)[1])
+    canvas = page.get_by_role("img", name="Behaviour map of 36 behaviours")
+    canvas.wait_for(timeout=90_000)
+    archive = page.request.get(f"/api/sessions/{sid}/archive").json()
+    assert archive["total"] == len(archive["entries"]) == 36
+    assert canvas.get_attribute("data-points") == "36"
+    caption = page.locator(".map-caption").inner_text()
+    assert "15-d" in caption and "1 saved" in caption and "handcrafted-aware" in caption
     page.evaluate("() => window.swarmatlas.currentView().map.play(0)")
     page.locator(".map-preview img.gif").wait_for()
     screenshot(page, "hil-ns-generation-2")

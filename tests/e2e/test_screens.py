@@ -46,6 +46,26 @@ def test_start_forms_show_the_papers_defaults(page: Any) -> None:
     assert page.get_by_label("Steps per run").input_value() == "1200"
 
 
+def test_start_forms_offer_the_servers_representations(page: Any) -> None:
+    options = page.request.get("/api/options").json()
+    page.goto("/hil-ns")
+    select = page.get_by_label("Representation")
+    select.wait_for()
+    got = select.locator("option").evaluate_all("os => os.map(o => [o.value, o.disabled, o.title])")
+    assert [(v, d) for v, d, _ in got] == [
+        (r["name"], not r["available"]) for r in options["representations"]
+    ]
+    for (_, _, title), rep in zip(got, options["representations"], strict=True):
+        assert title == (rep["reason"] or "")  # the reason shows on hover
+    page.goto("/automated")
+    page.get_by_label("Clustering").wait_for()  # the form appears once the options arrive
+    methods = (
+        page.get_by_label("Clustering").locator("option").evaluate_all("os => os.map(o => o.value)")
+    )
+    assert methods == options["clustering_methods"]
+    assert page.get_by_label("Clusters (k)").get_attribute("max") == str(options["limits"]["k"][1])
+
+
 def test_gallery_lists_23_behaviours_and_opens_one_in_the_playground(page: Any) -> None:
     page.goto("/gallery")
     cards = page.locator("article.card")

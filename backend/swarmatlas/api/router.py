@@ -9,12 +9,25 @@ from swarmatlas.api.routes import (
     discoveries,
     gallery,
     health,
+    options,
     renders,
+    session_data,
     sessions,
     simulations,
     taxonomies,
 )
 
 api_router = APIRouter(prefix="/api")
-for module in (health, gallery, simulations, renders, taxonomies, discoveries, sessions, events):
+for module in (
+    health,
+    options,
+    gallery,
+    simulations,
+    renders,
+    taxonomies,
+    discoveries,
+    sessions,
+    session_data,
+    events,
+):
     api_router.include_router(module.router)

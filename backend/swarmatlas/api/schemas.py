@@ -243,7 +243,18 @@ class SessionPublic(BaseModel):
     error: str | None
     created_at: datetime
     updated_at: datetime
-    generation: int = Field(description="index of the generation (or page) shown to the person")
+    generation: int = Field(
+        description="index of the generation (or page) shown to the person; Swarm Chemistry: "
+        "the id of the shown node of the tree (node ids count creations: see depth)"
+    )
+    depth: int | None = Field(
+        description="Swarm Chemistry: depth of the shown node (0 = the first generation); "
+        "null in the other modes"
+    )
+    generation_number: int = Field(
+        description="1-based number of the shown generation (or page) as a person counts it; "
+        "Swarm Chemistry: depth + 1"
+    )
     pending: bool = Field(description="the shown generation is still being computed")
     can_back: bool
     discovery_count: int = Field(description="distinct labels saved from this session")
@@ -254,6 +265,82 @@ class SessionPublic(BaseModel):
 
 class AdvanceRequest(Strict):
     selected: list[int] = Field(description="1 or 2 tile indices of the shown generation")
+
+
+class GotoRequest(Strict):
+    generation: Annotated[int, Field(ge=0, description="node id of the tree (see /tree)")]
+
+
+class TreeNodePublic(BaseModel):
+    """One generation of a Swarm Chemistry tree."""
+
+    id: int = Field(description="node id (= the session state's generation when shown)")
+    parent_id: int | None
+    origin: Literal["initial", "advance", "skip"]
+    selected: list[int] = Field(description="the parent's tiles it was bred from (advance)")
+    depth: int = Field(description="0 for the first generation, parent's + 1")
+    generation_number: int = Field(description="depth + 1, as a person counts generations")
+
+
+class ArchiveEntryPublic(BaseModel):
+    generation: int = Field(description="HIL-NS: the generation; automated: the archive block")
+    genome: list[float]
+    seed: int
+    vector: list[float] = Field(description="the behaviour vector (the session's representation)")
+    novelty: float | None = Field(description="as scored in its own generation; null if none")
+    cluster: int | None = Field(description="automated, once clustered: the entry's cluster")
+    gif_url: str | None = Field(default=None, description="only for entries shown as tiles")
+
+
+class ArchivePublic(BaseModel):
+    """The behaviour map's data: every evaluated genome of a HIL-NS or automated session."""
+
+    session_id: int
+    mode: str
+    representation: str
+    dim: int | None = Field(description="length of every vector; null while the archive is empty")
+    total: int = Field(description="entries in the whole archive")
+    sampled: bool = Field(description="true when ?max= dropped entries (the shown tiles are kept)")
+    entries: list[ArchiveEntryPublic]
+
+
+class RepresentationOption(BaseModel):
+    name: str
+    available: bool = Field(description="whether sessions can use it on this server")
+    reason: str | None = Field(description="why it is not available (what to install or set)")
+    dim: int | None
+    type_aware: bool | None
+
+
+class LimitsPublic(BaseModel):
+    """Every bound the API enforces (``config.LIMITS``): [min, max] pairs and maximum lengths."""
+
+    population: tuple[int, int]
+    generations: tuple[int, int]
+    steps: tuple[int, int]
+    agents: tuple[int, int]
+    k: tuple[int, int]
+    samples: tuple[int, int]
+    novelty_k: tuple[int, int]
+    seed: tuple[int, int]
+    lookahead: tuple[int, int]
+    page_size: tuple[int, int]
+    top: tuple[int, int]
+    label_length: int
+    note_length: int
+    name_length: int
+    labels_per_taxonomy: int
+
+
+class OptionsPublic(BaseModel):
+    """What the start forms offer: engine names registered on this server and the limits."""
+
+    modes: list[str]
+    representations: list[RepresentationOption]
+    default_representation: str
+    clustering_methods: list[str]
+    sources: list[str] = Field(description="archives an automated session can cluster")
+    limits: LimitsPublic
 
 
 class EventCreate(Strict):

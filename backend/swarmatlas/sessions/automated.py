@@ -1,9 +1,10 @@
 """Automated discovery: a novelty or random archive, clustered, its k representatives labelled.
 
-Records: one ``generation_record`` per finished archive block (genomes, seeds, vectors), so a
-restart resumes the archive where it stopped; when it is complete the clustering runs (off the
-event loop) and the representatives become the session's only "generation" (index 0), kept in
-``state["representatives"]``. The discovery count is the number of distinct labels given to
+Records: one ``generation_record`` per finished archive block (genomes, seeds, vectors and, for
+a novelty archive, each member's novelty), so a restart resumes the archive where it stopped;
+when it is complete the clustering runs (off the event loop) and the representatives become the
+session's only "generation" (index 0, which also keeps every archive member's cluster label),
+kept in ``state["representatives"]``. The discovery count is the number of distinct labels given to
 them, the paper's Table I figure.
 """
 
@@ -14,11 +15,13 @@ from typing import Any
 
 import numpy as np
 
-from swarmatlas.clustering import taxonomy
-from swarmatlas.search.novelty import NoveltySearch
+from swarmatlas.clustering import cluster, taxonomy
+from swarmatlas.search.novelty import GenerationReport, NoveltySearch
 from swarmatlas.search.random_archive import RandomSearch
+from swarmatlas.sessions.archive import ArchiveBuffer, payload_entries
 from swarmatlas.sessions.base import BaseSession, tile_dicts
 from swarmatlas.sessions.hil_ns import novelty_config
+from swarmatlas.sessions.renders import render_urls
 
 
 class AutomatedSession(BaseSession):
@@ -35,6 +38,9 @@ class AutomatedSession(BaseSession):
         else:
             self.search = RandomSearch(self.seed, int(self.params["samples"]))
         self._blocks = 0
+        self._archive = ArchiveBuffer()
+        self._archive_lock = asyncio.Lock()
+        self._labels: list[int] | None = None
 
     @property
     def total_blocks(self) -> int:
@@ -66,20 +72,20 @@ class AutomatedSession(BaseSession):
                 steps=self.steps,
                 representation=self.params["representation"],
             )
-            self.search.tell(vectors)
-            self.save_generation(
-                block + 1,
-                {  # index 0 is the representatives' page
-                    "genomes": genomes.tolist(),
-                    "seeds": seeds.tolist(),
-                    "vectors": np.asarray(vectors).tolist(),
-                },
-            )
+            told = self.search.tell(vectors)
+            payload = {  # index 0 is the representatives' page
+                "genomes": genomes.tolist(),
+                "seeds": seeds.tolist(),
+                "vectors": np.asarray(vectors).tolist(),
+            }
+            if isinstance(told, GenerationReport):
+                payload["novelty"] = told.novelty.tolist()
+            self.save_generation(block + 1, payload)
             self._blocks = block + 1
             self.publish("progress", **self.progress())
         self.publish("progress", **self.progress(phase="clustering"))
         archive = self.search.archive
-        _, members = await asyncio.to_thread(
+        clustering, members = await asyncio.to_thread(
             taxonomy, archive, self.params["clustering"], k=int(self.params["k"]), seed=self.seed
         )
         tiles = tile_dicts(
@@ -90,7 +96,12 @@ class AutomatedSession(BaseSession):
         jobs = self.render_jobs(tiles)
         await asyncio.gather(*(self.ctx.renders.ensure(job) for job in jobs))
         self.save_generation(
-            0, {"tiles": tiles, "archive_index": [m.representative.index for m in members]}
+            0,
+            {
+                "tiles": tiles,
+                "archive_index": [m.representative.index for m in members],
+                "labels": clustering.labels.tolist(),
+            },
         )
         self.state["representatives"] = tiles
         self.state["shown"] = 0
@@ -114,4 +125,42 @@ class AutomatedSession(BaseSession):
             "generations_total": self.total_blocks,
             "simulations_done": len(self.search.archive),
             "phase": phase,
+        }
+
+    # --- the behaviour map ---------------------------------------------------------------
+    def _extend_archive(self) -> None:
+        """Add the blocks finished since the last call; label them once clustered (a thread)."""
+        buf = self._archive
+        for index, payload in self.load_payloads(since=buf.records + 1):
+            if index != buf.records + 1:
+                break
+            buf.add(payload_entries(payload, generation=index - 1))
+        if "representatives" not in self.state or self._labels is not None:
+            return
+        reps = self.load_generation(0) or {}
+        labels = reps.get("labels")
+        if labels is None:  # clustered before labels were kept: the clustering is repeatable
+            result = cluster(
+                np.asarray([e["vector"] for e in buf.entries], dtype=np.float64),
+                self.params["clustering"],
+                k=int(self.params["k"]),
+                seed=self.seed,
+            )
+            labels = result.labels.tolist()
+            self.save_generation(0, {**reps, "labels": labels})
+        tiles = self.state["representatives"]
+        shown = [int(i) for i in reps.get("archive_index", [])]
+        for i, job in zip(shown, self.render_jobs(tiles), strict=True):
+            buf.entries[i]["gif_url"] = render_urls(job.key)["gif_url"]
+        buf.keep = shown
+        self._labels = [int(c) for c in labels]
+
+    async def archive(self, max_entries: int | None = None) -> dict[str, Any]:
+        """The archive (so far); once clustered every entry has its cluster."""
+        async with self._archive_lock:
+            await asyncio.to_thread(self._extend_archive)
+        return {
+            "representation": self.params["representation"],
+            "total": len(self._archive.entries),
+            "entries": self._archive.view(max_entries, clusters=self._labels),
         }

@@ -128,6 +128,11 @@ class BaseSession:
             rec = records.get_generation(db, session_id=self.id, index=index)
             return None if rec is None else dict(rec.payload)
 
+    def load_payloads(self, since: int = 0) -> list[tuple[int, dict[str, Any]]]:
+        """``(index, payload)`` of the records with ``index >= since`` (one query)."""
+        with self.db() as db:
+            return records.generation_payloads(db, session_id=self.id, since=since)
+
     def load_generations(self) -> list[dict[str, Any]]:
         with self.db() as db:
             return [dict(r.payload) for r in records.list_generations(db, session_id=self.id)]
@@ -141,17 +146,21 @@ class BaseSession:
         known = self.ctx.renders.registered
         new = [job for job in jobs if job.key not in known]
         if new:
-            with self.db() as db:
-                for job in new:
-                    records.upsert_render_spec(
-                        db,
-                        key=job.key,
-                        genome=job.genome,
-                        seed=job.seed,
-                        n_agents=job.n_agents,
-                        steps=job.steps,
-                        settings=dict(job.settings),
-                    )
+            with self.db() as db:  # one transaction, not one commit per tile
+                records.upsert_render_specs(
+                    db,
+                    specs=[
+                        {
+                            "key": job.key,
+                            "genome": job.genome,
+                            "seed": job.seed,
+                            "n_agents": job.n_agents,
+                            "steps": job.steps,
+                            "settings": dict(job.settings),
+                        }
+                        for job in new
+                    ],
+                )
             known.update(job.key for job in new)
         return jobs
 
@@ -241,6 +250,15 @@ class BaseSession:
     def can_back(self) -> bool:
         return False
 
+    def shown_depth(self) -> int | None:
+        """Depth of the shown generation in a tree of generations (Swarm Chemistry), else None."""
+        return None
+
+    def generation_number(self) -> int:
+        """The 1-based number of the shown generation (or page) as a person counts it."""
+        depth = self.shown_depth()
+        return (self.shown_index() if depth is None else depth) + 1
+
     def progress(self) -> dict[str, Any]:
         return {
             "generations_done": 0,
@@ -276,3 +294,22 @@ class BaseSession:
 
     async def advance(self, selected: list[int]) -> None:
         raise self._unsupported("advance")
+
+    async def goto(self, generation: int) -> None:
+        raise self._unsupported("goto")
+
+    def tree_nodes(self) -> list[dict[str, Any]]:
+        """The history tree ``[{id, parent_id, origin, selected, depth}]`` (Swarm Chemistry)."""
+        raise SessionError(
+            f"session {self.id} is a {self.mode} session; only swarm-chemistry sessions have a "
+            "tree of generations",
+            status_code=409,
+        )
+
+    async def archive(self, max_entries: int | None = None) -> dict[str, Any]:
+        """The behaviour map's data: ``{"representation", "total", "entries"}`` (see archive)."""
+        raise SessionError(
+            f"session {self.id} is a {self.mode} session, which computes no behaviour vectors; "
+            "only hil-ns and automated sessions have an archive",
+            status_code=409,
+        )

@@ -1,9 +1,11 @@
-"""Swarm Chemistry: 8 tiles a generation; advance (1-2 parents), skip (8 random), exact back.
+"""Swarm Chemistry: 8 tiles a generation; advance (1-2 parents), skip (8 random), exact back,
+and goto (any node of the tree, exactly as it was).
 
 State: ``{"shown": node id, "tree": ChemistryTree.to_json()}``; every node is also a
 ``generation_record`` (index = node id) with its tiles. ``advance`` returns as soon as the new
 generation's genomes exist and its 8 renders are queued (the GIF URLs wait for their render;
-a ``render-ready`` event is pushed per tile), which shows the first tiles soonest.
+a ``render-ready`` event is pushed per tile), which shows the first tiles soonest. Node ids
+count creations, not generations: a person's "generation N" is the node's depth + 1.
 """
 
 from __future__ import annotations
@@ -84,8 +86,27 @@ class ChemistrySession(BaseSession):
             "phase": "ready",
         }
 
-    def depth(self) -> int:
+    def shown_depth(self) -> int:
         return self.tree.depth(self.shown_index())
+
+    def tree_nodes(self) -> list[dict[str, Any]]:
+        """Every node of the tree in id order; ``depth`` 0 is the first generation."""
+        depths: dict[int, int] = {}
+        out = []
+        for node_id in sorted(self.tree.nodes):  # parents have smaller ids than children
+            node = self.tree.nodes[node_id]
+            depth = 0 if node.parent_id is None else depths[node.parent_id] + 1
+            depths[node_id] = depth
+            out.append(
+                {
+                    "id": node.id,
+                    "parent_id": node.parent_id,
+                    "origin": node.origin,
+                    "selected": list(node.selected),
+                    "depth": depth,
+                }
+            )
+        return out
 
     async def advance(self, selected: list[int]) -> None:
         current = self.shown_index()
@@ -112,3 +133,17 @@ class ChemistrySession(BaseSession):
             raise SessionError(str(exc), status_code=409) from None
         self.log("back", generation=current, detail={"to": node.id})
         self._show(node)
+
+    async def goto(self, generation: int) -> None:
+        """Show any node of the tree again, exactly as it was (same genomes and seeds)."""
+        current = self.shown_index()
+        if generation not in self.tree.nodes:
+            raise SessionError(
+                f"generation must be a node id of this session's tree, "
+                f"0..{len(self.tree.nodes) - 1}, got {generation}"
+            )
+        if generation == current:
+            return
+        detail = {"to": generation, "to_depth": self.tree.depth(generation)}
+        self.log("goto", generation=current, detail=detail)
+        self._show(self.tree.node(generation))

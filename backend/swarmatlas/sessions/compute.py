@@ -37,8 +37,8 @@ class Compute:
     """Awaitable simulate / evaluate / render on top of a pool object.
 
     The pool must offer ``submit_evaluate`` and ``submit_render`` returning
-    ``concurrent.futures.Future``, ``warm()``, ``restart()`` and ``close()`` (see
-    :mod:`swarmatlas.sessions.poolglue`).
+    ``concurrent.futures.Future``, ``warm()`` and ``close()``, and may offer ``restart()``
+    (called before a retry; see :mod:`swarmatlas.sessions.poolglue`).
     """
 
     def __init__(self, pool: Any, *, attempts: int = 3) -> None:
@@ -57,7 +57,9 @@ class Compute:
                 last = exc
                 self.retries += 1
                 log.warning("%s failed on attempt %d (%r); retrying", what, attempt + 1, exc)
-                await asyncio.to_thread(self.pool.restart)
+                restart = getattr(self.pool, "restart", None)  # a WorkerPool heals itself
+                if restart is not None:
+                    await asyncio.to_thread(restart)
         assert last is not None
         raise last
 

@@ -14,8 +14,10 @@ from typing import Any
 import numpy as np
 
 from swarmatlas.search.novelty import NoveltyConfig, NoveltySearch
+from swarmatlas.sessions.archive import ArchiveBuffer, payload_entries
 from swarmatlas.sessions.base import BaseSession, tile_dicts
 from swarmatlas.sessions.errors import SessionError
+from swarmatlas.sessions.renders import render_urls
 
 
 def novelty_config(params: dict[str, Any]) -> NoveltyConfig:
@@ -42,6 +44,8 @@ class HilNsSession(BaseSession):
         self.search = NoveltySearch(self.config, self.seed)
         self._wake = asyncio.Event()
         self._done = 0
+        self._archive = ArchiveBuffer()
+        self._archive_lock = asyncio.Lock()
 
     @property
     def generations(self) -> int:
@@ -118,6 +122,31 @@ class HilNsSession(BaseSession):
 
     def can_back(self) -> bool:
         return self.shown_index() > 0
+
+    def _extend_archive(self) -> None:
+        """Add the generations finished since the last call (runs in a thread)."""
+        buf = self._archive
+        new: list[tuple[list[dict[str, Any]], list[int], list[dict[str, Any]]]] = []
+        for index, payload in self.load_payloads(since=buf.records):
+            if index != buf.records + len(new):  # generations finish in order; no gaps
+                break
+            top = [int(i) for i in payload["top"]]
+            new.append((payload_entries(payload, generation=index), top, payload["tiles"]))
+        jobs = iter(self.render_jobs([t for _, _, tiles in new for t in tiles]))  # one commit
+        for entries, top, _ in new:
+            for i in top:
+                entries[i]["gif_url"] = render_urls(next(jobs).key)["gif_url"]
+            buf.add(entries, shown=top)
+
+    async def archive(self, max_entries: int | None = None) -> dict[str, Any]:
+        """Every evaluated genome of the finished generations, novelty as scored in its own."""
+        async with self._archive_lock:
+            await asyncio.to_thread(self._extend_archive)
+        return {
+            "representation": self.config.representation,
+            "total": len(self._archive.entries),
+            "entries": self._archive.view(max_entries),
+        }
 
     async def next(self) -> None:
         shown = self.shown_index()

@@ -13,13 +13,14 @@ from typing import Any
 from sqlmodel import Session
 
 from swarmatlas.clustering import METHODS
-from swarmatlas.representations import representation_names
+from swarmatlas.representations import RepresentationError, representation_names
 from swarmatlas.sessions.automated import AutomatedSession
 from swarmatlas.sessions.base import BaseSession, SessionContext
 from swarmatlas.sessions.chemistry import ChemistrySession
 from swarmatlas.sessions.errors import SessionError
 from swarmatlas.sessions.hil_ns import HilNsSession
 from swarmatlas.sessions.hil_rand import HilRandSession
+from swarmatlas.sessions.options import check_representation
 from swarmatlas.store import records, repo
 from swarmatlas.store.models import Discovery, DiscoverySession
 
@@ -89,6 +90,14 @@ class SessionManager:
         self, db: Session, *, mode: str, seed: int, taxonomy_id: int | None, params: dict[str, Any]
     ) -> BaseSession:
         check_params(mode, params)
+        rep = params.get("representation")
+        if rep is not None:
+            try:  # off the loop: building a representation may read a weights file
+                await asyncio.to_thread(check_representation, rep)
+            except RepresentationError as exc:
+                raise SessionError(
+                    f"representation {rep!r} cannot run on this server: {exc}"
+                ) from None
         tax_id = taxonomy_id if taxonomy_id is not None else repo.ensure_default_taxonomy(db).id
         assert tax_id is not None
         row = records.create_session_row(

@@ -28,6 +28,7 @@ EVENT_KINDS: tuple[str, ...] = (
     "advanced",
     "back",
     "skipped",
+    "goto",
     "labelled",
     "relabelled",
 )
@@ -107,6 +108,21 @@ def get_generation(db: Session, *, session_id: int, index: int) -> GenerationRec
             GenerationRecord.session_id == session_id, GenerationRecord.index == index
         )
     ).first()
+
+
+def generation_payloads(
+    db: Session, *, session_id: int, since: int = 0
+) -> list[tuple[int, dict[str, Any]]]:
+    """``(index, payload)`` of a session's generations with ``index >= since``, in index order.
+
+    One query on two columns (no ORM objects): the behaviour map reads thousands of entries.
+    """
+    rows = db.exec(
+        select(GenerationRecord.index, GenerationRecord.payload)
+        .where(GenerationRecord.session_id == session_id, GenerationRecord.index >= since)
+        .order_by(col(GenerationRecord.index))
+    ).all()
+    return [(int(index), dict(payload)) for index, payload in rows]
 
 
 def list_generations(db: Session, *, session_id: int) -> list[GenerationRecord]:
@@ -218,6 +234,36 @@ def upsert_render_spec(
     db.commit()
     db.refresh(spec)
     return spec
+
+
+def upsert_render_specs(db: Session, *, specs: Sequence[dict[str, Any]]) -> int:
+    """Register many render specs (dicts with upsert_render_spec's fields) in one transaction.
+
+    One query finds the keys already known; returns how many rows were added.
+    """
+    keys = list(dict.fromkeys(str(s["key"]) for s in specs))
+    if not keys:
+        return 0
+    known = set(db.exec(select(RenderSpec.key).where(col(RenderSpec.key).in_(keys))).all())
+    added = 0
+    for spec in specs:
+        key = str(spec["key"])
+        if key in known:
+            continue
+        known.add(key)
+        db.add(
+            RenderSpec(
+                key=key,
+                genome=[float(x) for x in spec["genome"]],
+                seed=int(spec["seed"]),
+                n_agents=int(spec["n_agents"]),
+                steps=int(spec["steps"]),
+                settings=dict(spec["settings"]),
+            )
+        )
+        added += 1
+    db.commit()
+    return added
 
 
 def get_render_spec(db: Session, *, key: str) -> RenderSpec:

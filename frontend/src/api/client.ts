@@ -21,6 +21,12 @@ export type SessionCreate =
   | Schemas["HilRandCreate"]
   | Schemas["AutomatedCreate"];
 export type DiscoveryCreate = Schemas["DiscoveryCreate"];
+export type ArchivePublic = Schemas["ArchivePublic"];
+export type ArchiveEntryPublic = Schemas["ArchiveEntryPublic"];
+export type TreeNodePublic = Schemas["TreeNodePublic"];
+export type OptionsPublic = Schemas["OptionsPublic"];
+export type RepresentationOption = Schemas["RepresentationOption"];
+export type LimitsPublic = Schemas["LimitsPublic"];
 export type DiscoveryUpdate = Schemas["DiscoveryUpdate"];
 
 type Method = "get" | "post" | "patch" | "delete";
@@ -105,6 +111,9 @@ export class Api {
   health() {
     return this.call("/api/health", "get");
   }
+  options() {
+    return this.call("/api/options", "get");
+  }
   gallery() {
     return this.call("/api/gallery", "get");
   }
@@ -161,6 +170,18 @@ export class Api {
   }
   next(id: number) {
     return this.call("/api/sessions/{session_id}/next", "post", { session_id: id });
+  }
+  /** Swarm Chemistry: show any node of the tree (``generation`` is a node id). */
+  goto(id: number, generation: number) {
+    return this.call("/api/sessions/{session_id}/goto", "post", { session_id: id }, { generation });
+  }
+  /** Swarm Chemistry: every generation ever made, in id order. */
+  tree(id: number) {
+    return this.call("/api/sessions/{session_id}/tree", "get", { session_id: id });
+  }
+  /** HIL-NS / automated: the archive behind the behaviour map (at most ``max`` entries). */
+  archive(id: number, max?: number) {
+    return this.call("/api/sessions/{session_id}/archive", "get", { session_id: id }, undefined, max === undefined ? undefined : { max: String(max) });
   }
   /** The URL of a taxonomy export (the browser downloads it). */
   exportUrl(taxonomyId: number, format: "json" | "csv"): string {

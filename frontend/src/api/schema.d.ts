@@ -24,6 +24,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/options": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Options
+         * @description Modes, representations (with ``available`` and the reason when one cannot run here),
+         *     clustering methods, archive sources and every limit the API enforces.
+         */
+        get: operations["read_options"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/gallery": {
         parameters: {
             query?: never;
@@ -343,6 +364,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/sessions/{session_id}/goto": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Goto Session
+         * @description Swarm Chemistry: show any generation of the tree again, exactly (logged as "goto").
+         */
+        post: operations["goto_session"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/sessions/{session_id}/skip": {
         parameters: {
             query?: never;
@@ -423,6 +464,48 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/sessions/{session_id}/archive": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Session Archive
+         * @description HIL-NS: every evaluated genome of the finished generations; automated: the archive so
+         *     far and, once clustered, each entry's cluster. Other modes answer 409.
+         */
+        get: operations["read_session_archive"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/sessions/{session_id}/tree": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Session Tree
+         * @description Swarm Chemistry: every generation ever made, in id order (a tree: Back then Advance
+         *     branches); ``generation_number`` is what a person calls it.
+         */
+        get: operations["read_session_tree"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -434,6 +517,67 @@ export interface components {
              * @description 1 or 2 tile indices of the shown generation
              */
             selected: number[];
+        };
+        /** ArchiveEntryPublic */
+        ArchiveEntryPublic: {
+            /**
+             * Generation
+             * @description HIL-NS: the generation; automated: the archive block
+             */
+            generation: number;
+            /** Genome */
+            genome: number[];
+            /** Seed */
+            seed: number;
+            /**
+             * Vector
+             * @description the behaviour vector (the session's representation)
+             */
+            vector: number[];
+            /**
+             * Novelty
+             * @description as scored in its own generation; null if none
+             */
+            novelty: number | null;
+            /**
+             * Cluster
+             * @description automated, once clustered: the entry's cluster
+             */
+            cluster: number | null;
+            /**
+             * Gif Url
+             * @description only for entries shown as tiles
+             */
+            gif_url?: string | null;
+        };
+        /**
+         * ArchivePublic
+         * @description The behaviour map's data: every evaluated genome of a HIL-NS or automated session.
+         */
+        ArchivePublic: {
+            /** Session Id */
+            session_id: number;
+            /** Mode */
+            mode: string;
+            /** Representation */
+            representation: string;
+            /**
+             * Dim
+             * @description length of every vector; null while the archive is empty
+             */
+            dim: number | null;
+            /**
+             * Total
+             * @description entries in the whole archive
+             */
+            total: number;
+            /**
+             * Sampled
+             * @description true when ?max= dropped entries (the shown tiles are kept)
+             */
+            sampled: boolean;
+            /** Entries */
+            entries: components["schemas"]["ArchiveEntryPublic"][];
         };
         /** AutomatedCreate */
         AutomatedCreate: {
@@ -681,6 +825,14 @@ export interface components {
             /** Tiles */
             tiles: components["schemas"]["TilePublic"][];
         };
+        /** GotoRequest */
+        GotoRequest: {
+            /**
+             * Generation
+             * @description node id of the tree (see /tree)
+             */
+            generation: number;
+        };
         /** HTTPValidationError */
         HTTPValidationError: {
             /** Detail */
@@ -816,6 +968,95 @@ export interface components {
             /** Name */
             name: string;
         };
+        /**
+         * LimitsPublic
+         * @description Every bound the API enforces (``config.LIMITS``): [min, max] pairs and maximum lengths.
+         */
+        LimitsPublic: {
+            /** Population */
+            population: [
+                number,
+                number
+            ];
+            /** Generations */
+            generations: [
+                number,
+                number
+            ];
+            /** Steps */
+            steps: [
+                number,
+                number
+            ];
+            /** Agents */
+            agents: [
+                number,
+                number
+            ];
+            /** K */
+            k: [
+                number,
+                number
+            ];
+            /** Samples */
+            samples: [
+                number,
+                number
+            ];
+            /** Novelty K */
+            novelty_k: [
+                number,
+                number
+            ];
+            /** Seed */
+            seed: [
+                number,
+                number
+            ];
+            /** Lookahead */
+            lookahead: [
+                number,
+                number
+            ];
+            /** Page Size */
+            page_size: [
+                number,
+                number
+            ];
+            /** Top */
+            top: [
+                number,
+                number
+            ];
+            /** Label Length */
+            label_length: number;
+            /** Note Length */
+            note_length: number;
+            /** Name Length */
+            name_length: number;
+            /** Labels Per Taxonomy */
+            labels_per_taxonomy: number;
+        };
+        /**
+         * OptionsPublic
+         * @description What the start forms offer: engine names registered on this server and the limits.
+         */
+        OptionsPublic: {
+            /** Modes */
+            modes: string[];
+            /** Representations */
+            representations: components["schemas"]["RepresentationOption"][];
+            /** Default Representation */
+            default_representation: string;
+            /** Clustering Methods */
+            clustering_methods: string[];
+            /**
+             * Sources
+             * @description archives an automated session can cluster
+             */
+            sources: string[];
+            limits: components["schemas"]["LimitsPublic"];
+        };
         /** ProgressPublic */
         ProgressPublic: {
             /** Generations Done */
@@ -826,6 +1067,25 @@ export interface components {
             simulations_done: number;
             /** Phase */
             phase: string;
+        };
+        /** RepresentationOption */
+        RepresentationOption: {
+            /** Name */
+            name: string;
+            /**
+             * Available
+             * @description whether sessions can use it on this server
+             */
+            available: boolean;
+            /**
+             * Reason
+             * @description why it is not available (what to install or set)
+             */
+            reason: string | null;
+            /** Dim */
+            dim: number | null;
+            /** Type Aware */
+            type_aware: boolean | null;
         };
         /** SessionPublic */
         SessionPublic: {
@@ -857,9 +1117,19 @@ export interface components {
             updated_at: string;
             /**
              * Generation
-             * @description index of the generation (or page) shown to the person
+             * @description index of the generation (or page) shown to the person; Swarm Chemistry: the id of the shown node of the tree (node ids count creations: see depth)
              */
             generation: number;
+            /**
+             * Depth
+             * @description Swarm Chemistry: depth of the shown node (0 = the first generation); null in the other modes
+             */
+            depth: number | null;
+            /**
+             * Generation Number
+             * @description 1-based number of the shown generation (or page) as a person counts it; Swarm Chemistry: depth + 1
+             */
+            generation_number: number;
             /**
              * Pending
              * @description the shown generation is still being computed
@@ -1039,6 +1309,39 @@ export interface components {
              */
             score?: number | null;
         };
+        /**
+         * TreeNodePublic
+         * @description One generation of a Swarm Chemistry tree.
+         */
+        TreeNodePublic: {
+            /**
+             * Id
+             * @description node id (= the session state's generation when shown)
+             */
+            id: number;
+            /** Parent Id */
+            parent_id: number | null;
+            /**
+             * Origin
+             * @enum {string}
+             */
+            origin: "initial" | "advance" | "skip";
+            /**
+             * Selected
+             * @description the parent's tiles it was bred from (advance)
+             */
+            selected: number[];
+            /**
+             * Depth
+             * @description 0 for the first generation, parent's + 1
+             */
+            depth: number;
+            /**
+             * Generation Number
+             * @description depth + 1, as a person counts generations
+             */
+            generation_number: number;
+        };
         /** ValidationError */
         ValidationError: {
             /** Location */
@@ -1077,6 +1380,26 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["HealthPublic"];
+                };
+            };
+        };
+    };
+    read_options: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["OptionsPublic"];
                 };
             };
         };
@@ -1743,6 +2066,41 @@ export interface operations {
             };
         };
     };
+    goto_session: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                session_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["GotoRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SessionPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     skip_session: {
         parameters: {
             query?: never;
@@ -1862,6 +2220,85 @@ export interface operations {
                     "application/json": unknown;
                     "text/csv": unknown;
                 };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    read_session_archive: {
+        parameters: {
+            query?: {
+                /** @description return at most this many entries: the shown tiles, then evenly spaced others (deterministic); default all */
+                max?: number | null;
+            };
+            header?: never;
+            path: {
+                session_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ArchivePublic"];
+                };
+            };
+            /** @description the session's mode computes no behaviour vectors */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    read_session_tree: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                session_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["TreeNodePublic"][];
+                };
+            };
+            /** @description not a Swarm Chemistry session */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
             };
             /** @description Validation Error */
             422: {

@@ -1,20 +1,16 @@
 import { describe, expect, it } from "vitest";
-import { describeNode, HistoryTree } from "./history";
+import { describeNode, HistoryTree, type TreeNode } from "./history";
 
-function branched(): HistoryTree {
-  // 0 -advance-> 1 -skip-> 2; Back to 1; 1 -advance-> 3
-  const t = new HistoryTree();
-  t.ensure(0);
-  t.addChild(0, 1, "advance", [1, 4]);
-  t.addChild(1, 2, "skip");
-  t.recordBack(2, 1);
-  t.addChild(1, 3, "advance", [0]);
-  return t;
+function node(id: number, parent_id: number | null, origin: string, selected: number[], depth: number): TreeNode {
+  return { id, parent_id, origin, selected, depth, generation_number: depth + 1 };
 }
 
+// What GET /tree answers after: 0 -advance-> 1 -skip-> 2; Back to 1; 1 -advance-> 3.
+const SERVER: TreeNode[] = [node(0, null, "initial", [], 0), node(1, 0, "advance", [1, 4], 1), node(2, 1, "skip", [], 2), node(3, 1, "advance", [0], 2)];
+
 describe("HistoryTree", () => {
-  it("branches after Back then Advance and lists rows depth-first", () => {
-    const rows = branched().rows(3);
+  it("lists the server's tree depth-first with the shown path marked", () => {
+    const rows = new HistoryTree(SERVER).rows(3);
     expect(rows.map((r) => [r.node.id, r.depth, r.onPath, r.current])).toEqual([
       [0, 0, true, false],
       [1, 1, true, false],
@@ -22,41 +18,29 @@ describe("HistoryTree", () => {
       [3, 2, true, true],
     ]);
   });
-  it("counts the Backs to an ancestor and refuses other branches", () => {
-    const t = branched();
-    expect(t.backsTo(3, 0)).toBe(2);
-    expect(t.backsTo(3, 1)).toBe(1);
-    expect(t.backsTo(3, 3)).toBe(0);
-    expect(t.backsTo(3, 2)).toBeNull();
+  it("orders children under their parent whatever order the nodes arrive in", () => {
+    const rows = new HistoryTree([...SERVER].reverse()).rows(2);
+    expect(rows.map((r) => r.node.id)).toEqual([0, 1, 2, 3]);
+    expect(rows.filter((r) => r.onPath).map((r) => r.node.id)).toEqual([0, 1, 2]);
   });
-  it("learns a parent from a Back when the node was first seen without one", () => {
-    const t = new HistoryTree();
-    t.ensure(5);
-    t.recordBack(5, 2);
-    expect(t.nodes.get(5)!.parent).toBe(2);
-    expect(t.depth(5)).toBe(1);
-  });
-  it("labels generations by depth only when their lineage is known", () => {
-    const t = branched();
+  it("labels by generation number, never by node id", () => {
+    const t = new HistoryTree(SERVER);
     expect(t.label(3)).toBe("Generation 3");
-    t.ensure(9);
-    expect(t.label(9)).toBe("Generation ? (id 9)");
+    expect(t.label(2)).toBe("Generation 3");
+    expect(t.label(1)).toBe("Generation 2");
+    expect(t.label(9)).toBe("Generation …");
+    expect(new HistoryTree().rows(null)).toEqual([]);
   });
-  it("never makes a cycle from a bogus Back", () => {
-    const t = branched();
-    t.recordBack(0, 3);
-    expect(t.nodes.get(0)!.parent).toBeNull();
-  });
-  it("survives JSON and drops junk", () => {
-    const t = HistoryTree.fromJSON(JSON.parse(JSON.stringify(branched().toJSON())));
-    expect(t.rows(3).map((r) => r.node.id)).toEqual([0, 1, 2, 3]);
-    expect(HistoryTree.fromJSON("nope").nodes.size).toBe(0);
-    expect(HistoryTree.fromJSON([{ id: "x" }, null, { id: 4, origin: "weird" }]).nodes.get(4)!.origin).toBe("unknown");
+  it("does not loop on a malformed tree", () => {
+    const t = new HistoryTree([node(0, 1, "advance", [0], 1), node(1, 0, "advance", [0], 1)]);
+    expect(t.isAncestor(5, 0)).toBe(false);
+    expect(t.rows(0)).toEqual([]); // no root: nothing to show rather than a hang
   });
   it("describes how each generation was made", () => {
-    const t = branched();
+    const t = new HistoryTree(SERVER);
     expect(describeNode(t.nodes.get(1)!)).toBe("bred from swarms 2 + 5");
     expect(describeNode(t.nodes.get(3)!)).toBe("mutated from swarm 1");
     expect(describeNode(t.nodes.get(2)!)).toBe("8 new random swarms");
+    expect(describeNode(t.nodes.get(0)!)).toBe("first generation");
   });
 });

@@ -1,20 +1,13 @@
 // The behaviour map: an archive projected to 2-D (PCA), coloured by generation or cluster,
 // saved discoveries ringed; clicking a point plays that swarm.
 
+import type { Api } from "../api/client";
+import type { MapPoint } from "../lib/mapPoints";
 import { fitPoints, nearestPoint, pca2d } from "../lib/pca";
 import { h, replace } from "./dom";
 import { gifImage } from "./tile";
 
-export interface MapPoint {
-  /** The vector projected (behaviour vector, or the genome when no vector is known). */
-  vector: number[];
-  group: number;
-  saved: boolean;
-  title: string;
-  genome: number[];
-  seed: number;
-  gifUrl?: string;
-}
+export type { MapPoint };
 
 export interface MapOptions {
   colourBy: "generation" | "cluster";
@@ -25,7 +18,11 @@ export interface MapOptions {
 
 const W = 420;
 const H = 260;
-const CATEGORICAL = ["#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f", "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"];
+// 20 distinct colours (k = 20 clusters by default), dark and light of 10 hues alternating.
+const CATEGORICAL = [
+  "#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f", "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#79706e",
+  "#a0cbe8", "#ffbe7d", "#8cd17d", "#b6992d", "#499894", "#86bcb6", "#d37295", "#fabfd2", "#d4a6c8", "#bab0ac",
+];
 
 /** Colour of a group: a blue-to-yellow ramp for generations, a categorical palette for clusters. */
 export function groupColour(group: number, maxGroup: number, by: MapOptions["colourBy"]): string {
@@ -33,6 +30,11 @@ export function groupColour(group: number, maxGroup: number, by: MapOptions["col
   const t = maxGroup > 0 ? group / maxGroup : 0;
   const hue = 250 - 190 * t; // blue (early) to yellow-green (late)
   return `hsl(${hue.toFixed(0)} 70% ${(42 + 12 * t).toFixed(0)}%)`;
+}
+
+/** A resolver that simulates a point's run (POST /api/simulations) to get its animation. */
+export function simulatedGif(api: Api, params: Record<string, unknown>): (p: MapPoint) => Promise<string> {
+  return async (p) => (await api.simulate({ genome: p.genome, seed: p.seed, n_agents: Number(params.n_agents), steps: Number(params.steps) })).gif_url;
 }
 
 export class BehaviourMap {
@@ -88,11 +90,15 @@ export class BehaviourMap {
     ctx.clearRect(0, 0, W, H);
     ctx.fillStyle = "#fbfbfd";
     ctx.fillRect(0, 0, W, H);
-    const maxGroup = Math.max(0, ...this.points.map((p) => p.group));
-    this.points.forEach((p, i) => {
+    const maxGroup = this.points.reduce((m, p) => Math.max(m, p.group), 0);
+    const r = this.points.length > 1000 ? 2.2 : 3.5;
+    // the saved points last, so thousands of others never hide them
+    const order = this.points.map((_, i) => i).sort((a, b) => Number(this.points[a].saved) - Number(this.points[b].saved));
+    order.forEach((i) => {
+      const p = this.points[i];
       const [x, y] = this.screen[i];
       ctx.beginPath();
-      ctx.arc(x, y, p.saved ? 5 : 3.5, 0, 2 * Math.PI);
+      ctx.arc(x, y, p.saved ? 5 : r, 0, 2 * Math.PI);
       ctx.fillStyle = groupColour(p.group, maxGroup, this.opts.colourBy);
       ctx.globalAlpha = 0.85;
       ctx.fill();

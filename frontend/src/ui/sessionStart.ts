@@ -1,10 +1,10 @@
 // The start panel of a mode's screen: the mode's options with the paper's defaults, the
 // taxonomy to save into (new or existing), and the open sessions of that mode to resume.
 
-import type { SessionCreate, SessionPublic } from "../api/client";
+import type { Api, SessionCreate, SessionPublic } from "../api/client";
 import { formatDate } from "../lib/format";
 import { routePath, screenTitle, type SessionMode } from "../lib/router";
-import { MODE_FIELDS, OptionError, paramSummary, sessionBody, type FieldSpec } from "../lib/sessionOptions";
+import { FALLBACK_OPTIONS, modeFields, OptionError, paramSummary, sessionBody, type FieldSpec, type ServerOptions } from "../lib/sessionOptions";
 import type { AppContext } from "./context";
 import { h, replace } from "./dom";
 import { busy } from "./notify";
@@ -15,11 +15,25 @@ function article(word: string): string {
   return /^[AEIOU]/.test(word) ? "an" : "a";
 }
 
+// One request per page load; a failure is not kept, so the next form asks again.
+let optionsRequest: Promise<ServerOptions> | null = null;
+
+/** The server's options (GET /api/options), fetched once. */
+export function serverOptions(api: Api): Promise<ServerOptions> {
+  optionsRequest ??= api.options().catch((e: unknown) => {
+    optionsRequest = null;
+    throw e;
+  });
+  return optionsRequest;
+}
+
 function fieldInput(spec: FieldSpec, mode: SessionMode): HTMLElement {
   const id = `${mode}-${spec.name}`;
+  const option = (c: NonNullable<FieldSpec["choices"]>[number]) =>
+    h("option", { value: c.value, selected: c.value === spec.default, disabled: c.disabled, title: c.reason }, c.label);
   const control =
     spec.kind === "select"
-      ? h("select", { id, name: spec.name }, (spec.choices ?? []).map((c) => h("option", { value: c.value, selected: c.value === spec.default }, c.label)))
+      ? h("select", { id, name: spec.name }, (spec.choices ?? []).map(option))
       : h("input", { id, name: spec.name, type: "number", inputmode: "numeric", value: String(spec.default), min: spec.min, max: spec.max, step: 1 });
   return h("div", { class: "field" }, h("label", { class: "field-label", for: id }, spec.label), control, spec.help ? h("small", {}, spec.help) : null);
 }
@@ -52,8 +66,8 @@ function taxonomyChooser(ctx: AppContext, mode: SessionMode): { el: HTMLElement;
 }
 
 /** The mode's options (the paper's defaults filled in) and the Start button. */
-function startForm(ctx: AppContext, mode: SessionMode): HTMLFormElement {
-  const fields = MODE_FIELDS[mode];
+function startForm(ctx: AppContext, mode: SessionMode, options: ServerOptions, warning: string | null): HTMLFormElement {
+  const fields = modeFields(options)[mode];
   const taxonomy = taxonomyChooser(ctx, mode);
   const start = h("button", { type: "submit", class: "primary" }, `Start ${screenTitle(mode)} session`);
   const main = fields.filter((f) => !f.advanced).map((f) => fieldInput(f, mode));
@@ -61,6 +75,7 @@ function startForm(ctx: AppContext, mode: SessionMode): HTMLFormElement {
   const form = h(
     "form",
     { class: "start-form", "aria-label": `Start ${article(screenTitle(mode))} ${screenTitle(mode)} session` },
+    warning ? h("p", { class: "error-text", role: "alert" }, warning) : null,
     h("div", { class: "fields" }, main),
     more.length ? h("details", { class: "more" }, h("summary", {}, "More options"), h("div", { class: "fields" }, more)) : null,
     taxonomy.el,
@@ -74,7 +89,7 @@ function startForm(ctx: AppContext, mode: SessionMode): HTMLFormElement {
     });
     void busy([start], ctx.notify, "Could not start the session", async () => {
       try {
-        const body = sessionBody(mode, values, null); // checks the options before anything is created
+        const body = sessionBody(mode, values, null, fields); // checks the options before anything is created
         body.taxonomy_id = await taxonomy.resolve();
         const s = await ctx.api.createSession(body as unknown as SessionCreate);
         ctx.taxonomies.currentId = s.taxonomy_id;
@@ -98,10 +113,17 @@ export function sessionStartPanel(ctx: AppContext, mode: SessionMode, intro: str
       ctx.notify.error(e, "Listing sessions");
     });
   const title = `Start ${article(screenTitle(mode))} ${screenTitle(mode)} session`;
+  const form = h("div", { class: "start-form-holder" }, h("p", { class: "muted" }, "Loading the options…"));
+  void serverOptions(ctx.api)
+    .then((o) => replace(form, startForm(ctx, mode, o, null)))
+    .catch((e: unknown) => {
+      const why = e instanceof Error ? e.message : String(e);
+      replace(form, startForm(ctx, mode, FALLBACK_OPTIONS, `Could not load this server's options (${why}); showing the built-in list, which may not match the server.`));
+    });
   return h(
     "div",
     { class: "start" },
-    h("section", { class: "panel" }, h("h2", {}, title), h("p", { class: "intro" }, intro), startForm(ctx, mode)),
+    h("section", { class: "panel" }, h("h2", {}, title), h("p", { class: "intro" }, intro), form),
     h("section", { class: "panel" }, h("h2", {}, "Open sessions"), resume),
   );
 }
@@ -118,7 +140,7 @@ function resumeList(ctx: AppContext, mode: SessionMode, sessions: SessionPublic[
       {},
       rows.map((s) => {
         const tax = ctx.taxonomies.byId(s.taxonomy_id);
-        const where = s.progress.generations_total ? `${s.generation + 1} / ${s.progress.generations_total}` : `${s.generation + 1}`;
+        const where = s.progress.generations_total ? `${s.generation_number} / ${s.progress.generations_total}` : `${s.generation_number}`;
         const link = h("a", { href: routePath(mode, s.id), class: "button", "aria-label": `Resume session ${s.id}` }, "Resume");
         return h(
           "tr",

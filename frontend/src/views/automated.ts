@@ -1,13 +1,14 @@
 // Automated: an archive is built and clustered on the server; the person labels the k
 // cluster representatives one by one. The distinct-behaviour count is the paper's Table I figure.
 
-import { fetchArchive, SeenTiles } from "../api/archive";
+import { archiveNote, fetchArchive } from "../api/archive";
 import type { SessionPublic, TilePublic } from "../api/client";
 import type { SessionEvent } from "../api/events";
 import { formatNumber } from "../lib/format";
 import type { Shortcut } from "../lib/keys";
+import { archivePoints } from "../lib/mapPoints";
 import type { Route } from "../lib/router";
-import { BehaviourMap } from "../ui/behaviourMap";
+import { BehaviourMap, simulatedGif } from "../ui/behaviourMap";
 import { shortcutBar, type AppContext, type View } from "../ui/context";
 import { h, kbd, replace } from "../ui/dom";
 import { preloadAll } from "../ui/images";
@@ -15,7 +16,6 @@ import { pickLabel } from "../ui/labelPicker";
 import { SessionScreen } from "../ui/sessionScreen";
 import { sessionStartPanel } from "../ui/sessionStart";
 import { gifImage } from "../ui/tile";
-import { archivePoints } from "./hilns";
 
 const SHORTCUTS: Shortcut[] = [
   { keys: ["Enter", "l"], action: "label", description: "label this cluster" },
@@ -26,10 +26,7 @@ const SHORTCUTS: Shortcut[] = [
 const INTRO =
   "A novelty-search (or random) archive is clustered into k groups; you label each cluster's representative. The number of distinct labels is the method's discovery count.";
 
-const REPS_NOTE = "Representatives only, in genome space: the server does not expose the clustered archive yet.";
-
 class AutomatedScreen extends SessionScreen {
-  private readonly seen: SeenTiles;
   private reps: TilePublic[] = [];
   private labels = new Map<number, string>();
   private index = 0;
@@ -41,8 +38,7 @@ class AutomatedScreen extends SessionScreen {
 
   constructor(ctx: AppContext, id: number) {
     super(ctx, id, "automated", SHORTCUTS);
-    this.seen = new SeenTiles(`swarmatlas.automated.${id}.seen`);
-    this.map = new BehaviourMap({ colourBy: "cluster", onError: (e) => ctx.notify.error(e) });
+    this.map = new BehaviourMap({ colourBy: "cluster", resolveGif: (p) => simulatedGif(ctx.api, this.link.session!.params)(p), onError: (e) => ctx.notify.error(e, "Playing that swarm") });
   }
 
   protected body(): HTMLElement {
@@ -93,8 +89,8 @@ class AutomatedScreen extends SessionScreen {
     const tax = await this.ctx.api.taxonomy(s.taxonomy_id);
     const mine = tax.discoveries.filter((d) => d.session_id === this.id && d.tile !== null);
     this.labels = new Map(mine.map((d) => [d.tile as number, d.label]));
-    const archive = (await fetchArchive(this.ctx.api, this.id)) ?? this.seen.archive((t) => t.tile);
-    this.map.setPoints(archivePoints(archive, mine, "cluster"), archive.space === "genome" ? REPS_NOTE : "");
+    const archive = await fetchArchive(this.ctx.api, this.id);
+    this.map.setPoints(archivePoints(archive.entries, mine, "cluster"), `Behaviour vectors: ${archive.representation}. ${archiveNote(archive)}`.trim());
   }
 
   protected async adopt(s: SessionPublic): Promise<void> {
@@ -111,7 +107,6 @@ class AutomatedScreen extends SessionScreen {
     this.polling(false);
     const first = this.reps.length === 0;
     this.reps = s.current.tiles;
-    this.seen.add(0, this.reps);
     if (first) {
       replace(this.holder, h("p", { class: "muted" }, "Loading the representatives…"));
       await preloadAll(this.reps.slice(0, 3).map((t) => t.gif_url), 15000);

@@ -1,5 +1,5 @@
-// Swarm Chemistry: 8 animated tiles (4 x 2); select 1 or 2 and Advance, or Back, or Skip; a
-// history tree of generations where clicking an earlier one returns to it.
+// Swarm Chemistry: 8 animated tiles (4 x 2); select 1 or 2 and Advance, or Back, or Skip; the
+// server's tree of generations, where clicking any node shows that generation again.
 
 import type { SessionPublic, TilePublic } from "../api/client";
 import type { SessionEvent } from "../api/events";
@@ -27,8 +27,10 @@ const INTRO =
 type Action = "advance" | "back" | "skip";
 
 class ChemistryScreen extends SessionScreen {
-  private readonly tree: HistoryTree;
-  private shown: number | null = null; // the generation whose tiles are displayed
+  private tree = new HistoryTree();
+  private treeToken = 0;
+  private shown: number | null = null; // the tree node whose tiles are displayed
+  private shownNumber: number | null = null; // its generation number (depth + 1)
   private tiles: TilePublic[] = [];
   private selected: number[] = [];
   private loading = false;
@@ -46,15 +48,19 @@ class ChemistryScreen extends SessionScreen {
 
   constructor(ctx: AppContext, id: number) {
     super(ctx, id, "swarm-chemistry", SHORTCUTS);
-    this.tree = HistoryTree.fromJSON(JSON.parse(localStorage.getItem(this.treeKey) ?? "[]"));
   }
 
-  private get treeKey(): string {
-    return `swarmatlas.chemistry.${this.id}.tree`;
-  }
-
-  private saveTree(): void {
-    localStorage.setItem(this.treeKey, JSON.stringify(this.tree.toJSON()));
+  /** Fetch the tree from the server (it grows on Advance and Skip); newest answer wins. */
+  private async refreshTree(): Promise<void> {
+    const mine = ++this.treeToken;
+    try {
+      const nodes = await this.ctx.api.tree(this.id);
+      if (mine !== this.treeToken) return;
+      this.tree = new HistoryTree(nodes);
+      this.renderHistory();
+    } catch (e) {
+      if (mine === this.treeToken) this.ctx.notify.error(e, "Loading the history");
+    }
   }
 
   protected body(): HTMLElement {
@@ -78,8 +84,7 @@ class ChemistryScreen extends SessionScreen {
 
   /** Show a session state: preload its 8 GIFs (the old tiles keep playing), then swap. */
   protected async adopt(s: SessionPublic): Promise<void> {
-    this.tree.ensure(s.generation);
-    this.saveTree();
+    if (!this.tree.nodes.has(s.generation)) void this.refreshTree();
     if (s.generation === this.shown || !s.current) {
       this.supersede();
       this.loading = false;
@@ -91,6 +96,7 @@ class ChemistryScreen extends SessionScreen {
     const next = s.current.tiles;
     if (!(await this.preload(next.map((t) => t.gif_url), this.loadInfo, "animations"))) return;
     this.shown = s.generation;
+    this.shownNumber = s.generation_number;
     this.tiles = next;
     this.selected = [];
     this.loading = false;
@@ -114,19 +120,20 @@ class ChemistryScreen extends SessionScreen {
     this.grid.querySelectorAll<HTMLButtonElement>("button.tile-save").forEach((btn) => {
       btn.disabled = this.loading;
     });
+    this.history.querySelectorAll<HTMLButtonElement>("button.history-node").forEach((btn) => {
+      btn.disabled = this.loading || btn.classList.contains("current");
+    });
   }
 
   private renderHistory(): void {
     const current = this.shown;
-    if (current === null) return;
     const rows = this.tree.rows(current).map((row) => {
-      const backs = this.tree.backsTo(current, row.node.id);
-      const reachable = backs !== null && backs > 0;
-      const title = row.current ? "shown now" : reachable ? "return to this generation" : "not on the path to the shown generation: the server can only step back along it";
+      const id = row.node.id;
+      const title = row.current ? "shown now" : `show generation ${row.node.generation_number} again (${describeNode(row.node)})`;
       const btn = h(
         "button",
-        { type: "button", class: `history-node${row.current ? " current" : ""}${row.onPath ? " on-path" : ""}`, disabled: !reachable || this.loading, "aria-current": row.current ? "step" : undefined, title, onclick: () => void this.returnTo(row.node.id) },
-        h("span", { class: "history-gen" }, this.tree.label(row.node.id)),
+        { type: "button", class: `history-node${row.current ? " current" : ""}${row.onPath ? " on-path" : ""}`, disabled: row.current || this.loading, "aria-current": row.current ? "step" : undefined, title, dataset: { node: String(id) }, onclick: () => void this.goto(id) },
+        h("span", { class: "history-gen" }, this.tree.label(id)),
         h("span", { class: "history-desc" }, describeNode(row.node)),
       );
       return h("li", { style: `--depth:${row.depth}` }, btn);
@@ -151,7 +158,7 @@ class ChemistryScreen extends SessionScreen {
 
   private renderStatic(): void {
     if (this.shown === null) return;
-    this.genTitle.textContent = this.tree.label(this.shown);
+    this.genTitle.textContent = `Generation ${this.shownNumber ?? this.link.session?.generation_number ?? "…"}`;
     this.updateCount();
     this.renderHistory();
     this.controls();
@@ -171,8 +178,7 @@ class ChemistryScreen extends SessionScreen {
   }
 
   private async act(kind: Action): Promise<void> {
-    const from = this.shown;
-    if (from === null || this.loading) return;
+    if (this.shown === null || this.loading) return;
     if (kind === "advance" && !canAdvance(this.selected)) {
       this.showMessage("Select 1 or 2 swarms first, then Advance.");
       return;
@@ -189,26 +195,16 @@ class ChemistryScreen extends SessionScreen {
       this.controls();
       return;
     }
-    if (kind === "back") this.tree.recordBack(from, s.generation);
-    else this.tree.addChild(from, s.generation, kind, kind === "advance" ? sel : []);
-    this.saveTree();
     this.link.apply(s);
   }
 
-  /** Return to an earlier generation on the shown one's path (one Back per step). */
-  private async returnTo(target: number): Promise<void> {
-    if (this.shown === null) return;
-    const n = this.tree.backsTo(this.shown, target);
-    if (!n) return;
-    let s: SessionPublic | undefined;
-    for (let i = 0; i < n; i++) {
-      const before: number = s ? s.generation : this.shown;
-      s = await busy(Object.values(this.buttons), this.ctx.notify, "Could not go back", () => this.ctx.api.back(this.id));
-      if (!s) break;
-      this.tree.recordBack(before, s.generation);
-    }
-    this.saveTree();
+  /** Show any generation of the tree again (the server restores it exactly). */
+  private async goto(target: number): Promise<void> {
+    if (this.shown === null || this.loading || target === this.shown) return;
+    this.grid.dataset.ready = "false";
+    const s = await busy(Object.values(this.buttons), this.ctx.notify, "Could not show that generation", () => this.ctx.api.goto(this.id, target));
     if (s) this.link.apply(s);
+    else this.grid.dataset.ready = "true";
   }
 
   private async saveTile(i: number): Promise<void> {

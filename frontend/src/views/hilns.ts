@@ -1,13 +1,14 @@
 // HIL-NS: novelty search runs ahead; the person sees each generation's 3 most novel behaviours,
 // saves the interesting ones with a label and moves to the next generation.
 
-import { fetchArchive, SeenTiles, type Archive } from "../api/archive";
-import type { DiscoveryPublic, SessionPublic, TilePublic } from "../api/client";
+import { archiveNote, fetchArchive } from "../api/archive";
+import type { SessionPublic, TilePublic } from "../api/client";
 import type { SessionEvent } from "../api/events";
 import { aheadText, formatNumber, generationText } from "../lib/format";
 import { digitShortcuts, parseAction, type Shortcut } from "../lib/keys";
+import { archivePoints } from "../lib/mapPoints";
 import type { Route } from "../lib/router";
-import { BehaviourMap, type MapPoint } from "../ui/behaviourMap";
+import { BehaviourMap, simulatedGif } from "../ui/behaviourMap";
 import { shortcutBar, type AppContext, type View } from "../ui/context";
 import { h, kbd, replace } from "../ui/dom";
 import { busy } from "../ui/notify";
@@ -24,32 +25,7 @@ const SHORTCUTS: Shortcut[] = [
 const INTRO =
   "Novelty search evolves the swarm controllers; after each generation you see its three most novel behaviours and save the ones worth naming. The search runs ahead of you, so the next generation is usually ready.";
 
-const GENOME_SPACE_NOTE = "Genome space: the server does not expose the archive's behaviour vectors yet.";
-
-function genomeKey(seed: number, genome: readonly number[]): string {
-  return `${seed}:${genome.map((g) => g.toFixed(6)).join(",")}`;
-}
-
-/** Map points from an archive, with this session's saved discoveries ringed. */
-export function archivePoints(archive: Archive, saved: readonly DiscoveryPublic[], by: "generation" | "cluster"): MapPoint[] {
-  const savedKeys = new Set(saved.map((d) => genomeKey(d.seed, d.genome)));
-  return archive.entries.map((e) => {
-    const where = by === "cluster" ? `cluster ${(e.cluster ?? 0) + 1}` : `generation ${e.generation + 1}`;
-    const score = e.novelty === null ? "" : ` · ${by === "cluster" ? "size" : "novelty"} ${formatNumber(e.novelty)}`;
-    return {
-      vector: e.vector,
-      group: by === "cluster" ? (e.cluster ?? 0) : e.generation,
-      saved: savedKeys.has(genomeKey(e.seed, e.genome)),
-      title: where + score,
-      genome: e.genome,
-      seed: e.seed,
-      gifUrl: e.gif_url,
-    };
-  });
-}
-
 class HilNsScreen extends SessionScreen {
-  private readonly seen: SeenTiles;
   private shown: number | null = null;
   private tiles: TilePublic[] = [];
   private saved = new Map<number, string>(); // tile -> label, for the shown generation
@@ -64,8 +40,7 @@ class HilNsScreen extends SessionScreen {
 
   constructor(ctx: AppContext, id: number) {
     super(ctx, id, "hil-ns", SHORTCUTS);
-    this.seen = new SeenTiles(`swarmatlas.hil-ns.${id}.seen`);
-    this.map = new BehaviourMap({ colourBy: "generation", resolveGif: (p) => this.resolveGif(p), onError: (e) => ctx.notify.error(e, "Playing that swarm") });
+    this.map = new BehaviourMap({ colourBy: "generation", resolveGif: (p) => simulatedGif(ctx.api, this.link.session!.params)(p), onError: (e) => ctx.notify.error(e, "Playing that swarm") });
   }
 
   protected body(): HTMLElement {
@@ -79,12 +54,6 @@ class HilNsScreen extends SessionScreen {
       this.map.el,
     );
     return h("div", { class: "ns-layout" }, h("div", { class: "ns-main" }, this.row, shortcutBar(SHORTCUTS)), side);
-  }
-
-  private async resolveGif(p: MapPoint): Promise<string> {
-    const params = this.link.session!.params;
-    const res = await this.ctx.api.simulate({ genome: p.genome, seed: p.seed, n_agents: Number(params.n_agents), steps: Number(params.steps) });
-    return res.gif_url;
   }
 
   private controls(): void {
@@ -129,10 +98,9 @@ class HilNsScreen extends SessionScreen {
     const s = this.link.session;
     if (!s) return;
     try {
-      const [server, tax] = await Promise.all([fetchArchive(this.ctx.api, this.id), this.ctx.api.taxonomy(s.taxonomy_id)]);
-      const archive = server ?? this.seen.archive();
+      const [archive, tax] = await Promise.all([fetchArchive(this.ctx.api, this.id), this.ctx.api.taxonomy(s.taxonomy_id)]);
       const mine = tax.discoveries.filter((d) => d.session_id === this.id);
-      this.map.setPoints(archivePoints(archive, mine, "generation"), archive.space === "genome" ? GENOME_SPACE_NOTE : "");
+      this.map.setPoints(archivePoints(archive.entries, mine, "generation"), `Behaviour vectors: ${archive.representation}. ${archiveNote(archive)}`.trim());
     } catch (e) {
       this.ctx.notify.error(e, "Loading the behaviour map");
     }
@@ -162,7 +130,6 @@ class HilNsScreen extends SessionScreen {
     this.polling(false);
     this.shown = s.generation;
     this.tiles = s.current.tiles;
-    this.seen.add(this.shown, this.tiles);
     this.saved = await saved;
     this.waitingFor = null;
     this.renderTiles();
@@ -179,7 +146,6 @@ class HilNsScreen extends SessionScreen {
       s.progress = { generations_done, generations_total, simulations_done, phase };
       this.renderStatus();
     } else if (e.type === "generation-ready") {
-      this.seen.add(e.generation, e.tiles);
       if (this.waitingFor === e.generation && this.shown !== e.generation) void this.link.reload();
       else void this.refreshMap();
     } else if (e.type === "discoveries") this.renderStatus();

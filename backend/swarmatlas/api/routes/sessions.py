@@ -17,6 +17,7 @@ from swarmatlas.api.schemas import (
     EventCreate,
     EventPublic,
     GenerationPublic,
+    GotoRequest,
     ProgressPublic,
     SessionCreate,
     SessionPublic,
@@ -87,6 +88,8 @@ def session_view(
         created_at=row.created_at,
         updated_at=row.updated_at,
         generation=shown,
+        depth=runner.shown_depth(),
+        generation_number=runner.generation_number(),
         pending=with_current and tiles is None,
         can_back=runner.can_back(),
         discovery_count=len(labels),
@@ -141,6 +144,17 @@ async def back_session(session_id: int, services: ServicesDep, db: SessionDep) -
     runner = await services.sessions.get(session_id)
     async with runner.lock:
         await runner.back()
+    return session_view(db, services, runner)
+
+
+@router.post("/{session_id}/goto", response_model=SessionPublic)
+async def goto_session(
+    session_id: int, body: GotoRequest, services: ServicesDep, db: SessionDep
+) -> SessionPublic:
+    """Swarm Chemistry: show any generation of the tree again, exactly (logged as "goto")."""
+    runner = await services.sessions.get(session_id)
+    async with runner.lock:
+        await runner.goto(body.generation)
     return session_view(db, services, runner)
 
 
