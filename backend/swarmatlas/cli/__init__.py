@@ -1,4 +1,4 @@
-"""The ``swarmatlas`` command line: simulate, gallery, search, cluster, serve."""
+"""The ``swarmatlas`` command line: simulate, gallery, search, cluster, serve, train, experiment."""
 
 from __future__ import annotations
 
@@ -10,10 +10,12 @@ from swarmatlas import __version__
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from swarmatlas.cli import experiment as experiment_cmd
     from swarmatlas.cli import gallery as gallery_cmd
     from swarmatlas.cli import search as search_cmd
     from swarmatlas.cli import serve as serve_cmd
     from swarmatlas.cli import simulate as simulate_cmd
+    from swarmatlas.cli import train as train_cmd
 
     parser = argparse.ArgumentParser(
         prog="swarmatlas",
@@ -26,6 +28,8 @@ def build_parser() -> argparse.ArgumentParser:
     search_cmd.add_search_parser(sub)
     search_cmd.add_cluster_parser(sub)
     serve_cmd.add_serve_parser(sub)
+    train_cmd.add_train_parser(sub)
+    experiment_cmd.add_experiment_parser(sub)
     return parser
 
 

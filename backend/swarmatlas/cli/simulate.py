@@ -64,6 +64,14 @@ def add_simulate_parser(sub: argparse._SubParsersAction) -> None:
         help="write a PNG of the last frame (with several runs: PATH-<run>.png)",
     )
     p.add_argument("--json", action="store_true", help="print one JSON object per run")
+    p.add_argument(
+        "--representation",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="also compute this behaviour representation (repeatable); its vector is added to "
+        "the JSON 'features' object under NAME",
+    )
     p.set_defaults(func=run_simulate)
 
 
@@ -112,6 +120,11 @@ def run_simulate(args: argparse.Namespace) -> int:
     pairs = [(g, s) for g in genomes for s in args.seed]
     want_traj = args.gif is not None or args.png is not None
     try:
+        reps = _representations(args.representation)
+    except ValueError as exc:
+        return fail(str(exc))
+    want_traj = want_traj or any(_needs_trajectory(r) for r in reps)
+    try:
         batch = simulate_batch(
             [g for g, _ in pairs],
             [s for _, s in pairs],
@@ -121,8 +134,12 @@ def run_simulate(args: argparse.Namespace) -> int:
         )
     except GenomeError as exc:
         return fail(str(exc))
+    try:
+        extra = {r.name: r.embed(batch) for r in reps}
+    except ValueError as exc:
+        return fail(str(exc))
     many = len(pairs) > 1
-    if want_traj:
+    if args.gif is not None or args.png is not None:
         from swarmatlas.render.gif import render_gif, render_png
 
         assert batch.trajectories is not None
@@ -135,14 +152,33 @@ def run_simulate(args: argparse.Namespace) -> int:
     for b in range(len(batch)):
         res = batch.result(b)
         if args.json:
-            out.write(json.dumps(result_json(res)) + "\n")
+            obj = result_json(res)
+            for name, vectors in extra.items():
+                obj["features"][name] = [float(x) for x in vectors[b]]
+            out.write(json.dumps(obj) + "\n")
         else:
             out.write(
                 f"{format_genome(res.genome)} seed={res.seed} "
                 f"counts={res.counts[0]}+{res.counts[1]}"
                 f"\n  agnostic {_fmt(res.agnostic)}\n  aware    {_fmt(res.aware)}\n"
             )
+            for name, vectors in extra.items():
+                out.write(f"  {name} {_fmt(vectors[b])}\n")
     return 0
+
+
+# --- --representation NAME (issue #6) ---------------------------------------------------------
+def _representations(names: list[str]) -> list:
+    """The named representations, in order, each once (RepresentationError is a ValueError)."""
+    from swarmatlas.representations import get_representation
+
+    return [get_representation(n) for n in dict.fromkeys(names)]
+
+
+def _needs_trajectory(rep) -> bool:
+    from swarmatlas.representations.base import needs_trajectory
+
+    return needs_trajectory(rep)
 
 
 def _fmt(v: np.ndarray) -> str:

@@ -91,3 +91,37 @@ def get_representation(name: str) -> Representation:
 
 register(HANDCRAFTED)
 register(HANDCRAFTED_AWARE)
+
+
+# --- learned embedding and ResNet18 (issue #6) ------------------------------------------------
+# Factories, so importing the registry never imports torch or reads weights; ``resnet`` and
+# ``resnet-aware`` raise a RepresentationError saying how to install torch and where to put the
+# weights file when they cannot be built.
+def _learned() -> Representation:
+    from swarmatlas.representations.learned import learned
+
+    return learned()
+
+
+def _learned_aware() -> Representation:
+    from swarmatlas.representations.learned import learned_aware
+
+    return learned_aware()
+
+
+def _resnet() -> Representation:
+    from swarmatlas.representations.resnet import resnet
+
+    return resnet()
+
+
+def _resnet_aware() -> Representation:
+    from swarmatlas.representations.resnet import resnet_aware
+
+    return resnet_aware()
+
+
+register_factory("learned", _learned)
+register_factory("learned-aware", _learned_aware)
+register_factory("resnet", _resnet)
+register_factory("resnet-aware", _resnet_aware)

@@ -112,6 +112,7 @@ def init_worker() -> None:
     import numba
 
     numba.set_num_threads(1)
+    os.environ["SWARMATLAS_TORCH_THREADS"] = "1"  # read when a representation first needs torch
     warm_up()
 
 

@@ -1,0 +1,150 @@
+"""Automated sessions for the sweep's taxonomies, created in a data folder's SQLite database.
+
+Each (representation, source, method, seed) taxonomy becomes one ``automated`` session whose
+archive, clustering and representatives are already computed: its row is ``status="ready"``
+with ``state = {"representatives": tiles, "shown": 0}`` and its generation 0 holds the tiles
+and their archive indices, exactly what :class:`swarmatlas.sessions.automated.AutomatedSession`
+writes when it finishes by itself. So ``swarmatlas serve --data-dir SAME`` shows them ready to
+label, without simulating again. ``params["sweep"]`` identifies the taxonomy (re-runs find the
+session instead of creating another) and points at the results folder.
+
+All writes go through :mod:`swarmatlas.store.repo` and :mod:`swarmatlas.store.records`. Run
+this while no server writes to the same database (SQLite allows it, but the server would not
+see the new sessions until it restarts).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+from sqlalchemy.engine import Engine
+from sqlmodel import Session
+
+from swarmatlas.experiments.plan import SweepConfig, family, is_aware
+from swarmatlas.store import records, repo
+
+SWEEP_TAXONOMY = "Automated sweep (Table I)"
+
+
+def open_store(data_dir: str | os.PathLike[str]) -> Engine:
+    """The engine of ``<data_dir>/swarmatlas.db`` (the server's default), tables created."""
+    from swarmatlas.store.db import init_db, make_engine
+
+    path = Path(data_dir).resolve() / "swarmatlas.db"
+    engine = make_engine(f"sqlite:///{path}")
+    init_db(engine)
+    return engine
+
+
+def sweep_taxonomy_id(db: Session) -> int:
+    """The taxonomy the sweep's labels are saved into (created with the paper's labels)."""
+    for tax in repo.list_taxonomies(db):
+        if tax.name == SWEEP_TAXONOMY:
+            assert tax.id is not None
+            return tax.id
+    tax = repo.create_taxonomy(db, name=SWEEP_TAXONOMY)
+    assert tax.id is not None
+    return tax.id
+
+
+def session_params(config: SweepConfig, taxonomy: dict[str, Any], results: Path) -> dict[str, Any]:
+    """The session's params: the ``AutomatedCreate`` fields plus the sweep identity."""
+    rep = taxonomy["representation"]
+    return {
+        "n_agents": config.n_agents,
+        "steps": config.steps,
+        "source": taxonomy["source"],
+        "representation": rep,
+        "clustering": taxonomy["method"],
+        "k": config.k,
+        "samples": config.run_size(taxonomy["source"]),
+        "population": config.population,
+        "novelty_k": None,
+        "sweep": {
+            "key": taxonomy["key"],
+            "results": str(results.resolve()),
+            "family": family(rep),
+            "aware": is_aware(rep),
+            "method": taxonomy["method"],
+            "source": taxonomy["source"],
+            "seed": taxonomy["seed"],
+        },
+    }
+
+
+def tiles_of(taxonomy: dict[str, Any]) -> list[dict[str, Any]]:
+    """Session tiles ``{"genome", "seed", "score" = cluster size}`` of the representatives."""
+    return [
+        {
+            "genome": [float(x) for x in m["genome"]],
+            "seed": int(m["seed"]),
+            "score": float(m["size"]),
+        }
+        for m in taxonomy["representatives"]
+    ]
+
+
+def existing_sessions(db: Session) -> dict[str, int]:
+    """Sweep key -> session id of every sweep session already in the database."""
+    out: dict[str, int] = {}
+    for row in records.list_session_rows(db):
+        key = (row.params or {}).get("sweep", {}).get("key") if row.mode == "automated" else None
+        if key and row.id is not None:
+            out.setdefault(key, row.id)
+    return out
+
+
+def create_sessions(
+    engine: Engine,
+    config: SweepConfig,
+    taxonomies: list[dict[str, Any]],
+    results: Path,
+) -> dict[str, int]:
+    """One ready Automated session per taxonomy (existing ones are kept); key -> session id."""
+    with Session(engine) as db:
+        tax_id = sweep_taxonomy_id(db)
+        known = existing_sessions(db)
+        out: dict[str, int] = {}
+        for tax in taxonomies:
+            key = tax["key"]
+            if key in known:
+                out[key] = known[key]
+                continue
+            row = records.create_session_row(
+                db,
+                mode="automated",
+                seed=int(tax["seed"]),
+                taxonomy_id=tax_id,
+                params=session_params(config, tax, results),
+            )
+            assert row.id is not None
+            tiles = tiles_of(tax)
+            records.save_generation(
+                db,
+                session_id=row.id,
+                index=0,
+                payload={
+                    "tiles": tiles,
+                    "archive_index": [int(m["index"]) for m in tax["representatives"]],
+                },
+            )
+            settings = config.render_settings()
+            from swarmatlas.sessions.renders import render_key
+
+            for t in tiles:
+                records.upsert_render_spec(
+                    db,
+                    key=render_key(t["genome"], t["seed"], config.n_agents, config.steps, settings),
+                    genome=t["genome"],
+                    seed=t["seed"],
+                    n_agents=config.n_agents,
+                    steps=config.steps,
+                    settings=settings,
+                )
+            records.save_session_state(
+                db, session_id=row.id, state={"representatives": tiles, "shown": 0}, status="ready"
+            )
+            out[key] = row.id
+    return out

@@ -1,0 +1,1 @@
+"""Training the learned embedding (PyTorch needed only inside the training modules)."""
