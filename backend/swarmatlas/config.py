@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-from pydantic import Field
+from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, MAX_AGENTS, MAX_STEPS
@@ -94,6 +94,18 @@ class Settings(BaseSettings):
     resume_sessions: bool = Field(
         default=True, description="resume unfinished sessions at start-up"
     )
+    resnet_weights: Path | None = Field(
+        default=None,
+        description="torchvision ResNet18 state-dict file; the resnet representations need it",
+    )
+    learned_weights: Path | None = Field(
+        default=None, description="learned-embedding weights (.npz); default the shipped file"
+    )
+
+    @field_validator("resnet_weights", "learned_weights", mode="before")
+    @classmethod
+    def _empty_is_unset(cls, value: object) -> object:
+        return None if value == "" else value
 
     @property
     def db_url(self) -> str:
@@ -106,6 +118,15 @@ class Settings(BaseSettings):
     def renders_dir(self) -> Path:
         """Content-addressed render files live here."""
         return self.data_dir / "renders"
+
+    def weights_environ(self) -> dict[str, str]:
+        """The weights settings that are set, as the environment variables the representation
+        modules (and the spawned workers) read: ``{"SWARMATLAS_RESNET_WEIGHTS": "/abs/path"}``."""
+        pairs = (
+            ("SWARMATLAS_RESNET_WEIGHTS", self.resnet_weights),
+            ("SWARMATLAS_LEARNED_WEIGHTS", self.learned_weights),
+        )
+        return {name: str(path.resolve()) for name, path in pairs if path is not None}
 
     @property
     def frontend_dir(self) -> Path:

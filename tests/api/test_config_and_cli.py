@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
 import pytest
 
 from swarmatlas.cli.serve import add_serve_parser, run_serve
 from swarmatlas.config import LIMITS, Settings
+from tests.api.support import running_client
 
 
 def test_settings_read_the_environment(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
@@ -49,3 +51,70 @@ def test_limits_are_the_documented_ones() -> None:
     assert LIMITS.agents == (2, 200)
     assert LIMITS.k == (2, 100)
     assert LIMITS.samples == (1, 100_000)
+
+
+def test_weights_settings_come_from_the_environment(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    from swarmatlas.representations import learned, resnet
+
+    monkeypatch.setenv(resnet.WEIGHTS_ENV, str(tmp_path / "r.pth"))
+    monkeypatch.setenv(learned.WEIGHTS_ENV, "")  # empty = not set
+    s = Settings()
+    assert (s.resnet_weights, s.learned_weights) == (tmp_path / "r.pth", None)
+    assert s.weights_environ() == {resnet.WEIGHTS_ENV: str((tmp_path / "r.pth").resolve())}
+    both = Settings(resnet_weights=Path("a.pth"), learned_weights=Path("b.npz"))
+    assert both.weights_environ() == {
+        resnet.WEIGHTS_ENV: str(Path("a.pth").resolve()),
+        learned.WEIGHTS_ENV: str(Path("b.npz").resolve()),
+    }
+
+
+def test_create_app_exports_only_the_weights_that_are_set(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    from swarmatlas.api.app import create_app
+    from swarmatlas.representations import learned, resnet
+
+    monkeypatch.setenv(resnet.WEIGHTS_ENV, "")  # monkeypatch restores both afterwards
+    monkeypatch.setenv(learned.WEIGHTS_ENV, "")
+    unset = Settings(data_dir=tmp_path)
+    one = Settings(data_dir=tmp_path, learned_weights=tmp_path / "w.npz")
+    monkeypatch.setenv(resnet.WEIGHTS_ENV, "kept")
+    monkeypatch.setenv(learned.WEIGHTS_ENV, "kept too")
+    create_app(unset)
+    assert (os.environ[resnet.WEIGHTS_ENV], os.environ[learned.WEIGHTS_ENV]) == ("kept", "kept too")
+    create_app(one)
+    assert os.environ[learned.WEIGHTS_ENV] == str((tmp_path / "w.npz").resolve())
+    assert os.environ[resnet.WEIGHTS_ENV] == "kept"
+
+
+def test_a_server_with_resnet_weights_offers_resnet(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    from swarmatlas.representations import resnet
+
+    pytest.importorskip("torch")
+    monkeypatch.setenv(resnet.WEIGHTS_ENV, "")  # not set here; restored after the test
+    with running_client(tmp_path / "without") as client:
+        reps = {r["name"]: r for r in client.get("/api/options").json()["representations"]}
+        assert not reps["resnet"]["available"] and "weights" in reps["resnet"]["reason"]
+    weights = resnet.write_random_state_dict(tmp_path / "resnet18.pth", seed=0)
+    with running_client(tmp_path / "with", resnet_weights=weights) as client:
+        reps = {r["name"]: r for r in client.get("/api/options").json()["representations"]}
+        for name in ("resnet", "resnet-aware"):
+            assert reps[name]["available"], reps[name]
+            assert reps[name]["reason"] is None and reps[name]["dim"] == 512
+
+
+def test_serve_takes_resnet_weights_and_rejects_a_missing_file(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    parser = argparse.ArgumentParser(prog="swarmatlas")
+    add_serve_parser(parser.add_subparsers())
+    missing = tmp_path / "nope.pth"
+    args = parser.parse_args(["serve", "--resnet-weights", str(missing), "--data-dir", "d"])
+    assert args.resnet_weights == missing
+    assert args.func(args) == 2
+    out = capsys.readouterr().out
+    assert "resnet_weights" in out and str(missing) in out

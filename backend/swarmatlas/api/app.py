@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import os
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
@@ -68,6 +69,9 @@ def build_services(settings: Settings) -> Services:
 def create_app(settings: Settings | None = None) -> FastAPI:
     """The SwarmAtlas server: all routes under ``/api``, the frontend at ``/``."""
     settings = settings or get_settings()
+    # The representation modules and the spawned workers (which inherit the environment) read
+    # the weights files from these variables, so they are set before the lifespan builds the pool.
+    os.environ.update(settings.weights_environ())
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:

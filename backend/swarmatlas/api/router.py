@@ -7,6 +7,7 @@ from fastapi import APIRouter
 from swarmatlas.api import events
 from swarmatlas.api.routes import (
     discoveries,
+    experiments,
     gallery,
     health,
     options,
@@ -28,6 +29,7 @@ for module in (
     discoveries,
     sessions,
     session_data,
+    experiments,
     events,
 ):
     api_router.include_router(module.router)

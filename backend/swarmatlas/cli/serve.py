@@ -16,7 +16,8 @@ def add_serve_parser(subparsers: Any) -> argparse.ArgumentParser:
         "serve",
         help="run the web server (API under /api, the frontend at /)",
         description="Run the SwarmAtlas server. Every option can also be set as an environment "
-        "variable SWARMATLAS_HOST, SWARMATLAS_PORT, SWARMATLAS_DATA_DIR, SWARMATLAS_WORKERS.",
+        "variable SWARMATLAS_HOST, SWARMATLAS_PORT, SWARMATLAS_DATA_DIR, SWARMATLAS_WORKERS, "
+        "SWARMATLAS_RESNET_WEIGHTS.",
     )
     p.add_argument("--host", default=None, help="interface to bind (default 127.0.0.1)")
     p.add_argument("--port", type=int, default=None, help="TCP port (default 8000)")
@@ -31,6 +32,14 @@ def add_serve_parser(subparsers: Any) -> argparse.ArgumentParser:
         type=int,
         default=None,
         help="simulation worker processes (default 2; 0 = in-process)",
+    )
+    p.add_argument(
+        "--resnet-weights",
+        type=Path,
+        default=None,
+        metavar="PATH",
+        help="torchvision ResNet18 state-dict file for the resnet representations "
+        "(SWARMATLAS_RESNET_WEIGHTS)",
     )
     p.add_argument(
         "--log-level", default="info", choices=["critical", "error", "warning", "info", "debug"]
@@ -53,6 +62,7 @@ def run_serve(args: argparse.Namespace) -> int:
             "port": args.port,
             "data_dir": args.data_dir,
             "workers": args.workers,
+            "resnet_weights": args.resnet_weights,
         }.items()
         if v is not None
     }
@@ -61,6 +71,9 @@ def run_serve(args: argparse.Namespace) -> int:
     except ValidationError as exc:
         for err in exc.errors():
             print(f"swarmatlas serve: {'.'.join(map(str, err['loc']))}: {err['msg']}")
+        return 2
+    if settings.resnet_weights is not None and not settings.resnet_weights.is_file():
+        print(f"swarmatlas serve: resnet_weights: no file at {settings.resnet_weights}")
         return 2
     app = create_app(settings)
     uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level)

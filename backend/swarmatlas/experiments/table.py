@@ -4,7 +4,7 @@ Rows: (NS | Random) x (agnostic | aware); columns: representation family (hand-c
 learned, ResNet18) x clustering method. Each cell is the number of distinct labels saved from
 that cell's sessions, as mean and standard error over the seeds (SE = sample std / sqrt(n);
 0 with one seed). A session with no saved label yet is "unlabelled" and left out of its cell
-(``n`` says how many seeds a cell has).
+(``n`` says how many seeds a cell has; ``unlabelled_sessions`` lists the sessions left to label).
 """
 
 from __future__ import annotations
@@ -37,6 +37,7 @@ class Cell:
     counts: tuple[int, ...]
     sessions: tuple[int, ...]
     unlabelled: int
+    pending: tuple[int, ...] = ()  # the unlabelled sessions' ids
 
     @property
     def n(self) -> int:
@@ -64,33 +65,35 @@ class Cell:
             "mean": self.mean,
             "se": self.se,
             "unlabelled": self.unlabelled,
+            "unlabelled_sessions": list(self.pending),
         }
 
 
 def sweep_table(engine: Engine) -> dict[str, Any]:
     """The table as JSON: ``{"rows": [...], "columns": [...], "cells": {row: {col: cell}}}``."""
-    found: dict[tuple[str, bool, str, str], tuple[list[int], list[int], int]] = {}
+    found: dict[tuple[str, bool, str, str], tuple[list[int], list[int], list[int]]] = {}
     with Session(engine) as db:
         for row in records.list_session_rows(db):
             sweep = (row.params or {}).get("sweep")
             if row.mode != "automated" or not isinstance(sweep, dict) or row.id is None:
                 continue
             key = (sweep["source"], bool(sweep["aware"]), sweep["family"], sweep["method"])
-            counts, ids, unlabelled = found.setdefault(key, ([], [], 0))
+            counts, ids, pending = found.setdefault(key, ([], [], []))
             labels = repo.distinct_labels(db, session_id=row.id)
             if labels:
                 counts.append(len(labels))
                 ids.append(row.id)
             else:
-                found[key] = (counts, ids, unlabelled + 1)
+                pending.append(row.id)
     columns = [(f, m, f"{FAMILY_TITLES[f]} {m}") for f in FAMILIES for m in METHODS]
     rows = [(s, a, f"{ROW_TITLES[s]} {'aware' if a else 'agnostic'}") for s, a in ROWS]
     cells: dict[str, dict[str, Any]] = {}
     for source, aware, rtitle in rows:
         cells[rtitle] = {}
         for fam, method, ctitle in columns:
-            counts, ids, unlabelled = found.get((source, aware, fam, method), ([], [], 0))
-            cells[rtitle][ctitle] = Cell(tuple(counts), tuple(ids), unlabelled).to_json()
+            counts, ids, pending = found.get((source, aware, fam, method), ([], [], []))
+            cell = Cell(tuple(counts), tuple(ids), len(pending), tuple(pending))
+            cells[rtitle][ctitle] = cell.to_json()
     return {
         "rows": [{"source": s, "aware": a, "title": t} for s, a, t in rows],
         "columns": [{"family": f, "method": m, "title": t} for f, m, t in columns],

@@ -28,6 +28,8 @@ export type OptionsPublic = Schemas["OptionsPublic"];
 export type RepresentationOption = Schemas["RepresentationOption"];
 export type LimitsPublic = Schemas["LimitsPublic"];
 export type DiscoveryUpdate = Schemas["DiscoveryUpdate"];
+export type SweepTablePublic = Schemas["SweepTablePublic"];
+export type SweepCellPublic = Schemas["SweepCellPublic"];
 
 type Method = "get" | "post" | "patch" | "delete";
 type Json<R> = R extends { content: { "application/json": infer T } } ? T : void;
@@ -152,6 +154,10 @@ export class Api {
   }
   sessions() {
     return this.call("/api/sessions", "get");
+  }
+  /** The paper's Table I from the automated sweep's sessions (empty cells without a sweep). */
+  automatedTable() {
+    return this.call("/api/experiments/automated/table", "get");
   }
   session(id: number) {
     return this.call("/api/sessions/{session_id}", "get", { session_id: id });

@@ -506,6 +506,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/experiments/automated/table": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Automated Table
+         * @description Table I from the labels saved so far into the sweep's sessions (``swarmatlas experiment
+         *     automated --data-dir`` creates them): mean ± standard error of distinct behaviours.
+         */
+        get: operations["read_automated_table"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -1215,6 +1236,129 @@ export interface components {
              * @description [A(5), B(5), all(5)]
              */
             aware: number[];
+        };
+        /**
+         * SweepCellPublic
+         * @description Distinct-behaviour counts of one (row, column) over its seeds' sessions.
+         */
+        SweepCellPublic: {
+            /**
+             * Row
+             * @description the row's key
+             */
+            row: string;
+            /**
+             * Column
+             * @description the column's key
+             */
+            column: string;
+            /**
+             * Mean
+             * @description mean distinct labels over the labelled sessions
+             */
+            mean: number | null;
+            /**
+             * Se
+             * @description standard error (sample std / sqrt(labelled)); 0 for one
+             */
+            se: number | null;
+            /**
+             * N
+             * @description sessions (seeds) of the cell, labelled or not
+             */
+            n: number;
+            /**
+             * Labelled
+             * @description sessions with at least one saved label (mean/se use these)
+             */
+            labelled: number;
+            /**
+             * Unlabelled
+             * @description sessions with no saved label yet
+             */
+            unlabelled: number;
+            /**
+             * Counts
+             * @description distinct labels of each labelled session
+             */
+            counts: number[];
+            /**
+             * Session Ids
+             * @description every session of the cell, ascending
+             */
+            session_ids: number[];
+            /**
+             * Unlabelled Session Ids
+             * @description the sessions left to label
+             */
+            unlabelled_session_ids: number[];
+        };
+        /** SweepColumnPublic */
+        SweepColumnPublic: {
+            /**
+             * Key
+             * @description "<family>-<method>", e.g. "learned-spectral"
+             */
+            key: string;
+            /** Family */
+            family: string;
+            /**
+             * Family Title
+             * @description e.g. "Hand-Crafted Features"
+             */
+            family_title: string;
+            /** Method */
+            method: string;
+            /**
+             * Method Title
+             * @description e.g. "k-Medoids"
+             */
+            method_title: string;
+        };
+        /** SweepRowPublic */
+        SweepRowPublic: {
+            /**
+             * Key
+             * @description "<source>-<agnostic|aware>", e.g. "novelty-aware"
+             */
+            key: string;
+            /**
+             * Source
+             * @enum {string}
+             */
+            source: "novelty" | "random";
+            /** Aware */
+            aware: boolean;
+            /**
+             * Title
+             * @description the paper's row label, e.g. "Aware NS"
+             */
+            title: string;
+        };
+        /**
+         * SweepTablePublic
+         * @description The paper's Table I: rows (NS | Random) x (agnostic | aware), columns family x method.
+         */
+        SweepTablePublic: {
+            /**
+             * Taxonomy
+             * @description the taxonomy the sweep's labels are saved into
+             */
+            taxonomy: string;
+            /**
+             * Taxonomy Id
+             * @description its id; null before any sweep created it
+             */
+            taxonomy_id: number | null;
+            /** Rows */
+            rows: components["schemas"]["SweepRowPublic"][];
+            /** Columns */
+            columns: components["schemas"]["SweepColumnPublic"][];
+            /**
+             * Cells
+             * @description one per (row, column), row-major
+             */
+            cells: components["schemas"]["SweepCellPublic"][];
         };
         /** TaxonomyCreate */
         TaxonomyCreate: {
@@ -2307,6 +2451,26 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    read_automated_table: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SweepTablePublic"];
                 };
             };
         };

@@ -10,6 +10,10 @@ describe("filterLabels", () => {
     expect(filterLabels(LABELS, "cycl")).toEqual(["Cyclic Pursuit", "Nested Cycles"]);
     expect(filterLabels(LABELS, "ye")).toEqual(["Eye"]);
   });
+  it("puts the exact label before longer ones that start with it", () => {
+    expect(filterLabels(["Aggregation + Disp.", "Mill", "Aggregation"], "aggregation")).toEqual(["Aggregation", "Aggregation + Disp."]);
+    expect(labelOptions(["Milling + Disp.", "Milling"], " Milling ")[0]).toEqual({ label: "Milling", isNew: false });
+  });
   it("returns every label for an empty query, in order", () => {
     expect(filterLabels(LABELS, "  ")).toEqual(LABELS);
   });

@@ -6,15 +6,17 @@ export interface LabelOption {
   isNew: boolean;
 }
 
-/** Labels matching ``query``: prefix matches first, then word-start, then substring (case-insensitive). */
+/** Labels matching ``query``: the exact label first (so typing "Aggregation" + Enter never
+ * picks "Aggregation + Disp."), then prefix matches, word starts, substrings (case-insensitive). */
 export function filterLabels(labels: readonly string[], query: string): string[] {
-  const q = query.trim().toLowerCase();
+  const q = normaliseLabel(query).toLowerCase();
   if (!q) return [...labels];
   const rank = (label: string): number => {
     const l = label.toLowerCase();
-    if (l.startsWith(q)) return 0;
-    if (l.split(/[\s+\-/]+/).some((w) => w.startsWith(q))) return 1;
-    if (l.includes(q)) return 2;
+    if (l === q) return 0;
+    if (l.startsWith(q)) return 1;
+    if (l.split(/[\s+\-/]+/).some((w) => w.startsWith(q))) return 2;
+    if (l.includes(q)) return 3;
     return -1;
   };
   return labels

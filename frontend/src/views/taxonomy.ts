@@ -1,7 +1,7 @@
 // Taxonomy: every discovery grouped by label (GIF, genome, seed, source); relabel, delete, note;
 // rename / merge labels; JSON and CSV export; discovery counts per session, side by side.
 
-import type { DiscoveryPublic, SessionPublic, TaxonomyDetail } from "../api/client";
+import type { DiscoveryPublic, SessionPublic, SweepTablePublic, TaxonomyDetail } from "../api/client";
 import { formatDate, plural, sourceText } from "../lib/format";
 import { formatGenome, genomeParam } from "../lib/genome";
 import { routePath, screenTitle, type Route } from "../lib/router";
@@ -11,6 +11,7 @@ import { h, replace } from "../ui/dom";
 import { confirmDialog, promptText } from "../ui/dialogs";
 import { pickLabel } from "../ui/labelPicker";
 import { busy } from "../ui/notify";
+import { sweepTablePanel } from "../ui/sweepTable";
 import { gifImage } from "../ui/tile";
 
 const COMPARED = ["hil-ns", "swarm-chemistry", "hil-rand", "automated"] as const;
@@ -137,8 +138,13 @@ class TaxonomyScreen implements View {
       return;
     }
     try {
-      const [t, sessions] = await Promise.all([this.ctx.api.taxonomy(id), this.ctx.api.sessions()]);
-      this.render(t, sessions);
+      // Table I is a summary beside the taxonomy: if it cannot load, the screen still works.
+      const table = this.ctx.api.automatedTable().catch((e: unknown) => {
+        this.ctx.notify.error(e, "Loading Table I");
+        return null;
+      });
+      const [t, sessions, sweep] = await Promise.all([this.ctx.api.taxonomy(id), this.ctx.api.sessions(), table]);
+      this.render(t, sessions, sweep);
     } catch (e) {
       replace(this.content, h("p", { class: "error-text" }, "Could not load the taxonomy."));
       this.ctx.notify.error(e, "Loading the taxonomy");
@@ -156,7 +162,7 @@ class TaxonomyScreen implements View {
     await this.load();
   };
 
-  private render(t: TaxonomyDetail, sessions: SessionPublic[]): void {
+  private render(t: TaxonomyDetail, sessions: SessionPublic[], sweep: SweepTablePublic | null): void {
     const groups = groupByLabel(t.discoveries, t.labels);
     const empty = t.labels.filter((l) => !groups.some((g) => g.label === l));
     const used = groups.filter((g) => g.label !== UNLABELLED).length;
@@ -174,6 +180,7 @@ class TaxonomyScreen implements View {
     const nothing = h("p", { class: "muted panel" }, "Nothing saved yet. Save behaviours from a discovery session or the playground.");
     replace(this.content,
       h("section", { class: "panel" }, head, comparison(sessions, t.id)),
+      sweep ? sweepTablePanel(sweep) : null,
       toolbar,
       groups.length ? groups.map((g) => labelSection(this.ctx, t, g, this.run)) : nothing,
       unusedLabels(this.ctx, t, empty, this.run));
