@@ -48,7 +48,7 @@ def test_cells_average_distinct_labels_over_labelled_seeds(tmp_path: Path) -> No
         tax = sweep_taxonomy_id(db)
         assert sweep_taxonomy_id(db) == tax  # found again, not duplicated
         _session(db, tax, 0, ["Milling", "Milling", "Dispersal"])  # 2 distinct
-        _session(db, tax, 1, ["Milling", "Dispersal", "Aggregation", "Snake"])  # 4
+        _session(db, tax, 1, ["Milling", "Dispersal", "Aggregation", "Snake", "Random"])  # 4
         _session(db, tax, 2, [])  # not labelled yet
         records.create_session_row(db, mode="hil-ns", seed=0, taxonomy_id=tax, params={})
     table = sweep_table(engine)

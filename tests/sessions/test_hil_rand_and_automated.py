@@ -43,12 +43,15 @@ def test_automated_random_archive_gives_k_representatives(client: TestClient) ->
     assert len(tiles) == 6
     assert sum(t["score"] for t in tiles) == 150  # cluster sizes
     assert body["progress"]["simulations_done"] == 150
-    for i, label in enumerate(["Random", "Random", "Milling"]):
+    for i, label in enumerate(["Random", "Random", "Milling", "Spiral"]):
         client.post(
             "/api/taxonomies/1/discoveries",
             json={"session_id": sid, "generation": 0, "tile": i, "label": label},
         )
-    assert client.get(f"/api/sessions/{sid}").json()["discovery_count"] == 2
+    body = client.get(f"/api/sessions/{sid}").json()
+    # "Random" is saved like any label but is not a discovered behaviour
+    assert body["discovery_count"] == 2
+    assert body["labels"] == ["Milling", "Random", "Spiral"]
 
 
 def test_automated_novelty_archive(client: TestClient) -> None:

@@ -257,7 +257,9 @@ class SessionPublic(BaseModel):
     )
     pending: bool = Field(description="the shown generation is still being computed")
     can_back: bool
-    discovery_count: int = Field(description="distinct labels saved from this session")
+    discovery_count: int = Field(
+        description='distinct behaviours saved from this session: distinct labels except "Random"'
+    )
     labels: list[str]
     progress: ProgressPublic
     current: GenerationPublic | None

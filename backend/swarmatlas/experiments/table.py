@@ -80,8 +80,8 @@ def sweep_table(engine: Engine) -> dict[str, Any]:
             key = (sweep["source"], bool(sweep["aware"]), sweep["family"], sweep["method"])
             counts, ids, pending = found.setdefault(key, ([], [], []))
             labels = repo.distinct_labels(db, session_id=row.id)
-            if labels:
-                counts.append(len(labels))
+            if labels:  # labelled at all, even if only "Random"
+                counts.append(repo.discovery_count(labels))
                 ids.append(row.id)
             else:
                 pending.append(row.id)

@@ -210,5 +210,5 @@ class SessionManager:
             self._announce(disc.session_id, db)
 
     def _announce(self, session_id: int, db: Session) -> None:
-        count = len(repo.distinct_labels(db, session_id=session_id))
+        count = repo.discovery_count(repo.distinct_labels(db, session_id=session_id))
         self.ctx.hub.publish(session_id, {"type": "discoveries", "discovery_count": count})

@@ -244,8 +244,18 @@ def list_discoveries(
     return list(db.exec(query).all())
 
 
+#: The label for uninteresting behaviour. It is a label a person can save, but not a behaviour
+#: discovered: discovery counts leave it out, as the paper's distinct-behaviour counts do.
+UNINTERESTING_LABEL = "Random"
+
+
+def discovery_count(labels: list[str]) -> int:
+    """Distinct behaviours among a session's distinct labels: all but the "Random" label."""
+    return sum(1 for label in labels if label.strip().lower() != UNINTERESTING_LABEL.lower())
+
+
 def distinct_labels(db: Session, *, session_id: int) -> list[str]:
-    """The distinct non-empty labels saved from one session (its discovery count is the length)."""
+    """The distinct non-empty labels saved from one session, "Random" included (sorted)."""
     rows = db.exec(
         select(Discovery.label)
         .where(Discovery.session_id == session_id, Discovery.label != "")

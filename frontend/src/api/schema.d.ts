@@ -1160,7 +1160,7 @@ export interface components {
             can_back: boolean;
             /**
              * Discovery Count
-             * @description distinct labels saved from this session
+             * @description distinct behaviours saved from this session: distinct labels except "Random"
              */
             discovery_count: number;
             /** Labels */

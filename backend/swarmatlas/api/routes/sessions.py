@@ -92,7 +92,7 @@ def session_view(
         generation_number=runner.generation_number(),
         pending=with_current and tiles is None,
         can_back=runner.can_back(),
-        discovery_count=len(labels),
+        discovery_count=repo.discovery_count(labels),
         labels=labels,
         progress=ProgressPublic(**runner.progress()),
         current=current,
