@@ -4,10 +4,20 @@ from __future__ import annotations
 
 import argparse
 import sys
+from typing import Any
 
 
-class CliError(Exception):
-    """A user error: printed as one line on stderr, exit code 2."""
+def make_pool(workers: int, n_agents: int, steps: int) -> Any:
+    """A warmed pool of ``workers`` processes, or the in-process pool for 0 (``--workers``)."""
+    from swarmatlas.workers.pool import SerialPool, WorkerPool
+
+    if workers < 0:
+        raise ValueError(f"--workers must be >= 0 (0 = in-process), got {workers}")
+    if workers == 0:
+        return SerialPool(n_agents=n_agents, steps=steps)
+    pool = WorkerPool(workers, n_agents=n_agents, steps=steps)
+    pool.warm()
+    return pool
 
 
 def fail(message: str) -> int:

@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from swarmatlas.cli.common import fail
+from swarmatlas.cli.common import fail, make_pool
 
 
 def _names(text: str) -> tuple[str, ...]:
@@ -121,18 +121,6 @@ def config_from_args(args: argparse.Namespace) -> Any:
     return SweepConfig.quick(**overrides) if args.quick else SweepConfig(**overrides)
 
 
-def _pool(workers: int, n_agents: int, steps: int) -> Any:
-    from swarmatlas.workers.pool import SerialPool, WorkerPool
-
-    if workers < 0:
-        raise ValueError(f"--workers must be >= 0 (0 = in-process), got {workers}")
-    if workers == 0:
-        return SerialPool(n_agents=n_agents, steps=steps)
-    pool = WorkerPool(workers, n_agents=n_agents, steps=steps)
-    pool.warm()
-    return pool
-
-
 def run_automated(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
@@ -166,7 +154,7 @@ def run_automated(args: argparse.Namespace) -> int:
             bar.update(done - bar.n)
 
         renders_dir = None if args.data_dir is None else args.data_dir / "renders"
-        with _pool(args.workers, config.n_agents, config.steps) as pool, bar:
+        with make_pool(args.workers, config.n_agents, config.steps) as pool, bar:
             taxonomies, times = run_sweep(
                 args.out,
                 config,

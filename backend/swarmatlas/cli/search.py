@@ -13,21 +13,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from swarmatlas.cli.common import fail, make_pool
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 
 DEFAULT_REPRESENTATION = "handcrafted-aware"
-
-
-def _pool(workers: int, n_agents: int, steps: int) -> Any:
-    from swarmatlas.workers.pool import SerialPool, WorkerPool
-
-    if workers < 0:
-        raise ValueError(f"--workers must be >= 0 (0 = in-process), got {workers}")
-    if workers == 0:
-        return SerialPool(n_agents=n_agents, steps=steps)
-    pool = WorkerPool(workers, n_agents=n_agents, steps=steps)
-    pool.warm()
-    return pool
 
 
 def _progress(total: int, initial: int, desc: str, enabled: bool) -> Any:
@@ -42,11 +31,6 @@ def _progress(total: int, initial: int, desc: str, enabled: bool) -> Any:
         file=sys.stderr,
         dynamic_ncols=True,
     )
-
-
-def _fail(message: str) -> int:
-    print(f"swarmatlas: error: {message}", file=sys.stderr)
-    return 2
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -111,7 +95,7 @@ def run_novelty_command(args: argparse.Namespace) -> int:
             n_agents=args.agents,
             steps=args.steps,
         )
-        with _pool(args.workers, args.agents, args.steps) as pool:
+        with make_pool(args.workers, args.agents, args.steps) as pool:
             bar = _progress(config.generations, 0, "novelty search", not args.no_progress)
 
             def tick(search: Any) -> None:
@@ -130,7 +114,7 @@ def run_novelty_command(args: argparse.Namespace) -> int:
                     on_generation=tick,
                 )
     except ValueError as exc:
-        return _fail(str(exc))
+        return fail(str(exc))
     print(f"wrote {Path(args.out) / 'archive.jsonl'} and top3.jsonl", file=sys.stderr)
     return 0
 
@@ -141,7 +125,7 @@ def run_random_command(args: argparse.Namespace) -> int:
 
     try:
         get_representation(args.representation)
-        with _pool(args.workers, args.agents, args.steps) as pool:
+        with make_pool(args.workers, args.agents, args.steps) as pool:
             total = -(-args.samples // 100) if args.samples > 0 else 0
             bar = _progress(total, 0, "random archive", not args.no_progress)
 
@@ -163,7 +147,7 @@ def run_random_command(args: argparse.Namespace) -> int:
                     on_block=tick,
                 )
     except ValueError as exc:
-        return _fail(str(exc))
+        return fail(str(exc))
     print(f"wrote {Path(args.out) / 'archive.jsonl'}", file=sys.stderr)
     return 0
 
@@ -208,7 +192,7 @@ def run_cluster_command(args: argparse.Namespace) -> int:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
         rows = []
-        with _pool(args.workers, n_agents, steps) as pool:
+        with make_pool(args.workers, n_agents, steps) as pool:
             futures = []
             for m in members:
                 stem = f"cluster_{m.representative.cluster:02d}"
@@ -236,7 +220,7 @@ def run_cluster_command(args: argparse.Namespace) -> int:
         )
         write_index_html(out / "index.html", "SwarmAtlas taxonomy", subtitle, rows)
     except (ValueError, OSError) as exc:
-        return _fail(str(exc))
+        return fail(str(exc))
     print(f"wrote {len(rows)} representatives to {out / 'index.html'}", file=sys.stderr)
     return 0
 
