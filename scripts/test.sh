@@ -24,8 +24,9 @@ echo "==> mypy"
 mypy
 echo "==> frontend unit tests (vitest)"
 npm test --silent
-echo "==> kernels with the JIT off (NUMBA_DISABLE_JIT=1)"
-NUMBA_DISABLE_JIT=1 python -m pytest -q -p no:cacheprovider tests/sim/test_simulate.py \
-  -k "naive or by_hand or sensor or walls" "$@"
+echo "==> kernels with the JIT off (NUMBA_DISABLE_JIT=1), with their line coverage"
+NUMBA_DISABLE_JIT=1 coverage run --data-file=.coverage.nojit --source=swarmatlas.sim \
+  -m pytest -q -p no:cacheprovider tests/sim/test_simulate.py -k "naive or by_hand or sensor or walls"
+coverage report --data-file=.coverage.nojit --include="*/sim/kernels.py"
 echo "==> Python test suite"
 python -m pytest -q "$@"
