@@ -14,15 +14,8 @@ from typing import Any
 
 import httpx
 
-# The serve subcommand exactly as the CLI registers it (independent of the other commands).
-SERVE = (
-    "import argparse, sys\n"
-    "from swarmatlas.cli.serve import add_serve_parser\n"
-    "parser = argparse.ArgumentParser(prog='swarmatlas')\n"
-    "add_serve_parser(parser.add_subparsers())\n"
-    "args = parser.parse_args(sys.argv[1:])\n"
-    "sys.exit(args.func(args))\n"
-)
+# The real command line, ``swarmatlas serve``, run with this interpreter.
+SERVE = [sys.executable, "-m", "swarmatlas.cli", "serve"]
 
 
 def free_port() -> int:
@@ -51,15 +44,16 @@ class Server:
     def url(self) -> str:
         return f"http://127.0.0.1:{self.port}"
 
+    @property
+    def ws_url(self) -> str:
+        return f"ws://127.0.0.1:{self.port}"
+
     def start(self, timeout: float = 120.0) -> Server:
         self.data_dir.mkdir(parents=True, exist_ok=True)
         with open(self.log, "ab") as log:
             self.proc = subprocess.Popen(
                 [
-                    sys.executable,
-                    "-c",
-                    SERVE,
-                    "serve",
+                    *SERVE,
                     "--port",
                     str(self.port),
                     "--data-dir",
