@@ -89,9 +89,9 @@ def test_hil_rand_pages_through_the_150(page: Any) -> None:
     page.wait_for_function(f"() => document.querySelector('{GRID}')?.dataset.page === '1'")
     page.wait_for_function(GIFS_SHOWN, arg=[GRID, 8])
     page.get_by_role("button", name="Save swarm 8").click()
-    page.get_by_role("dialog").get_by_label("Label").fill("Random")
+    page.get_by_role("dialog").get_by_label("Label").fill("Dispersal")
     page.keyboard.press("Enter")
-    page.locator(f"{GRID} .tile").nth(7).locator(".badge").filter(has_text="Random").wait_for()
+    page.locator(f"{GRID} .tile").nth(7).locator(".badge").filter(has_text="Dispersal").wait_for()
     # The new taxonomy got the discovery, and its comparison shows this session's count.
     page.get_by_role("navigation", name="Screens").get_by_role("link", name="Taxonomy").click()
     chosen = page.locator("#taxonomy-select option:checked")
