@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterator
 from typing import Any
 
@@ -29,8 +30,11 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
 
 @pytest.fixture(scope="module")
 def browser() -> Iterator[Any]:
-    if chromium_path() is None:  # CI installs it (scripts/test.sh)
-        pytest.skip("Debian's chromium is not installed")
+    if chromium_path() is None:  # scripts/test.sh installs it; in CI a missing browser is a failure
+        missing = "Debian's chromium is not installed (apt-get install chromium)"
+        if os.environ.get("CI"):
+            pytest.fail(missing)
+        pytest.skip(missing)
     with sync_api.sync_playwright() as p:
         b = launch_chromium(p)
         yield b

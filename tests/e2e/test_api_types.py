@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import os
 import shutil
 import subprocess
 from pathlib import Path
@@ -34,8 +35,11 @@ def test_committed_openapi_schema_matches_the_backend() -> None:
 def test_generated_typescript_matches_the_committed_schema(tmp_path: Path) -> None:
     npx = shutil.which("npx")
     tool = ROOT / "node_modules" / ".bin" / "openapi-typescript"
-    if npx is None or not tool.exists():
-        pytest.skip("the frontend's npm packages are not installed (npm ci)")
+    if npx is None or not tool.exists():  # scripts/test.sh installs them; in CI that is a failure
+        missing = "the frontend's npm packages are not installed (npm ci)"
+        if os.environ.get("CI"):
+            pytest.fail(missing)
+        pytest.skip(missing)
     out = tmp_path / "schema.d.ts"
     subprocess.run(
         [str(tool), str(API_DIR / "openapi.json"), "-o", str(out)],
