@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+from collections.abc import Awaitable, Callable
 from typing import Any, Literal
 
 from fastapi import APIRouter, Response
@@ -127,24 +128,31 @@ async def read_session(session_id: int, services: ServicesDep, db: SessionDep) -
     return session_view(db, services, await services.sessions.get(session_id))
 
 
+async def _drive(
+    session_id: int,
+    services: ServicesDep,
+    db: SessionDep,
+    action: Callable[[BaseSession], Awaitable[Any]],
+) -> SessionPublic:
+    """Run one person's action on a session under its lock, then return the new state."""
+    runner = await services.sessions.get(session_id)
+    async with runner.lock:
+        await action(runner)
+    return session_view(db, services, runner)
+
+
 @router.post("/{session_id}/advance", response_model=SessionPublic)
 async def advance_session(
     session_id: int, body: AdvanceRequest, services: ServicesDep, db: SessionDep
 ) -> SessionPublic:
     """Swarm Chemistry: breed the next generation from 1 or 2 selected tiles."""
-    runner = await services.sessions.get(session_id)
-    async with runner.lock:
-        await runner.advance(body.selected)
-    return session_view(db, services, runner)
+    return await _drive(session_id, services, db, lambda r: r.advance(body.selected))
 
 
 @router.post("/{session_id}/back", response_model=SessionPublic)
 async def back_session(session_id: int, services: ServicesDep, db: SessionDep) -> SessionPublic:
     """Return to the previous generation (Swarm Chemistry: exactly; HIL-NS/HIL-Rand: view)."""
-    runner = await services.sessions.get(session_id)
-    async with runner.lock:
-        await runner.back()
-    return session_view(db, services, runner)
+    return await _drive(session_id, services, db, lambda r: r.back())
 
 
 @router.post("/{session_id}/goto", response_model=SessionPublic)
@@ -152,28 +160,19 @@ async def goto_session(
     session_id: int, body: GotoRequest, services: ServicesDep, db: SessionDep
 ) -> SessionPublic:
     """Swarm Chemistry: show any generation of the tree again, exactly (logged as "goto")."""
-    runner = await services.sessions.get(session_id)
-    async with runner.lock:
-        await runner.goto(body.generation)
-    return session_view(db, services, runner)
+    return await _drive(session_id, services, db, lambda r: r.goto(body.generation))
 
 
 @router.post("/{session_id}/skip", response_model=SessionPublic)
 async def skip_session(session_id: int, services: ServicesDep, db: SessionDep) -> SessionPublic:
     """Swarm Chemistry: 8 fresh random controllers."""
-    runner = await services.sessions.get(session_id)
-    async with runner.lock:
-        await runner.skip()
-    return session_view(db, services, runner)
+    return await _drive(session_id, services, db, lambda r: r.skip())
 
 
 @router.post("/{session_id}/next", response_model=SessionPublic)
 async def next_session(session_id: int, services: ServicesDep, db: SessionDep) -> SessionPublic:
     """HIL-NS / HIL-Rand: move on; ``pending`` is true until the generation is ready."""
-    runner = await services.sessions.get(session_id)
-    async with runner.lock:
-        await runner.next()
-    return session_view(db, services, runner)
+    return await _drive(session_id, services, db, lambda r: r.next())
 
 
 @router.post("/{session_id}/events", response_model=EventPublic, status_code=201)
