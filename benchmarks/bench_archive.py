@@ -11,7 +11,8 @@ from tests.api.support import running_client
 from swarmatlas.search.novelty import NoveltySearch
 from swarmatlas.sessions.base import tile_dicts
 from swarmatlas.sessions.hil_ns import novelty_config
-from swarmatlas.store import records, repo
+from swarmatlas.store import sessions as session_rows
+from swarmatlas.store import taxonomies
 from swarmatlas.store.db import init_db, make_engine
 
 params = {
@@ -31,8 +32,8 @@ with tempfile.TemporaryDirectory() as d:
     rng = np.random.default_rng(0)
     t0 = time.perf_counter()
     with Session(engine) as db:
-        tax = repo.ensure_default_taxonomy(db)
-        row = records.create_session_row(
+        tax = taxonomies.ensure_default_taxonomy(db)
+        row = session_rows.create_session_row(
             db, mode="hil-ns", seed=1, taxonomy_id=tax.id, params=params
         )
         search = NoveltySearch(novelty_config(params), 1)
@@ -41,7 +42,7 @@ with tempfile.TemporaryDirectory() as d:
             vectors = rng.random((100, 15))
             rep = search.tell(vectors)
             top = [int(i) for i in rep.top]
-            records.save_generation(
+            session_rows.save_generation(
                 db,
                 session_id=row.id,
                 index=g,
@@ -56,7 +57,7 @@ with tempfile.TemporaryDirectory() as d:
                     ),
                 },
             )
-        records.save_session_state(db, session_id=row.id, state={"shown": 49}, status="ready")
+        session_rows.save_session_state(db, session_id=row.id, state={"shown": 49}, status="ready")
         sid = row.id
     engine.dispose()
     print(f"setup {time.perf_counter() - t0:.1f} s")

@@ -13,7 +13,7 @@ from pathlib import Path
 from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, MAX_AGENTS, MAX_STEPS
+from swarmatlas.genome import MAX_AGENTS, MAX_STEPS
 
 
 @dataclass(frozen=True)
@@ -67,8 +67,6 @@ PAPER_LABELS: tuple[str, ...] = (
     "Random",
 )
 
-DEFAULT_SESSION_AGENTS = DEFAULT_AGENTS
-DEFAULT_SESSION_STEPS = DEFAULT_STEPS
 
 
 class Settings(BaseSettings):
@@ -87,6 +85,13 @@ class Settings(BaseSettings):
     render_frame_every: int = Field(default=10, ge=1, le=1000, description="ticks per GIF frame")
     hil_ns_lookahead: int = Field(
         default=2, ge=0, le=5, description="HIL-NS generations computed ahead of the person"
+    )
+    background_searches: int = Field(
+        default=2,
+        ge=1,
+        le=64,
+        description="background searches (HIL-NS running ahead, Automated archives) computing "
+        "at once; the others wait their turn (a generation a person waits for never waits)",
     )
     static_dir: Path | None = Field(
         default=None, description="built frontend; default the package's static/ folder"

@@ -13,6 +13,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from swarmatlas.defaults import PAPER
+from swarmatlas.errors import InvalidInputError
+
 GENOME_LENGTH = 9
 N_VELOCITY_GENES = 8
 ETA_INDEX = 8
@@ -38,13 +41,13 @@ ETA_DOMAIN: np.ndarray = np.array([12 / 24, 8 / 24, 6 / 24, 3 / 24, 1 / 24], dty
 VELOCITY_STEP_BOUND = 4
 ETA_STEP_BOUND = 2
 
-DEFAULT_AGENTS = 24
-DEFAULT_STEPS = 1200
+DEFAULT_AGENTS = PAPER.n_agents
+DEFAULT_STEPS = PAPER.steps
 MAX_AGENTS = 200
 MAX_STEPS = 20000
 
 
-class GenomeError(ValueError):
+class GenomeError(InvalidInputError):
     """A genome that is not a valid 9-gene heterogeneous genome; the message says why."""
 
 

@@ -35,7 +35,7 @@ def test_missing_render_file_is_rendered_again(client: TestClient) -> None:
         "/api/simulations", json={"genome": GOOD_GENOME, "seed": 2, "steps": 40}
     ).json()
     first = client.get(body["gif_url"]).content
-    renders = client.app.state.services.renders  # type: ignore[attr-defined]
+    renders = client.app.state.swarmatlas.services.renders  # type: ignore[attr-defined]
     path = renders.path(body["key"], "gif")
     wait_for(path.is_file)
     path.unlink()

@@ -116,15 +116,15 @@ def test_automated_archive_labels_an_old_session_clustered_before_labels_were_ke
         before = client.get(f"/api/sessions/{sid}/archive").json()
     from sqlmodel import Session
 
-    from swarmatlas.store import records
+    from swarmatlas.store import sessions as session_rows
     from swarmatlas.store.db import make_engine
 
     engine = make_engine(f"sqlite:///{(tmp_path / 'data' / 'swarmatlas.db').resolve()}")
     with Session(engine) as db:  # what an older server wrote: no labels, no novelty
-        rec = records.get_generation(db, session_id=sid, index=0)
+        rec = session_rows.get_generation(db, session_id=sid, index=0)
         assert rec is not None
         payload = {k: v for k, v in rec.payload.items() if k != "labels"}
-        records.save_generation(db, session_id=sid, index=0, payload=payload)
+        session_rows.save_generation(db, session_id=sid, index=0, payload=payload)
     engine.dispose()
     with running_client(tmp_path / "data") as client:
         after = client.get(f"/api/sessions/{sid}/archive").json()
@@ -195,8 +195,8 @@ def test_goto_jumps_to_any_node_exactly_and_is_logged(client: TestClient) -> Non
 def test_goto_refuses_a_node_that_does_not_exist(client: TestClient) -> None:
     sid = _branched(client)
     r = client.post(f"/api/sessions/{sid}/goto", json={"generation": 4})
-    assert r.status_code == 422
-    assert r.json()["detail"] == "generation must be a node id of this session's tree, 0..3, got 4"
+    assert r.status_code == 404
+    assert r.json()["detail"] == "generation 4 is not a node of this session's tree (0..3)"
     r = client.post(f"/api/sessions/{sid}/goto", json={"generation": -1})
     assert r.status_code == 422 and r.json()["detail"].startswith("generation:")
     r = client.post(f"/api/sessions/{sid}/goto", json={})
@@ -291,12 +291,14 @@ def test_an_unavailable_representation_is_flagged_with_its_reason(
         assert "need PyTorch" in reps["resnet"]["reason"]
         assert reps["resnet-aware"]["type_aware"] is True
         r = client.post("/api/sessions", json={"mode": "hil-ns", "representation": "test-broken"})
-        assert r.status_code == 422
+        assert r.status_code == 409  # registered, but this server cannot run it
         assert r.json()["detail"] == (
             "representation 'test-broken' cannot run on this server: test-broken needs the moon"
         )
         r = client.post("/api/sessions", json={"mode": "automated", "representation": "resnet"})
-        assert r.status_code == 422 and "need PyTorch" in r.json()["detail"]
+        assert r.status_code == 409 and "need PyTorch" in r.json()["detail"]
+        r = client.post("/api/sessions", json={"mode": "hil-ns", "representation": "nope"})
+        assert r.status_code == 422 and "representation must be one of" in r.json()["detail"]
         assert client.get("/api/sessions").json() == []  # nothing was created
     finally:
         unregister("test-broken")

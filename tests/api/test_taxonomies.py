@@ -40,9 +40,9 @@ def test_rename_and_merge_labels_update_discoveries(client: TestClient) -> None:
     assert r.json()["labels"] == ["xy", "z"]
     assert client.get(f"/api/discoveries/{d2['id']}").json()["label"] == "xy"
     r = client.patch(f"/api/taxonomies/{tid}/labels/nope", json={"name": "q"})
-    assert r.status_code == 422 and "nope" in r.json()["detail"]
+    assert r.status_code == 404 and "nope" in r.json()["detail"]
     r = client.delete(f"/api/taxonomies/{tid}/labels/xy")
-    assert r.status_code == 422 and "merge" in r.json()["detail"]
+    assert r.status_code == 409 and "merge" in r.json()["detail"]
     assert client.delete(f"/api/taxonomies/{tid}/labels/z").json()["labels"] == ["xy"]
     assert client.post(f"/api/taxonomies/{tid}/labels", json={"label": "w"}).json()["labels"] == [
         "xy",

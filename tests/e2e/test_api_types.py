@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 import os
 import shutil
 import subprocess
@@ -32,6 +33,14 @@ def test_committed_openapi_schema_matches_the_backend() -> None:
     )
 
 
+def _generator_flags() -> list[str]:
+    """The flags ``npm run gen:api`` gives openapi-typescript (package.json says them once)."""
+    script = json.loads((ROOT / "package.json").read_text(encoding="utf-8"))["scripts"]["gen:api"]
+    call = next(part for part in script.split("&&") if "openapi-typescript" in part).split()
+    out = call.index("-o")
+    return call[out + 2 :]
+
+
 def test_generated_typescript_matches_the_committed_schema(tmp_path: Path) -> None:
     npx = shutil.which("npx")
     tool = ROOT / "node_modules" / ".bin" / "openapi-typescript"
@@ -42,7 +51,7 @@ def test_generated_typescript_matches_the_committed_schema(tmp_path: Path) -> No
         pytest.skip(missing)
     out = tmp_path / "schema.d.ts"
     subprocess.run(
-        [str(tool), str(API_DIR / "openapi.json"), "-o", str(out)],
+        [str(tool), str(API_DIR / "openapi.json"), "-o", str(out), *_generator_flags()],
         cwd=ROOT,
         check=True,
         capture_output=True,

@@ -18,7 +18,7 @@ from swarmatlas.cli.experiment import add_experiment_parser
 from swarmatlas.experiments.sessions import open_store
 from swarmatlas.experiments.table import sweep_table
 from swarmatlas.search.runs import read_archive
-from swarmatlas.store import records
+from swarmatlas.store import sessions as session_rows
 from tests.api.support import running_client
 
 REPS = "handcrafted,learned-aware"
@@ -81,7 +81,7 @@ def test_rerunning_skips_finished_work_and_keeps_the_sessions(sweep: tuple[Path,
     assert json.loads((out / "sessions.json").read_text())["sessions"] == sessions
     assert json.loads((out / "times.json").read_text())["rendered"] == 0
     with Session(open_store(data)) as db:
-        assert len(records.list_session_rows(db)) == 12
+        assert len(session_rows.list_session_rows(db)) == 12
     assert _run([*ARGS[:-1], "--seeds", "1", "--out", str(out), "--no-progress"]) == 2
 
 

@@ -9,7 +9,8 @@ from sqlmodel import Session
 
 from swarmatlas.experiments.sessions import open_store, sweep_taxonomy_id
 from swarmatlas.experiments.table import format_table, sweep_table
-from swarmatlas.store import records, repo
+from swarmatlas.store import sessions as session_rows
+from swarmatlas.store import taxonomies
 
 GENOME = [0.1] * 8 + [0.5]
 
@@ -25,11 +26,11 @@ def _session(db: Session, tax: int, seed: int, labels: list[str]) -> None:
             "seed": seed,
         }
     }
-    row = records.create_session_row(
+    row = session_rows.create_session_row(
         db, mode="automated", seed=seed, taxonomy_id=tax, params=params
     )
     for label in labels:
-        repo.create_discovery(
+        taxonomies.create_discovery(
             db,
             taxonomy_id=tax,
             genome=GENOME,
@@ -50,7 +51,7 @@ def test_cells_average_distinct_labels_over_labelled_seeds(tmp_path: Path) -> No
         _session(db, tax, 0, ["Milling", "Milling", "Dispersal"])  # 2 distinct
         _session(db, tax, 1, ["Milling", "Dispersal", "Aggregation", "Snake", "Random"])  # 4
         _session(db, tax, 2, [])  # not labelled yet
-        records.create_session_row(db, mode="hil-ns", seed=0, taxonomy_id=tax, params={})
+        session_rows.create_session_row(db, mode="hil-ns", seed=0, taxonomy_id=tax, params={})
     table = sweep_table(engine)
     cell = table["cells"]["Random agnostic"]["Hand-crafted kmedoids"]
     assert cell["counts"] == [2, 4] and cell["n"] == 2 and cell["unlabelled"] == 1

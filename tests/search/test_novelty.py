@@ -110,7 +110,7 @@ def test_from_archive_refuses_foreign_or_partial_archives(evaluate) -> None:
         NoveltySearch.from_archive(SMALL, 10, part.archive)
     cut = part.archive.copy()
     cut.truncate(30)
-    with pytest.raises(SearchError, match="not a whole number of generations"):
+    with pytest.raises(SearchError, match="generation 1 is incomplete"):
         NoveltySearch.from_archive(SMALL, 9, cut)
     assert NoveltySearch.from_archive(SMALL, 9, cut, drop_incomplete=True).generation == 1
 

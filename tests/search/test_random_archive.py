@@ -51,7 +51,7 @@ def test_random_search_fills_blocks_and_resumes_exactly(evaluate, tmp_path) -> N
     part = RandomSearch(2, 250)
     part.tell(evaluate(*part.ask()))
     part.archive.truncate(60)  # a crash inside the first block
-    with pytest.raises(SearchError, match="ends inside a block"):
+    with pytest.raises(SearchError, match="generation 0 is incomplete"):
         RandomSearch.from_archive(2, 250, part.archive)
     resumed = RandomSearch.from_archive(2, 250, part.archive, drop_incomplete=True)
     assert len(resumed.archive) == 0
@@ -60,7 +60,7 @@ def test_random_search_fills_blocks_and_resumes_exactly(evaluate, tmp_path) -> N
     full.save(tmp_path / "a.jsonl")
     resumed.archive.save(tmp_path / "b.jsonl")
     assert (tmp_path / "a.jsonl").read_bytes() == (tmp_path / "b.jsonl").read_bytes()
-    with pytest.raises(SearchError, match="seed 3"):
+    with pytest.raises(SearchError, match="belongs to another run"):
         RandomSearch.from_archive(3, 250, full)
 
 

@@ -1,4 +1,4 @@
-"""The archive helpers behind the behaviour map, and the pools behind Compute."""
+"""The archive helpers behind the behaviour map, and Compute on top of a pool."""
 
 from __future__ import annotations
 
@@ -9,12 +9,9 @@ from typing import Any
 import numpy as np
 import pytest
 
-from swarmatlas.genome import GenomeError, random_genomes
-from swarmatlas.representations import RepresentationError
 from swarmatlas.sessions.archive import ArchiveBuffer, payload_entries, sample_indices
 from swarmatlas.sessions.compute import Compute
-from swarmatlas.sessions.poolglue import ThreadPool, make_pool
-from swarmatlas.workers import WorkerPool, tasks
+from swarmatlas.workers import WorkerError
 
 
 def test_sample_indices_returns_everything_when_it_fits() -> None:
@@ -63,59 +60,33 @@ def test_archive_buffer_tracks_shown_entries_and_clusters() -> None:
         buf.view(None, clusters=[0, 1])
 
 
-# --- pools -------------------------------------------------------------------------------------
+# --- compute ----------------------------------------------------------------------------------
 
 
-def test_make_pool_uses_the_worker_pool_itself() -> None:
-    pool = make_pool(1)
-    try:
-        assert type(pool) is WorkerPool
-    finally:
-        pool.close()
-    assert isinstance(make_pool(0), ThreadPool)
-
-
-def test_thread_pool_gives_the_workers_numbers_at_the_callers_sizes(tmp_path: Any) -> None:
-    pool = ThreadPool()
-    try:
-        genomes = random_genomes(np.random.default_rng(3), 4)
-        seeds = np.arange(4, dtype=np.int64)
-        got = pool.submit_evaluate(genomes, seeds, "handcrafted", n_agents=10, steps=40).result()
-        assert np.array_equal(got, tasks.evaluate(genomes, seeds, "handcrafted", 10, 40))
-        out = pool.submit_render(
-            genomes[0], 1, n_agents=10, steps=40, png_path=str(tmp_path / "a.png"), size=32
-        ).result()
-        assert out["png_bytes"] > 0 and (tmp_path / "a.png").is_file()
-        with pytest.raises(RepresentationError, match="registered"):
-            pool.submit_evaluate(genomes, seeds, "nope")
-        with pytest.raises(GenomeError):
-            pool.submit_evaluate(genomes[:, :8], seeds, "handcrafted")
-    finally:
-        pool.close()
-
-
-class _Flaky:
-    """A pool without ``restart`` (like WorkerPool) whose first evaluation fails."""
+class _Dying:
+    """A pool whose evaluation fails as a pool does when its workers keep dying."""
 
     def __init__(self) -> None:
         self.calls = 0
 
-    def submit_evaluate(self, genomes: Any, seeds: Any, **kw: Any) -> Future[Any]:
+    def submit_evaluate(self, genomes: Any, seeds: Any, *args: Any, **kw: Any) -> Future[Any]:
         self.calls += 1
         fut: Future[Any] = Future()
-        if self.calls == 1:
-            fut.set_exception(RuntimeError("a worker died"))
-        else:
-            fut.set_result(np.ones((len(genomes), 5)))
+        fut.set_exception(WorkerError("workers died 4 times while running one job; giving up"))
         return fut
 
 
-def test_compute_retries_on_a_pool_that_heals_itself() -> None:
-    pool = _Flaky()
-    compute = Compute(pool)
-    out = asyncio.run(
-        compute.evaluate(
-            np.full((2, 9), 0.5), np.arange(2), n_agents=4, steps=5, representation="handcrafted"
+def test_compute_leaves_retrying_to_the_pool() -> None:
+    pool = _Dying()
+    compute = Compute(pool)  # type: ignore[arg-type]
+    with pytest.raises(WorkerError, match="giving up"):
+        asyncio.run(
+            compute.evaluate(
+                np.full((2, 9), 0.5),
+                np.arange(2),
+                n_agents=4,
+                steps=5,
+                representation="handcrafted",
+            )
         )
-    )
-    assert out.shape == (2, 5) and pool.calls == 2 and compute.retries == 1
+    assert pool.calls == 1  # one layer of retries, in the pool; none here

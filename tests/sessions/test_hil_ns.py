@@ -64,6 +64,8 @@ def test_next_past_the_last_generation_is_409(client: TestClient) -> None:
 def test_saving_a_tile_counts_distinct_labels_and_logs_decisions(client: TestClient) -> None:
     sid = client.post("/api/sessions", json=SMALL).json()["id"]
     wait_for(session_ready(client, sid))
+    shown = client.post(f"/api/sessions/{sid}/events", json={"kind": "shown", "generation": 0})
+    assert shown.status_code == 201 and shown.json()["tile"] is None  # the whole generation
     for tile, label in ((0, "Milling"), (1, "Milling"), (2, "Dispersal")):
         r = client.post(
             "/api/taxonomies/1/discoveries",
@@ -79,7 +81,7 @@ def test_saving_a_tile_counts_distinct_labels_and_logs_decisions(client: TestCli
     client.delete(f"/api/discoveries/{d['id']}")
     events = client.get(f"/api/sessions/{sid}/events/export").json()["events"]
     kinds = [e["kind"] for e in events]
-    assert kinds[:3] == ["shown"] * 3
+    assert kinds[:1] == ["shown"] and kinds.count("shown") == 1  # reads logged nothing
     assert kinds.count("saved") == 3 and "relabelled" in kinds and "unsaved" in kinds
     saved = [e for e in events if e["kind"] == "saved"]
     assert all(e["since_shown_s"] is not None and e["since_shown_s"] >= 0 for e in saved)
@@ -87,7 +89,7 @@ def test_saving_a_tile_counts_distinct_labels_and_logs_decisions(client: TestCli
         "/api/taxonomies/1/discoveries",
         json={"session_id": sid, "generation": 0, "tile": 3, "label": "x"},
     )
-    assert r.status_code == 422 and "tile" in r.json()["detail"]
+    assert r.status_code == 404 and "tile 3" in r.json()["detail"]
     r = client.post(
         "/api/taxonomies/1/discoveries",
         json={"session_id": sid, "generation": 40, "tile": 0, "label": "x"},

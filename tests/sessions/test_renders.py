@@ -8,6 +8,19 @@ from pathlib import Path
 import pytest
 
 from swarmatlas.sessions.renders import RenderJob, RenderStore, render_key
+from swarmatlas.store.renders import RenderSpecFields
+from swarmatlas.workers.scheduler import Priority
+
+
+class SpecLog:
+    """A ``save_specs`` that remembers what it was asked to save."""
+
+    def __init__(self) -> None:
+        self.saved: list[list[RenderSpecFields]] = []
+
+    def __call__(self, specs: list[RenderSpecFields]) -> int:
+        self.saved.append(specs)
+        return len(specs)
 
 
 class CountingRenderer:
@@ -15,7 +28,9 @@ class CountingRenderer:
         self.calls = 0
         self.fail = fail
 
-    async def render(self, job: RenderJob, gif_path: Path, png_path: Path) -> None:
+    async def render(
+        self, job: RenderJob, gif_path: Path, png_path: Path, *, priority: Priority
+    ) -> None:
         self.calls += 1
         await asyncio.sleep(0.01)
         if self.fail:
@@ -40,7 +55,7 @@ def test_key_depends_on_every_input() -> None:
 
 def test_concurrent_requests_share_one_render(tmp_path: Path) -> None:
     renderer = CountingRenderer()
-    store = RenderStore(tmp_path, renderer, {"size": 64})
+    store = RenderStore(tmp_path, renderer, {"size": 64}, save_specs=SpecLog())
     job = store.job(GENOME, 1, 24, 100)
 
     async def go() -> list[str]:
@@ -57,7 +72,7 @@ def test_concurrent_requests_share_one_render(tmp_path: Path) -> None:
 
 def test_a_failed_render_leaves_no_file_and_can_be_retried(tmp_path: Path) -> None:
     renderer = CountingRenderer(fail=True)
-    store = RenderStore(tmp_path, renderer, {"size": 64})
+    store = RenderStore(tmp_path, renderer, {"size": 64}, save_specs=SpecLog())
     job = store.job(GENOME, 1, 24, 100)
     with pytest.raises(RuntimeError, match="renderer broke"):
         asyncio.run(store.ensure(job))
@@ -69,8 +84,25 @@ def test_a_failed_render_leaves_no_file_and_can_be_retried(tmp_path: Path) -> No
 
 @pytest.mark.parametrize("key", ["../etc/passwd", "a" * 31, "A" * 32, "g" * 32, ""])
 def test_paths_never_leave_the_render_folder(tmp_path: Path, key: str) -> None:
-    store = RenderStore(tmp_path, CountingRenderer(), {})
+    store = RenderStore(tmp_path, CountingRenderer(), {}, save_specs=SpecLog())
     with pytest.raises(ValueError, match="hex"):
         store.path(key, "gif")
     with pytest.raises(ValueError):
         store.path("a" * 32, "exe")
+
+
+def test_register_saves_each_new_spec_once_and_links_use_the_prefix(tmp_path: Path) -> None:
+    log = SpecLog()
+    store = RenderStore(tmp_path, None, {"size": 64}, save_specs=log, url_prefix="/x/renders/")
+    a, b = store.job(GENOME, 1, 24, 100), store.job(GENOME, 2, 24, 100)
+    store.register([a, b, a])
+    store.register([b])
+    assert [[s["key"] for s in batch] for batch in log.saved] == [[a.key, b.key]]
+    assert log.saved[0][0] == {
+        "key": a.key, "genome": GENOME, "seed": 1, "n_agents": 24, "steps": 100,
+        "settings": {"size": 64},
+    }
+    links = store.links(a.key)
+    assert links.gif_url == f"/x/renders/{a.key}.gif" and links.png_url.endswith(".png")
+    assert RenderJob.from_spec(type("Row", (), log.saved[0][0])()) == a  # the row remakes it
+    assert not tmp_path.joinpath("nothing").exists()

@@ -34,9 +34,8 @@ def test_serial_pool_matches_tasks_and_resolves_futures() -> None:
     assert fut.done() and np.array_equal(fut.result(), ref)
     short = tasks.evaluate(GENOMES, SEEDS, "handcrafted", 8, 40)
     assert np.array_equal(pool.evaluate(GENOMES, SEEDS, "handcrafted", n_agents=8, steps=40), short)
-    bad = pool.submit_evaluate(GENOMES, SEEDS, "nope")
     with pytest.raises(RepresentationError, match="unknown representation 'nope'"):
-        bad.result()
+        pool.submit_evaluate(GENOMES, SEEDS, "nope")
 
 
 def test_bad_batches_fail_fast_with_the_field_named() -> None:

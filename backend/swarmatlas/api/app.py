@@ -1,4 +1,4 @@
-"""The application factory: ``create_app(settings)``; engine and pool are built in the lifespan.
+"""The application factory: ``create_app(settings)``; services are built in the lifespan.
 
 Nothing is created at import time, so tests build as many apps as they like, each with its own
 data folder, database and pool.
@@ -14,22 +14,18 @@ from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
 from fastapi.routing import APIRoute
-from sqlmodel import Session
 
 from swarmatlas import __version__
-from swarmatlas.api.deps import Services
+from swarmatlas.api.deps import AppState
 from swarmatlas.api.errors import install_error_handlers
 from swarmatlas.api.frontend import mount_frontend
-from swarmatlas.api.router import api_router
+from swarmatlas.api.openapi import install_openapi
+from swarmatlas.api.router import API_PREFIX, api_router
+from swarmatlas.api.routes.gallery import gallery_jobs
 from swarmatlas.config import Settings, get_settings
-from swarmatlas.sessions.base import SessionContext
-from swarmatlas.sessions.compute import Compute
-from swarmatlas.sessions.hub import EventHub
+from swarmatlas.sessions.discoveries import Discoveries
 from swarmatlas.sessions.manager import SessionManager
-from swarmatlas.sessions.poolglue import make_pool
-from swarmatlas.sessions.renders import RenderStore
-from swarmatlas.store import repo
-from swarmatlas.store.db import init_db, make_engine
+from swarmatlas.sessions.services import build_services
 
 log = logging.getLogger(__name__)
 
@@ -39,31 +35,13 @@ def _operation_id(route: APIRoute) -> str:
     return route.name
 
 
-def build_services(settings: Settings) -> Services:
-    """Engine, pool, render store, hub and session manager for one app."""
-    settings.data_dir.mkdir(parents=True, exist_ok=True)
-    engine = make_engine(settings.db_url)
-    init_db(engine)
-    with Session(engine) as db:
-        repo.ensure_default_taxonomy(db)
-    compute = Compute(make_pool(settings.workers))
-    renders = RenderStore(
-        settings.renders_dir,
-        compute,
-        {"size": settings.render_size, "frame_every": settings.render_frame_every},
-    )
-    hub = EventHub()
-    ctx = SessionContext(
-        settings=settings, engine=engine, compute=compute, renders=renders, hub=hub
-    )
-    return Services(
-        settings=settings,
-        engine=engine,
-        compute=compute,
-        renders=renders,
-        hub=hub,
-        sessions=SessionManager(ctx),
-    )
+def build_state(settings: Settings) -> AppState:
+    """Services, session manager and decisions for one app; the gallery's renders registered."""
+    services = build_services(settings, render_url_prefix=f"{API_PREFIX}/renders")
+    services.renders.register(gallery_jobs(services.renders))
+    sessions = SessionManager(services)
+    discoveries = Discoveries(services, sessions)
+    return AppState(services=services, sessions=sessions, discoveries=discoveries)
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -75,20 +53,19 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        services = build_services(settings)
-        app.state.services = services
+        state = build_state(settings)
+        app.state.swarmatlas = state
         # spawn + numba cache load off the critical path; early jobs simply queue behind it
-        warming = asyncio.create_task(services.compute.warm())
+        warming = asyncio.create_task(state.services.compute.warm())
         if settings.resume_sessions:
-            n = await services.sessions.resume_all()
+            n = await state.sessions.resume_all()
             log.info("resumed %d sessions", n)
         try:
             yield
         finally:
             warming.cancel()
-            await services.sessions.close()
-            services.compute.close()
-            services.engine.dispose()
+            await state.sessions.close()
+            state.services.close()
 
     app = FastAPI(
         title="SwarmAtlas",
@@ -98,6 +75,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         generate_unique_id_function=_operation_id,
     )
     install_error_handlers(app)
+    install_openapi(app)
     app.include_router(api_router)
     mount_frontend(app, settings.frontend_dir)
     return app

@@ -1,45 +1,63 @@
-"""FastAPI dependencies as ``Annotated`` aliases (``SessionDep``, ``ServicesDep``)."""
+"""FastAPI dependencies as ``Annotated`` aliases, and the id types of paths.
+
+``DbDep`` is a database session (in SwarmAtlas "session" means a discovery session: those come
+from ``SessionsDep``, the session manager). Ids are SQLite integers: a path id outside
+``[1, 2**63 - 1]`` is refused with a 422 before it reaches the database.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Annotated
+from typing import Annotated
 
-from fastapi import Depends, Request
-from sqlalchemy.engine import Engine
+from fastapi import Depends, Path, Request
 from sqlmodel import Session
 
-from swarmatlas.config import Settings
+from swarmatlas.sessions.discoveries import Discoveries
+from swarmatlas.sessions.manager import SessionManager
+from swarmatlas.sessions.services import Services
 
-if TYPE_CHECKING:
-    from swarmatlas.sessions.compute import Compute
-    from swarmatlas.sessions.hub import EventHub
-    from swarmatlas.sessions.manager import SessionManager
-    from swarmatlas.sessions.renders import RenderStore
+#: The largest id SQLite stores (a signed 64-bit integer).
+MAX_ID = 2**63 - 1
 
 
 @dataclass
-class Services:
-    """Everything the lifespan builds: settings, database engine, pool, renders, sessions."""
+class AppState:
+    """What the app's lifespan builds: the services, the session manager, the decisions."""
 
-    settings: Settings
-    engine: Engine
-    compute: Compute
-    renders: RenderStore
-    hub: EventHub
+    services: Services
     sessions: SessionManager
+    discoveries: Discoveries
 
 
-def get_services(request: Request) -> Services:
-    services: Services = request.app.state.services
-    return services
+def _state(request: Request) -> AppState:
+    state: AppState = request.app.state.swarmatlas
+    return state
 
 
 def get_db(request: Request) -> Iterator[Session]:
-    with Session(request.app.state.services.engine) as db:
+    with _state(request).services.db() as db:
         yield db
 
 
+def get_services(request: Request) -> Services:
+    return _state(request).services
+
+
+def get_sessions(request: Request) -> SessionManager:
+    return _state(request).sessions
+
+
+def get_discoveries(request: Request) -> Discoveries:
+    return _state(request).discoveries
+
+
+DbDep = Annotated[Session, Depends(get_db)]
 ServicesDep = Annotated[Services, Depends(get_services)]
-SessionDep = Annotated[Session, Depends(get_db)]
+SessionsDep = Annotated[SessionManager, Depends(get_sessions)]
+DiscoveriesDep = Annotated[Discoveries, Depends(get_discoveries)]
+
+SessionId = Annotated[int, Path(ge=1, le=MAX_ID, description="a session id")]
+TaxonomyId = Annotated[int, Path(ge=1, le=MAX_ID, description="a taxonomy id")]
+DiscoveryId = Annotated[int, Path(ge=1, le=MAX_ID, description="a discovery id")]

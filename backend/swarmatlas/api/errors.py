@@ -1,4 +1,14 @@
-"""Error handlers: every 4xx body is ``{"detail": "<a sentence naming the field>", ...}``."""
+"""Errors at the HTTP boundary: every kind of error mapped to one status, every body one shape.
+
+- :class:`~swarmatlas.errors.InvalidInputError` (and a request the schema refuses) -> 422,
+- :class:`~swarmatlas.errors.NotFoundError` -> 404,
+- :class:`~swarmatlas.errors.ConflictError` -> 409,
+- a method a path does not have -> 405 with an ``Allow`` header listing every method it has.
+
+Every error body is ``{"detail": "<a sentence naming the field and what is allowed>"}``; a 422
+adds ``field`` when one field is to blame and, for schema errors, ``errors`` (each ``loc`` and
+``msg``). :func:`responses` documents exactly these on each route.
+"""
 
 from __future__ import annotations
 
@@ -7,17 +17,59 @@ from typing import Any
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from pydantic import BaseModel, Field
+from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 
-from swarmatlas.genome import GenomeError
-from swarmatlas.sessions.errors import SessionError
-from swarmatlas.store.repo import NotFoundError, StoreError
+from swarmatlas.errors import ConflictError, InvalidInputError, NotFoundError
+from swarmatlas.sessions.vocabulary import MODES
+
+
+class ErrorPublic(BaseModel):
+    """Every 4xx body."""
+
+    detail: str = Field(description="what was wrong and what is allowed")
+
+
+class ErrorItem(BaseModel):
+    loc: list[str]
+    msg: str
+
+
+class ValidationErrorPublic(ErrorPublic):
+    """A 422 body: ``field`` names the field to blame; ``errors`` lists the schema's findings."""
+
+    field: str | None = None
+    errors: list[ErrorItem] | None = None
+
+
+_DESCRIPTIONS = {
+    404: "an id or a name in the request does not exist",
+    409: "the request is not possible in the current state (see detail)",
+    422: "a value is not allowed (detail names the field and what is allowed)",
+}
+
+
+def responses(*codes: int, **described: str) -> dict[int | str, dict[str, Any]]:
+    """The ``responses=`` of a route that can answer with these error statuses.
+
+    Keyword arguments ``e404="..."`` override a status's description.
+    """
+    out: dict[int | str, dict[str, Any]] = {}
+    for code in codes:
+        model = ValidationErrorPublic if code == 422 else ErrorPublic
+        text = described.get(f"e{code}", _DESCRIPTIONS[code])
+        out[code] = {"model": model, "description": text}
+    return out
+
 
 _SKIP_LOC = {"body", "query", "path"}
-_MODES = {"hil-ns", "swarm-chemistry", "hil-rand", "automated"}
+_UNION_TAGS = {*MODES, "tile", "run"}
 
 
 def _field(loc: tuple[Any, ...] | list[Any]) -> str:
-    parts = [str(p) for p in loc if str(p) not in _SKIP_LOC and str(p) not in _MODES]
+    parts = [str(p) for p in loc if str(p) not in _SKIP_LOC and str(p) not in _UNION_TAGS]
+    parts = [p for p in parts if not p.startswith(("function-", "tagged-union"))]
     if not parts:
         return "body"
     out = parts[0]
@@ -35,11 +87,13 @@ def _sentence(err: dict[str, Any]) -> str:
         return f"{field} is required"
     if kind == "extra_forbidden":
         return f"{field} is not a known field of this request"
+    if kind == "json_invalid":
+        return "the body is not valid JSON"
     if kind == "union_tag_invalid":
         tag = (err.get("ctx") or {}).get("tag")
-        return f"mode must be one of {', '.join(sorted(_MODES))}, got {tag!r}"
+        return f"mode must be one of {', '.join(sorted(MODES))}, got {tag!r}"
     if kind == "union_tag_not_found":
-        return f"mode is required, one of {', '.join(sorted(_MODES))}"
+        return f"mode is required, one of {', '.join(sorted(MODES))}"
     text = f"{field}: {msg[0].lower() + msg[1:] if msg else msg}"
     if "input" in err and kind not in {"value_error"} and not isinstance(err["input"], dict):
         got = err["input"]
@@ -48,38 +102,65 @@ def _sentence(err: dict[str, Any]) -> str:
     return text
 
 
-def _json_safe(errors: list[Any]) -> list[dict[str, Any]]:
-    out = []
-    for e in errors:
-        out.append({"loc": [str(x) for x in e.get("loc", ())], "msg": str(e.get("msg", ""))})
-    return out
-
-
 async def _validation(_: Request, exc: Exception) -> JSONResponse:
     assert isinstance(exc, RequestValidationError)
     errors = list(exc.errors())
     tag_errors = [e for e in errors if e.get("type", "").startswith("union_tag")]
     chosen = tag_errors or errors
     detail = "; ".join(dict.fromkeys(_sentence(e) for e in chosen)) or "invalid request"
-    return JSONResponse(status_code=422, content={"detail": detail, "errors": _json_safe(errors)})
+    items = [
+        {"loc": [str(x) for x in e.get("loc", ())], "msg": str(e.get("msg", ""))} for e in errors
+    ]
+    field = _field(chosen[0].get("loc", ())) if len(chosen) == 1 else None
+    return JSONResponse(
+        status_code=422, content={"detail": detail, "field": field, "errors": items}
+    )
+
+
+async def _invalid(_: Request, exc: Exception) -> JSONResponse:
+    assert isinstance(exc, InvalidInputError)
+    return JSONResponse(status_code=422, content={"detail": str(exc), "field": exc.field})
 
 
 async def _not_found(_: Request, exc: Exception) -> JSONResponse:
-    return JSONResponse(status_code=404, content={"detail": str(exc).strip("'\"")})
+    return JSONResponse(status_code=404, content={"detail": str(exc)})
 
 
-async def _unprocessable(_: Request, exc: Exception) -> JSONResponse:
-    return JSONResponse(status_code=422, content={"detail": str(exc)})
+async def _conflict(_: Request, exc: Exception) -> JSONResponse:
+    return JSONResponse(status_code=409, content={"detail": str(exc)})
 
 
-async def _session(_: Request, exc: Exception) -> JSONResponse:
-    assert isinstance(exc, SessionError)
-    return JSONResponse(status_code=exc.status_code, content={"detail": str(exc)})
+def allowed_methods(app: FastAPI, scope: dict[str, Any]) -> set[str]:
+    """Every method some route serves at this request's path (API paths: API routes only)."""
+    path = scope.get("path", "")
+    methods: set[str] = set()
+    for route in app.router.routes:
+        route_path = getattr(route, "path", "")
+        if path.startswith("/api") and not str(route_path).startswith("/api"):
+            continue  # the frontend's catch-all serves pages, not API paths
+        match, _ = route.matches({**scope, "method": "GET", "type": "http"})
+        if match is not Match.NONE:
+            methods.update(getattr(route, "methods", None) or ())
+    return methods
+
+
+async def _http(request: Request, exc: Exception) -> JSONResponse:
+    assert isinstance(exc, StarletteHTTPException)
+    if exc.status_code == 405:
+        allowed = allowed_methods(request.app, dict(request.scope))
+        if not allowed:
+            return JSONResponse(status_code=404, content={"detail": f"no route {request.url.path}"})
+        allow = ", ".join(sorted(allowed))
+        detail = f"{request.method} is not a method of {request.url.path}; it has {allow}"
+        return JSONResponse(status_code=405, content={"detail": detail}, headers={"Allow": allow})
+    detail = exc.detail if isinstance(exc.detail, str) else str(exc.detail)
+    status = 422 if exc.status_code == 400 else exc.status_code  # e.g. a body that is not JSON
+    return JSONResponse(status_code=status, content={"detail": detail}, headers=exc.headers)
 
 
 def install_error_handlers(app: FastAPI) -> None:
     app.add_exception_handler(RequestValidationError, _validation)
+    app.add_exception_handler(InvalidInputError, _invalid)
     app.add_exception_handler(NotFoundError, _not_found)
-    app.add_exception_handler(StoreError, _unprocessable)
-    app.add_exception_handler(GenomeError, _unprocessable)
-    app.add_exception_handler(SessionError, _session)
+    app.add_exception_handler(ConflictError, _conflict)
+    app.add_exception_handler(StarletteHTTPException, _http)

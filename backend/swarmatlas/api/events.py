@@ -1,7 +1,8 @@
-"""The WebSocket ``/api/sessions/{id}/events``: generation-ready, render-ready, progress pushes.
+"""The WebSocket ``/api/sessions/{id}/events``: the session's events, pushed as they happen.
 
-On connect the client gets a ``hello`` with the session's progress, then every event the
-session publishes. Messages are JSON objects with a ``type`` field.
+On connect the client gets a ``hello`` (where the session is), then every event the session
+publishes: the models of :mod:`swarmatlas.sessions.vocabulary` (``SessionEvent`` in the
+OpenAPI schema), as JSON objects with a ``type`` field. Connecting starts nothing.
 """
 
 from __future__ import annotations
@@ -11,32 +12,36 @@ from typing import Any
 
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
-from swarmatlas.store.repo import NotFoundError
+from swarmatlas.api.deps import MAX_ID, AppState
+from swarmatlas.errors import NotFoundError
+from swarmatlas.sessions.vocabulary import HelloEvent
 
 router = APIRouter(tags=["sessions"])
 
 
 @router.websocket("/sessions/{session_id}/events")
 async def session_events(websocket: WebSocket, session_id: int) -> None:
-    services = websocket.app.state.services
+    state: AppState = websocket.app.state.swarmatlas
     try:
-        runner = await services.sessions.get(session_id)
-    except NotFoundError as exc:
-        await websocket.close(code=4404, reason=str(exc))
+        if not 1 <= session_id <= MAX_ID:
+            raise NotFoundError(session_id)
+        runner = await state.sessions.get(session_id)
+    except NotFoundError:
+        await websocket.close(code=4404, reason=f"session {session_id} does not exist")
         return
     await websocket.accept()
-    queue = services.hub.subscribe(session_id)
+    hub = state.services.hub
+    queue = hub.subscribe(session_id)
     receiver: asyncio.Task[str] | None = None
     getter: asyncio.Task[dict[str, Any]] | None = None
     try:
-        await websocket.send_json(
-            {
-                "type": "hello",
-                "session_id": session_id,
-                "generation": runner.shown_index(),
-                "progress": runner.progress(),
-            }
+        hello = HelloEvent(
+            session_id=session_id,
+            generation=runner.shown_index(),
+            status=runner.status,
+            progress=runner.progress(),
         )
+        await websocket.send_json(hello.model_dump(mode="json"))
         receiver = asyncio.create_task(websocket.receive_text())
         while True:
             getter = asyncio.create_task(queue.get())
@@ -51,7 +56,7 @@ async def session_events(websocket: WebSocket, session_id: int) -> None:
     except (WebSocketDisconnect, RuntimeError):
         pass
     finally:
-        services.hub.unsubscribe(session_id, queue)
+        hub.unsubscribe(session_id, queue)
         for task in (receiver, getter):
             if task is not None:
                 task.cancel()

@@ -18,7 +18,8 @@ from swarmatlas.api.routes import (
     taxonomies,
 )
 
-api_router = APIRouter(prefix="/api")
+API_PREFIX = "/api"
+api_router = APIRouter(prefix=API_PREFIX)
 for module in (
     health,
     options,

@@ -1,38 +1,112 @@
 """Request and response schemas at the API boundary (numpy never crosses it).
 
-Naming: ``XBase`` shared fields, ``XCreate`` a request body, ``XUpdate`` a partial change,
-``XPublic`` a response. Bounds come from :data:`swarmatlas.config.LIMITS`.
+Naming: ``XCreate`` a request body, ``XUpdate`` a partial change, ``XPublic`` a response. The
+session layer's own models (tile, generation, progress, session state, tree node, events) live
+in :mod:`swarmatlas.sessions.vocabulary` and are returned as they are. Bounds come from
+:data:`swarmatlas.config.LIMITS` and defaults from :data:`swarmatlas.defaults.PAPER`; every
+constraint a request must meet is in its schema, so a schema-valid request is accepted unless
+something it names does not exist (404) or the state forbids it (409).
 """
 
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Discriminator,
+    Field,
+    PlainSerializer,
+    Tag,
+)
 
+from swarmatlas.clustering import METHODS
 from swarmatlas.config import LIMITS
-from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, GENE_NAMES, validate_genome
+from swarmatlas.defaults import PAPER
+from swarmatlas.genome import GENE_NAMES, validate_genome
+from swarmatlas.representations import representation_names
+from swarmatlas.sessions.options import SOURCES
+from swarmatlas.sessions.vocabulary import Mode, RenderLinks
+from swarmatlas.store.exchange import EXPORT_FORMAT, EXPORT_VERSION
+
+#: The largest integer SQLite stores.
+MAX_INT = 2**63 - 1
+#: "Contains a character that is not ASCII whitespace" (the store strips ASCII whitespace).
+NOT_BLANK = r"[^ \t\n\r\f\v]"
 
 
-def _check_genome(value: list[float]) -> list[float]:
-    return [float(x) for x in validate_genome(value)]
+def _check_genome(value: Any) -> list[float]:
+    """Our own checks first, so a bad genome's message names the gene and what is allowed."""
+    if isinstance(value, list | tuple) and all(
+        isinstance(x, int | float) and not isinstance(x, bool) for x in value
+    ):
+        return [float(x) for x in validate_genome(list(value))]
+    return value  # type: ignore[no-any-return]  # (the schema's own errors say what is wrong)
 
 
-Genome = Annotated[
-    list[float],
-    Field(
-        description=f"9 numbers [{', '.join(GENE_NAMES)}]: velocities in [-1, 1], eta in (0, 1)",
-        examples=[[-0.7, 0.3, 1.0, 1.0, -0.7, 0.3, 1.0, 1.0, 0.5]],
-    ),
-    AfterValidator(_check_genome),
-]
+def _valid_text(value: str) -> str:
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError:
+        raise ValueError("must be valid Unicode text (no lone surrogates)") from None
+    return value
+
+
+Velocity = Annotated[float, Field(ge=-1.0, le=1.0)]
+Eta = Annotated[float, Field(gt=0.0, lt=1.0)]
+if TYPE_CHECKING:  # what the validators give the code; the schemas below are what they check
+    Genome: TypeAlias = list[float]
+    Representation: TypeAlias = str
+    Clustering: TypeAlias = str
+    Source: TypeAlias = str
+else:
+    Genome = Annotated[
+        tuple[Velocity, Velocity, Velocity, Velocity, Velocity, Velocity, Velocity, Velocity, Eta],
+        Field(
+            description=f"9 numbers [{', '.join(GENE_NAMES)}]: velocities in [-1, 1], "
+            "eta in (0, 1)",
+            examples=[[-0.7, 0.3, 1.0, 1.0, -0.7, 0.3, 1.0, 1.0, 0.5]],
+        ),
+        BeforeValidator(_check_genome),
+        AfterValidator(list),
+        PlainSerializer(list, return_type=list[float]),
+    ]
+    # checked against the registry when a session is made (a representation may be registered
+    # after this module is imported); the schema lists the names registered when it is built
+    Representation = Annotated[
+        str,
+        Field(
+            description="a registered representation (GET /api/options)",
+            json_schema_extra=lambda schema: schema.update(enum=list(representation_names())),
+        ),
+    ]
+    Clustering = Literal[tuple(METHODS)]
+    Source = Literal[tuple(SOURCES)]
 Seed = Annotated[int, Field(ge=LIMITS.seed[0], le=LIMITS.seed[1], description="random seed")]
 Agents = Annotated[int, Field(ge=LIMITS.agents[0], le=LIMITS.agents[1], description="swarm size")]
 Steps = Annotated[int, Field(ge=LIMITS.steps[0], le=LIMITS.steps[1], description="ticks per run")]
-Label = Annotated[str, Field(max_length=LIMITS.label_length)]
-Note = Annotated[str, Field(max_length=LIMITS.note_length)]
-Name = Annotated[str, Field(min_length=1, max_length=LIMITS.name_length)]
+Index = Annotated[int, Field(ge=0, le=MAX_INT)]
+RowId = Annotated[int, Field(ge=1, le=MAX_INT)]
+Label = Annotated[
+    str,
+    Field(min_length=1, max_length=LIMITS.label_length, pattern=NOT_BLANK),
+    AfterValidator(_valid_text),
+]
+OptionalLabel = Annotated[
+    str,
+    Field(max_length=LIMITS.label_length, description='"" for none'),
+    AfterValidator(_valid_text),
+]
+Note = Annotated[str, Field(max_length=LIMITS.note_length), AfterValidator(_valid_text)]
+Name = Annotated[
+    str,
+    Field(min_length=1, max_length=LIMITS.name_length, pattern=NOT_BLANK),
+    AfterValidator(_valid_text),
+]
 
 
 class Strict(BaseModel):
@@ -45,14 +119,9 @@ class HealthPublic(BaseModel):
     status: Literal["ok"]
     version: str
     workers: int
-    worker_restarts: int = Field(description="times a dead worker pool was replaced")
+    worker_restarts: int = Field(description="times a dead worker was replaced")
     sessions_running: int
-
-
-class RenderLinks(BaseModel):
-    key: str
-    gif_url: str
-    png_url: str
+    background_queued: int = Field(description="chunks of background searches waiting")
 
 
 # --- taxonomies and discoveries --------------------------------------------------------------
@@ -60,7 +129,7 @@ class RenderLinks(BaseModel):
 
 class TaxonomyCreate(Strict):
     name: Name
-    labels: list[Label] | None = Field(
+    labels: Annotated[list[Label], Field(max_length=LIMITS.labels_per_taxonomy)] | None = Field(
         default=None, description="ordered labels; default the paper's 23 behaviours + Random"
     )
 
@@ -74,34 +143,53 @@ class TaxonomyPublic(BaseModel):
 
 
 class LabelCreate(Strict):
-    label: Annotated[str, Field(min_length=1, max_length=LIMITS.label_length)]
+    label: Label
 
 
 class LabelRename(Strict):
-    name: Annotated[str, Field(min_length=1, max_length=LIMITS.label_length)]
+    name: Label
 
 
 class LabelMerge(Strict):
-    sources: Annotated[list[str], Field(min_length=1)]
-    into: Annotated[str, Field(min_length=1, max_length=LIMITS.label_length)]
+    sources: Annotated[list[Label], Field(min_length=1, max_length=LIMITS.labels_per_taxonomy)]
+    into: Label
 
 
-class DiscoveryCreate(Strict):
-    """Either a genome and seed, or a session tile (session_id + generation + tile) to copy."""
+class TileDiscoveryCreate(Strict):
+    """Save a session's tile: its genome, seed and run size are copied from the session."""
 
-    genome: Genome | None = None
-    seed: Seed | None = None
-    n_agents: Agents | None = None
-    steps: Steps | None = None
-    label: Label = ""
+    session_id: RowId
+    generation: Index
+    tile: Index
+    label: OptionalLabel = ""
     note: Note = ""
-    session_id: int | None = None
-    generation: Annotated[int, Field(ge=0)] | None = None
-    tile: Annotated[int, Field(ge=0)] | None = None
+
+
+class RunDiscoveryCreate(Strict):
+    """Save a run given by its genome and seed (the playground, the gallery)."""
+
+    genome: Genome
+    seed: Seed
+    n_agents: Agents = PAPER.n_agents
+    steps: Steps = PAPER.steps
+    label: OptionalLabel = ""
+    note: Note = ""
+    generation: Index | None = None
+    tile: Index | None = None
+
+
+def _discovery_kind(value: Any) -> str:
+    return "tile" if isinstance(value, dict) and "session_id" in value else "run"
+
+
+DiscoveryCreate = Annotated[
+    Annotated[TileDiscoveryCreate, Tag("tile")] | Annotated[RunDiscoveryCreate, Tag("run")],
+    Discriminator(_discovery_kind),
+]
 
 
 class DiscoveryUpdate(Strict):
-    label: Label | None = None
+    label: OptionalLabel | None = None
     note: Note | None = None
 
 
@@ -115,7 +203,7 @@ class DiscoveryPublic(RenderLinks):
     label: str
     note: str
     session_id: int | None
-    mode: str | None
+    mode: Mode | None
     generation: int | None
     tile: int | None
     created_at: datetime
@@ -125,15 +213,37 @@ class TaxonomyDetail(TaxonomyPublic):
     discoveries: list[DiscoveryPublic]
 
 
-class TaxonomyImport(BaseModel):
-    """A JSON taxonomy export (``GET /api/taxonomies/{id}/export?format=json``)."""
+class TaxonomyImportLabels(Strict):
+    id: int | None = None
+    name: Name
+    labels: Annotated[list[Label], Field(max_length=LIMITS.labels_per_taxonomy)]
+
+
+class DiscoveryImport(BaseModel):
+    """One discovery of an export (its id, counts and times may be there; they are not read)."""
 
     model_config = ConfigDict(extra="allow")
 
-    format: str
-    version: int
-    taxonomy: dict[str, Any]
-    discoveries: list[dict[str, Any]]
+    label: OptionalLabel = ""
+    note: Note = ""
+    genome: Genome
+    seed: Seed
+    n_agents: Agents
+    steps: Steps
+    mode: Mode | None = None
+    session_id: Index | None = None
+    generation: Index | None = None
+    tile: Index | None = None
+    created_at: datetime | None = None
+
+
+class TaxonomyImport(Strict):
+    """A JSON taxonomy export (``GET /api/taxonomies/{id}/export?format=json``)."""
+
+    format: Literal[EXPORT_FORMAT]  # type: ignore[valid-type]
+    version: Literal[EXPORT_VERSION]  # type: ignore[valid-type]
+    taxonomy: TaxonomyImportLabels
+    discoveries: list[DiscoveryImport]
     name: Name | None = Field(default=None, description="name for the new taxonomy")
 
 
@@ -143,8 +253,8 @@ class TaxonomyImport(BaseModel):
 class SimulationCreate(Strict):
     genome: Genome
     seed: Seed = 0
-    n_agents: Agents = DEFAULT_AGENTS
-    steps: Steps = DEFAULT_STEPS
+    n_agents: Agents = PAPER.n_agents
+    steps: Steps = PAPER.steps
 
 
 class SimulationPublic(RenderLinks):
@@ -170,118 +280,70 @@ class GalleryItem(RenderLinks):
 # --- sessions --------------------------------------------------------------------------------
 
 
+def _range(name: str) -> Any:
+    lo, hi = getattr(LIMITS, name)
+    return Field(ge=lo, le=hi)
+
+
 class SessionBase(Strict):
     seed: Seed = 0
-    taxonomy_id: int | None = Field(default=None, description="default: the first taxonomy")
-    n_agents: Agents = DEFAULT_AGENTS
-    steps: Steps = DEFAULT_STEPS
+    taxonomy_id: RowId | None = Field(default=None, description="default: the first taxonomy")
+    n_agents: Agents = PAPER.n_agents
+    steps: Steps = PAPER.steps
 
 
 class HilNsCreate(SessionBase):
-    mode: Literal["hil-ns"]
-    representation: str = "handcrafted-aware"
-    population: Annotated[int, Field(ge=LIMITS.population[0], le=LIMITS.population[1])] = 100
-    generations: Annotated[int, Field(ge=LIMITS.generations[0], le=LIMITS.generations[1])] = 50
-    novelty_k: Annotated[int, Field(ge=LIMITS.novelty_k[0], le=LIMITS.novelty_k[1])] | None = None
-    top: Annotated[int, Field(ge=LIMITS.top[0], le=LIMITS.top[1])] = 3
+    mode: Literal[Mode.HIL_NS]
+    representation: Representation = PAPER.representation
+    population: Annotated[int, _range("population")] = PAPER.population
+    generations: Annotated[int, _range("generations")] = PAPER.generations
+    novelty_k: Annotated[int, _range("novelty_k")] | None = None
+    top: Annotated[int, _range("top")] = PAPER.top
 
 
 class ChemistryCreate(SessionBase):
-    mode: Literal["swarm-chemistry"]
+    mode: Literal[Mode.SWARM_CHEMISTRY]
 
 
 class HilRandCreate(SessionBase):
-    mode: Literal["hil-rand"]
-    samples: Annotated[int, Field(ge=LIMITS.samples[0], le=LIMITS.samples[1])] = 150
-    page_size: Annotated[int, Field(ge=LIMITS.page_size[0], le=LIMITS.page_size[1])] = 8
+    mode: Literal[Mode.HIL_RAND]
+    samples: Annotated[int, _range("samples")] = PAPER.hil_rand_samples
+    page_size: Annotated[int, _range("page_size")] = PAPER.page_size
 
 
 class AutomatedCreate(SessionBase):
-    mode: Literal["automated"]
-    source: Literal["novelty", "random"] = "novelty"
-    representation: str = "handcrafted-aware"
-    clustering: str = "kmedoids"
-    k: Annotated[int, Field(ge=LIMITS.k[0], le=LIMITS.k[1])] = 20
-    samples: Annotated[int, Field(ge=LIMITS.samples[0], le=LIMITS.samples[1])] = 5000
-    population: Annotated[int, Field(ge=LIMITS.population[0], le=LIMITS.population[1])] = 100
-    novelty_k: Annotated[int, Field(ge=LIMITS.novelty_k[0], le=LIMITS.novelty_k[1])] | None = None
+    mode: Literal[Mode.AUTOMATED]
+    source: Source = "novelty"
+    representation: Representation = PAPER.representation
+    clustering: Clustering = "kmedoids"
+    k: Annotated[int, _range("k")] = Field(
+        default=PAPER.clusters, description="clusters; at most samples"
+    )
+    samples: Annotated[int, _range("samples")] = PAPER.random_samples
+    population: Annotated[int, _range("population")] = PAPER.population
+    novelty_k: Annotated[int, _range("novelty_k")] | None = None
 
 
 SessionCreate = Annotated[
     HilNsCreate | ChemistryCreate | HilRandCreate | AutomatedCreate, Field(discriminator="mode")
 ]
-
-
-class TilePublic(RenderLinks):
-    tile: int
-    genome: list[float]
-    seed: int
-    n_agents: int
-    steps: int
-    score: float | None = Field(default=None, description="novelty (HIL-NS) or cluster size")
-
-
-class GenerationPublic(BaseModel):
-    index: int
-    tiles: list[TilePublic]
-
-
-class ProgressPublic(BaseModel):
-    generations_done: int
-    generations_total: int | None
-    simulations_done: int
-    phase: str
-
-
-class SessionPublic(BaseModel):
-    id: int
-    mode: str
-    seed: int
-    taxonomy_id: int
-    params: dict[str, Any]
-    status: str
-    error: str | None
-    created_at: datetime
-    updated_at: datetime
-    generation: int = Field(
-        description="index of the generation (or page) shown to the person; Swarm Chemistry: "
-        "the id of the shown node of the tree (node ids count creations: see depth)"
-    )
-    depth: int | None = Field(
-        description="Swarm Chemistry: depth of the shown node (0 = the first generation); "
-        "null in the other modes"
-    )
-    generation_number: int = Field(
-        description="1-based number of the shown generation (or page) as a person counts it; "
-        "Swarm Chemistry: depth + 1"
-    )
-    pending: bool = Field(description="the shown generation is still being computed")
-    can_back: bool
-    discovery_count: int = Field(
-        description='distinct behaviours saved from this session: distinct labels except "Random"'
-    )
-    labels: list[str]
-    progress: ProgressPublic
-    current: GenerationPublic | None
+CREATE_MODELS: dict[Mode, type[SessionBase]] = {
+    Mode.HIL_NS: HilNsCreate,
+    Mode.SWARM_CHEMISTRY: ChemistryCreate,
+    Mode.HIL_RAND: HilRandCreate,
+    Mode.AUTOMATED: AutomatedCreate,
+}
 
 
 class AdvanceRequest(Strict):
-    selected: list[int] = Field(description="1 or 2 tile indices of the shown generation")
+    selected: Annotated[
+        list[Annotated[int, Field(ge=0, le=PAPER.chemistry_tiles - 1)]],
+        Field(min_length=1, max_length=2, json_schema_extra={"uniqueItems": True}),
+    ] = Field(description="1 or 2 distinct tile indices of the shown generation")
 
 
 class GotoRequest(Strict):
-    generation: Annotated[int, Field(ge=0, description="node id of the tree (see /tree)")]
-
-
-class TreeNodePublic(BaseModel):
-    """One generation of a Swarm Chemistry tree."""
-
-    id: int = Field(description="node id (= the session state's generation when shown)")
-    parent_id: int | None
-    origin: Literal["initial", "advance", "skip"]
-    selected: list[int] = Field(description="the parent's tiles it was bred from (advance)")
-    depth: int = Field(description="0 for the first generation, parent's + 1")
-    generation_number: int = Field(description="depth + 1, as a person counts generations")
+    generation: Index = Field(description="node id of the tree (see /tree)")
 
 
 class ArchiveEntryPublic(BaseModel):
@@ -298,7 +360,7 @@ class ArchivePublic(BaseModel):
     """The behaviour map's data: every evaluated genome of a HIL-NS or automated session."""
 
     session_id: int
-    mode: str
+    mode: Mode
     representation: str
     dim: int | None = Field(description="length of every vector; null while the archive is empty")
     total: int = Field(description="entries in the whole archive")
@@ -335,20 +397,28 @@ class LimitsPublic(BaseModel):
 
 
 class OptionsPublic(BaseModel):
-    """What the start forms offer: engine names registered on this server and the limits."""
+    """What the start forms offer: engine names registered on this server, the limits and each
+    mode's defaults (the paper's)."""
 
-    modes: list[str]
+    modes: list[Mode]
     representations: list[RepresentationOption]
     default_representation: str
     clustering_methods: list[str]
     sources: list[str] = Field(description="archives an automated session can cluster")
     limits: LimitsPublic
+    defaults: dict[str, dict[str, Any]] = Field(
+        description='mode -> the default value of each of its options; "simulation" -> the '
+        "playground's run size"
+    )
 
 
 class EventCreate(Strict):
+    """A decision made in the browser: ``shown`` (a generation appeared on screen: tile null,
+    or one tile), ``selected`` / ``deselected`` (a Swarm Chemistry tile)."""
+
     kind: Literal["shown", "selected", "deselected"]
-    generation: int | None = None
-    tile: int | None = None
+    generation: Index | None = None
+    tile: Index | None = Field(default=None, description="null: the whole generation")
     detail: dict[str, Any] = Field(default_factory=dict)
 
 

@@ -8,7 +8,9 @@ writes when it finishes by itself. So ``swarmatlas serve --data-dir SAME`` shows
 label, without simulating again. ``params["sweep"]`` identifies the taxonomy (re-runs find the
 session instead of creating another) and points at the results folder.
 
-All writes go through :mod:`swarmatlas.store.repo` and :mod:`swarmatlas.store.records`. Run
+All writes go through :mod:`swarmatlas.store`, the render specs through the same
+:meth:`RenderStore.register <swarmatlas.sessions.renders.RenderStore.register>` the server
+uses. Run
 this while no server writes to the same database (SQLite allows it, but the server would not
 see the new sessions until it restarts).
 """
@@ -23,7 +25,12 @@ from sqlalchemy.engine import Engine
 from sqlmodel import Session
 
 from swarmatlas.experiments.plan import SweepConfig, family, is_aware
-from swarmatlas.store import records, repo
+from swarmatlas.sessions.renders import RenderStore
+from swarmatlas.sessions.services import spec_writer
+from swarmatlas.sessions.tiles import register_tiles, stored_tiles
+from swarmatlas.sessions.vocabulary import Mode, StoredTile
+from swarmatlas.store import sessions as session_rows
+from swarmatlas.store import taxonomies
 
 SWEEP_TAXONOMY = "Automated sweep (Table I)"
 
@@ -40,11 +47,11 @@ def open_store(data_dir: str | os.PathLike[str]) -> Engine:
 
 def sweep_taxonomy_id(db: Session) -> int:
     """The taxonomy the sweep's labels are saved into (created with the paper's labels)."""
-    for tax in repo.list_taxonomies(db):
+    for tax in taxonomies.list_taxonomies(db):
         if tax.name == SWEEP_TAXONOMY:
             assert tax.id is not None
             return tax.id
-    tax = repo.create_taxonomy(db, name=SWEEP_TAXONOMY)
+    tax = taxonomies.create_taxonomy(db, name=SWEEP_TAXONOMY)
     assert tax.id is not None
     return tax.id
 
@@ -74,23 +81,20 @@ def session_params(config: SweepConfig, taxonomy: dict[str, Any], results: Path)
     }
 
 
-def tiles_of(taxonomy: dict[str, Any]) -> list[dict[str, Any]]:
-    """Session tiles ``{"genome", "seed", "score" = cluster size}`` of the representatives."""
-    return [
-        {
-            "genome": [float(x) for x in m["genome"]],
-            "seed": int(m["seed"]),
-            "score": float(m["size"]),
-        }
-        for m in taxonomy["representatives"]
-    ]
+def tiles_of(taxonomy: dict[str, Any]) -> list[StoredTile]:
+    """Stored tiles (score = cluster size) of the representatives."""
+    reps = taxonomy["representatives"]
+    return stored_tiles(
+        [m["genome"] for m in reps], [m["seed"] for m in reps], [m["size"] for m in reps]
+    )
 
 
 def existing_sessions(db: Session) -> dict[str, int]:
     """Sweep key -> session id of every sweep session already in the database."""
     out: dict[str, int] = {}
-    for row in records.list_session_rows(db):
-        key = (row.params or {}).get("sweep", {}).get("key") if row.mode == "automated" else None
+    for row in session_rows.list_session_rows(db):
+        sweep = (row.params or {}).get("sweep", {})
+        key = sweep.get("key") if row.mode == Mode.AUTOMATED else None
         if key and row.id is not None:
             out.setdefault(key, row.id)
     return out
@@ -99,29 +103,33 @@ def existing_sessions(db: Session) -> dict[str, int]:
 def create_sessions(
     engine: Engine,
     config: SweepConfig,
-    taxonomies: list[dict[str, Any]],
+    taxonomies_of_sweep: list[dict[str, Any]],
     results: Path,
 ) -> dict[str, int]:
     """One ready Automated session per taxonomy (existing ones are kept); key -> session id."""
+    renders = RenderStore(
+        results, None, config.render_settings(), save_specs=spec_writer(engine)
+    )
     with Session(engine) as db:
         tax_id = sweep_taxonomy_id(db)
         known = existing_sessions(db)
         out: dict[str, int] = {}
-        for tax in taxonomies:
+        for tax in taxonomies_of_sweep:
             key = tax["key"]
             if key in known:
                 out[key] = known[key]
                 continue
-            row = records.create_session_row(
+            row = session_rows.create_session_row(
                 db,
-                mode="automated",
+                mode=Mode.AUTOMATED.value,
                 seed=int(tax["seed"]),
                 taxonomy_id=tax_id,
                 params=session_params(config, tax, results),
             )
             assert row.id is not None
             tiles = tiles_of(tax)
-            records.save_generation(
+            register_tiles(renders, tiles, n_agents=config.n_agents, steps=config.steps)
+            session_rows.save_generation(
                 db,
                 session_id=row.id,
                 index=0,
@@ -130,20 +138,7 @@ def create_sessions(
                     "archive_index": [int(m["index"]) for m in tax["representatives"]],
                 },
             )
-            settings = config.render_settings()
-            from swarmatlas.sessions.renders import render_key
-
-            for t in tiles:
-                records.upsert_render_spec(
-                    db,
-                    key=render_key(t["genome"], t["seed"], config.n_agents, config.steps, settings),
-                    genome=t["genome"],
-                    seed=t["seed"],
-                    n_agents=config.n_agents,
-                    steps=config.steps,
-                    settings=settings,
-                )
-            records.save_session_state(
+            session_rows.save_session_state(
                 db, session_id=row.id, state={"representatives": tiles, "shown": 0}, status="ready"
             )
             out[key] = row.id

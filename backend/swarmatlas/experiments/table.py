@@ -17,7 +17,8 @@ from sqlalchemy.engine import Engine
 from sqlmodel import Session
 
 from swarmatlas.clustering import METHODS
-from swarmatlas.store import records, repo
+from swarmatlas.store import sessions as session_rows
+from swarmatlas.store import taxonomies
 
 FAMILIES: tuple[str, ...] = ("handcrafted", "learned", "resnet")
 FAMILY_TITLES = {"handcrafted": "Hand-crafted", "learned": "Learned", "resnet": "ResNet18"}
@@ -73,15 +74,15 @@ def sweep_table(engine: Engine) -> dict[str, Any]:
     """The table as JSON: ``{"rows": [...], "columns": [...], "cells": {row: {col: cell}}}``."""
     found: dict[tuple[str, bool, str, str], tuple[list[int], list[int], list[int]]] = {}
     with Session(engine) as db:
-        for row in records.list_session_rows(db):
+        for row in session_rows.list_session_rows(db):
             sweep = (row.params or {}).get("sweep")
             if row.mode != "automated" or not isinstance(sweep, dict) or row.id is None:
                 continue
             key = (sweep["source"], bool(sweep["aware"]), sweep["family"], sweep["method"])
             counts, ids, pending = found.setdefault(key, ([], [], []))
-            labels = repo.distinct_labels(db, session_id=row.id)
+            labels = taxonomies.distinct_labels(db, session_id=row.id)
             if labels:  # labelled at all, even if only "Random"
-                counts.append(repo.discovery_count(labels))
+                counts.append(taxonomies.discovery_count(labels))
                 ids.append(row.id)
             else:
                 pending.append(row.id)

@@ -15,6 +15,7 @@ from typing import Any, Literal
 
 import numpy as np
 
+from swarmatlas.defaults import PAPER
 from swarmatlas.genome import (
     DEFAULT_AGENTS,
     ETA_DOMAIN,
@@ -26,12 +27,11 @@ from swarmatlas.genome import (
     domain_index,
     validate_genomes,
 )
-from swarmatlas.search.novelty import check_seed, derive_rng, derive_seeds
+from swarmatlas.rng import Purpose, derive_rng, derive_seeds
+from swarmatlas.search.base import check_seed
 
-TILES = 8
+TILES = PAPER.chemistry_tiles
 SIGMA = 0.2
-PURPOSE_CHEM_BREED = 30
-PURPOSE_CHEM_SEEDS = 31
 Origin = Literal["initial", "advance", "skip"]
 ORIGINS: tuple[str, ...] = ("initial", "advance", "skip")
 
@@ -157,7 +157,7 @@ class ChemistryTree:
             raise ChemistryError(f"n_agents must be an integer in [2, {MAX_AGENTS}]")
         self.n_agents = n_agents
         self.nodes: dict[int, ChemistryNode] = {}
-        rng = derive_rng(self.seed, 0, PURPOSE_CHEM_BREED)
+        rng = derive_rng(self.seed, 0, Purpose.CHEMISTRY_BREED)
         genomes = np.stack([random_controller(rng) for _ in range(TILES)])
         self._add(None, genomes, self._fresh_seeds(0), "initial", [])
 
@@ -185,7 +185,7 @@ class ChemistryTree:
         return d
 
     def _fresh_seeds(self, node_id: int) -> np.ndarray:
-        return derive_seeds(self.seed, node_id, PURPOSE_CHEM_SEEDS, n=TILES)
+        return derive_seeds(self.seed, node_id, Purpose.CHEMISTRY_SEEDS, n=TILES)
 
     def _add(
         self,
@@ -210,7 +210,7 @@ class ChemistryTree:
         parent = self.node(node_id)
         sel = _check_selection(selected)
         new_id = len(self.nodes)
-        rng = derive_rng(self.seed, new_id, PURPOSE_CHEM_BREED)
+        rng = derive_rng(self.seed, new_id, Purpose.CHEMISTRY_BREED)
         seeds = self._fresh_seeds(new_id)
         chosen = [parent.genomes[i] for i in sel]
         if len(sel) == 1:
@@ -227,7 +227,7 @@ class ChemistryTree:
         """A child of ``node_id`` with 8 fresh random controllers."""
         parent = self.node(node_id)
         new_id = len(self.nodes)
-        rng = derive_rng(self.seed, new_id, PURPOSE_CHEM_BREED)
+        rng = derive_rng(self.seed, new_id, Purpose.CHEMISTRY_BREED)
         genomes = np.stack([random_controller(rng) for _ in range(TILES)])
         return self._add(parent.id, genomes, self._fresh_seeds(new_id), "skip", [])
 

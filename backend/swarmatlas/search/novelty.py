@@ -13,11 +13,12 @@ breeding), so a search is a pure function of (config, seed, the vectors it was t
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from swarmatlas.defaults import PAPER
 from swarmatlas.genome import (
     DEFAULT_AGENTS,
     DEFAULT_STEPS,
@@ -27,37 +28,32 @@ from swarmatlas.genome import (
     VELOCITY_DOMAIN,
     random_genomes,
 )
-from swarmatlas.representations import DEFAULT_REPRESENTATION, representation_names
-from swarmatlas.search.archive import Archive, ArchiveEntry
+from swarmatlas.representations import representation_names
+from swarmatlas.rng import SEED_BOUND, Purpose, derive_rng, derive_seeds
+from swarmatlas.search.archive import Archive
+from swarmatlas.search.base import (
+    ConfigError,
+    GenerationReport,
+    SearchError,
+    archive_generations,
+    check_seed,
+    replay,
+)
 from swarmatlas.search.knn import novelty_scores
 from swarmatlas.search.operators import from_indices, next_population, to_indices
 
-PURPOSE_INIT = 0
-PURPOSE_SEEDS = 1
-PURPOSE_BREED = 2
-#: Evaluation seeds are drawn from [0, SEED_BOUND): safe as JSON numbers in every language.
-SEED_BOUND = 2**31
-
-
-class ConfigError(ValueError):
-    """A search setting out of range; the message names the field and what is allowed."""
-
-
-def check_seed(seed: object, name: str = "seed") -> int:
-    """Return ``seed`` as an int, or raise ConfigError unless it is an integer >= 0."""
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise ConfigError(f"{name} must be an integer >= 0, got {seed!r}")
-    return int(seed)
-
-
-def derive_rng(seed: int, *keys: int) -> np.random.Generator:
-    """The generator for one purpose of one step: ``default_rng([seed, *keys])``."""
-    return np.random.default_rng([seed, *keys])
-
-
-def derive_seeds(seed: int, *keys: int, n: int) -> np.ndarray:
-    """``(n,) int64`` evaluation seeds in [0, 2**31) derived from (seed, *keys)."""
-    return derive_rng(seed, *keys).integers(0, SEED_BOUND, size=n, dtype=np.int64)
+__all__ = [
+    "SEED_BOUND",
+    "ConfigError",
+    "GenerationReport",
+    "NoveltyConfig",
+    "NoveltySearch",
+    "SearchError",
+    "check_seed",
+    "derive_rng",
+    "derive_seeds",
+    "top_members",
+]
 
 
 def _int_in(name: str, value: object, lo: int, hi: int | None = None) -> None:
@@ -69,7 +65,7 @@ def _int_in(name: str, value: object, lo: int, hi: int | None = None) -> None:
     )
     if not ok:
         allowed = f">= {lo}" if hi is None else f"in [{lo}, {hi}]"
-        raise ConfigError(f"{name} must be an integer {allowed}, got {value!r}")
+        raise ConfigError(f"{name} must be an integer {allowed}, got {value!r}", field=name)
 
 
 def _prob(name: str, value: object, *, open_low: bool = False) -> None:
@@ -81,24 +77,24 @@ def _prob(name: str, value: object, *, open_low: bool = False) -> None:
     )
     if not ok:
         allowed = "(0, 1]" if open_low else "[0, 1]"
-        raise ConfigError(f"{name} must be a probability in {allowed}, got {value!r}")
+        raise ConfigError(f"{name} must be a probability in {allowed}, got {value!r}", field=name)
 
 
 @dataclass(frozen=True)
 class NoveltyConfig:
     """Settings of a novelty search; the defaults are the paper's (see spec §7, decisions)."""
 
-    population: int = 100
-    generations: int = 50
-    crossover_rate: float = 0.7
-    mutation_rate: float = 0.15
-    k: int = 14
-    tournament_size: int = 10
-    tournament_p: float = 0.9
+    population: int = PAPER.population
+    generations: int = PAPER.generations
+    crossover_rate: float = PAPER.crossover_rate
+    mutation_rate: float = PAPER.mutation_rate
+    k: int = PAPER.novelty_k
+    tournament_size: int = PAPER.tournament_size
+    tournament_p: float = PAPER.tournament_p
     velocity_step_bound: int = 4
     eta_step_bound: int = 2
-    top: int = 3
-    representation: str = DEFAULT_REPRESENTATION
+    top: int = PAPER.top
+    representation: str = PAPER.representation
     n_agents: int = DEFAULT_AGENTS
     steps: int = DEFAULT_STEPS
 
@@ -134,42 +130,9 @@ class NoveltyConfig:
         return cls(**data)
 
 
-@dataclass(frozen=True)
-class GenerationReport:
-    """What one finished generation produced.
-
-    Attributes:
-        generation: its index, 0-based.
-        novelty: ``(P,) float64`` each member's novelty, scored against the archive including
-            this generation.
-        top: ``(top,) int64`` positions in this generation (0..P-1) of the most novel members,
-            most novel first (ties: lower position first).
-        indices: ``(P,) int64`` archive indices of the members.
-        entries: the P archive entries, in member order.
-    """
-
-    generation: int
-    novelty: np.ndarray
-    top: np.ndarray
-    indices: np.ndarray
-    entries: list[ArchiveEntry] = field(repr=False)
-
-    @property
-    def top_entries(self) -> list[ArchiveEntry]:
-        return [self.entries[int(i)] for i in self.top]
-
-    def top_json(self) -> dict[str, Any]:
-        """The ``top3.jsonl`` line: ``{"generation": g, "members": [archive-form objects]}``."""
-        return {"generation": self.generation, "members": [e.to_json() for e in self.top_entries]}
-
-
 def top_members(novelty: np.ndarray, n: int) -> np.ndarray:
     """Positions of the ``n`` highest scores, highest first, ties to the lower position."""
     return np.argsort(-np.asarray(novelty), kind="stable")[:n].astype(np.int64)
-
-
-class SearchError(ValueError):
-    """Misuse of a search: telling the wrong vectors, asking after the end, foreign archives."""
 
 
 class NoveltySearch:
@@ -189,13 +152,18 @@ class NoveltySearch:
         self.archive = Archive()
         self.reports: list[GenerationReport] = []
         self._generation = 0
-        init = random_genomes(derive_rng(self.seed, 0, PURPOSE_INIT), config.population)
+        init = random_genomes(derive_rng(self.seed, 0, Purpose.NOVELTY_INIT), config.population)
         self._population = to_indices(init)
 
     @property
     def generation(self) -> int:
         """Index of the generation ``ask()`` proposes (= number of finished generations)."""
         return self._generation
+
+    @property
+    def total(self) -> int:
+        """Generations of the whole search (``config.generations``)."""
+        return self.config.generations
 
     @property
     def done(self) -> bool:
@@ -208,7 +176,8 @@ class NoveltySearch:
         """
         if self.done:
             raise SearchError(f"the search finished all {self.config.generations} generations")
-        seeds = derive_seeds(self.seed, self._generation, PURPOSE_SEEDS, n=self.config.population)
+        g, p = self._generation, self.config.population
+        seeds = derive_seeds(self.seed, g, Purpose.NOVELTY_SEEDS, n=p)
         return from_indices(self._population), seeds
 
     def tell(self, vectors: np.ndarray) -> GenerationReport:
@@ -231,7 +200,7 @@ class NoveltySearch:
         )
         self.reports.append(report)
         self._population = next_population(
-            derive_rng(self.seed, g, PURPOSE_BREED),
+            derive_rng(self.seed, g, Purpose.NOVELTY_BREED),
             self._population,
             nov,
             crossover_rate=self.config.crossover_rate,
@@ -253,46 +222,8 @@ class NoveltySearch:
         *,
         drop_incomplete: bool = False,
     ) -> NoveltySearch:
-        """Rebuild a search from its config, seed and saved archive, exactly.
-
-        The archive's generations are replayed through ``tell`` with their saved vectors; each
-        generation's genomes and seeds must be the ones this (config, seed) asks for, so a
-        foreign or edited archive is refused. The result equals the uninterrupted search after
-        the same generations, byte for byte (novelty is recomputed and must match the saved one).
-
-        Args:
-            drop_incomplete: ignore a trailing generation with fewer than P entries (a crash in
-                the middle of one); otherwise such an archive is an error.
-
-        Raises:
-            SearchError: the archive does not belong to this config and seed.
-        """
+        """Rebuild a search from its config, seed and saved archive, exactly (see
+        :func:`~swarmatlas.search.base.replay`, whose checks and errors apply)."""
         search = cls(config, seed)
-        p = config.population
-        n_full, rest = divmod(len(archive), p)
-        if rest and not drop_incomplete:
-            raise SearchError(
-                f"the archive has {len(archive)} entries, not a whole number of generations of "
-                f"{p}; pass drop_incomplete=True to ignore the last {rest}"
-            )
-        if n_full > config.generations:
-            raise SearchError(
-                f"the archive holds {n_full} generations, the config allows {config.generations}"
-            )
-        for g in range(n_full):
-            sl = slice(g * p, (g + 1) * p)
-            genomes, seeds = search.ask()
-            if not (
-                np.all(archive.generations[sl] == g)
-                and np.array_equal(archive.genomes[sl], genomes)
-                and np.array_equal(archive.seeds[sl], seeds)
-            ):
-                raise SearchError(
-                    f"archive generation {g} does not match what this config and seed {seed} "
-                    "propose: it belongs to another run"
-                )
-            report = search.tell(archive.vectors[sl])
-            saved = archive.novelty[sl]
-            if not np.isnan(saved).all() and not np.array_equal(saved, report.novelty):
-                raise SearchError(f"archive generation {g}: saved novelty differs from a rescore")
+        replay(search, archive_generations(archive), drop_incomplete=drop_incomplete)
         return search

@@ -13,18 +13,21 @@ from collections.abc import Callable
 
 import numpy as np
 
+from swarmatlas.defaults import PAPER
 from swarmatlas.genome import GENOME_LENGTH, random_genomes
+from swarmatlas.rng import Purpose, derive_rng, derive_seeds
 from swarmatlas.search.archive import Archive
-from swarmatlas.search.novelty import SearchError, check_seed, derive_rng, derive_seeds
+from swarmatlas.search.base import (
+    GenerationReport,
+    SearchError,
+    archive_generations,
+    check_seed,
+    replay,
+)
 
 RANDOM_BLOCK = 100
-PAPER_RANDOM_SAMPLES = 5000
-HIL_RAND_SIZE = 150
-
-PURPOSE_RANDOM_GENOMES = 10
-PURPOSE_RANDOM_SEEDS = 11
-PURPOSE_HIL_RAND_GENOMES = 20
-PURPOSE_HIL_RAND_SEEDS = 21
+PAPER_RANDOM_SAMPLES = PAPER.random_samples
+HIL_RAND_SIZE = PAPER.hil_rand_samples
 
 
 def random_sequence(
@@ -47,22 +50,23 @@ def random_sequence(
 def random_samples(seed: int, n: int) -> tuple[np.ndarray, np.ndarray]:
     """The random-archive sequence: genomes ``(n, 9)`` and seeds ``(n,)``."""
     return random_sequence(
-        seed, n, genome_purpose=PURPOSE_RANDOM_GENOMES, seed_purpose=PURPOSE_RANDOM_SEEDS
+        seed, n, genome_purpose=Purpose.RANDOM_GENOMES, seed_purpose=Purpose.RANDOM_SEEDS
     )
 
 
 def hil_rand_sequence(seed: int, size: int = HIL_RAND_SIZE) -> tuple[np.ndarray, np.ndarray]:
     """HIL-Rand: ``size`` (150 in the paper) uniform random genomes ``(size, 9)`` and seeds."""
     return random_sequence(
-        seed, size, genome_purpose=PURPOSE_HIL_RAND_GENOMES, seed_purpose=PURPOSE_HIL_RAND_SEEDS
+        seed, size, genome_purpose=Purpose.HIL_RAND_GENOMES, seed_purpose=Purpose.HIL_RAND_SEEDS
     )
 
 
 class RandomSearch:
-    """A random archive built block by block with the same ask/tell shape as NoveltySearch.
+    """A random archive built block by block: a :class:`~swarmatlas.search.base.Search`.
 
     ``ask()`` returns the next block (at most :data:`RANDOM_BLOCK` genomes and seeds);
-    ``tell(vectors)`` appends it to ``archive`` with generation = block index.
+    ``tell(vectors)`` appends it to ``archive`` with generation = block index and reports it
+    (no novelty: ``report.novelty`` is None and ``report.top`` empty).
     """
 
     def __init__(self, seed: int, samples: int = PAPER_RANDOM_SAMPLES) -> None:
@@ -79,7 +83,8 @@ class RandomSearch:
         return -(-len(self.archive) // RANDOM_BLOCK)
 
     @property
-    def generations(self) -> int:
+    def total(self) -> int:
+        """Blocks of the whole archive."""
         return -(-self.samples // RANDOM_BLOCK)
 
     @property
@@ -92,47 +97,32 @@ class RandomSearch:
         sl = slice(len(self.archive), min(len(self.archive) + RANDOM_BLOCK, self.samples))
         return self._genomes[sl].copy(), self._seeds[sl].copy()
 
-    def tell(self, vectors: np.ndarray) -> np.ndarray:
-        """Append the block's vectors ``(m, D)``; returns their archive indices ``(m,)``."""
+    def tell(self, vectors: np.ndarray) -> GenerationReport:
+        """Append the block's vectors ``(m, D)``; the report holds their archive indices."""
         genomes, seeds = self.ask()
         v = np.asarray(vectors, dtype=np.float64)
         if v.ndim != 2 or v.shape[0] != genomes.shape[0]:
             raise SearchError(
                 f"tell() needs vectors of shape ({genomes.shape[0]}, D), got {v.shape}"
             )
-        return self.archive.append(
-            genomes=genomes, seeds=seeds, vectors=v, generation=self.generation
+        block = self.generation
+        idx = self.archive.append(genomes=genomes, seeds=seeds, vectors=v, generation=block)
+        return GenerationReport(
+            generation=block,
+            novelty=None,
+            top=np.zeros(0, dtype=np.int64),
+            indices=idx,
+            entries=self.archive.entries(int(idx[0]), int(idx[-1]) + 1),
         )
 
     @classmethod
     def from_archive(
         cls, seed: int, samples: int, archive: Archive, *, drop_incomplete: bool = False
     ) -> RandomSearch:
-        """Resume from a saved random archive (whole blocks; checks it belongs to this seed)."""
+        """Resume from a saved random archive, exactly (see
+        :func:`~swarmatlas.search.base.replay`, whose checks and errors apply)."""
         search = cls(seed, samples)
-        n = len(archive)
-        if n > samples:
-            raise SearchError(f"the archive holds {n} entries, more than samples={samples}")
-        keep = n if n == samples else n - n % RANDOM_BLOCK
-        if keep != n and not drop_incomplete:
-            raise SearchError(
-                f"the archive ends inside a block ({n} entries, blocks of {RANDOM_BLOCK}); "
-                "pass drop_incomplete=True to ignore the partial block"
-            )
-        expected_gen = np.arange(keep) // RANDOM_BLOCK
-        if not (
-            np.array_equal(archive.genomes[:keep], search._genomes[:keep])
-            and np.array_equal(archive.seeds[:keep], search._seeds[:keep])
-            and np.array_equal(archive.generations[:keep], expected_gen)
-        ):
-            raise SearchError(f"the archive was not made by a random search with seed {seed}")
-        if keep:
-            search.archive.append(
-                genomes=archive.genomes[:keep],
-                seeds=archive.seeds[:keep],
-                vectors=archive.vectors[:keep],
-                generation=archive.generations[:keep],
-            )
+        replay(search, archive_generations(archive), drop_incomplete=drop_incomplete)
         return search
 
 

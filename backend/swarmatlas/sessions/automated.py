@@ -1,11 +1,12 @@
 """Automated discovery: a novelty or random archive, clustered, its k representatives labelled.
 
-Records: one ``generation_record`` per finished archive block (genomes, seeds, vectors and, for
-a novelty archive, each member's novelty), so a restart resumes the archive where it stopped;
-when it is complete the clustering runs (off the event loop) and the representatives become the
-session's only "generation" (index 0, which also keeps every archive member's cluster label),
-kept in ``state["representatives"]``. The discovery count is the number of distinct labels given to
-them, the paper's Table I figure.
+Records: one ``generation_record`` per finished archive block (index b + 1 for block b: genomes,
+seeds, vectors and, for a novelty archive, each member's novelty), so a restart resumes the
+archive where it stopped (:func:`~swarmatlas.search.base.replay`); when it is complete the
+clustering runs (off the event loop) and the representatives become the session's only
+"generation" (index 0, which also keeps every archive member's cluster label), kept in
+``state["representatives"]``. The discovery count is the number of distinct labels given to
+them, the paper's Table I figure. Building the archive is background work: one turn per block.
 """
 
 from __future__ import annotations
@@ -16,85 +17,113 @@ from typing import Any
 import numpy as np
 
 from swarmatlas.clustering import cluster, taxonomy
-from swarmatlas.search.novelty import GenerationReport, NoveltySearch
-from swarmatlas.search.random_archive import RandomSearch
+from swarmatlas.search.base import Search, StoredGeneration, replay
+from swarmatlas.search.novelty import NoveltySearch
+from swarmatlas.search.random_archive import RANDOM_BLOCK, RandomSearch
 from swarmatlas.sessions.archive import ArchiveBuffer, payload_entries
-from swarmatlas.sessions.base import BaseSession, tile_dicts
+from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.hil_ns import novelty_config
-from swarmatlas.sessions.renders import render_urls
+from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
+from swarmatlas.sessions.vocabulary import (
+    GenerationReadyEvent,
+    Mode,
+    Phase,
+    Progress,
+    StoredTile,
+)
 
 
 class AutomatedSession(BaseSession):
-    mode = "automated"
+    mode = Mode.AUTOMATED
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
-        self.search: NoveltySearch | RandomSearch
-        if self.params["source"] == "novelty":
-            p = dict(self.params)
-            p["generations"] = -(-int(p["samples"]) // int(p["population"]))
-            p["top"] = 1
-            self.search = NoveltySearch(novelty_config(p), self.seed)
-        else:
-            self.search = RandomSearch(self.seed, int(self.params["samples"]))
+        self.search: Search = self._new_search()
         self._blocks = 0
+        self._clustering = False
         self._archive = ArchiveBuffer()
         self._archive_lock = asyncio.Lock()
         self._labels: list[int] | None = None
 
+    def _new_search(self) -> Search:
+        if self.params["source"] == "novelty":
+            p = dict(self.params)
+            p["generations"] = -(-int(p["samples"]) // int(p["population"]))
+            p["top"] = 1
+            return NoveltySearch(novelty_config(p), self.seed)
+        return RandomSearch(self.seed, int(self.params["samples"]))
+
     @property
-    def total_blocks(self) -> int:
-        if isinstance(self.search, NoveltySearch):
-            return self.search.config.generations
-        return self.search.generations
+    def _block_size(self) -> int:
+        if self.params["source"] == "novelty":
+            return int(self.params["population"])
+        return RANDOM_BLOCK
+
+    @property
+    def clustered(self) -> bool:
+        return "representatives" in self.state
+
+    # --- lifecycle -----------------------------------------------------------------------
+    async def load(self) -> None:
+        self._blocks = self.search.total if self.clustered else self.count_generations(since=1)
 
     async def start(self) -> None:
-        if "representatives" in self.state:
-            self._blocks = self.total_blocks
-            self._queue_renders()
+        await super().start()
+        if self.clustered:
+            self._blocks = self.search.total
+            for job in self.register(self.state["representatives"]):
+                self.services.renders.ensure_soon(job)
             return
-        for rec in self.load_generations():
-            if "vectors" not in rec:  # the representatives' page
-                continue
-            self.search.ask()
-            self.search.tell(np.asarray(rec["vectors"], dtype=np.float64))
-            self._blocks += 1
+        stored = [StoredGeneration.from_json(p) for _, p in self.load_payloads(since=1)]
+        await asyncio.to_thread(replay, self.search, stored)
+        self._blocks = self.search.generation
         self.spawn(self._run())
 
     async def _run(self) -> None:
-        while not self.search.done:
-            genomes, seeds = self.search.ask()
-            block = self._blocks
-            vectors = await self.ctx.compute.evaluate(
-                genomes,
-                seeds,
-                n_agents=self.n_agents,
-                steps=self.steps,
-                representation=self.params["representation"],
-            )
-            told = self.search.tell(vectors)
-            payload = {  # index 0 is the representatives' page
+        search = self.search
+        while not search.done:
+            genomes, seeds = search.ask()
+            block = search.generation
+            async with self.services.slots.turn(self.id):
+                self.publish_progress()
+                vectors = await self.services.compute.evaluate(
+                    genomes,
+                    seeds,
+                    n_agents=self.n_agents,
+                    steps=self.steps,
+                    representation=self.params["representation"],
+                    group=self.id,
+                )
+            report = await asyncio.to_thread(search.tell, vectors)
+            payload: dict[str, Any] = {  # index 0 is the representatives' page
                 "genomes": genomes.tolist(),
                 "seeds": seeds.tolist(),
                 "vectors": np.asarray(vectors).tolist(),
             }
-            if isinstance(told, GenerationReport):
-                payload["novelty"] = told.novelty.tolist()
-            self.save_generation(block + 1, payload)
+            if report.novelty is not None:
+                payload["novelty"] = report.novelty.tolist()
+            await asyncio.to_thread(self.save_generation, block + 1, payload)
             self._blocks = block + 1
-            self.publish("progress", **self.progress())
-        self.publish("progress", **self.progress(phase="clustering"))
-        archive = self.search.archive
+            self.publish_progress()
+        await self._cluster()
+
+    async def _cluster(self) -> None:
+        self._clustering = True
+        self.publish_progress()
         clustering, members = await asyncio.to_thread(
-            taxonomy, archive, self.params["clustering"], k=int(self.params["k"]), seed=self.seed
+            taxonomy,
+            self.search.archive,
+            self.params["clustering"],
+            k=int(self.params["k"]),
+            seed=self.seed,
         )
-        tiles = tile_dicts(
+        tiles = stored_tiles(
             np.stack([m.entry.genome for m in members]),
             [m.entry.seed for m in members],
             [float(m.representative.size) for m in members],
         )
-        jobs = self.render_jobs(tiles)
-        await asyncio.gather(*(self.ctx.renders.ensure(job) for job in jobs))
+        jobs = self.register(tiles)
+        await asyncio.gather(*(self.services.renders.ensure(job) for job in jobs))
         self.save_generation(
             0,
             {
@@ -105,27 +134,38 @@ class AutomatedSession(BaseSession):
         )
         self.state["representatives"] = tiles
         self.state["shown"] = 0
+        self._clustering = False
         self.persist(status="ready")
-        self.publish("generation-ready", generation=0, tiles=self.public_tiles(tiles))
-        self.publish("progress", **self.progress())
+        self.publish(
+            GenerationReadyEvent(session_id=self.id, generation=0, tiles=self.tiles(tiles))
+        )
+        self.publish_progress()
 
-    def _queue_renders(self) -> None:
-        for job in self.render_jobs(self.state["representatives"]):
-            self.ctx.renders.ensure_soon(job)
-
-    def current_tiles(self) -> list[dict[str, Any]] | None:
+    # --- the view --------------------------------------------------------------------------
+    def current_tiles(self) -> list[StoredTile] | None:
         reps = self.state.get("representatives")
         return None if reps is None else list(reps)
 
-    def progress(self, phase: str | None = None) -> dict[str, Any]:
-        if phase is None:
-            phase = "done" if "representatives" in self.state else "simulating"
-        return {
-            "generations_done": self._blocks,
-            "generations_total": self.total_blocks,
-            "simulations_done": len(self.search.archive),
-            "phase": phase,
-        }
+    def _phase(self) -> Phase:
+        if self.status == "failed":
+            return "failed"
+        if self.clustered:
+            return "done"
+        if self._clustering:
+            return "clustering"
+        if not self.started:
+            return "ready"
+        return "queued" if self.services.slots.position(self.id) is not None else "simulating"
+
+    def progress(self) -> Progress:
+        phase = self._phase()
+        return Progress(
+            generations_done=self._blocks,
+            generations_total=self.search.total,
+            simulations_done=min(self._blocks * self._block_size, int(self.params["samples"])),
+            phase=phase,
+            queue_position=self.services.slots.position(self.id) if phase == "queued" else None,
+        )
 
     # --- the behaviour map ---------------------------------------------------------------
     def _extend_archive(self) -> None:
@@ -135,11 +175,13 @@ class AutomatedSession(BaseSession):
             if index != buf.records + 1:
                 break
             buf.add(payload_entries(payload, generation=index - 1))
-        if "representatives" not in self.state or self._labels is not None:
+        if not self.clustered or self._labels is not None:
             return
         reps = self.load_generation(0) or {}
         labels = reps.get("labels")
-        if labels is None:  # clustered before labels were kept: the clustering is repeatable
+        if labels is None:  # clustered elsewhere (the sweep): the clustering is repeatable
+            if not buf.entries:
+                return
             result = cluster(
                 np.asarray([e["vector"] for e in buf.entries], dtype=np.float64),
                 self.params["clustering"],
@@ -147,11 +189,11 @@ class AutomatedSession(BaseSession):
                 seed=self.seed,
             )
             labels = result.labels.tolist()
-            self.save_generation(0, {**reps, "labels": labels})
         tiles = self.state["representatives"]
         shown = [int(i) for i in reps.get("archive_index", [])]
-        for i, job in zip(shown, self.render_jobs(tiles), strict=True):
-            buf.entries[i]["gif_url"] = render_urls(job.key)["gif_url"]
+        jobs = tile_jobs(self.services.renders, tiles, n_agents=self.n_agents, steps=self.steps)
+        for i, job in zip(shown, jobs, strict=True):
+            buf.entries[i]["gif_url"] = self.services.renders.links(job.key).gif_url
         buf.keep = shown
         self._labels = [int(c) for c in labels]
 

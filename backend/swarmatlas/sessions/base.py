@@ -1,9 +1,17 @@
-"""What every session shares: persistence, tiles, render jobs, events and the default actions.
+"""What every session shares: persistence, tiles, events, the lifecycle and the default actions.
 
 A session is a state machine the API drives. Its durable state is the ``discovery_session`` row
 (``params``, ``state``, ``status``) plus one ``generation_record`` per finished generation; the
 in-memory engine is always rebuilt from those, so a restart continues from the last finished
-generation. Only the API process (which owns the event loop these objects live in) writes them.
+generation. Only the API process (whose event loop these objects live in) writes them.
+
+Two steps bring a session to life, and they are kept apart so that reading never writes:
+
+- :meth:`BaseSession.load` reads what the views need (the shown generation, progress) and
+  writes nothing: every GET is served by a loaded session.
+- :meth:`BaseSession.start` resumes the engine and its background work (and may write, e.g. a
+  status). The manager starts sessions when the server starts, when they are created and when a
+  person acts on one; never for a read, and never a failed one until the person retries it.
 """
 
 from __future__ import annotations
@@ -11,80 +19,55 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import logging
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Coroutine, Sequence
 from typing import Any, ClassVar
 
-import numpy as np
-from sqlalchemy.engine import Engine
 from sqlmodel import Session
 
-from swarmatlas.config import Settings
-from swarmatlas.sessions.compute import Compute
-from swarmatlas.sessions.errors import SessionError
-from swarmatlas.sessions.hub import EventHub
-from swarmatlas.sessions.renders import RenderJob, RenderStore, render_urls
-from swarmatlas.store import records
+from swarmatlas.errors import ConflictError, NotFoundError
+from swarmatlas.sessions.renders import RenderJob
+from swarmatlas.sessions.services import Services
+from swarmatlas.sessions.tiles import make_tiles, register_tiles
+from swarmatlas.sessions.vocabulary import (
+    ErrorEvent,
+    Mode,
+    Progress,
+    ProgressEvent,
+    Status,
+    StatusEvent,
+    StoredTile,
+    Tile,
+    TreeNode,
+)
+from swarmatlas.store import decisions
+from swarmatlas.store import sessions as session_rows
+from swarmatlas.store.decisions import DecisionKind
 from swarmatlas.store.models import DiscoverySession
 
 log = logging.getLogger(__name__)
 
 
-@dataclass
-class SessionContext:
-    """The services a session uses (built by the app's lifespan)."""
-
-    settings: Settings
-    engine: Engine
-    compute: Compute
-    renders: RenderStore
-    hub: EventHub
-
-
-@dataclass(frozen=True)
-class Tile:
-    """One behaviour shown to the person."""
-
-    tile: int
-    genome: tuple[float, ...]
-    seed: int
-    score: float | None = None
-
-
-def tile_dicts(
-    genomes: Sequence[Sequence[float]] | np.ndarray,
-    seeds: Sequence[int] | np.ndarray,
-    scores: Sequence[float | None] | None = None,
-) -> list[dict[str, Any]]:
-    """Tiles in their JSON form ``{"genome", "seed", "score"}``."""
-    out = []
-    for i, (g, s) in enumerate(zip(genomes, seeds, strict=True)):
-        score = None if scores is None or scores[i] is None else float(scores[i])  # type: ignore[arg-type]
-        out.append({"genome": [float(x) for x in g], "seed": int(s), "score": score})
-    return out
-
-
 class BaseSession:
     """Shared machinery; subclasses implement the engine and the actions they support."""
 
-    mode: ClassVar[str] = ""
+    mode: ClassVar[Mode]
 
-    def __init__(self, ctx: SessionContext, row: DiscoverySession) -> None:
+    def __init__(self, services: Services, row: DiscoverySession) -> None:
         assert row.id is not None
-        self.ctx = ctx
+        self.services = services
         self.id: int = row.id
         self.seed: int = row.seed
         self.taxonomy_id: int = row.taxonomy_id
         self.params: dict[str, Any] = dict(row.params)
         self.state: dict[str, Any] = dict(row.state)
-        self.status: str = row.status
+        self.status: Status = row.status  # type: ignore[assignment]
         self.error: str | None = row.error
         self.lock = asyncio.Lock()
+        self.started = False
         self._tasks: set[asyncio.Task[Any]] = set()
-        self._shown_logged: int | None = None
-        self._tiles: dict[int, list[dict[str, Any]]] = {}  # generation -> tiles, read-through
+        self._tiles: dict[int, list[StoredTile]] = {}  # generation -> tiles (records are final)
 
-    # --- shape of the runs -------------------------------------------------------------
+    # --- shape of the runs -------------------------------------------------------------------
     @property
     def n_agents(self) -> int:
         return int(self.params["n_agents"])
@@ -93,27 +76,46 @@ class BaseSession:
     def steps(self) -> int:
         return int(self.params["steps"])
 
-    # --- persistence -------------------------------------------------------------------
+    # --- persistence -------------------------------------------------------------------------
     def db(self) -> Session:
-        return Session(self.ctx.engine)
+        return self.services.db()
 
-    def persist(self, *, status: str | None = None, error: str | None = None) -> None:
+    def persist(self, *, status: Status | None = None, error: str | None = None) -> None:
+        """Write the state (and a new status; ``error`` only with status ``failed``)."""
         if status is not None:
             self.status = status
-        if error is not None:
-            self.error = error
+            self.error = error if status == "failed" else None
         with self.db() as db:
-            records.save_session_state(
-                db, session_id=self.id, state=self.state, status=status, error=error
+            session_rows.save_session_state(
+                db,
+                session_id=self.id,
+                state=self.state,
+                status=status,
+                error=self.error,
+                clear_error=status is not None and status != "failed",
             )
 
     def save_generation(self, index: int, payload: dict[str, Any]) -> None:
         with self.db() as db:
-            records.save_generation(db, session_id=self.id, index=index, payload=payload)
+            session_rows.save_generation(db, session_id=self.id, index=index, payload=payload)
         if "tiles" in payload:
             self._tiles[index] = list(payload["tiles"])
 
-    def generation_tiles(self, index: int) -> list[dict[str, Any]] | None:
+    def load_generation(self, index: int) -> dict[str, Any] | None:
+        with self.db() as db:
+            rec = session_rows.get_generation(db, session_id=self.id, index=index)
+            return None if rec is None else dict(rec.payload)
+
+    def load_payloads(self, since: int = 0) -> list[tuple[int, dict[str, Any]]]:
+        """``(index, payload)`` of the records with ``index >= since`` (one query)."""
+        with self.db() as db:
+            return session_rows.generation_payloads(db, session_id=self.id, since=since)
+
+    def count_generations(self, since: int = 0) -> int:
+        with self.db() as db:
+            return session_rows.count_generations(db, session_id=self.id, since=since)
+
+    def generation_tiles(self, index: int) -> list[StoredTile] | None:
         """Tiles of a stored generation (cached: records never change once written)."""
         tiles = self._tiles.get(index)
         if tiles is None:
@@ -123,91 +125,38 @@ class BaseSession:
             tiles = self._tiles[index] = list(payload["tiles"])
         return tiles
 
-    def load_generation(self, index: int) -> dict[str, Any] | None:
+    # --- tiles, events, decisions ------------------------------------------------------------
+    def register(self, stored: Sequence[StoredTile]) -> list[RenderJob]:
+        """Register the renders of tiles this session has just made; returns their jobs."""
+        return register_tiles(
+            self.services.renders, stored, n_agents=self.n_agents, steps=self.steps
+        )
+
+    def tiles(self, stored: Sequence[StoredTile]) -> list[Tile]:
+        """The tiles a person sees of stored tiles (reads and writes nothing)."""
+        return make_tiles(self.services.renders, stored, n_agents=self.n_agents, steps=self.steps)
+
+    def publish(self, event: Any) -> None:
+        self.services.hub.publish(event)
+
+    def publish_progress(self) -> None:
+        self.publish(ProgressEvent(session_id=self.id, **self.progress().model_dump()))
+
+    def log(self, kind: DecisionKind, **fields: Any) -> None:
         with self.db() as db:
-            rec = records.get_generation(db, session_id=self.id, index=index)
-            return None if rec is None else dict(rec.payload)
-
-    def load_payloads(self, since: int = 0) -> list[tuple[int, dict[str, Any]]]:
-        """``(index, payload)`` of the records with ``index >= since`` (one query)."""
-        with self.db() as db:
-            return records.generation_payloads(db, session_id=self.id, since=since)
-
-    def load_generations(self) -> list[dict[str, Any]]:
-        with self.db() as db:
-            return [dict(r.payload) for r in records.list_generations(db, session_id=self.id)]
-
-    # --- renders and events ------------------------------------------------------------
-    def render_jobs(self, tiles: Sequence[dict[str, Any]]) -> list[RenderJob]:
-        """Render jobs of tiles, their specs registered so a missing file can be re-made."""
-        jobs = [
-            self.ctx.renders.job(t["genome"], t["seed"], self.n_agents, self.steps) for t in tiles
-        ]
-        known = self.ctx.renders.registered
-        new = [job for job in jobs if job.key not in known]
-        if new:
-            with self.db() as db:  # one transaction, not one commit per tile
-                records.upsert_render_specs(
-                    db,
-                    specs=[
-                        {
-                            "key": job.key,
-                            "genome": job.genome,
-                            "seed": job.seed,
-                            "n_agents": job.n_agents,
-                            "steps": job.steps,
-                            "settings": dict(job.settings),
-                        }
-                        for job in new
-                    ],
-                )
-            known.update(job.key for job in new)
-        return jobs
-
-    def public_tiles(self, tiles: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
-        """Tiles with their render links (the JSON pushed on the WebSocket)."""
-        out = []
-        for i, (t, job) in enumerate(zip(tiles, self.render_jobs(tiles), strict=True)):
-            out.append(
-                {
-                    "tile": i,
-                    **t,
-                    "n_agents": self.n_agents,
-                    "steps": self.steps,
-                    "key": job.key,
-                    **render_urls(job.key),
-                }
-            )
-        return out
-
-    def publish(self, kind: str, **data: Any) -> None:
-        self.ctx.hub.publish(self.id, {"type": kind, **data})
-
-    def log(self, kind: str, **fields: Any) -> None:
-        with self.db() as db:
-            records.log_event(
+            decisions.log_event(
                 db, kind=kind, session_id=self.id, taxonomy_id=self.taxonomy_id, **fields
             )
 
-    def mark_shown(self, generation: int, n_tiles: int) -> None:
-        """Log one "shown" event per tile the first time a generation is presented."""
-        if self._shown_logged == generation:
-            return
-        self._shown_logged = generation
-        with self.db() as db:
-            for t in range(n_tiles):
-                records.log_event(
-                    db,
-                    kind="shown",
-                    session_id=self.id,
-                    taxonomy_id=self.taxonomy_id,
-                    generation=generation,
-                    tile=t,
-                    commit=False,
-                )
-            db.commit()
+    # --- lifecycle ---------------------------------------------------------------------------
+    async def load(self) -> None:
+        """Read what the views need from the store; writes nothing (subclasses extend it)."""
 
-    def spawn(self, coro: Any) -> asyncio.Task[Any]:
+    async def start(self) -> None:
+        """Resume the engine and its background work (subclasses extend it)."""
+        self.started = True
+
+    def spawn(self, coro: Coroutine[Any, Any, Any]) -> asyncio.Task[Any]:
         task = asyncio.create_task(coro)
         self._tasks.add(task)
         task.add_done_callback(self._task_done)
@@ -220,12 +169,15 @@ class BaseSession:
         exc = task.exception()
         if exc is not None:
             log.error("session %s background task failed: %r", self.id, exc, exc_info=exc)
-            self.persist(status="failed", error=f"{type(exc).__name__}: {exc}")
-            self.publish("error", detail=self.error)
+            self.fail(f"{type(exc).__name__}: {exc}")
 
-    # --- lifecycle -----------------------------------------------------------------------
-    async def start(self) -> None:
-        """Build the engine from the stored state and (re)start background work."""
+    def fail(self, error: str) -> None:
+        """Stop with an error: the session stays failed until the person retries it."""
+        with contextlib.suppress(Exception):  # the store may be closing; the event still goes
+            self.persist(status="failed", error=error)
+        self.status, self.error = "failed", error
+        self.publish(ErrorEvent(session_id=self.id, detail=error))
+        self.publish(StatusEvent(session_id=self.id, status="failed", error=error))
 
     async def close(self) -> None:
         for task in list(self._tasks):
@@ -238,11 +190,11 @@ class BaseSession:
     def running(self) -> bool:
         return bool(self._tasks)
 
-    # --- the view ------------------------------------------------------------------------
+    # --- the view ----------------------------------------------------------------------------
     def shown_index(self) -> int:
         return int(self.state.get("shown", 0))
 
-    def current_tiles(self) -> list[dict[str, Any]] | None:
+    def current_tiles(self) -> list[StoredTile] | None:
         """Tiles of the shown generation, or None while it is being computed."""
         tiles = self.generation_tiles(self.shown_index())
         return None if tiles is None else list(tiles)
@@ -259,29 +211,25 @@ class BaseSession:
         depth = self.shown_depth()
         return (self.shown_index() if depth is None else depth) + 1
 
-    def progress(self) -> dict[str, Any]:
-        return {
-            "generations_done": 0,
-            "generations_total": None,
-            "simulations_done": 0,
-            "phase": "ready",
-        }
+    def progress(self) -> Progress:
+        return Progress(
+            generations_done=0, generations_total=None, simulations_done=0, phase="ready"
+        )
 
-    def tile(self, generation: int, tile: int) -> dict[str, Any]:
+    def tile(self, generation: int, tile: int) -> StoredTile:
         """The tile ``tile`` of generation ``generation`` (for saving it as a discovery)."""
         tiles = self.generation_tiles(generation)
         if tiles is None:
-            raise SessionError(
-                f"generation {generation} of session {self.id} does not exist (yet)",
-                status_code=404,
+            raise NotFoundError(
+                f"generation {generation} of session {self.id} does not exist (yet)"
             )
         if not 0 <= tile < len(tiles):
-            raise SessionError(f"tile must be in [0, {len(tiles) - 1}], got {tile}")
-        return dict(tiles[tile])
+            raise NotFoundError(f"tile {tile} does not exist: tiles are 0..{len(tiles) - 1}")
+        return tiles[tile]
 
-    # --- actions (default: not supported in this mode) ------------------------------------
-    def _unsupported(self, action: str) -> SessionError:
-        return SessionError(f"{action} is not an action of a {self.mode} session", status_code=409)
+    # --- actions (default: not an action of this mode) ---------------------------------------
+    def _unsupported(self, action: str) -> ConflictError:
+        return ConflictError(f"{action} is not an action of a {self.mode} session")
 
     async def next(self) -> None:
         raise self._unsupported("next")
@@ -298,18 +246,16 @@ class BaseSession:
     async def goto(self, generation: int) -> None:
         raise self._unsupported("goto")
 
-    def tree_nodes(self) -> list[dict[str, Any]]:
-        """The history tree ``[{id, parent_id, origin, selected, depth}]`` (Swarm Chemistry)."""
-        raise SessionError(
+    def tree_nodes(self) -> list[TreeNode]:
+        """The history tree (Swarm Chemistry)."""
+        raise ConflictError(
             f"session {self.id} is a {self.mode} session; only swarm-chemistry sessions have a "
-            "tree of generations",
-            status_code=409,
+            "tree of generations"
         )
 
     async def archive(self, max_entries: int | None = None) -> dict[str, Any]:
         """The behaviour map's data: ``{"representation", "total", "entries"}`` (see archive)."""
-        raise SessionError(
+        raise ConflictError(
             f"session {self.id} is a {self.mode} session, which computes no behaviour vectors; "
-            "only hil-ns and automated sessions have an archive",
-            status_code=409,
+            "only hil-ns and automated sessions have an archive"
         )

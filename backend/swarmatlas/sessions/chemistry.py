@@ -14,13 +14,27 @@ import asyncio
 import functools
 from typing import Any
 
+from swarmatlas.errors import ConflictError, InvalidInputError, NotFoundError
 from swarmatlas.search.chemistry import ChemistryError, ChemistryNode, ChemistryTree
-from swarmatlas.sessions.base import BaseSession, tile_dicts
-from swarmatlas.sessions.errors import SessionError
+from swarmatlas.sessions.base import BaseSession
+from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
+from swarmatlas.sessions.vocabulary import (
+    GenerationReadyEvent,
+    Mode,
+    Progress,
+    RenderReadyEvent,
+    StoredTile,
+    Tile,
+    TreeNode,
+)
+
+
+def node_tiles(node: ChemistryNode) -> list[StoredTile]:
+    return stored_tiles(node.genomes, node.seeds)
 
 
 class ChemistrySession(BaseSession):
-    mode = "swarm-chemistry"
+    mode = Mode.SWARM_CHEMISTRY
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
@@ -32,6 +46,7 @@ class ChemistrySession(BaseSession):
             self.state["shown"] = 0
 
     async def start(self) -> None:
+        await super().start()
         for node in self.tree.nodes.values():  # a crash can leave the newest node unrecorded
             if self.load_generation(node.id) is None:
                 self._record(node)
@@ -39,8 +54,9 @@ class ChemistrySession(BaseSession):
             self.persist(status="ready")
         self._queue_renders(self.tree.node(self.shown_index()))
 
-    def _record(self, node: ChemistryNode) -> list[dict[str, Any]]:
-        tiles = tile_dicts(node.genomes, node.seeds)
+    def _record(self, node: ChemistryNode) -> None:
+        tiles = node_tiles(node)
+        self.register(tiles)
         self.save_generation(
             node.id,
             {
@@ -51,45 +67,53 @@ class ChemistrySession(BaseSession):
                 "depth": self.tree.depth(node.id),
             },
         )
-        return tiles
 
     def _queue_renders(self, node: ChemistryNode) -> None:
-        tiles = tile_dicts(node.genomes, node.seeds)
-        public = self.public_tiles(tiles)
-        for job, tile in zip(self.render_jobs(tiles), public, strict=True):
-            task = self.ctx.renders.ensure_soon(job)
+        stored = node_tiles(node)
+        jobs = tile_jobs(self.services.renders, stored, n_agents=self.n_agents, steps=self.steps)
+        for job, tile in zip(jobs, self.tiles(stored), strict=True):
+            task = self.services.renders.ensure_soon(job)
             task.add_done_callback(functools.partial(self._render_done, node.id, tile))
 
-    def _render_done(self, generation: int, tile: dict[str, Any], task: asyncio.Task[str]) -> None:
+    def _render_done(self, generation: int, tile: Tile, task: asyncio.Task[str]) -> None:
         if not task.cancelled() and task.exception() is None:
-            self.publish("render-ready", generation=generation, tile=tile)
+            self.publish(RenderReadyEvent(session_id=self.id, generation=generation, tile=tile))
 
     def _show(self, node: ChemistryNode) -> None:
         self.state["shown"] = node.id
         self.state["tree"] = self.tree.to_json()
         self.persist()
-        self.publish(
-            "generation-ready",
-            generation=node.id,
-            tiles=self.public_tiles(tile_dicts(node.genomes, node.seeds)),
-        )
+        tiles = self.tiles(node_tiles(node))
+        self.publish(GenerationReadyEvent(session_id=self.id, generation=node.id, tiles=tiles))
         self._queue_renders(node)
+
+    def current_tiles(self) -> list[StoredTile] | None:
+        return node_tiles(self.tree.node(self.shown_index()))
+
+    def tile(self, generation: int, tile: int) -> StoredTile:
+        node = self.tree.nodes.get(generation)
+        if node is None:
+            raise NotFoundError(f"generation {generation} of session {self.id} does not exist")
+        tiles = node_tiles(node)
+        if not 0 <= tile < len(tiles):
+            raise NotFoundError(f"tile {tile} does not exist: tiles are 0..{len(tiles) - 1}")
+        return tiles[tile]
 
     def can_back(self) -> bool:
         return self.tree.node(self.shown_index()).parent_id is not None
 
-    def progress(self) -> dict[str, Any]:
-        return {
-            "generations_done": len(self.tree.nodes),
-            "generations_total": None,
-            "simulations_done": 8 * len(self.tree.nodes),
-            "phase": "ready",
-        }
+    def progress(self) -> Progress:
+        return Progress(
+            generations_done=len(self.tree.nodes),
+            generations_total=None,
+            simulations_done=sum(len(n.seeds) for n in self.tree.nodes.values()),
+            phase="failed" if self.status == "failed" else "ready",
+        )
 
     def shown_depth(self) -> int:
         return self.tree.depth(self.shown_index())
 
-    def tree_nodes(self) -> list[dict[str, Any]]:
+    def tree_nodes(self) -> list[TreeNode]:
         """Every node of the tree in id order; ``depth`` 0 is the first generation."""
         depths: dict[int, int] = {}
         out = []
@@ -98,13 +122,14 @@ class ChemistrySession(BaseSession):
             depth = 0 if node.parent_id is None else depths[node.parent_id] + 1
             depths[node_id] = depth
             out.append(
-                {
-                    "id": node.id,
-                    "parent_id": node.parent_id,
-                    "origin": node.origin,
-                    "selected": list(node.selected),
-                    "depth": depth,
-                }
+                TreeNode(
+                    id=node.id,
+                    parent_id=node.parent_id,
+                    origin=node.origin,  # type: ignore[arg-type]
+                    selected=list(node.selected),
+                    depth=depth,
+                    generation_number=depth + 1,
+                )
             )
         return out
 
@@ -113,7 +138,7 @@ class ChemistrySession(BaseSession):
         try:
             node = self.tree.advance(current, selected)
         except ChemistryError as exc:
-            raise SessionError(f"selected: {exc}") from None
+            raise InvalidInputError(f"selected: {exc}", field="selected") from None
         self._record(node)
         self.log("advanced", generation=current, detail={"selected": node.selected, "to": node.id})
         self._show(node)
@@ -130,7 +155,7 @@ class ChemistrySession(BaseSession):
         try:
             node = self.tree.back(current)
         except ChemistryError as exc:
-            raise SessionError(str(exc), status_code=409) from None
+            raise ConflictError(str(exc)) from None
         self.log("back", generation=current, detail={"to": node.id})
         self._show(node)
 
@@ -138,9 +163,9 @@ class ChemistrySession(BaseSession):
         """Show any node of the tree again, exactly as it was (same genomes and seeds)."""
         current = self.shown_index()
         if generation not in self.tree.nodes:
-            raise SessionError(
-                f"generation must be a node id of this session's tree, "
-                f"0..{len(self.tree.nodes) - 1}, got {generation}"
+            raise NotFoundError(
+                f"generation {generation} is not a node of this session's tree "
+                f"(0..{len(self.tree.nodes) - 1})"
             )
         if generation == current:
             return

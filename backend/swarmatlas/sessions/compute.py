@@ -1,27 +1,27 @@
-"""The async face of the worker pool: simulate, evaluate (behaviour vectors) and render.
+"""The async face of the worker pool: evaluate (behaviour vectors), simulate and render.
 
 Sessions and routes ``await`` these calls; the work runs in the pool's processes (or, for the
-in-process pool, in a thread), never on the event loop. A call whose worker died is retried on a
-fresh pool, so a killed worker costs time, not a generation.
+in-process pool, in its thread), never on the event loop. Each call says how urgent it is:
+work a person is waiting for is :attr:`Priority.INTERACTIVE` and goes before the background
+searches, which share the workers round-robin by ``group`` (the session id). Retrying work lost
+to a dead worker is the pool's job (:mod:`swarmatlas.workers.scheduler`), not this layer's.
 """
 
 from __future__ import annotations
 
 import asyncio
-import logging
-from collections.abc import Callable, Sequence
-from concurrent.futures import Future
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TypeVar
 
 import numpy as np
 
 from swarmatlas.genome import ETA_INDEX, agent_counts
 from swarmatlas.sessions.renders import RenderJob
+from swarmatlas.workers.base import EvaluationPool
+from swarmatlas.workers.scheduler import Priority
 
-log = logging.getLogger(__name__)
-T = TypeVar("T")
+__all__ = ["Compute", "Priority", "SimSummary"]
 
 
 @dataclass(frozen=True)
@@ -34,34 +34,15 @@ class SimSummary:
 
 
 class Compute:
-    """Awaitable simulate / evaluate / render on top of a pool object.
+    """Awaitable evaluate / simulate / render on an :class:`EvaluationPool`."""
 
-    The pool must offer ``submit_evaluate`` and ``submit_render`` returning
-    ``concurrent.futures.Future``, ``warm()`` and ``close()``, and may offer ``restart()``
-    (called before a retry; see :mod:`swarmatlas.sessions.poolglue`).
-    """
-
-    def __init__(self, pool: Any, *, attempts: int = 3) -> None:
+    def __init__(self, pool: EvaluationPool) -> None:
         self.pool = pool
-        self.attempts = attempts
-        self.retries = 0
 
-    async def _run(self, submit: Callable[[], Future[T]], what: str) -> T:
-        last: BaseException | None = None
-        for attempt in range(self.attempts):
-            try:
-                return await asyncio.wrap_future(submit())
-            except (ValueError, TypeError):
-                raise  # bad input: retrying cannot help
-            except Exception as exc:  # a dead worker, a broken pool
-                last = exc
-                self.retries += 1
-                log.warning("%s failed on attempt %d (%r); retrying", what, attempt + 1, exc)
-                restart = getattr(self.pool, "restart", None)  # a WorkerPool heals itself
-                if restart is not None:
-                    await asyncio.to_thread(restart)
-        assert last is not None
-        raise last
+    @property
+    def restarts(self) -> int:
+        """Times the pool replaced a dead worker."""
+        return int(getattr(self.pool, "restarts", 0))
 
     async def evaluate(
         self,
@@ -71,47 +52,65 @@ class Compute:
         n_agents: int,
         steps: int,
         representation: str,
+        priority: Priority = Priority.BACKGROUND,
+        group: Hashable = None,
     ) -> np.ndarray:
         """Behaviour vectors ``(B, D) float64`` of ``genomes (B, 9)`` with ``seeds (B,)``."""
-        out = await self._run(
-            lambda: self.pool.submit_evaluate(
-                genomes, seeds, n_agents=n_agents, steps=steps, representation=representation
-            ),
-            "evaluate",
+        fut = self.pool.submit_evaluate(
+            genomes,
+            seeds,
+            representation,
+            n_agents=n_agents,
+            steps=steps,
+            priority=priority,
+            group=group,
         )
-        return np.asarray(out, dtype=np.float64)
+        return np.asarray(await asyncio.wrap_future(fut), dtype=np.float64)
 
     async def simulate(
         self, genome: Sequence[float], seed: int, *, n_agents: int, steps: int
     ) -> SimSummary:
-        """The 15 type-aware features (the last 5 are the type-agnostic ones) and the counts."""
+        """One run for a person (interactive): the 15 type-aware features (the last 5 are the
+        type-agnostic ones) and the counts."""
         aware = await self.evaluate(
             np.asarray([genome], dtype=np.float64),
             np.asarray([seed], dtype=np.int64),
             n_agents=n_agents,
             steps=steps,
             representation="handcrafted-aware",
+            priority=Priority.INTERACTIVE,
         )
         row = [float(x) for x in aware[0]]
         return SimSummary(
             agnostic=row[10:15], aware=row, counts=agent_counts(float(genome[ETA_INDEX]), n_agents)
         )
 
-    async def render(self, job: RenderJob, gif_path: Path, png_path: Path) -> None:
+    async def render(
+        self,
+        job: RenderJob,
+        gif_path: Path,
+        png_path: Path,
+        *,
+        priority: Priority = Priority.INTERACTIVE,
+    ) -> None:
         """Write the GIF and PNG of one run to the given paths (in a worker)."""
-        settings = dict(job.settings)
-        await self._run(
-            lambda: self.pool.submit_render(
-                np.asarray(job.genome),
-                job.seed,
-                n_agents=job.n_agents,
-                steps=job.steps,
-                gif_path=str(gif_path),
-                png_path=str(png_path),
-                **settings,
-            ),
-            "render",
+        fut = self.pool.submit_render(
+            np.asarray(job.genome),
+            job.seed,
+            n_agents=job.n_agents,
+            steps=job.steps,
+            gif_path=str(gif_path),
+            png_path=str(png_path),
+            priority=priority,
+            **dict(job.settings),
         )
+        await asyncio.wrap_future(fut)
+
+    def promote(self, group: Hashable) -> None:
+        """A person waits for ``group``'s queued background work: run it as interactive."""
+        promote = getattr(self.pool, "promote", None)
+        if promote is not None:
+            promote(group)
 
     async def warm(self) -> None:
         await asyncio.to_thread(self.pool.warm)

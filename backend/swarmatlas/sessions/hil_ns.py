@@ -2,22 +2,31 @@
 
 State: ``{"shown": g}`` (the generation the person looks at). Each finished generation is a
 ``generation_record`` holding the full population (genomes, seeds, behaviour vectors, novelty)
-and its top tiles; the search is rebuilt exactly from those records on restart (ask/tell is
-deterministic in (config, seed, vectors)), so it continues from the last finished generation.
+and its top tiles; the search is rebuilt exactly from those records on start
+(:func:`~swarmatlas.search.base.replay`), so it continues from the last finished generation.
+
+The search runs at most ``hil_ns_lookahead`` generations ahead of the person, one background
+turn (:mod:`swarmatlas.sessions.slots`) per generation. A generation the person is waiting for
+(the shown one is not computed yet) is urgent: it skips the queue of turns and its simulations
+run as interactive work.
 """
 
 from __future__ import annotations
 
 import asyncio
+import functools
 from typing import Any
 
 import numpy as np
 
+from swarmatlas.errors import ConflictError
+from swarmatlas.search.base import StoredGeneration, replay
 from swarmatlas.search.novelty import NoveltyConfig, NoveltySearch
 from swarmatlas.sessions.archive import ArchiveBuffer, payload_entries
-from swarmatlas.sessions.base import BaseSession, tile_dicts
-from swarmatlas.sessions.errors import SessionError
-from swarmatlas.sessions.renders import render_urls
+from swarmatlas.sessions.base import BaseSession
+from swarmatlas.sessions.compute import Priority
+from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
+from swarmatlas.sessions.vocabulary import GenerationReadyEvent, Mode, Phase, Progress
 
 
 def novelty_config(params: dict[str, Any]) -> NoveltyConfig:
@@ -36,14 +45,14 @@ def novelty_config(params: dict[str, Any]) -> NoveltyConfig:
 
 
 class HilNsSession(BaseSession):
-    mode = "hil-ns"
+    mode = Mode.HIL_NS
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.config = novelty_config(self.params)
-        self.search = NoveltySearch(self.config, self.seed)
+        self.search: NoveltySearch | None = None  # built by start()
         self._wake = asyncio.Event()
-        self._done = 0
+        self._done = 0  # finished generations
         self._archive = ArchiveBuffer()
         self._archive_lock = asyncio.Lock()
 
@@ -51,46 +60,57 @@ class HilNsSession(BaseSession):
     def generations(self) -> int:
         return self.config.generations
 
+    # --- lifecycle -----------------------------------------------------------------------
+    async def load(self) -> None:
+        self._done = self.count_generations()
+
     async def start(self) -> None:
-        records = self.load_generations()
-        for rec in records:  # replay: tell the saved vectors, no simulation
-            genomes, seeds = self.search.ask()
-            if not (
-                np.array_equal(genomes, np.asarray(rec["genomes"]))
-                and np.array_equal(seeds, np.asarray(rec["seeds"]))
-            ):
-                raise SessionError(f"session {self.id}: stored generation does not replay")
-            self.search.tell(np.asarray(rec["vectors"], dtype=np.float64))
-        self._done = len(records)
-        if not self.search.done:
-            self.spawn(self._run())
-        elif self.status == "running":
+        await super().start()
+        search = NoveltySearch(self.config, self.seed)
+        stored = [StoredGeneration.from_json(p) for _, p in self.load_payloads()]
+        await asyncio.to_thread(replay, search, stored)  # rescoring is CPU work: off the loop
+        self.search, self._done = search, search.generation
+        if not search.done:
+            self.spawn(self._run(search))
+        elif self.status != "ready":
             self.persist(status="ready")
 
     def _lookahead_ok(self) -> bool:
-        return self.search.generation <= self.shown_index() + self.ctx.settings.hil_ns_lookahead
+        return self._done <= self.shown_index() + self.services.settings.hil_ns_lookahead
 
-    async def _run(self) -> None:
-        while not self.search.done:
+    def _awaited(self, generation: int) -> bool:
+        """The person is looking at ``generation`` and it is not computed yet."""
+        return generation == self.shown_index()
+
+    async def _run(self, search: NoveltySearch) -> None:
+        while not search.done:
             while not self._lookahead_ok():
                 self._wake.clear()
                 await self._wake.wait()
-            genomes, seeds = self.search.ask()
-            g = self.search.generation
-            self.publish("progress", **self.progress(phase="simulating"))
-            vectors = await self.ctx.compute.evaluate(
-                genomes,
-                seeds,
-                n_agents=self.n_agents,
-                steps=self.steps,
-                representation=self.config.representation,
-            )
+            genomes, seeds = search.ask()
+            g = search.generation
+            awaited = functools.partial(self._awaited, g)
+            async with self.services.slots.turn(self.id, urgent=awaited):
+                self.publish_progress()
+                vectors = await self.services.compute.evaluate(
+                    genomes,
+                    seeds,
+                    n_agents=self.n_agents,
+                    steps=self.steps,
+                    representation=self.config.representation,
+                    priority=Priority.INTERACTIVE if self._awaited(g) else Priority.BACKGROUND,
+                    group=self.id,
+                )
             # scoring and the large record write run in a thread: the loop keeps serving
-            report = await asyncio.to_thread(self.search.tell, vectors)
+            report = await asyncio.to_thread(search.tell, vectors)
+            assert report.novelty is not None
+            priority = Priority.INTERACTIVE if self._awaited(g) else Priority.BACKGROUND
             top = [int(i) for i in report.top]
-            tiles = tile_dicts(genomes[top], seeds[top], [float(report.novelty[i]) for i in top])
-            jobs = self.render_jobs(tiles)
-            await asyncio.gather(*(self.ctx.renders.ensure(job) for job in jobs))
+            tiles = stored_tiles(genomes[top], seeds[top], report.novelty[top])
+            jobs = self.register(tiles)
+            await asyncio.gather(
+                *(self.services.renders.ensure(job, priority=priority) for job in jobs)
+            )
             payload = {
                 "genomes": genomes.tolist(),
                 "seeds": seeds.tolist(),
@@ -102,23 +122,33 @@ class HilNsSession(BaseSession):
             await asyncio.to_thread(self.save_generation, g, payload)
             self._done = g + 1
             self.state["generations_done"] = self._done
-            self.persist(status="running" if not self.search.done else "ready")
-            self.publish("generation-ready", generation=g, tiles=self.public_tiles(tiles))
-            self.publish("progress", **self.progress())
-
-    def progress(self, phase: str | None = None) -> dict[str, Any]:
-        if phase is None:
-            phase = (
-                "done"
-                if self.search.done
-                else ("waiting" if not self._lookahead_ok() else "simulating")
+            self.persist(status="running" if not search.done else "ready")
+            self.publish(
+                GenerationReadyEvent(session_id=self.id, generation=g, tiles=self.tiles(tiles))
             )
-        return {
-            "generations_done": self._done,
-            "generations_total": self.generations,
-            "simulations_done": self._done * self.config.population,
-            "phase": phase,
-        }
+            self.publish_progress()
+
+    # --- the view --------------------------------------------------------------------------
+    def _phase(self) -> Phase:
+        if self.status == "failed":
+            return "failed"
+        if self._done >= self.generations:
+            return "done"
+        if not self.started:
+            return "ready"
+        if self.services.slots.position(self.id) is not None:
+            return "queued"
+        return "simulating" if self._lookahead_ok() else "waiting"
+
+    def progress(self) -> Progress:
+        phase = self._phase()
+        return Progress(
+            generations_done=self._done,
+            generations_total=self.generations,
+            simulations_done=self._done * self.config.population,
+            phase=phase,
+            queue_position=self.services.slots.position(self.id) if phase == "queued" else None,
+        )
 
     def can_back(self) -> bool:
         return self.shown_index() > 0
@@ -126,16 +156,16 @@ class HilNsSession(BaseSession):
     def _extend_archive(self) -> None:
         """Add the generations finished since the last call (runs in a thread)."""
         buf = self._archive
-        new: list[tuple[list[dict[str, Any]], list[int], list[dict[str, Any]]]] = []
         for index, payload in self.load_payloads(since=buf.records):
-            if index != buf.records + len(new):  # generations finish in order; no gaps
+            if index != buf.records:  # generations finish in order; no gaps
                 break
             top = [int(i) for i in payload["top"]]
-            new.append((payload_entries(payload, generation=index), top, payload["tiles"]))
-        jobs = iter(self.render_jobs([t for _, _, tiles in new for t in tiles]))  # one commit
-        for entries, top, _ in new:
-            for i in top:
-                entries[i]["gif_url"] = render_urls(next(jobs).key)["gif_url"]
+            entries = payload_entries(payload, generation=index)
+            jobs = tile_jobs(
+                self.services.renders, payload["tiles"], n_agents=self.n_agents, steps=self.steps
+            )
+            for i, job in zip(top, jobs, strict=True):
+                entries[i]["gif_url"] = self.services.renders.links(job.key).gif_url
             buf.add(entries, shown=top)
 
     async def archive(self, max_entries: int | None = None) -> dict[str, Any]:
@@ -148,24 +178,25 @@ class HilNsSession(BaseSession):
             "entries": self._archive.view(max_entries),
         }
 
+    # --- actions ---------------------------------------------------------------------------
     async def next(self) -> None:
         shown = self.shown_index()
         if shown + 1 >= self.generations:
-            raise SessionError(
-                f"generation {shown} is the last of {self.generations}; there is no next",
-                status_code=409,
+            raise ConflictError(
+                f"generation {shown} is the last of {self.generations}; there is no next"
             )
         self.state["shown"] = shown + 1
         self.persist()
         self.log("advanced", generation=shown, detail={"action": "next", "to": shown + 1})
         self._wake.set()
+        if self._done <= shown + 1:  # the person now waits for it: it goes first
+            self.services.compute.promote(self.id)
+            self.services.slots.nudge()
 
     async def back(self) -> None:
         shown = self.shown_index()
         if shown == 0:
-            raise SessionError(
-                "the first generation is shown; there is nothing to go back to", status_code=409
-            )
+            raise ConflictError("the first generation is shown; there is nothing to go back to")
         self.state["shown"] = shown - 1
         self.persist()
         self.log("back", generation=shown, detail={"to": shown - 1})

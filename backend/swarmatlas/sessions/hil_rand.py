@@ -1,20 +1,23 @@
 """HIL-Rand: the paper's 150 uniform random genomes, shown in pages of 8.
 
 State: ``{"shown": page}``. The sequence is a pure function of the seed, so pages are never
-stored as records; the shown page and the next one are rendered ahead.
+stored as records; the shown page and the next one are registered and rendered ahead whenever
+the person moves (and when the session starts).
 """
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal
 
+from swarmatlas.errors import ConflictError, NotFoundError
 from swarmatlas.search.random_archive import hil_rand_sequence
-from swarmatlas.sessions.base import BaseSession, tile_dicts
-from swarmatlas.sessions.errors import SessionError
+from swarmatlas.sessions.base import BaseSession
+from swarmatlas.sessions.tiles import stored_tiles
+from swarmatlas.sessions.vocabulary import GenerationReadyEvent, Mode, Progress, StoredTile
 
 
 class HilRandSession(BaseSession):
-    mode = "hil-rand"
+    mode = Mode.HIL_RAND
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
@@ -22,11 +25,12 @@ class HilRandSession(BaseSession):
         self.page_size = int(self.params["page_size"])
         self.pages = -(-len(self.genomes) // self.page_size)
 
-    def page_tiles(self, page: int) -> list[dict[str, Any]]:
+    def page_tiles(self, page: int) -> list[StoredTile]:
         sl = slice(page * self.page_size, (page + 1) * self.page_size)
-        return tile_dicts(self.genomes[sl], self.seeds[sl])
+        return stored_tiles(self.genomes[sl], self.seeds[sl])
 
     async def start(self) -> None:
+        await super().start()
         if self.status != "ready":
             self.persist(status="ready")
         self._prefetch()
@@ -35,54 +39,50 @@ class HilRandSession(BaseSession):
         shown = self.shown_index()
         for page in (shown, shown + 1):
             if page < self.pages:
-                for job in self.render_jobs(self.page_tiles(page)):
-                    self.ctx.renders.ensure_soon(job)
+                for job in self.register(self.page_tiles(page)):
+                    self.services.renders.ensure_soon(job)
 
-    def current_tiles(self) -> list[dict[str, Any]] | None:
+    def current_tiles(self) -> list[StoredTile] | None:
         return self.page_tiles(self.shown_index())
 
-    def tile(self, generation: int, tile: int) -> dict[str, Any]:
+    def tile(self, generation: int, tile: int) -> StoredTile:
         if not 0 <= generation < self.pages:
-            raise SessionError(
-                f"generation (page) must be in [0, {self.pages - 1}]", status_code=404
+            raise NotFoundError(
+                f"page {generation} does not exist: pages are 0..{self.pages - 1}"
             )
         tiles = self.page_tiles(generation)
         if not 0 <= tile < len(tiles):
-            raise SessionError(f"tile must be in [0, {len(tiles) - 1}], got {tile}")
+            raise NotFoundError(f"tile {tile} does not exist: tiles are 0..{len(tiles) - 1}")
         return tiles[tile]
 
-    def progress(self) -> dict[str, Any]:
-        return {
-            "generations_done": self.shown_index() + 1,
-            "generations_total": self.pages,
-            "simulations_done": 0,
-            "phase": "ready",
-        }
+    def progress(self) -> Progress:
+        return Progress(
+            generations_done=self.shown_index() + 1,
+            generations_total=self.pages,
+            simulations_done=0,
+            phase="failed" if self.status == "failed" else "ready",
+        )
 
     def can_back(self) -> bool:
         return self.shown_index() > 0
 
-    def _go(self, page: int, kind: str) -> None:
+    def _go(self, page: int, kind: Literal["advanced", "back"]) -> None:
         shown = self.shown_index()
         self.state["shown"] = page
         self.persist()
         self.log(kind, generation=shown, detail={"to": page})
         self._prefetch()
-        tiles = self.public_tiles(self.page_tiles(page))
-        self.publish("generation-ready", generation=page, tiles=tiles)
+        tiles = self.tiles(self.page_tiles(page))
+        self.publish(GenerationReadyEvent(session_id=self.id, generation=page, tiles=tiles))
 
     async def next(self) -> None:
         shown = self.shown_index()
         if shown + 1 >= self.pages:
-            raise SessionError(
-                f"page {shown} is the last of {self.pages}; there is no next", status_code=409
-            )
+            raise ConflictError(f"page {shown} is the last of {self.pages}; there is no next")
         self._go(shown + 1, "advanced")
 
     async def back(self) -> None:
         shown = self.shown_index()
         if shown == 0:
-            raise SessionError(
-                "the first page is shown; there is nothing to go back to", status_code=409
-            )
+            raise ConflictError("the first page is shown; there is nothing to go back to")
         self._go(shown - 1, "back")

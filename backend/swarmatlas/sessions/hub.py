@@ -1,7 +1,8 @@
 """A publish/subscribe hub: sessions publish events, WebSocket clients subscribe by session id.
 
-Each subscriber gets its own bounded queue; a subscriber too slow to keep up loses its oldest
-events rather than slowing the sessions down. The hub lives in the API's event loop.
+Each subscriber gets its own bounded queue of JSON-ready dicts; a subscriber too slow to keep up
+loses its oldest events rather than slowing the sessions down. The hub lives in the API's event
+loop. Events are the typed models of :mod:`swarmatlas.sessions.vocabulary`, serialised once.
 """
 
 from __future__ import annotations
@@ -10,11 +11,13 @@ import asyncio
 import contextlib
 from typing import Any
 
+from pydantic import BaseModel
+
 QUEUE_SIZE = 256
 
 
 class EventHub:
-    """Fan-out of JSON-ready event dicts to the subscribers of each session."""
+    """Fan-out of session events to the subscribers of each session."""
 
     def __init__(self) -> None:
         self._subs: dict[int, set[asyncio.Queue[dict[str, Any]]]] = {}
@@ -34,10 +37,14 @@ class EventHub:
     def subscribers(self, session_id: int) -> int:
         return len(self._subs.get(session_id, ()))
 
-    def publish(self, session_id: int, event: dict[str, Any]) -> None:
-        """Send ``event`` (gets ``session_id`` added) to every subscriber of the session."""
-        message = {"session_id": session_id, **event}
-        for queue in list(self._subs.get(session_id, ())):
+    def publish(self, event: BaseModel) -> None:
+        """Send ``event`` (a session event: it names its ``session_id``) to its subscribers."""
+        session_id = int(getattr(event, "session_id"))  # noqa: B009 (every event model has it)
+        subs = self._subs.get(session_id)
+        if not subs:
+            return
+        message = event.model_dump(mode="json")
+        for queue in list(subs):
             if queue.full():
                 with contextlib.suppress(asyncio.QueueEmpty):
                     queue.get_nowait()

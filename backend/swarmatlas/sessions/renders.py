@@ -2,8 +2,11 @@
 
 The key is a truncated sha256 of (genome floats' repr, seed, agents, steps, render settings), so
 the same behaviour is never rendered twice and a missing file can always be re-rendered from the
-:class:`~swarmatlas.store.models.RenderSpec` row. A worker writes temporary files that are then
-renamed into place, so a crash never leaves a half-written GIF under a real key.
+:class:`~swarmatlas.store.models.RenderSpec` row. :meth:`RenderStore.register` is the one place
+that writes those rows: whatever shows a render (a tile, a discovery, the gallery, the
+playground) registers it when it is created, never when it is read. A worker writes temporary
+files that are then renamed into place, so a crash never leaves a half-written GIF under a real
+key. The URL of a render is ``<url_prefix>/<key>.gif``; the API says what the prefix is.
 """
 
 from __future__ import annotations
@@ -14,10 +17,14 @@ import json
 import os
 import re
 import uuid
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol
+
+from swarmatlas.sessions.vocabulary import RenderLinks
+from swarmatlas.store.renders import RenderSpecFields
+from swarmatlas.workers.scheduler import Priority
 
 KEY_LENGTH = 32
 KEY_PATTERN = re.compile(rf"^[0-9a-f]{{{KEY_LENGTH}}}$")
@@ -38,11 +45,35 @@ class RenderJob:
     def key(self) -> str:
         return render_key(self.genome, self.seed, self.n_agents, self.steps, dict(self.settings))
 
+    def spec(self) -> RenderSpecFields:
+        """The spec row that lets the render be made again from its key."""
+        return {
+            "key": self.key,
+            "genome": list(self.genome),
+            "seed": self.seed,
+            "n_agents": self.n_agents,
+            "steps": self.steps,
+            "settings": dict(self.settings),
+        }
+
+    @classmethod
+    def from_spec(cls, spec: Any) -> RenderJob:
+        """From a stored spec (anything with genome, seed, n_agents, steps, settings)."""
+        return cls(
+            genome=tuple(float(x) for x in spec.genome),
+            seed=int(spec.seed),
+            n_agents=int(spec.n_agents),
+            steps=int(spec.steps),
+            settings=tuple(sorted(dict(spec.settings).items())),
+        )
+
 
 class Renderer(Protocol):
     """Anything that writes a :class:`RenderJob`'s GIF and PNG to two paths, off the loop."""
 
-    async def render(self, job: RenderJob, gif_path: Path, png_path: Path) -> None: ...
+    async def render(
+        self, job: RenderJob, gif_path: Path, png_path: Path, *, priority: Priority
+    ) -> None: ...
 
 
 def render_key(
@@ -62,23 +93,39 @@ def render_key(
     return hashlib.sha256(blob.encode()).hexdigest()[:KEY_LENGTH]
 
 
-def render_urls(key: str) -> dict[str, str]:
-    """The API paths of a render's GIF and PNG."""
-    return {"gif_url": f"/api/renders/{key}.gif", "png_url": f"/api/renders/{key}.png"}
+SaveSpecs = Callable[[list[RenderSpecFields]], object]
 
 
 class RenderStore:
-    """Render files under one folder, with in-flight de-duplication of identical jobs."""
+    """Render files under one folder, with in-flight de-duplication of identical jobs.
 
-    def __init__(self, root: Path, renderer: Renderer, settings: dict[str, Any]) -> None:
+    Args:
+        root: the folder of the files.
+        renderer: writes a job's GIF and PNG (None: this store only registers, e.g. offline).
+        settings: the picture settings every job gets (``size``, ``frame_every``).
+        save_specs: writes spec rows (one transaction); :meth:`register` calls it for new keys.
+        url_prefix: the URL path the files are served under.
+    """
+
+    def __init__(
+        self,
+        root: Path,
+        renderer: Renderer | None,
+        settings: dict[str, Any],
+        *,
+        save_specs: SaveSpecs,
+        url_prefix: str = "/renders",
+    ) -> None:
         self.root = Path(root)
-        self.root.mkdir(parents=True, exist_ok=True)
+        if renderer is not None:
+            self.root.mkdir(parents=True, exist_ok=True)
         self.renderer = renderer
         self.settings = dict(settings)
+        self.url_prefix = url_prefix.rstrip("/")
+        self._save_specs = save_specs
         self._inflight: dict[str, asyncio.Future[None]] = {}
         self._tasks: set[asyncio.Task[str]] = set()
-        #: keys whose RenderSpec row is known to exist (saves a query per tile per view)
-        self.registered: set[str] = set()
+        self._registered: set[str] = set()  # keys whose spec row exists (saves a query each)
 
     def job(self, genome: Sequence[float], seed: int, n_agents: int, steps: int) -> RenderJob:
         return RenderJob(
@@ -89,6 +136,19 @@ class RenderStore:
             settings=tuple(sorted(self.settings.items())),
         )
 
+    def register(self, jobs: Sequence[RenderJob]) -> None:
+        """Save the specs of jobs not registered yet, in one transaction: the one place that
+        makes a render's key re-renderable."""
+        new = {job.key: job for job in jobs if job.key not in self._registered}
+        if new:
+            self._save_specs([job.spec() for job in new.values()])
+            self._registered.update(new)
+
+    def links(self, key: str) -> RenderLinks:
+        """The render's key and the URLs of its GIF and PNG."""
+        base = f"{self.url_prefix}/{key}"
+        return RenderLinks(key=key, gif_url=f"{base}.gif", png_url=f"{base}.png")
+
     def path(self, key: str, kind: str) -> Path:
         """The file of a key; refuses anything that is not a plain key (never leaves root)."""
         if not KEY_PATTERN.match(key) or kind not in RENDER_KINDS:
@@ -98,8 +158,11 @@ class RenderStore:
     def exists(self, key: str) -> bool:
         return all(self.path(key, k).is_file() for k in RENDER_KINDS)
 
-    async def ensure(self, job: RenderJob) -> str:
-        """Render ``job`` unless its files exist; concurrent calls share one render."""
+    async def ensure(self, job: RenderJob, *, priority: Priority = Priority.INTERACTIVE) -> str:
+        """Render ``job`` unless its files exist; concurrent calls share one render.
+
+        ``priority``: interactive for what someone is (about to be) looking at.
+        """
         key = job.key
         if self.exists(key):
             return key
@@ -107,12 +170,14 @@ class RenderStore:
         if running is not None:
             await asyncio.shield(running)
             return key
+        if self.renderer is None:
+            raise RuntimeError("this render store has no renderer")
         fut: asyncio.Future[None] = asyncio.get_running_loop().create_future()
         self._inflight[key] = fut
         try:
             tmp = {k: self.root / f".{key}.{uuid.uuid4().hex}.{k}" for k in RENDER_KINDS}
             try:
-                await self.renderer.render(job, tmp["gif"], tmp["png"])
+                await self.renderer.render(job, tmp["gif"], tmp["png"], priority=priority)
                 for kind in ("png", "gif"):  # the GIF last: exists() tests both
                     os.replace(tmp[kind], self.path(key, kind))
             finally:
@@ -127,9 +192,11 @@ class RenderStore:
             self._inflight.pop(key, None)
         return key
 
-    def ensure_soon(self, job: RenderJob) -> asyncio.Task[str]:
-        """Start rendering in the background; the task is kept until done."""
-        task = asyncio.create_task(self.ensure(job))
+    def ensure_soon(
+        self, job: RenderJob, *, priority: Priority = Priority.INTERACTIVE
+    ) -> asyncio.Task[str]:
+        """Start rendering now, without waiting for it; the task is kept until done."""
+        task = asyncio.create_task(self.ensure(job, priority=priority))
         self._tasks.add(task)
         task.add_done_callback(self._done)
         return task

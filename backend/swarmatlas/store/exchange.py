@@ -21,7 +21,7 @@ from sqlmodel import Session
 
 from swarmatlas.config import LIMITS
 from swarmatlas.genome import GENE_NAMES, GenomeError, agent_counts, validate_genome
-from swarmatlas.store import repo
+from swarmatlas.store import taxonomies as repo
 from swarmatlas.store.models import Discovery, Taxonomy
 
 EXPORT_FORMAT = "swarmatlas-taxonomy"

@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, ETA_DOMAIN, VELOCITY_DOMAIN
+from swarmatlas.rng import Purpose, derive_rng
 
 FORMAT = 1
 KIND = "swarmatlas-embedding-dataset"
@@ -59,7 +60,7 @@ def homogeneous_genomes(seed: int, size: int) -> tuple[np.ndarray, np.ndarray]:
         raise DatasetError(f"seed must be an integer >= 0, got {seed!r}")
     if isinstance(size, bool) or not isinstance(size, int) or size < 1:
         raise DatasetError(f"size must be an integer >= 1, got {size!r}")
-    rng = np.random.default_rng([seed, 9100])
+    rng = derive_rng(seed, Purpose.TRAINING_DATASET)
     controllers = VELOCITY_DOMAIN[rng.integers(0, VELOCITY_DOMAIN.size, size=(size, 4))]
     eta = ETA_DOMAIN[rng.integers(0, ETA_DOMAIN.size, size=size)]
     genomes = np.concatenate([controllers, controllers, eta[:, None]], axis=1)

@@ -27,6 +27,7 @@ import numpy as np
 import torch
 from torch.nn import functional as F  # noqa: N812 (the usual torch alias)
 
+from swarmatlas.rng import Purpose, derive_rng
 from swarmatlas.training.augment import augment, random_flips
 from swarmatlas.training.model import EmbeddingNet, new_model
 
@@ -94,7 +95,7 @@ def _setup(seed: int, threads: int) -> tuple[torch.Generator, np.random.Generato
     torch.set_num_threads(threads)
     torch.use_deterministic_algorithms(True, warn_only=True)
     gen = torch.Generator().manual_seed(seed)
-    return gen, np.random.default_rng([seed, 9200])
+    return gen, derive_rng(seed, Purpose.TRAINING_TRIPLETS)
 
 
 def _tensor(images: np.ndarray) -> torch.Tensor:

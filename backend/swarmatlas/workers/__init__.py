@@ -1,5 +1,12 @@
 """Stateless workers: pure tasks (simulate + represent, render) and the pools that run them."""
 
-from swarmatlas.workers.pool import EvaluationPool, SerialPool, WorkerError, WorkerPool
+from swarmatlas.workers.pool import (
+    EvaluationPool,
+    Priority,
+    SerialPool,
+    ThreadedPool,
+    WorkerError,
+    WorkerPool,
+)
 
-__all__ = ["EvaluationPool", "SerialPool", "WorkerError", "WorkerPool"]
+__all__ = ["EvaluationPool", "Priority", "SerialPool", "ThreadedPool", "WorkerError", "WorkerPool"]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Hashable
 from concurrent.futures import Future
 from typing import Any, Protocol
 
@@ -10,10 +11,16 @@ import numpy as np
 from swarmatlas.genome import GenomeError, validate_genomes
 from swarmatlas.representations.registry import get_representation
 from swarmatlas.sim.simulate import check_run_size
+from swarmatlas.workers.scheduler import Priority
 
 
 class EvaluationPool(Protocol):
-    """What the search, the CLI and the web backend need from a pool."""
+    """What the search, the CLI and the web backend need from a pool.
+
+    ``priority`` and ``group`` say where a call's work queues (interactive first, background
+    round-robin by group); a pool without a queue (``SerialPool``) ignores them. Pools retry
+    work lost to a dead worker themselves: callers never retry.
+    """
 
     n_agents: int
     steps: int
@@ -28,6 +35,8 @@ class EvaluationPool(Protocol):
         *,
         n_agents: int | None = None,
         steps: int | None = None,
+        priority: Priority = Priority.BACKGROUND,
+        group: Hashable = None,
     ) -> np.ndarray: ...
 
     def submit_evaluate(
@@ -38,6 +47,8 @@ class EvaluationPool(Protocol):
         *,
         n_agents: int | None = None,
         steps: int | None = None,
+        priority: Priority = Priority.BACKGROUND,
+        group: Hashable = None,
     ) -> Future[np.ndarray]: ...
 
     def render(
@@ -57,6 +68,8 @@ class EvaluationPool(Protocol):
         *,
         n_agents: int | None = None,
         steps: int | None = None,
+        priority: Priority = Priority.INTERACTIVE,
+        group: Hashable = None,
         **kwargs: Any,
     ) -> Future[dict[str, Any]]: ...
 

@@ -1,31 +1,25 @@
-"""Evaluation pools: a spawn-mode process pool and an in-process serial twin with one interface.
+"""Evaluation pools on top of the :class:`~swarmatlas.workers.scheduler.Dispatcher`.
 
-``WorkerPool`` maps the pure tasks of :mod:`swarmatlas.workers.tasks` over a
-``ProcessPoolExecutor`` (spawn context). Each worker runs one numba thread and is warmed by the
-pool's initializer, so no request pays numba compilation. When a worker dies (a
-``BrokenProcessPool``), the executor is replaced and every lost chunk re-run; since a vector
-depends only on its (genome, seed), the batch's numbers are the same as without the failure.
+``WorkerPool`` runs the pure tasks of :mod:`swarmatlas.workers.tasks` in a spawn-mode process
+pool: each worker runs one numba thread and is warmed by the pool's initializer, so no request
+pays numba compilation. ``ThreadedPool`` runs the same tasks in one background thread of the
+calling process (tests, ``--workers 0``), so nothing blocks an event loop. Both implement
+:class:`~swarmatlas.workers.base.EvaluationPool` with priorities (interactive work goes first,
+background work is shared round-robin by group) and the dispatcher's single retry layer: a
+worker that dies costs a re-run of its chunk, and since a vector depends only on its (genome,
+seed), the numbers are the same as without the failure.
 
-``SerialPool`` (:mod:`swarmatlas.workers.serial`, re-exported here) runs the same tasks in the
-calling process.
+``SerialPool`` (:mod:`swarmatlas.workers.serial`, re-exported here) runs the tasks in the
+calling thread, synchronously.
 """
 
 from __future__ import annotations
 
 import multiprocessing
 import os
-import threading
 import time
-from collections.abc import Callable, Sequence
-from concurrent.futures import (
-    FIRST_EXCEPTION,
-    CancelledError,
-    Future,
-    ProcessPoolExecutor,
-    ThreadPoolExecutor,
-    wait,
-)
-from concurrent.futures.process import BrokenProcessPool
+from collections.abc import Hashable
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
@@ -35,155 +29,50 @@ from swarmatlas.representations.registry import get_representation
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
 from swarmatlas.workers.base import EvaluationPool, call_size, check_batch
+from swarmatlas.workers.scheduler import Call, Dispatcher, Priority, WorkerError
 from swarmatlas.workers.serial import SerialPool
 
-__all__ = ["EvaluationPool", "SerialPool", "WorkerError", "WorkerPool", "default_workers"]
+__all__ = [
+    "EvaluationPool",
+    "Priority",
+    "SerialPool",
+    "ThreadedPool",
+    "WorkerError",
+    "WorkerPool",
+    "default_workers",
+]
+
+#: Largest chunk of one batch: a new interactive task waits at most one chunk per worker
+#: (32 simulations of 24 agents x 1200 ticks: well under 0.1 s).
+MAX_CHUNK = 32
 
 
-class WorkerError(RuntimeError):
-    """The pool could not finish a job (workers kept dying, or the pool is closed)."""
+def _concat(parts: list[np.ndarray]) -> np.ndarray:
+    return np.concatenate(parts, axis=0)
 
 
-class WorkerPool:
-    """A spawn-mode process pool of ``n_workers`` single-threaded simulation workers.
+def _first(results: list[Any]) -> Any:
+    return results[0]
 
-    Args:
-        n_workers: worker processes (>= 1); one per core is the sensible maximum.
-        n_agents, steps: the simulation size every job uses.
-        max_restarts: how many times one job may replace a broken executor before giving up.
-        chunks_per_worker: a batch is split into ``n_workers * chunks_per_worker`` contiguous
-            chunks (fewer for small batches) for load balancing.
-    """
 
-    def __init__(
-        self,
-        n_workers: int,
-        *,
-        n_agents: int = DEFAULT_AGENTS,
-        steps: int = DEFAULT_STEPS,
-        max_restarts: int = 3,
-        chunks_per_worker: int = 2,
-    ) -> None:
-        if isinstance(n_workers, bool) or not isinstance(n_workers, int) or n_workers < 1:
-            raise ValueError(f"n_workers must be an integer >= 1, got {n_workers!r}")
-        check_run_size(n_agents, steps)
-        self.n_workers, self.n_agents, self.steps = n_workers, n_agents, steps
-        self.max_restarts, self.chunks_per_worker = max_restarts, max(1, chunks_per_worker)
-        self.restarts = 0
-        self._ctx = multiprocessing.get_context("spawn")
-        self._lock = threading.Lock()
-        self._closed = False
-        self._epoch = 0
-        self._executor = self._new_executor()
-        # Threads that wait on process futures for submit_*; the processes do the work.
-        self._dispatch = ThreadPoolExecutor(
-            max_workers=max(4, 2 * n_workers), thread_name_prefix="swarmatlas-pool"
-        )
+class _DispatchingPool:
+    """What both pools share: chunking, priorities, the dispatcher. Subclasses set it up."""
 
-    def _new_executor(self) -> ProcessPoolExecutor:
-        return ProcessPoolExecutor(
-            max_workers=self.n_workers, mp_context=self._ctx, initializer=tasks.init_worker
-        )
+    n_workers: int
+    n_agents: int
+    steps: int
+    _dispatcher: Dispatcher
+    _task_kwargs: dict[str, Any]
 
-    def _current(self) -> tuple[ProcessPoolExecutor, int]:
-        with self._lock:
-            if self._closed:
-                raise WorkerError("the worker pool is closed")
-            return self._executor, self._epoch
+    @property
+    def restarts(self) -> int:
+        """Times an executor was replaced because a worker died."""
+        return self._dispatcher.restarts
 
-    def _replace(self, epoch: int) -> None:
-        """Swap in a fresh executor unless another thread already replaced this epoch's."""
-        with self._lock:
-            if self._closed or epoch != self._epoch:
-                return
-            old = self._executor
-            self._executor = self._new_executor()
-            self._epoch += 1
-            self.restarts += 1
-        old.shutdown(wait=False, cancel_futures=True)
-
-    def worker_pids(self) -> list[int]:
-        """Process ids of the current executor's live workers (empty before the first job)."""
-        executor, _ = self._current()
-        procs = getattr(executor, "_processes", None) or {}
-        return sorted(int(pid) for pid, p in dict(procs).items() if p.is_alive())
-
-    def _run(self, calls: Sequence[tuple[Callable[..., Any], tuple[Any, ...]]]) -> list[Any]:
-        """Run ``fn(*args)`` calls on the workers; re-run calls lost to a dead worker."""
-        results: list[Any] = [None] * len(calls)
-        pending = set(range(len(calls)))
-        failures = 0
-        while pending:
-            executor, epoch = self._current()
-            futures: dict[Future[Any], int] = {}
-            broken = False
-            try:
-                for i in sorted(pending):
-                    fn, args = calls[i]
-                    futures[executor.submit(fn, *args)] = i
-            except (BrokenProcessPool, RuntimeError):
-                broken = True  # broken, or shut down by another thread's replacement
-            remaining = set(futures)
-            while remaining:
-                done, remaining = wait(remaining, return_when=FIRST_EXCEPTION)
-                for fut in done:
-                    try:
-                        results[futures[fut]] = fut.result()
-                        pending.discard(futures[fut])
-                    except (BrokenProcessPool, CancelledError):
-                        broken = True  # a worker died, or another thread replaced the executor
-                    except Exception:
-                        for other in remaining:
-                            other.cancel()
-                        raise
-            if pending:
-                if not broken:
-                    raise WorkerError("worker jobs were lost without a broken pool")
-                failures += 1
-                if failures > self.max_restarts:
-                    raise WorkerError(
-                        f"workers died {failures} times while running one job; giving up"
-                    )
-                self._replace(epoch)
-        return results
-
-    def warm(self, timeout: float = 120.0) -> list[int]:
-        """Start every worker and wait until each has loaded numba's kernels; returns pids."""
-        deadline = time.monotonic() + timeout
-        seen: set[int] = set()
-        while True:
-            pids = self._run([(tasks.warm_up, (0.05,))] * self.n_workers)
-            seen.update(pids)
-            alive = set(self.worker_pids())
-            if not alive:  # executor internals unavailable: one round is all we can do
-                return sorted(set(pids))
-            if alive <= seen or time.monotonic() > deadline:
-                return sorted(alive & seen)
-
-    def evaluate(
-        self,
-        genomes: np.ndarray,
-        seeds: np.ndarray,
-        representation: str,
-        *,
-        n_agents: int | None = None,
-        steps: int | None = None,
-    ) -> np.ndarray:
-        """Evaluate a batch split into chunks across workers: ``(B, 9), (B,) -> (B, D)``.
-
-        ``n_agents``/``steps`` override the pool's sizes for this call only.
-        """
-        n, t = call_size(self, n_agents, steps)
-        g, s = check_batch(genomes, seeds, representation)
-        if g.shape[0] == 0:
-            return np.zeros((0, get_representation(representation).dim))
-        n_chunks = min(g.shape[0], self.n_workers * self.chunks_per_worker)
-        bounds = np.linspace(0, g.shape[0], n_chunks + 1).astype(int)
-        calls = [
-            (tasks.evaluate, (g[a:b], s[a:b], representation, n, t))
-            for a, b in zip(bounds[:-1], bounds[1:], strict=True)
-        ]
-        return np.concatenate(self._run(calls), axis=0)
+    def _chunks(self, b: int) -> np.ndarray:
+        per_worker = -(-b // max(1, self.n_workers))
+        size = max(1, min(MAX_CHUNK, per_worker))
+        return np.unique(np.r_[np.arange(0, b, size), b])
 
     def submit_evaluate(
         self,
@@ -193,11 +82,65 @@ class WorkerPool:
         *,
         n_agents: int | None = None,
         steps: int | None = None,
+        priority: Priority = Priority.BACKGROUND,
+        group: Hashable = None,
     ) -> Future[np.ndarray]:
-        """Like :meth:`evaluate`, returning at once with a Future of the ``(B, D)`` vectors."""
+        """Vectors ``(B, D) float64`` of ``genomes (B, 9)`` with ``seeds (B,)``, as a Future.
+
+        Bad input raises here, in the caller. ``n_agents``/``steps`` override the pool's sizes
+        for this call; ``priority`` and ``group`` place its chunks in the queue.
+        """
         n, t = call_size(self, n_agents, steps)
         g, s = check_batch(genomes, seeds, representation)
-        return self._dispatch.submit(self.evaluate, g, s, representation, n_agents=n, steps=t)
+        if g.shape[0] == 0:
+            done: Future[np.ndarray] = Future()
+            done.set_result(np.zeros((0, get_representation(representation).dim)))
+            return done
+        bounds = self._chunks(g.shape[0])
+        calls: list[Call] = [
+            (tasks.evaluate, (g[a:b], s[a:b], representation, n, t), self._task_kwargs)
+            for a, b in zip(bounds[:-1], bounds[1:], strict=True)
+        ]
+        return self._dispatcher.submit(calls, combine=_concat, priority=priority, group=group)
+
+    def evaluate(
+        self,
+        genomes: np.ndarray,
+        seeds: np.ndarray,
+        representation: str,
+        *,
+        n_agents: int | None = None,
+        steps: int | None = None,
+        priority: Priority = Priority.BACKGROUND,
+        group: Hashable = None,
+    ) -> np.ndarray:
+        """:meth:`submit_evaluate`, waiting for the result."""
+        fut = self.submit_evaluate(
+            genomes,
+            seeds,
+            representation,
+            n_agents=n_agents,
+            steps=steps,
+            priority=priority,
+            group=group,
+        )
+        return fut.result()
+
+    def submit_render(
+        self,
+        genome: np.ndarray,
+        seed: int,
+        *,
+        n_agents: int | None = None,
+        steps: int | None = None,
+        priority: Priority = Priority.INTERACTIVE,
+        group: Hashable = None,
+        **kwargs: Any,
+    ) -> Future[dict[str, Any]]:
+        """Render one (genome, seed) in a worker; kwargs as :func:`tasks.render` (gif_path...)."""
+        n, t = call_size(self, n_agents, steps)
+        call: Call = (tasks.render, (np.asarray(genome, dtype=np.float64), int(seed), n, t), kwargs)
+        return self._dispatcher.submit([call], combine=_first, priority=priority, group=group)
 
     def render(
         self,
@@ -208,45 +151,101 @@ class WorkerPool:
         steps: int | None = None,
         **kwargs: Any,
     ) -> dict[str, Any]:
-        """Render one (genome, seed) in a worker; kwargs as :func:`tasks.render` (gif_path...)."""
-        n, t = call_size(self, n_agents, steps)
-        call = (_render_call, (genome, int(seed), n, t, kwargs))
-        result: dict[str, Any] = self._run([call])[0]
+        result: dict[str, Any] = self.submit_render(
+            genome, seed, n_agents=n_agents, steps=steps, **kwargs
+        ).result()
         return result
 
-    def submit_render(
-        self,
-        genome: np.ndarray,
-        seed: int,
-        *,
-        n_agents: int | None = None,
-        steps: int | None = None,
-        **kwargs: Any,
-    ) -> Future[dict[str, Any]]:
-        n, t = call_size(self, n_agents, steps)
-        return self._dispatch.submit(self.render, genome, seed, n_agents=n, steps=t, **kwargs)
+    def promote(self, group: Hashable) -> int:
+        """Run the queued background chunks of ``group`` as interactive (a person waits)."""
+        return self._dispatcher.promote(group)
+
+    def queued(self) -> dict[str, int]:
+        return self._dispatcher.queued()
 
     def close(self) -> None:
         """Stop the workers; pending jobs fail with WorkerError. Idempotent."""
-        with self._lock:
-            if self._closed:
-                return
-            self._closed = True
-            executor = self._executor
-        executor.shutdown(wait=True, cancel_futures=True)
-        self._dispatch.shutdown(wait=False, cancel_futures=True)
+        self._dispatcher.close()
 
-    def __enter__(self) -> WorkerPool:
+    def __enter__(self) -> Any:
         return self
 
     def __exit__(self, *exc: object) -> None:
         self.close()
 
 
-def _render_call(
-    genome: np.ndarray, seed: int, n_agents: int, steps: int, kwargs: dict[str, Any]
-) -> dict[str, Any]:
-    return tasks.render(genome, seed, n_agents, steps, **kwargs)
+class WorkerPool(_DispatchingPool):
+    """A spawn-mode process pool of ``n_workers`` single-threaded simulation workers.
+
+    Args:
+        n_workers: worker processes (>= 1); one per core is the sensible maximum.
+        n_agents, steps: the simulation size a job uses unless it says otherwise.
+        max_restarts: how many executors one job may lose a chunk in before it fails.
+    """
+
+    def __init__(
+        self,
+        n_workers: int,
+        *,
+        n_agents: int = DEFAULT_AGENTS,
+        steps: int = DEFAULT_STEPS,
+        max_restarts: int = 3,
+    ) -> None:
+        if isinstance(n_workers, bool) or not isinstance(n_workers, int) or n_workers < 1:
+            raise ValueError(f"n_workers must be an integer >= 1, got {n_workers!r}")
+        check_run_size(n_agents, steps)
+        self.n_workers, self.n_agents, self.steps = n_workers, n_agents, steps
+        self._ctx = multiprocessing.get_context("spawn")
+        self._task_kwargs = {}
+        self._dispatcher = Dispatcher(self._new_executor, n_workers, max_restarts=max_restarts)
+
+    def _new_executor(self) -> Executor:
+        return ProcessPoolExecutor(
+            max_workers=self.n_workers, mp_context=self._ctx, initializer=tasks.init_worker
+        )
+
+    def worker_pids(self) -> list[int]:
+        """Process ids of the current executor's live workers (empty before the first job)."""
+        procs = getattr(self._dispatcher.worker_executor(), "_processes", None) or {}
+        return sorted(int(pid) for pid, p in dict(procs).items() if p.is_alive())
+
+    def warm(self, timeout: float = 120.0) -> list[int]:
+        """Start every worker and wait until each has loaded numba's kernels; returns pids."""
+        deadline = time.monotonic() + timeout
+        seen: set[int] = set()
+        while True:
+            calls: list[Call] = [(tasks.warm_up, (0.05,), {})] * self.n_workers
+            pids = self._dispatcher.submit(calls, priority=Priority.INTERACTIVE).result()
+            seen.update(pids)
+            alive = set(self.worker_pids())
+            if not alive:  # executor internals unavailable: one round is all we can do
+                return sorted(set(pids))
+            if alive <= seen or time.monotonic() > deadline:
+                return sorted(alive & seen)
+
+
+class ThreadedPool(_DispatchingPool):
+    """The tasks in one background thread of this process (one numba thread): for tests and
+    ``--workers 0``, with the same priorities and interface as :class:`WorkerPool`."""
+
+    def __init__(self, *, n_agents: int = DEFAULT_AGENTS, steps: int = DEFAULT_STEPS) -> None:
+        check_run_size(n_agents, steps)
+        self.n_workers, self.n_agents, self.steps = 0, n_agents, steps
+        self._task_kwargs = {"threads": 1}
+        self._dispatcher = Dispatcher(self._new_executor, 1)
+
+    @staticmethod
+    def _new_executor() -> Executor:
+        return ThreadPoolExecutor(max_workers=1, thread_name_prefix="swarmatlas-worker")
+
+    def warm(self) -> list[int]:
+        call: Call = (tasks.warm_up, (), {})
+        return list(self._dispatcher.submit([call], priority=Priority.INTERACTIVE).result())
+
+
+def make_pool(workers: int) -> WorkerPool | ThreadedPool:
+    """``workers`` worker processes, or the in-process threaded pool for 0."""
+    return ThreadedPool() if workers == 0 else WorkerPool(workers)
 
 
 def default_workers() -> int:

@@ -6,7 +6,7 @@ futures come back already resolved. Tests and the CLI's default (``--workers 0``
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Hashable
 from concurrent.futures import Future
 from typing import Any
 
@@ -16,6 +16,7 @@ from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
 from swarmatlas.workers.base import call_size, check_batch
+from swarmatlas.workers.scheduler import Priority
 
 
 class SerialPool:
@@ -43,8 +44,11 @@ class SerialPool:
         *,
         n_agents: int | None = None,
         steps: int | None = None,
+        priority: Priority = Priority.BACKGROUND,
+        group: Hashable = None,
     ) -> np.ndarray:
-        """``(B, 9), (B,) -> (B, D) float64``; n_agents/steps override the pool's for this call."""
+        """``(B, 9), (B,) -> (B, D) float64``; n_agents/steps override the pool's for this call
+        (``priority`` and ``group`` are ignored: every call runs at once, here)."""
         n, t = call_size(self, n_agents, steps)
         g, s = check_batch(genomes, seeds, representation)
         return tasks.evaluate(g, s, representation, n, t, threads=self.threads)
@@ -57,10 +61,12 @@ class SerialPool:
         *,
         n_agents: int | None = None,
         steps: int | None = None,
+        priority: Priority = Priority.BACKGROUND,
+        group: Hashable = None,
     ) -> Future[np.ndarray]:
-        return _resolved(
-            lambda: self.evaluate(genomes, seeds, representation, n_agents=n_agents, steps=steps)
-        )
+        n, t = call_size(self, n_agents, steps)  # bad input raises here, as with any pool
+        g, s = check_batch(genomes, seeds, representation)
+        return _resolved(lambda: self.evaluate(g, s, representation, n_agents=n, steps=t))
 
     def render(
         self,
@@ -82,6 +88,8 @@ class SerialPool:
         *,
         n_agents: int | None = None,
         steps: int | None = None,
+        priority: Priority = Priority.INTERACTIVE,
+        group: Hashable = None,
         **kwargs: Any,
     ) -> Future[dict[str, Any]]:
         return _resolved(

@@ -5,8 +5,11 @@ import type { components, paths } from "./schema";
 import { errorDetail } from "../lib/format";
 
 export type Schemas = components["schemas"];
-export type SessionPublic = Schemas["SessionPublic"];
-export type TilePublic = Schemas["TilePublic"];
+export type SessionState = Schemas["SessionState"];
+export type Tile = Schemas["Tile"];
+export type Mode = Schemas["Mode"];
+export type Genome = Schemas["SimulationCreate"]["genome"];
+export type SessionEvent = Schemas["SessionEvent"];
 export type TaxonomyPublic = Schemas["TaxonomyPublic"];
 export type TaxonomyDetail = Schemas["TaxonomyDetail"];
 export type DiscoveryPublic = Schemas["DiscoveryPublic"];
@@ -14,16 +17,17 @@ export type GalleryItem = Schemas["GalleryItem"];
 export type SimulationPublic = Schemas["SimulationPublic"];
 export type SimulationCreate = Schemas["SimulationCreate"];
 export type HealthPublic = Schemas["HealthPublic"];
-export type ProgressPublic = Schemas["ProgressPublic"];
+export type Progress = Schemas["Progress"];
 export type SessionCreate =
   | Schemas["HilNsCreate"]
   | Schemas["ChemistryCreate"]
   | Schemas["HilRandCreate"]
   | Schemas["AutomatedCreate"];
-export type DiscoveryCreate = Schemas["DiscoveryCreate"];
+export type DiscoveryCreate = Schemas["TileDiscoveryCreate"] | Schemas["RunDiscoveryCreate"];
+export type EventCreate = Schemas["EventCreate"];
 export type ArchivePublic = Schemas["ArchivePublic"];
 export type ArchiveEntryPublic = Schemas["ArchiveEntryPublic"];
-export type TreeNodePublic = Schemas["TreeNodePublic"];
+export type TreeNode = Schemas["TreeNode"];
 export type OptionsPublic = Schemas["OptionsPublic"];
 export type RepresentationOption = Schemas["RepresentationOption"];
 export type LimitsPublic = Schemas["LimitsPublic"];
@@ -176,6 +180,14 @@ export class Api {
   }
   next(id: number) {
     return this.call("/api/sessions/{session_id}/next", "post", { session_id: id });
+  }
+  /** Run a failed session again (its ``error`` said why it stopped). */
+  retry(id: number) {
+    return this.call("/api/sessions/{session_id}/retry", "post", { session_id: id });
+  }
+  /** Log a decision made here: a generation shown (tile null), a tile selected or deselected. */
+  logEvent(id: number, body: EventCreate) {
+    return this.call("/api/sessions/{session_id}/events", "post", { session_id: id }, body);
   }
   /** Swarm Chemistry: show any node of the tree (``generation`` is a node id). */
   goto(id: number, generation: number) {

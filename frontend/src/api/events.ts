@@ -1,17 +1,26 @@
 // The live connection to a session (/api/sessions/{id}/events): reconnects with backoff and
-// tells the screen to catch up (re-fetch the session) after every reconnect.
+// tells the screen to catch up (re-fetch the session) after every reconnect. The events are
+// the backend's typed models (SessionEvent in the OpenAPI schema), never written here.
 
 import { backoffDelay } from "../lib/backoff";
-import type { ProgressPublic, TilePublic } from "./client";
+import type { SessionEvent } from "./client";
 
-/** Events the server pushes (see backend/swarmatlas/api/events.py and sessions/*.py). */
-export type SessionEvent =
-  | { type: "hello"; session_id: number; generation: number; progress: ProgressPublic }
-  | { type: "generation-ready"; session_id: number; generation: number; tiles: TilePublic[] }
-  | { type: "render-ready"; session_id: number; generation: number; tile: TilePublic }
-  | ({ type: "progress"; session_id: number } & ProgressPublic)
-  | { type: "discoveries"; session_id: number; discovery_count: number }
-  | { type: "error"; session_id: number; detail: string };
+export type { SessionEvent } from "./client";
+
+const EVENT_TYPES: ReadonlySet<string> = new Set<SessionEvent["type"]>([
+  "hello",
+  "generation-ready",
+  "render-ready",
+  "progress",
+  "discoveries",
+  "status",
+  "error",
+]);
+
+/** The one check at the network boundary: an object with a known ``type`` is an event. */
+export function isSessionEvent(value: unknown): value is SessionEvent {
+  return typeof value === "object" && value !== null && "type" in value && EVENT_TYPES.has(String(value.type));
+}
 
 export type ConnectionState = "connecting" | "open" | "reconnecting" | "closed";
 
@@ -57,11 +66,15 @@ export class SessionSocket {
       if (reconnected) this.opts.onReconnect?.();
     };
     ws.onmessage = (m) => {
+      let data: unknown;
       try {
-        this.opts.onEvent(JSON.parse(String(m.data)) as SessionEvent);
+        data = JSON.parse(String(m.data));
       } catch (e) {
         console.error("bad event from the server", e);
+        return;
       }
+      if (isSessionEvent(data)) this.opts.onEvent(data);
+      else console.error("unknown event from the server", data);
     };
     ws.onclose = (ev) => {
       this.ws = null;

@@ -13,7 +13,7 @@ export interface paths {
         };
         /**
          * Read Health
-         * @description Liveness: the server answers, with its worker count and running sessions.
+         * @description Liveness: the server answers, with its workers, restarts and what is running.
          */
         get: operations["read_health"];
         put?: never;
@@ -34,7 +34,8 @@ export interface paths {
         /**
          * Read Options
          * @description Modes, representations (with ``available`` and the reason when one cannot run here),
-         *     clustering methods, archive sources and every limit the API enforces.
+         *     clustering methods, archive sources, every limit the API enforces and each mode's
+         *     defaults.
          */
         get: operations["read_options"];
         put?: never;
@@ -76,7 +77,8 @@ export interface paths {
         put?: never;
         /**
          * Create Simulation
-         * @description Simulate one run in the pool; its GIF/PNG start rendering at once (GET waits for them).
+         * @description Simulate one run (interactive: before any background search); its GIF/PNG start
+         *     rendering at once (GET waits for them).
          */
         post: operations["create_simulation"];
         delete?: never;
@@ -172,7 +174,10 @@ export interface paths {
         };
         get?: never;
         put?: never;
-        /** Add Taxonomy Label */
+        /**
+         * Add Taxonomy Label
+         * @description Append a label (nothing changes when it is there already).
+         */
         post: operations["add_taxonomy_label"];
         delete?: never;
         options?: never;
@@ -190,7 +195,10 @@ export interface paths {
         get?: never;
         put?: never;
         post?: never;
-        /** Delete Taxonomy Label */
+        /**
+         * Delete Taxonomy Label
+         * @description Remove a label no discovery carries.
+         */
         delete: operations["delete_taxonomy_label"];
         options?: never;
         head?: never;
@@ -232,7 +240,7 @@ export interface paths {
         put?: never;
         /**
          * Create Taxonomy Discovery
-         * @description Save a behaviour: a genome + seed, or a session's tile (copied, and logged as "saved").
+         * @description Save a behaviour: a session's tile (copied, and logged as "saved"), or a genome + seed.
          */
         post: operations["create_taxonomy_discovery"];
         delete?: never;
@@ -290,7 +298,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** List Sessions */
+        /**
+         * List Sessions
+         * @description Every session (without its shown generation's tiles); starts none.
+         */
         get: operations["list_sessions"];
         put?: never;
         /**
@@ -314,6 +325,7 @@ export interface paths {
         /**
          * Read Session
          * @description State, the shown generation with its render URLs, progress and discovery count.
+         *     Reading writes nothing: the browser reports what it showed (``POST .../events``).
          */
         get: operations["read_session"];
         put?: never;
@@ -424,6 +436,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/sessions/{session_id}/retry": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Retry Session
+         * @description Run a failed session again from its last finished generation (its ``error`` says why it
+         *     failed); a session that has not failed is a 409.
+         */
+        post: operations["retry_session"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/sessions/{session_id}/events": {
         parameters: {
             query?: never;
@@ -435,7 +468,8 @@ export interface paths {
         put?: never;
         /**
          * Create Session Event
-         * @description Log a decision made in the browser (tile shown, selected, deselected).
+         * @description Log a decision made in the browser: a generation shown (``tile`` null) or a tile shown,
+         *     selected or deselected. The time since shown of later decisions counts from these.
          */
         post: operations["create_session_event"];
         delete?: never;
@@ -535,7 +569,7 @@ export interface components {
         AdvanceRequest: {
             /**
              * Selected
-             * @description 1 or 2 tile indices of the shown generation
+             * @description 1 or 2 distinct tile indices of the shown generation
              */
             selected: number[];
         };
@@ -578,8 +612,7 @@ export interface components {
         ArchivePublic: {
             /** Session Id */
             session_id: number;
-            /** Mode */
-            mode: string;
+            mode: components["schemas"]["Mode"];
             /** Representation */
             representation: string;
             /**
@@ -607,7 +640,7 @@ export interface components {
              * @description random seed
              * @default 0
              */
-            seed: number;
+            seed?: number;
             /**
              * Taxonomy Id
              * @description default: the first taxonomy
@@ -618,13 +651,13 @@ export interface components {
              * @description swarm size
              * @default 24
              */
-            n_agents: number;
+            n_agents?: number;
             /**
              * Steps
              * @description ticks per run
              * @default 1200
              */
-            steps: number;
+            steps?: number;
             /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
@@ -635,32 +668,36 @@ export interface components {
              * @default novelty
              * @enum {string}
              */
-            source: "novelty" | "random";
+            source?: "novelty" | "random";
             /**
              * Representation
+             * @description a registered representation (GET /api/options)
              * @default handcrafted-aware
+             * @enum {string}
              */
-            representation: string;
+            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware";
             /**
              * Clustering
              * @default kmedoids
+             * @enum {string}
              */
-            clustering: string;
+            clustering?: "kmedoids" | "hierarchical" | "spectral";
             /**
              * K
+             * @description clusters; at most samples
              * @default 20
              */
-            k: number;
+            k?: number;
             /**
              * Samples
              * @default 5000
              */
-            samples: number;
+            samples?: number;
             /**
              * Population
              * @default 100
              */
-            population: number;
+            population?: number;
             /** Novelty K */
             novelty_k?: number | null;
         };
@@ -671,7 +708,7 @@ export interface components {
              * @description random seed
              * @default 0
              */
-            seed: number;
+            seed?: number;
             /**
              * Taxonomy Id
              * @description default: the first taxonomy
@@ -682,13 +719,13 @@ export interface components {
              * @description swarm size
              * @default 24
              */
-            n_agents: number;
+            n_agents?: number;
             /**
              * Steps
              * @description ticks per run
              * @default 1200
              */
-            steps: number;
+            steps?: number;
             /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
@@ -696,38 +733,80 @@ export interface components {
             mode: "swarm-chemistry";
         };
         /**
-         * DiscoveryCreate
-         * @description Either a genome and seed, or a session tile (session_id + generation + tile) to copy.
+         * DiscoveryImport
+         * @description One discovery of an export (its id, counts and times may be there; they are not read).
          */
-        DiscoveryCreate: {
-            /** Genome */
-            genome?: number[] | null;
-            /** Seed */
-            seed?: number | null;
-            /** N Agents */
-            n_agents?: number | null;
-            /** Steps */
-            steps?: number | null;
+        DiscoveryImport: {
             /**
              * Label
+             * @description "" for none
              * @default
              */
-            label: string;
+            label?: string;
             /**
              * Note
              * @default
              */
-            note: string;
+            note?: string;
+            /**
+             * Genome
+             * @description 9 numbers [vA_l0, vA_r0, vA_l1, vA_r1, vB_l0, vB_r0, vB_l1, vB_r1, eta]: velocities in [-1, 1], eta in (0, 1)
+             * @example [
+             *       -0.7,
+             *       0.3,
+             *       1,
+             *       1,
+             *       -0.7,
+             *       0.3,
+             *       1,
+             *       1,
+             *       0.5
+             *     ]
+             */
+            genome: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ];
+            /**
+             * Seed
+             * @description random seed
+             */
+            seed: number;
+            /**
+             * N Agents
+             * @description swarm size
+             */
+            n_agents: number;
+            /**
+             * Steps
+             * @description ticks per run
+             */
+            steps: number;
+            mode?: components["schemas"]["Mode"] | null;
             /** Session Id */
             session_id?: number | null;
             /** Generation */
             generation?: number | null;
             /** Tile */
             tile?: number | null;
+            /** Created At */
+            created_at?: string | null;
+        } & {
+            [key: string]: unknown;
         };
         /** DiscoveryPublic */
         DiscoveryPublic: {
-            /** Key */
+            /**
+             * Key
+             * @description content address of the render (32 hex digits)
+             */
             key: string;
             /** Gif Url */
             gif_url: string;
@@ -751,8 +830,7 @@ export interface components {
             note: string;
             /** Session Id */
             session_id: number | null;
-            /** Mode */
-            mode: string | null;
+            mode: components["schemas"]["Mode"] | null;
             /** Generation */
             generation: number | null;
             /** Tile */
@@ -770,7 +848,29 @@ export interface components {
             /** Note */
             note?: string | null;
         };
-        /** EventCreate */
+        /** ErrorItem */
+        ErrorItem: {
+            /** Loc */
+            loc: string[];
+            /** Msg */
+            msg: string;
+        };
+        /**
+         * ErrorPublic
+         * @description Every 4xx body.
+         */
+        ErrorPublic: {
+            /**
+             * Detail
+             * @description what was wrong and what is allowed
+             */
+            detail: string;
+        };
+        /**
+         * EventCreate
+         * @description A decision made in the browser: ``shown`` (a generation appeared on screen: tile null,
+         *     or one tile), ``selected`` / ``deselected`` (a Swarm Chemistry tile).
+         */
         EventCreate: {
             /**
              * Kind
@@ -779,7 +879,10 @@ export interface components {
             kind: "shown" | "selected" | "deselected";
             /** Generation */
             generation?: number | null;
-            /** Tile */
+            /**
+             * Tile
+             * @description null: the whole generation
+             */
             tile?: number | null;
             /** Detail */
             detail?: {
@@ -818,7 +921,10 @@ export interface components {
         };
         /** GalleryItem */
         GalleryItem: {
-            /** Key */
+            /**
+             * Key
+             * @description content address of the render (32 hex digits)
+             */
             key: string;
             /** Gif Url */
             gif_url: string;
@@ -839,12 +945,12 @@ export interface components {
             /** Steps */
             steps: number;
         };
-        /** GenerationPublic */
-        GenerationPublic: {
+        /** Generation */
+        Generation: {
             /** Index */
             index: number;
             /** Tiles */
-            tiles: components["schemas"]["TilePublic"][];
+            tiles: components["schemas"]["Tile"][];
         };
         /** GotoRequest */
         GotoRequest: {
@@ -853,11 +959,6 @@ export interface components {
              * @description node id of the tree (see /tree)
              */
             generation: number;
-        };
-        /** HTTPValidationError */
-        HTTPValidationError: {
-            /** Detail */
-            detail?: components["schemas"]["ValidationError"][];
         };
         /** HealthPublic */
         HealthPublic: {
@@ -872,11 +973,16 @@ export interface components {
             workers: number;
             /**
              * Worker Restarts
-             * @description times a dead worker pool was replaced
+             * @description times a dead worker was replaced
              */
             worker_restarts: number;
             /** Sessions Running */
             sessions_running: number;
+            /**
+             * Background Queued
+             * @description chunks of background searches waiting
+             */
+            background_queued: number;
         };
         /** HilNsCreate */
         HilNsCreate: {
@@ -885,7 +991,7 @@ export interface components {
              * @description random seed
              * @default 0
              */
-            seed: number;
+            seed?: number;
             /**
              * Taxonomy Id
              * @description default: the first taxonomy
@@ -896,13 +1002,13 @@ export interface components {
              * @description swarm size
              * @default 24
              */
-            n_agents: number;
+            n_agents?: number;
             /**
              * Steps
              * @description ticks per run
              * @default 1200
              */
-            steps: number;
+            steps?: number;
             /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
@@ -910,26 +1016,28 @@ export interface components {
             mode: "hil-ns";
             /**
              * Representation
+             * @description a registered representation (GET /api/options)
              * @default handcrafted-aware
+             * @enum {string}
              */
-            representation: string;
+            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware";
             /**
              * Population
              * @default 100
              */
-            population: number;
+            population?: number;
             /**
              * Generations
              * @default 50
              */
-            generations: number;
+            generations?: number;
             /** Novelty K */
             novelty_k?: number | null;
             /**
              * Top
              * @default 3
              */
-            top: number;
+            top?: number;
         };
         /** HilRandCreate */
         HilRandCreate: {
@@ -938,7 +1046,7 @@ export interface components {
              * @description random seed
              * @default 0
              */
-            seed: number;
+            seed?: number;
             /**
              * Taxonomy Id
              * @description default: the first taxonomy
@@ -949,13 +1057,13 @@ export interface components {
              * @description swarm size
              * @default 24
              */
-            n_agents: number;
+            n_agents?: number;
             /**
              * Steps
              * @description ticks per run
              * @default 1200
              */
-            steps: number;
+            steps?: number;
             /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
@@ -965,12 +1073,12 @@ export interface components {
              * Samples
              * @default 150
              */
-            samples: number;
+            samples?: number;
             /**
              * Page Size
              * @default 8
              */
-            page_size: number;
+            page_size?: number;
         };
         /** LabelCreate */
         LabelCreate: {
@@ -1059,12 +1167,19 @@ export interface components {
             labels_per_taxonomy: number;
         };
         /**
+         * Mode
+         * @description The discovery modes.
+         * @enum {string}
+         */
+        Mode: "hil-ns" | "swarm-chemistry" | "hil-rand" | "automated";
+        /**
          * OptionsPublic
-         * @description What the start forms offer: engine names registered on this server and the limits.
+         * @description What the start forms offer: engine names registered on this server, the limits and each
+         *     mode's defaults (the paper's).
          */
         OptionsPublic: {
             /** Modes */
-            modes: string[];
+            modes: components["schemas"]["Mode"][];
             /** Representations */
             representations: components["schemas"]["RepresentationOption"][];
             /** Default Representation */
@@ -1077,17 +1192,34 @@ export interface components {
              */
             sources: string[];
             limits: components["schemas"]["LimitsPublic"];
+            /**
+             * Defaults
+             * @description mode -> the default value of each of its options; "simulation" -> the playground's run size
+             */
+            defaults: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            };
         };
-        /** ProgressPublic */
-        ProgressPublic: {
+        /** Progress */
+        Progress: {
             /** Generations Done */
             generations_done: number;
             /** Generations Total */
             generations_total: number | null;
             /** Simulations Done */
             simulations_done: number;
-            /** Phase */
-            phase: string;
+            /**
+             * Phase
+             * @enum {string}
+             */
+            phase: "simulating" | "queued" | "waiting" | "clustering" | "ready" | "done" | "failed";
+            /**
+             * Queue Position
+             * @description phase queued: how many background searches wait before this one (0 = next)
+             */
+            queue_position?: number | null;
         };
         /** RepresentationOption */
         RepresentationOption: {
@@ -1108,12 +1240,78 @@ export interface components {
             /** Type Aware */
             type_aware: boolean | null;
         };
-        /** SessionPublic */
-        SessionPublic: {
+        /**
+         * RunDiscoveryCreate
+         * @description Save a run given by its genome and seed (the playground, the gallery).
+         */
+        RunDiscoveryCreate: {
+            /**
+             * Genome
+             * @description 9 numbers [vA_l0, vA_r0, vA_l1, vA_r1, vB_l0, vB_r0, vB_l1, vB_r1, eta]: velocities in [-1, 1], eta in (0, 1)
+             * @example [
+             *       -0.7,
+             *       0.3,
+             *       1,
+             *       1,
+             *       -0.7,
+             *       0.3,
+             *       1,
+             *       1,
+             *       0.5
+             *     ]
+             */
+            genome: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ];
+            /**
+             * Seed
+             * @description random seed
+             */
+            seed: number;
+            /**
+             * N Agents
+             * @description swarm size
+             * @default 24
+             */
+            n_agents?: number;
+            /**
+             * Steps
+             * @description ticks per run
+             * @default 1200
+             */
+            steps?: number;
+            /**
+             * Label
+             * @description "" for none
+             * @default
+             */
+            label?: string;
+            /**
+             * Note
+             * @default
+             */
+            note?: string;
+            /** Generation */
+            generation?: number | null;
+            /** Tile */
+            tile?: number | null;
+        };
+        /**
+         * SessionState
+         * @description A session as the person sees it (``GET /api/sessions/{id}``).
+         */
+        SessionState: {
             /** Id */
             id: number;
-            /** Mode */
-            mode: string;
+            mode: components["schemas"]["Mode"];
             /** Seed */
             seed: number;
             /** Taxonomy Id */
@@ -1122,9 +1320,15 @@ export interface components {
             params: {
                 [key: string]: unknown;
             };
-            /** Status */
-            status: string;
-            /** Error */
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "running" | "ready" | "failed";
+            /**
+             * Error
+             * @description why the session failed (status failed)
+             */
             error: string | null;
             /**
              * Created At
@@ -1165,8 +1369,8 @@ export interface components {
             discovery_count: number;
             /** Labels */
             labels: string[];
-            progress: components["schemas"]["ProgressPublic"];
-            current: components["schemas"]["GenerationPublic"] | null;
+            progress: components["schemas"]["Progress"];
+            current: components["schemas"]["Generation"] | null;
         };
         /** SimulationCreate */
         SimulationCreate: {
@@ -1185,29 +1389,42 @@ export interface components {
              *       0.5
              *     ]
              */
-            genome: number[];
+            genome: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ];
             /**
              * Seed
              * @description random seed
              * @default 0
              */
-            seed: number;
+            seed?: number;
             /**
              * N Agents
              * @description swarm size
              * @default 24
              */
-            n_agents: number;
+            n_agents?: number;
             /**
              * Steps
              * @description ticks per run
              * @default 1200
              */
-            steps: number;
+            steps?: number;
         };
         /** SimulationPublic */
         SimulationPublic: {
-            /** Key */
+            /**
+             * Key
+             * @description content address of the render (32 hex digits)
+             */
             key: string;
             /** Gif Url */
             gif_url: string;
@@ -1393,25 +1610,33 @@ export interface components {
          * @description A JSON taxonomy export (``GET /api/taxonomies/{id}/export?format=json``).
          */
         TaxonomyImport: {
-            /** Format */
-            format: string;
-            /** Version */
-            version: number;
-            /** Taxonomy */
-            taxonomy: {
-                [key: string]: unknown;
-            };
+            /**
+             * Format
+             * @constant
+             */
+            format: "swarmatlas-taxonomy";
+            /**
+             * Version
+             * @constant
+             */
+            version: 1;
+            taxonomy: components["schemas"]["TaxonomyImportLabels"];
             /** Discoveries */
-            discoveries: {
-                [key: string]: unknown;
-            }[];
+            discoveries: components["schemas"]["DiscoveryImport"][];
             /**
              * Name
              * @description name for the new taxonomy
              */
             name?: string | null;
-        } & {
-            [key: string]: unknown;
+        };
+        /** TaxonomyImportLabels */
+        TaxonomyImportLabels: {
+            /** Id */
+            id?: number | null;
+            /** Name */
+            name: string;
+            /** Labels */
+            labels: string[];
         };
         /** TaxonomyPublic */
         TaxonomyPublic: {
@@ -1429,15 +1654,24 @@ export interface components {
             /** Discovery Count */
             discovery_count: number;
         };
-        /** TilePublic */
-        TilePublic: {
-            /** Key */
+        /**
+         * Tile
+         * @description One behaviour shown to the person.
+         */
+        Tile: {
+            /**
+             * Key
+             * @description content address of the render (32 hex digits)
+             */
             key: string;
             /** Gif Url */
             gif_url: string;
             /** Png Url */
             png_url: string;
-            /** Tile */
+            /**
+             * Tile
+             * @description position in its generation, 0-based
+             */
             tile: number;
             /** Genome */
             genome: number[];
@@ -1454,10 +1688,33 @@ export interface components {
             score?: number | null;
         };
         /**
-         * TreeNodePublic
+         * TileDiscoveryCreate
+         * @description Save a session's tile: its genome, seed and run size are copied from the session.
+         */
+        TileDiscoveryCreate: {
+            /** Session Id */
+            session_id: number;
+            /** Generation */
+            generation: number;
+            /** Tile */
+            tile: number;
+            /**
+             * Label
+             * @description "" for none
+             * @default
+             */
+            label?: string;
+            /**
+             * Note
+             * @default
+             */
+            note?: string;
+        };
+        /**
+         * TreeNode
          * @description One generation of a Swarm Chemistry tree.
          */
-        TreeNodePublic: {
+        TreeNode: {
             /**
              * Id
              * @description node id (= the session state's generation when shown)
@@ -1486,19 +1743,156 @@ export interface components {
              */
             generation_number: number;
         };
-        /** ValidationError */
-        ValidationError: {
-            /** Location */
-            loc: (string | number)[];
-            /** Message */
-            msg: string;
-            /** Error Type */
-            type: string;
-            /** Input */
-            input?: unknown;
-            /** Context */
-            ctx?: Record<string, never>;
+        /**
+         * ValidationErrorPublic
+         * @description A 422 body: ``field`` names the field to blame; ``errors`` lists the schema's findings.
+         */
+        ValidationErrorPublic: {
+            /**
+             * Detail
+             * @description what was wrong and what is allowed
+             */
+            detail: string;
+            /** Field */
+            field?: string | null;
+            /** Errors */
+            errors?: components["schemas"]["ErrorItem"][] | null;
         };
+        /**
+         * DiscoveriesEvent
+         * @description A discovery of this session was saved, relabelled or deleted.
+         */
+        DiscoveriesEvent: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "discoveries";
+            /** Session Id */
+            session_id: number;
+            /** Discovery Count */
+            discovery_count: number;
+        };
+        /**
+         * ErrorEvent
+         * @description Background work failed; ``detail`` says why (the session is now failed).
+         */
+        ErrorEvent: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "error";
+            /** Session Id */
+            session_id: number;
+            /** Detail */
+            detail: string;
+        };
+        /**
+         * GenerationReadyEvent
+         * @description A generation can be shown (HIL-NS: computed and rendered; others: created).
+         */
+        GenerationReadyEvent: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "generation-ready";
+            /** Session Id */
+            session_id: number;
+            /** Generation */
+            generation: number;
+            /** Tiles */
+            tiles: components["schemas"]["Tile"][];
+        };
+        /**
+         * HelloEvent
+         * @description Sent once on connect: where the session is.
+         */
+        HelloEvent: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "hello";
+            /** Session Id */
+            session_id: number;
+            /** Generation */
+            generation: number;
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "running" | "ready" | "failed";
+            progress: components["schemas"]["Progress"];
+        };
+        /**
+         * ProgressEvent
+         * @description The session's progress changed (the fields of :class:`Progress`).
+         */
+        ProgressEvent: {
+            /** Generations Done */
+            generations_done: number;
+            /** Generations Total */
+            generations_total: number | null;
+            /** Simulations Done */
+            simulations_done: number;
+            /**
+             * Phase
+             * @enum {string}
+             */
+            phase: "simulating" | "queued" | "waiting" | "clustering" | "ready" | "done" | "failed";
+            /**
+             * Queue Position
+             * @description phase queued: how many background searches wait before this one (0 = next)
+             * @default null
+             */
+            queue_position?: number | null;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "progress";
+            /** Session Id */
+            session_id: number;
+        };
+        /**
+         * RenderReadyEvent
+         * @description One tile's GIF and PNG exist (Swarm Chemistry pushes one per tile).
+         */
+        RenderReadyEvent: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "render-ready";
+            /** Session Id */
+            session_id: number;
+            /** Generation */
+            generation: number;
+            tile: components["schemas"]["Tile"];
+        };
+        /**
+         * StatusEvent
+         * @description The session's status changed (failed, or running again after a retry).
+         */
+        StatusEvent: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "status";
+            /** Session Id */
+            session_id: number;
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "running" | "ready" | "failed";
+            /** Error */
+            error: string | null;
+        };
+        SessionEvent: components["schemas"]["HelloEvent"] | components["schemas"]["GenerationReadyEvent"] | components["schemas"]["RenderReadyEvent"] | components["schemas"]["ProgressEvent"] | components["schemas"]["DiscoveriesEvent"] | components["schemas"]["StatusEvent"] | components["schemas"]["ErrorEvent"];
     };
     responses: never;
     parameters: never;
@@ -1590,13 +1984,13 @@ export interface operations {
                     "application/json": components["schemas"]["SimulationPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -1606,8 +2000,9 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
-                key: string;
                 kind: "gif" | "png";
+                /** @description 32 lowercase hex digits */
+                key: string;
             };
             cookie?: never;
         };
@@ -1623,20 +2018,22 @@ export interface operations {
                     "image/png": unknown;
                 };
             };
-            /** @description Not Found */
+            /** @description no render has this key */
             404: {
                 headers: {
                     [name: string]: unknown;
                 };
-                content?: never;
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
             };
-            /** @description Validation Error */
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -1683,13 +2080,13 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -1716,13 +2113,13 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -1732,6 +2129,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a taxonomy id */
                 taxonomy_id: number;
             };
             cookie?: never;
@@ -1747,13 +2145,22 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyDetail"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -1763,6 +2170,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a taxonomy id */
                 taxonomy_id: number;
             };
             cookie?: never;
@@ -1782,13 +2190,31 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the taxonomy holds as many labels as it may */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -1798,7 +2224,9 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a taxonomy id */
                 taxonomy_id: number;
+                /** @description a label of the taxonomy */
                 label: string;
             };
             cookie?: never;
@@ -1814,13 +2242,31 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description discoveries carry the label (merge it instead) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -1830,7 +2276,9 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a taxonomy id */
                 taxonomy_id: number;
+                /** @description a label of the taxonomy */
                 label: string;
             };
             cookie?: never;
@@ -1850,13 +2298,31 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the new name is a label already (merge instead) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -1866,6 +2332,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a taxonomy id */
                 taxonomy_id: number;
             };
             cookie?: never;
@@ -1885,13 +2352,31 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description the taxonomy, or a source label, does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request is not possible in the current state (see detail) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -1901,13 +2386,14 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a taxonomy id */
                 taxonomy_id: number;
             };
             cookie?: never;
         };
         requestBody: {
             content: {
-                "application/json": components["schemas"]["DiscoveryCreate"];
+                "application/json": components["schemas"]["TileDiscoveryCreate"] | components["schemas"]["RunDiscoveryCreate"];
             };
         };
         responses: {
@@ -1920,13 +2406,31 @@ export interface operations {
                     "application/json": components["schemas"]["DiscoveryPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description the taxonomy, session, generation or tile does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a new label, but the taxonomy holds as many labels as it may */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -1938,6 +2442,7 @@ export interface operations {
             };
             header?: never;
             path: {
+                /** @description a taxonomy id */
                 taxonomy_id: number;
             };
             cookie?: never;
@@ -1954,13 +2459,22 @@ export interface operations {
                     "text/csv": unknown;
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -1970,6 +2484,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a discovery id */
                 discovery_id: number;
             };
             cookie?: never;
@@ -1985,13 +2500,22 @@ export interface operations {
                     "application/json": components["schemas"]["DiscoveryPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2001,6 +2525,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a discovery id */
                 discovery_id: number;
             };
             cookie?: never;
@@ -2014,13 +2539,22 @@ export interface operations {
                 };
                 content?: never;
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2030,6 +2564,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a discovery id */
                 discovery_id: number;
             };
             cookie?: never;
@@ -2049,13 +2584,31 @@ export interface operations {
                     "application/json": components["schemas"]["DiscoveryPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a new label, but the taxonomy holds as many labels as it may */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2075,7 +2628,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["SessionPublic"][];
+                    "application/json": components["schemas"]["SessionState"][];
                 };
             };
         };
@@ -2099,16 +2652,34 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["SessionPublic"];
+                    "application/json": components["schemas"]["SessionState"];
                 };
             };
-            /** @description Validation Error */
+            /** @description the taxonomy does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the representation cannot run on this server (see detail: what to install) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2118,6 +2689,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a session id */
                 session_id: number;
             };
             cookie?: never;
@@ -2130,16 +2702,25 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["SessionPublic"];
+                    "application/json": components["schemas"]["SessionState"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2149,6 +2730,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a session id */
                 session_id: number;
             };
             cookie?: never;
@@ -2165,16 +2747,34 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["SessionPublic"];
+                    "application/json": components["schemas"]["SessionState"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description not an action of this mode, not possible now, or the session failed */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2184,6 +2784,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a session id */
                 session_id: number;
             };
             cookie?: never;
@@ -2196,16 +2797,34 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["SessionPublic"];
+                    "application/json": components["schemas"]["SessionState"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description not an action of this mode, not possible now, or the session failed */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2215,6 +2834,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a session id */
                 session_id: number;
             };
             cookie?: never;
@@ -2231,16 +2851,34 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["SessionPublic"];
+                    "application/json": components["schemas"]["SessionState"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description not an action of this mode, not possible now, or the session failed */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2250,6 +2888,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a session id */
                 session_id: number;
             };
             cookie?: never;
@@ -2262,16 +2901,34 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["SessionPublic"];
+                    "application/json": components["schemas"]["SessionState"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description not an action of this mode, not possible now, or the session failed */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2281,6 +2938,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a session id */
                 session_id: number;
             };
             cookie?: never;
@@ -2293,16 +2951,84 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["SessionPublic"];
+                    "application/json": components["schemas"]["SessionState"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description not an action of this mode, not possible now, or the session failed */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    retry_session: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a session id */
+                session_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SessionState"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the session has not failed */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2312,6 +3038,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a session id */
                 session_id: number;
             };
             cookie?: never;
@@ -2331,13 +3058,22 @@ export interface operations {
                     "application/json": components["schemas"]["EventPublic"];
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2349,6 +3085,7 @@ export interface operations {
             };
             header?: never;
             path: {
+                /** @description a session id */
                 session_id: number;
             };
             cookie?: never;
@@ -2365,13 +3102,22 @@ export interface operations {
                     "text/csv": unknown;
                 };
             };
-            /** @description Validation Error */
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2384,6 +3130,7 @@ export interface operations {
             };
             header?: never;
             path: {
+                /** @description a session id */
                 session_id: number;
             };
             cookie?: never;
@@ -2399,20 +3146,31 @@ export interface operations {
                     "application/json": components["schemas"]["ArchivePublic"];
                 };
             };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description the session's mode computes no behaviour vectors */
             409: {
                 headers: {
                     [name: string]: unknown;
                 };
-                content?: never;
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
             };
-            /** @description Validation Error */
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };
@@ -2422,6 +3180,7 @@ export interface operations {
             query?: never;
             header?: never;
             path: {
+                /** @description a session id */
                 session_id: number;
             };
             cookie?: never;
@@ -2434,7 +3193,16 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["TreeNodePublic"][];
+                    "application/json": components["schemas"]["TreeNode"][];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description not a Swarm Chemistry session */
@@ -2442,15 +3210,17 @@ export interface operations {
                 headers: {
                     [name: string]: unknown;
                 };
-                content?: never;
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
             };
-            /** @description Validation Error */
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };

@@ -1,4 +1,5 @@
 import { describe, expect, it } from "vitest";
+import type { Progress } from "../api/client";
 import { aheadText, AWARE_NAMES, errorDetail, formatNumber, generationText, sourceText } from "./format";
 
 describe("formatting", () => {
@@ -13,9 +14,10 @@ describe("formatting", () => {
     expect(generationText(4, null)).toBe("Generation 5");
   });
   it("says how far the search runs ahead", () => {
-    const p = { generations_done: 4, generations_total: 50, simulations_done: 400, phase: "simulating" };
+    const p: Progress = { generations_done: 4, generations_total: 50, simulations_done: 400, phase: "simulating" };
     expect(aheadText(1, p)).toBe("2 generations ready ahead, simulating generation 5");
     expect(aheadText(3, { ...p, phase: "done" })).toBe("0 generations ready ahead, search finished");
+    expect(aheadText(3, { ...p, phase: "queued", queue_position: 2 })).toBe("0 generations ready ahead, queued behind 2 other searches");
   });
   it("names the 15 type-aware features", () => {
     expect(AWARE_NAMES).toHaveLength(15);

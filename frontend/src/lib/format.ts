@@ -1,5 +1,6 @@
 // Formatting for people: scores, progress, dates, behaviour vectors, where a discovery came from.
 
+import type { Progress } from "../api/client";
 import { screenTitle, type SessionMode } from "./router";
 
 export const AGNOSTIC_NAMES = ["speed", "angular momentum", "radial variance", "scatter", "group rotation"] as const;
@@ -13,12 +14,8 @@ export function formatNumber(value: number | null | undefined, digits = 3): stri
   return String(Number(value.toFixed(digits)));
 }
 
-export interface ProgressLike {
-  generations_done: number;
-  generations_total: number | null;
-  simulations_done: number;
-  phase: string;
-}
+/** A session's progress (the backend's Progress). */
+export type ProgressLike = Progress;
 
 /** "Generation 3 of 50" (1-based for people). */
 export function generationText(shown: number, total: number | null | undefined): string {
@@ -36,7 +33,9 @@ export function aheadText(shown: number, progress: ProgressLike): string {
         ? ", search finished"
         : progress.phase === "waiting"
           ? ", waiting for you"
-          : "";
+          : progress.phase === "queued"
+            ? `, queued behind ${progress.queue_position ?? 0} other search${progress.queue_position === 1 ? "" : "es"}`
+            : "";
   return `${ahead} generation${ahead === 1 ? "" : "s"} ready ahead${computing}`;
 }
 
@@ -53,7 +52,7 @@ export function formatDate(iso: string): string {
 }
 
 export interface SourceLike {
-  mode: string | null;
+  mode: SessionMode | null;
   session_id: number | null;
   generation: number | null;
   tile: number | null;
@@ -62,7 +61,7 @@ export interface SourceLike {
 /** Where a discovery came from: "Swarm Chemistry session 3, generation 2, swarm 5" or "Playground". */
 export function sourceText(d: SourceLike): string {
   if (d.session_id === null || d.mode === null) return "Playground";
-  const parts = [`${screenTitle(d.mode as SessionMode)} session ${d.session_id}`];
+  const parts = [`${screenTitle(d.mode)} session ${d.session_id}`];
   if (d.generation !== null) parts.push(`${d.mode === "hil-rand" ? "page" : "generation"} ${d.generation + 1}`);
   if (d.tile !== null) parts.push(`${d.mode === "automated" ? "cluster" : "swarm"} ${d.tile + 1}`);
   return parts.join(", ");

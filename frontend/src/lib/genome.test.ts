@@ -28,8 +28,8 @@ describe("formatGenome", () => {
 describe("agentCounts and genomeParam", () => {
   it("matches the backend's rounding and clamping", async () => {
     const { agentCounts } = await import("./genome");
-    expect(agentCounts(8 / 24)).toEqual([8, 16]);
-    expect(agentCounts(0.001)).toEqual([1, 23]);
+    expect(agentCounts(8 / 24, 24)).toEqual([8, 16]);
+    expect(agentCounts(0.001, 24)).toEqual([1, 23]);
     expect(agentCounts(0.999, 10)).toEqual([9, 1]);
   });
   it("writes a genome into a URL value parseGenome reads back", async () => {

@@ -6,6 +6,18 @@ export const GENE_NAMES = [
 
 export class GenomeParseError extends Error {}
 
+/** 9 numbers: the request schemas' genome (a tuple, so its length is part of the type). */
+export type Genome = [number, number, number, number, number, number, number, number, number];
+
+/** Nine numbers as a Genome; anything else is a GenomeParseError (no checks of the values). */
+export function toGenome(values: readonly number[]): Genome {
+  if (values.length !== 9) {
+    throw new GenomeParseError(`a genome has exactly 9 genes [${GENE_NAMES.join(", ")}], got ${values.length}`);
+  }
+  const [a, b, c, d, e, f, g, h, eta] = values;
+  return [a, b, c, d, e, f, g, h, eta];
+}
+
 function parseNumber(text: string, index: number): number {
   const part = text.trim();
   const m = /^([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(?:\/\s*(\d+\.?\d*))?$/.exec(part);
@@ -20,7 +32,7 @@ function parseNumber(text: string, index: number): number {
 }
 
 /** Parse "g0,...,g8" or "[..., 8/24]" into 9 numbers, with the backend's validation rules. */
-export function parseGenome(text: string): number[] {
+export function parseGenome(text: string): Genome {
   let body = text.trim();
   if (body.startsWith("[") && body.endsWith("]")) body = body.slice(1, -1);
   const parts = body.includes(",") ? body.split(",") : body.split(/\s+/).filter(Boolean);
@@ -33,7 +45,7 @@ export function parseGenome(text: string): number[] {
   });
   const eta = values[8];
   if (!(eta > 0 && eta < 1)) throw new GenomeParseError(`gene 8 (eta) is the type-A fraction in (0, 1), got ${eta}`);
-  return values;
+  return toGenome(values);
 }
 
 /** The paper's notation: velocities as decimals, eta as n/24 when exact. */
@@ -44,11 +56,8 @@ export function formatGenome(genome: readonly number[]): string {
   return `[${[...vel, eta].join(", ")}]`;
 }
 
-export const DEFAULT_AGENTS = 24;
-export const DEFAULT_STEPS = 1200;
-
 /** (n_A, n_B) for a type-A fraction eta and N agents, as the backend computes them. */
-export function agentCounts(eta: number, nAgents = DEFAULT_AGENTS): [number, number] {
+export function agentCounts(eta: number, nAgents: number): [number, number] {
   const nA = Math.min(Math.max(Math.round(nAgents * eta), 1), nAgents - 1);
   return [nA, nAgents - nA];
 }

@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { describeNode, HistoryTree, type TreeNode } from "./history";
 
-function node(id: number, parent_id: number | null, origin: string, selected: number[], depth: number): TreeNode {
+function node(id: number, parent_id: number | null, origin: TreeNode["origin"], selected: number[], depth: number): TreeNode {
   return { id, parent_id, origin, selected, depth, generation_number: depth + 1 };
 }
 

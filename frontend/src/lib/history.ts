@@ -2,17 +2,9 @@
 // laid out for the History panel. Back then Advance branches; every node can be shown again
 // (POST /api/sessions/{id}/goto). Node ids count creations; people see generation numbers.
 
-export interface TreeNode {
-  id: number;
-  parent_id: number | null;
-  origin: string;
-  /** Tiles of the parent bred from (0-based), for "advance". */
-  selected: number[];
-  /** 0 for the first generation, parent's + 1. */
-  depth: number;
-  /** depth + 1: what a person calls the generation. */
-  generation_number: number;
-}
+import type { TreeNode } from "../api/client";
+
+export type { TreeNode };
 
 export interface HistoryRow {
   node: TreeNode;

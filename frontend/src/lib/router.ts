@@ -1,18 +1,33 @@
 // Client-side routes: one path per screen, session screens with an optional session id.
 
-export const SCREENS = [
-  { view: "hil-ns", path: "/hil-ns", title: "HIL-NS" },
-  { view: "swarm-chemistry", path: "/swarm-chemistry", title: "Swarm Chemistry" },
-  { view: "hil-rand", path: "/hil-rand", title: "HIL-Rand" },
-  { view: "automated", path: "/automated", title: "Automated" },
-  { view: "taxonomy", path: "/taxonomy", title: "Taxonomy" },
-  { view: "gallery", path: "/gallery", title: "Gallery" },
-  { view: "playground", path: "/playground", title: "Playground" },
+import type { Mode } from "../api/client";
+
+/** The discovery modes: the backend's Mode (from the OpenAPI schema). */
+export type SessionMode = Mode;
+
+/** One screen per mode: a Record over Mode, so a mode the backend adds or drops is a build error. */
+const MODE_TITLES: Record<SessionMode, string> = {
+  "hil-ns": "HIL-NS",
+  "swarm-chemistry": "Swarm Chemistry",
+  "hil-rand": "HIL-Rand",
+  automated: "Automated",
+};
+const OTHER_SCREENS = [
+  { view: "taxonomy", title: "Taxonomy" },
+  { view: "gallery", title: "Gallery" },
+  { view: "playground", title: "Playground" },
 ] as const;
 
-export type ViewName = (typeof SCREENS)[number]["view"];
-export type SessionMode = "hil-ns" | "swarm-chemistry" | "hil-rand" | "automated";
-export const SESSION_MODES: readonly SessionMode[] = ["hil-ns", "swarm-chemistry", "hil-rand", "automated"];
+export type ViewName = SessionMode | (typeof OTHER_SCREENS)[number]["view"];
+export const SESSION_MODES: readonly SessionMode[] = Object.keys(MODE_TITLES).filter(isSessionModeKey);
+export const SCREENS: readonly { view: ViewName; path: string; title: string }[] = [
+  ...SESSION_MODES.map((m) => ({ view: m, path: `/${m}`, title: MODE_TITLES[m] })),
+  ...OTHER_SCREENS.map((o) => ({ view: o.view, path: `/${o.view}`, title: o.title })),
+];
+
+function isSessionModeKey(key: string): key is SessionMode {
+  return key in MODE_TITLES;
+}
 
 export interface Route {
   view: ViewName | "not-found";
@@ -46,7 +61,7 @@ export function parseRoute(pathname: string, search = ""): Route {
 }
 
 export function isSessionMode(view: string): view is SessionMode {
-  return (SESSION_MODES as readonly string[]).includes(view);
+  return isSessionModeKey(view);
 }
 
 /** The path of a screen, with an id and query when given. */

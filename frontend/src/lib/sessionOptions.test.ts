@@ -1,8 +1,39 @@
 import { describe, expect, it } from "vitest";
-import { FALLBACK_OPTIONS, MODE_FIELDS, modeFields, paramSummary, sessionBody, type ServerOptions } from "./sessionOptions";
+import openapi from "../api/openapi.json";
+import { modeFields, paramSummary, sessionBody, type ServerOptions } from "./sessionOptions";
+
+function field(obj: unknown, key: string): unknown {
+  return obj !== null && typeof obj === "object" ? Reflect.get(obj, key) : undefined;
+}
+
+/** Each mode's defaults as the server documents them (its request schemas), like /api/options. */
+function documentedDefaults(): ServerOptions["defaults"] {
+  const out: ServerOptions["defaults"] = {};
+  const models = { "hil-ns": "HilNsCreate", "swarm-chemistry": "ChemistryCreate", "hil-rand": "HilRandCreate", automated: "AutomatedCreate" };
+  for (const [mode, model] of Object.entries(models)) {
+    const props = field(field(openapi.components.schemas, model), "properties");
+    const entries = props !== null && typeof props === "object" ? Object.entries(props) : [];
+    out[mode] = Object.fromEntries(entries.map(([k, p]) => [k, field(p, "default")]).filter(([, d]) => d !== undefined && d !== null));
+  }
+  return out;
+}
+
+const BASE: ServerOptions = {
+  modes: ["hil-ns", "swarm-chemistry", "hil-rand", "automated"],
+  representations: [
+    { name: "handcrafted-aware", available: true, reason: null, dim: 15, type_aware: true },
+    { name: "handcrafted", available: true, reason: null, dim: 5, type_aware: false },
+  ],
+  default_representation: "handcrafted-aware",
+  clustering_methods: ["kmedoids", "hierarchical", "spectral"],
+  sources: ["novelty", "random"],
+  limits: { population: [2, 1000], generations: [1, 500], steps: [1, 20000], agents: [2, 200], k: [2, 100], samples: [1, 100000], novelty_k: [1, 100], seed: [0, 2 ** 32 - 1], lookahead: [0, 5], page_size: [1, 64], top: [1, 20], label_length: 80, note_length: 2000, name_length: 120, labels_per_taxonomy: 500 },
+  defaults: documentedDefaults(),
+};
+const FIELDS = modeFields(BASE);
 
 const SERVER: ServerOptions = {
-  ...FALLBACK_OPTIONS,
+  ...BASE,
   representations: [
     { name: "handcrafted-aware", available: true, reason: null, dim: 15, type_aware: true },
     { name: "learned", available: true, reason: null, dim: 5, type_aware: false },
@@ -10,25 +41,31 @@ const SERVER: ServerOptions = {
     { name: "fancy", available: true, reason: null, dim: 7, type_aware: true },
   ],
   clustering_methods: ["kmedoids", "dbscan"],
-  limits: { ...FALLBACK_OPTIONS.limits, population: [3, 50] },
+  limits: { ...BASE.limits, population: [3, 50] },
 };
 
 describe("sessionBody", () => {
   it("fills the paper's defaults", () => {
-    expect(sessionBody("hil-ns", {}, 2)).toEqual({ mode: "hil-ns", seed: 0, representation: "handcrafted-aware", population: 100, generations: 50, n_agents: 24, steps: 1200, taxonomy_id: 2 });
-    expect(sessionBody("automated", {}, null)).toMatchObject({ k: 20, samples: 5000, clustering: "kmedoids", source: "novelty" });
-    expect(sessionBody("hil-rand", {}, null)).toMatchObject({ samples: 150 });
-    expect(sessionBody("swarm-chemistry", {}, null)).toEqual({ mode: "swarm-chemistry", seed: 0, n_agents: 24, steps: 1200 });
+    expect(sessionBody("hil-ns", {}, 2, FIELDS["hil-ns"])).toEqual({ mode: "hil-ns", seed: 0, representation: "handcrafted-aware", population: 100, generations: 50, n_agents: 24, steps: 1200, taxonomy_id: 2 });
+    expect(sessionBody("automated", {}, null, FIELDS.automated)).toMatchObject({ k: 20, samples: 5000, clustering: "kmedoids", source: "novelty" });
+    expect(sessionBody("hil-rand", {}, null, FIELDS["hil-rand"])).toMatchObject({ samples: 150 });
+    expect(sessionBody("swarm-chemistry", {}, null, FIELDS["swarm-chemistry"])).toEqual({ mode: "swarm-chemistry", seed: 0, n_agents: 24, steps: 1200 });
   });
   it("reads typed values and names the bad field", () => {
-    expect(sessionBody("hil-ns", { population: "12", seed: "7" }, null)).toMatchObject({ population: 12, seed: 7 });
-    expect(() => sessionBody("hil-ns", { population: "1" }, null)).toThrow(/Population must be between 2 and 1000, got 1/);
-    expect(() => sessionBody("hil-ns", { seed: "1.5" }, null)).toThrow(/Seed must be a whole number/);
-    expect(() => sessionBody("automated", { clustering: "dbscan" }, null)).toThrow(/Clustering must be one of kmedoids/);
-    expect(() => sessionBody("automated", { k: "30", samples: "20" }, null)).toThrow(/must not exceed the archive size 20/);
+    expect(sessionBody("hil-ns", { population: "12", seed: "7" }, null, FIELDS["hil-ns"])).toMatchObject({ population: 12, seed: 7 });
+    expect(() => sessionBody("hil-ns", { population: "1" }, null, FIELDS["hil-ns"])).toThrow(/Population must be between 2 and 1000, got 1/);
+    expect(() => sessionBody("hil-ns", { seed: "1.5" }, null, FIELDS["hil-ns"])).toThrow(/Seed must be a whole number/);
+    expect(() => sessionBody("automated", { clustering: "dbscan" }, null, FIELDS.automated)).toThrow(/Clustering must be one of kmedoids/);
+    expect(() => sessionBody("automated", { k: "30", samples: "20" }, null, FIELDS.automated)).toThrow(/must not exceed the archive size 20/);
   });
   it("has a field spec for every mode option", () => {
-    expect(MODE_FIELDS["hil-ns"].map((f) => f.name)).toContain("representation");
+    expect(FIELDS["hil-ns"].map((f) => f.name)).toContain("representation");
+  });
+  it("takes every default from the server, none written in the frontend", () => {
+    const noDefaults = { ...BASE, defaults: {} };
+    expect(() => modeFields(noDefaults)).toThrow(/no default for hil-ns option seed/);
+    const other = { ...BASE, defaults: { ...BASE.defaults, "hil-ns": { ...BASE.defaults["hil-ns"], population: 7 } } };
+    expect(modeFields(other)["hil-ns"].find((f) => f.name === "population")?.default).toBe(7);
   });
   it("offers what the server registered, unavailable ones disabled with the reason", () => {
     const fields = modeFields(SERVER);

@@ -1,7 +1,8 @@
-// The options of each discovery mode, with the paper's defaults, and the request body they make.
-// Engine names and limits come from the server (GET /api/options); FALLBACK_OPTIONS only when
-// that request fails.
+// The options of each discovery mode and the request body they make. Engine names, limits
+// and each option's default (the paper's) come from the server (GET /api/options): none of
+// them is written here.
 
+import type { OptionsPublic, Schemas, SessionCreate } from "../api/client";
 import type { SessionMode } from "./router";
 
 export type FieldKind = "int" | "select";
@@ -27,14 +28,8 @@ export interface FieldSpec {
   advanced?: boolean;
 }
 
-/** What GET /api/options answers (the generated OptionsPublic, kept structural here). */
-export interface ServerOptions {
-  representations: { name: string; available: boolean; reason: string | null; dim: number | null; type_aware: boolean | null }[];
-  default_representation: string;
-  clustering_methods: string[];
-  sources: string[];
-  limits: Record<"population" | "generations" | "steps" | "agents" | "k" | "samples" | "seed", [number, number]>;
-}
+/** What GET /api/options answers. */
+export type ServerOptions = OptionsPublic;
 
 // Friendlier names for the engines this app knows; any other registered name shows as itself.
 const REPRESENTATION_LABELS: Record<string, string> = {
@@ -48,21 +43,6 @@ const REPRESENTATION_LABELS: Record<string, string> = {
 const CLUSTERING_LABELS: Record<string, string> = { kmedoids: "k-medoids", hierarchical: "Ward hierarchical", spectral: "Spectral" };
 const SOURCE_LABELS: Record<string, string> = { novelty: "Novelty search archive", random: "Uniform random archive" };
 
-/**
- * The built-in options, used only when GET /api/options fails (an older server): the
- * representations and clustering methods every SwarmAtlas server registers, and its limits.
- */
-export const FALLBACK_OPTIONS: ServerOptions = {
-  representations: [
-    { name: "handcrafted-aware", available: true, reason: null, dim: 15, type_aware: true },
-    { name: "handcrafted", available: true, reason: null, dim: 5, type_aware: false },
-  ],
-  default_representation: "handcrafted-aware",
-  clustering_methods: ["kmedoids", "hierarchical", "spectral"],
-  sources: ["novelty", "random"],
-  limits: { population: [2, 1000], generations: [1, 500], steps: [1, 20000], agents: [2, 200], k: [2, 100], samples: [1, 100000], seed: [0, 2 ** 32 - 1] },
-};
-
 function representationLabel(r: ServerOptions["representations"][number]): string {
   const base = REPRESENTATION_LABELS[r.name] ?? (r.dim ? `${r.name} (${r.dim}-d${r.type_aware ? ", type-aware" : ""})` : r.name);
   return r.available ? base : `${base} — not available here`;
@@ -72,36 +52,41 @@ function named(values: readonly string[], labels: Record<string, string>): Choic
   return values.map((value) => ({ value, label: labels[value] ?? value }));
 }
 
-/** The start form's fields of every mode with the paper's defaults and the server's choices. */
-export function modeFields(options: ServerOptions = FALLBACK_OPTIONS): Record<SessionMode, FieldSpec[]> {
+/** The default of one option of a mode, as the server gives it. */
+function serverDefault(options: ServerOptions, mode: SessionMode, name: string): number | string {
+  const value = options.defaults[mode]?.[name];
+  if (typeof value === "number" || typeof value === "string") return value;
+  throw new Error(`the server gave no default for ${mode} option ${name}`);
+}
+
+/** The start form's fields of every mode with the server's defaults, choices and limits. */
+export function modeFields(options: ServerOptions): Record<SessionMode, FieldSpec[]> {
   const L = options.limits;
-  const range = (k: keyof ServerOptions["limits"]) => ({ min: L[k][0], max: L[k][1] });
+  const range = (k: "population" | "generations" | "steps" | "agents" | "k" | "samples" | "seed") => ({ min: L[k][0], max: L[k][1] });
   const reps: Choice[] = options.representations.map((r) => ({ value: r.name, label: representationLabel(r), disabled: !r.available, reason: r.reason ?? undefined }));
-  const seed: FieldSpec = { name: "seed", label: "Seed", kind: "int", default: 0, ...range("seed"), help: "same seed, same session" };
-  const agents: FieldSpec = { name: "n_agents", label: "Agents", kind: "int", default: 24, ...range("agents"), advanced: true };
-  const steps: FieldSpec = { name: "steps", label: "Steps per run", kind: "int", default: 1200, ...range("steps"), advanced: true };
-  const representation: FieldSpec = { name: "representation", label: "Representation", kind: "select", default: options.default_representation, choices: reps };
-  const population = (advanced?: boolean): FieldSpec => ({ name: "population", label: "Population", kind: "int", default: 100, ...range("population"), advanced });
+  const def = (mode: SessionMode, name: string) => serverDefault(options, mode, name);
+  const seed = (m: SessionMode): FieldSpec => ({ name: "seed", label: "Seed", kind: "int", default: def(m, "seed"), ...range("seed"), help: "same seed, same session" });
+  const agents = (m: SessionMode): FieldSpec => ({ name: "n_agents", label: "Agents", kind: "int", default: def(m, "n_agents"), ...range("agents"), advanced: true });
+  const steps = (m: SessionMode): FieldSpec => ({ name: "steps", label: "Steps per run", kind: "int", default: def(m, "steps"), ...range("steps"), advanced: true });
+  const representation = (m: SessionMode): FieldSpec => ({ name: "representation", label: "Representation", kind: "select", default: def(m, "representation"), choices: reps });
+  const population = (m: SessionMode, advanced?: boolean): FieldSpec => ({ name: "population", label: "Population", kind: "int", default: def(m, "population"), ...range("population"), advanced });
   return {
-    "hil-ns": [seed, representation, population(), { name: "generations", label: "Generations", kind: "int", default: 50, ...range("generations") }, agents, steps],
-    "swarm-chemistry": [seed, agents, steps],
-    "hil-rand": [seed, { name: "samples", label: "Swarms", kind: "int", default: 150, ...range("samples") }, agents, steps],
+    "hil-ns": [seed("hil-ns"), representation("hil-ns"), population("hil-ns"), { name: "generations", label: "Generations", kind: "int", default: def("hil-ns", "generations"), ...range("generations") }, agents("hil-ns"), steps("hil-ns")],
+    "swarm-chemistry": [seed("swarm-chemistry"), agents("swarm-chemistry"), steps("swarm-chemistry")],
+    "hil-rand": [seed("hil-rand"), { name: "samples", label: "Swarms", kind: "int", default: def("hil-rand", "samples"), ...range("samples") }, agents("hil-rand"), steps("hil-rand")],
     automated: [
-      seed,
-      { name: "source", label: "Archive", kind: "select", default: options.sources[0] ?? "novelty", choices: named(options.sources, SOURCE_LABELS) },
-      representation,
-      { name: "clustering", label: "Clustering", kind: "select", default: options.clustering_methods[0] ?? "kmedoids", choices: named(options.clustering_methods, CLUSTERING_LABELS) },
-      { name: "k", label: "Clusters (k)", kind: "int", default: 20, ...range("k") },
-      { name: "samples", label: "Archive size", kind: "int", default: 5000, ...range("samples") },
-      population(true),
-      agents,
-      steps,
+      seed("automated"),
+      { name: "source", label: "Archive", kind: "select", default: def("automated", "source"), choices: named(options.sources, SOURCE_LABELS) },
+      representation("automated"),
+      { name: "clustering", label: "Clustering", kind: "select", default: def("automated", "clustering"), choices: named(options.clustering_methods, CLUSTERING_LABELS) },
+      { name: "k", label: "Clusters (k)", kind: "int", default: def("automated", "k"), ...range("k") },
+      { name: "samples", label: "Archive size", kind: "int", default: def("automated", "samples"), ...range("samples") },
+      population("automated", true),
+      agents("automated"),
+      steps("automated"),
     ],
   };
 }
-
-/** The paper's defaults: novelty search 100 x 50, HIL-Rand 150, automated k = 20 of 5000. */
-export const MODE_FIELDS: Record<SessionMode, FieldSpec[]> = modeFields();
 
 export class OptionError extends Error {}
 
@@ -123,23 +108,70 @@ export function readField(spec: FieldSpec, raw: string): number | string {
   return n;
 }
 
-/** The POST /api/sessions body for a mode from the form's text values. */
-export function sessionBody(
-  mode: SessionMode,
-  values: Record<string, string>,
-  taxonomyId: number | null,
-  fields: readonly FieldSpec[] = MODE_FIELDS[mode],
-): Record<string, unknown> {
-  const body: Record<string, unknown> = { mode };
+function num(values: Record<string, number | string>, name: string): number {
+  const v = values[name];
+  if (typeof v !== "number") throw new OptionError(`${name} must be a number`);
+  return v;
+}
+
+type Representation = NonNullable<Schemas["HilNsCreate"]["representation"]>;
+type Clustering = NonNullable<Schemas["AutomatedCreate"]["clustering"]>;
+type Source = NonNullable<Schemas["AutomatedCreate"]["source"]>;
+
+/** A select's value is one of the choices the server offered (checked, not assumed). */
+function offered(fields: readonly FieldSpec[], name: string, value: number | string | undefined): value is string {
+  const spec = fields.find((f) => f.name === name);
+  return typeof value === "string" && (spec?.choices ?? []).some((c) => c.value === value && !c.disabled);
+}
+
+function isRepresentation(fields: readonly FieldSpec[], v: number | string | undefined): v is Representation {
+  return offered(fields, "representation", v);
+}
+
+function isClustering(fields: readonly FieldSpec[], v: number | string | undefined): v is Clustering {
+  return offered(fields, "clustering", v);
+}
+
+function isSource(fields: readonly FieldSpec[], v: number | string | undefined): v is Source {
+  return offered(fields, "source", v);
+}
+
+function choice<T extends string>(name: string, v: number | string | undefined, ok: (v: number | string | undefined) => v is T): T {
+  if (ok(v)) return v;
+  throw new OptionError(`${name} must be one of the choices the server offers, got "${v}"`);
+}
+
+/** The POST /api/sessions body for a mode from the form's text values (unset: the default). */
+export function sessionBody(mode: SessionMode, values: Record<string, string>, taxonomyId: number | null, fields: readonly FieldSpec[]): SessionCreate {
+  const v: Record<string, number | string> = {};
   for (const spec of fields) {
     const raw = values[spec.name];
-    body[spec.name] = raw === undefined || raw === "" ? spec.default : readField(spec, raw);
+    v[spec.name] = raw === undefined || raw === "" ? spec.default : readField(spec, raw);
   }
-  if (mode === "automated" && (body.k as number) > (body.samples as number)) {
-    throw new OptionError(`Clusters (k) = ${body.k} must not exceed the archive size ${body.samples}`);
+  const common = { seed: num(v, "seed"), n_agents: num(v, "n_agents"), steps: num(v, "steps"), ...(taxonomyId === null ? {} : { taxonomy_id: taxonomyId }) };
+  switch (mode) {
+    case "hil-ns":
+      return { mode, ...common, representation: choice("representation", v.representation, (x) => isRepresentation(fields, x)), population: num(v, "population"), generations: num(v, "generations") };
+    case "swarm-chemistry":
+      return { mode, ...common };
+    case "hil-rand":
+      return { mode, ...common, samples: num(v, "samples") };
+    case "automated": {
+      const k = num(v, "k");
+      const samples = num(v, "samples");
+      if (k > samples) throw new OptionError(`Clusters (k) = ${k} must not exceed the archive size ${samples}`);
+      return {
+        mode,
+        ...common,
+        source: choice("source", v.source, (x) => isSource(fields, x)),
+        representation: choice("representation", v.representation, (x) => isRepresentation(fields, x)),
+        clustering: choice("clustering", v.clustering, (x) => isClustering(fields, x)),
+        k,
+        samples,
+        population: num(v, "population"),
+      };
+    }
   }
-  if (taxonomyId !== null) body.taxonomy_id = taxonomyId;
-  return body;
 }
 
 /** A one-line summary of a session's options, e.g. "population 100 · 50 generations". */

@@ -3,6 +3,7 @@
 
 import type { Api } from "../api/client";
 import type { MapPoint } from "../lib/mapPoints";
+import { toGenome } from "../lib/genome";
 import { fitPoints, nearestPoint, pca2d } from "../lib/pca";
 import { h, replace } from "./dom";
 import { gifImage } from "./tile";
@@ -34,7 +35,7 @@ export function groupColour(group: number, maxGroup: number, by: MapOptions["col
 
 /** A resolver that simulates a point's run (POST /api/simulations) to get its animation. */
 export function simulatedGif(api: Api, params: Record<string, unknown>): (p: MapPoint) => Promise<string> {
-  return async (p) => (await api.simulate({ genome: p.genome, seed: p.seed, n_agents: Number(params.n_agents), steps: Number(params.steps) })).gif_url;
+  return async (p) => (await api.simulate({ genome: toGenome(p.genome), seed: p.seed, n_agents: Number(params.n_agents), steps: Number(params.steps) })).gif_url;
 }
 
 export class BehaviourMap {

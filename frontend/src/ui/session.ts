@@ -1,7 +1,7 @@
 // A session screen's connection: load the session, follow its live events, catch up after a
 // reconnect, save tiles as discoveries.
 
-import type { SessionPublic } from "../api/client";
+import type { SessionState } from "../api/client";
 import { SessionSocket, type ConnectionState, type SessionEvent } from "../api/events";
 import { routePath, screenTitle, type SessionMode } from "../lib/router";
 import type { AppContext } from "./context";
@@ -9,12 +9,12 @@ import { h } from "./dom";
 import { pickLabel } from "./labelPicker";
 
 export interface SessionHooks {
-  onSession: (s: SessionPublic) => void;
+  onSession: (s: SessionState) => void;
   onEvent?: (e: SessionEvent) => void;
 }
 
 export class SessionLink {
-  session: SessionPublic | null = null;
+  session: SessionState | null = null;
   readonly status: HTMLElement;
   private socket: SessionSocket | null = null;
   private closed = false;
@@ -29,12 +29,12 @@ export class SessionLink {
   }
 
   /** Fetch the session (and redirect when the id belongs to another mode); then go live. */
-  async start(): Promise<SessionPublic | null> {
+  async start(): Promise<SessionState | null> {
     const s = await this.reload();
     if (!s) return null;
     if (s.mode !== this.mode) {
-      this.ctx.notify.show(`Session ${s.id} is a ${screenTitle(s.mode as SessionMode)} session; opened it there.`);
-      this.ctx.navigate(routePath(s.mode as SessionMode, s.id), true);
+      this.ctx.notify.show(`Session ${s.id} is a ${screenTitle(s.mode)} session; opened it there.`);
+      this.ctx.navigate(routePath(s.mode, s.id), true);
       return null;
     }
     this.socket = new SessionSocket(this.id, {
@@ -45,7 +45,7 @@ export class SessionLink {
     return s;
   }
 
-  async reload(): Promise<SessionPublic | null> {
+  async reload(): Promise<SessionState | null> {
     try {
       const s = await this.ctx.api.session(this.id);
       if (this.closed) return null;
@@ -58,7 +58,7 @@ export class SessionLink {
   }
 
   /** Adopt a session state returned by an action (advance, next, …). */
-  apply(s: SessionPublic): void {
+  apply(s: SessionState): void {
     this.session = s;
     this.hooks.onSession(s);
   }
@@ -109,17 +109,17 @@ export class SessionLink {
 }
 
 /** "HIL-NS session 3 · seed 0 · into Paper behaviours" and the live indicator. */
-export function sessionHeader(ctx: AppContext, s: SessionPublic, link: SessionLink, count: HTMLElement): HTMLElement {
+export function sessionHeader(ctx: AppContext, s: SessionState, link: SessionLink, count: HTMLElement): HTMLElement {
   const tax = ctx.taxonomies.byId(s.taxonomy_id);
   return h(
     "div",
     { class: "session-head" },
-    h("h2", {}, `${screenTitle(s.mode as SessionMode)} session ${s.id}`),
+    h("h2", {}, `${screenTitle(s.mode)} session ${s.id}`),
     h("span", { class: "muted" }, `seed ${s.seed}`, tax ? ` · saving into ${tax.name}` : ""),
     h("span", { class: "spacer" }),
     count,
     link.status,
-    h("a", { href: routePath(s.mode as SessionMode), class: "button subtle" }, "All sessions"),
+    h("a", { href: routePath(s.mode), class: "button subtle" }, "All sessions"),
   );
 }
 

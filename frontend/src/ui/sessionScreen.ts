@@ -1,13 +1,14 @@
 // What the four session screens share: the header, the live link, shortcuts, preloading the
 // next generation's GIFs (the shown ones keep playing) and polling while the server computes.
 
-import type { SessionPublic } from "../api/client";
+import type { SessionState } from "../api/client";
 import type { SessionEvent } from "../api/events";
 import type { Shortcut } from "../lib/keys";
 import type { SessionMode } from "../lib/router";
 import type { AppContext, View } from "./context";
 import { h, replace } from "./dom";
 import { preloadAll } from "./images";
+import { busy } from "./notify";
 import { discoveryCount, SessionLink, sessionHeader } from "./session";
 
 export abstract class SessionScreen implements View {
@@ -15,6 +16,8 @@ export abstract class SessionScreen implements View {
   readonly link: SessionLink;
   protected readonly count = discoveryCount(0);
   private header: HTMLElement | null = null;
+  private lastShown: number | null = null;
+  private readonly failure = h("div", { class: "failure", role: "alert", hidden: true, "data-testid": "session-failed" });
   private token = 0;
   private poll: number | null = null;
   private readonly unbind: () => void;
@@ -26,7 +29,7 @@ export abstract class SessionScreen implements View {
     shortcuts: Shortcut[],
   ) {
     this.el = h("div", { class: `screen ${mode}` }, h("p", { class: "muted" }, "Loading session…"));
-    this.link = new SessionLink(ctx, id, mode, { onSession: (s) => void this.receive(s), onEvent: (e) => this.onEvent(e) });
+    this.link = new SessionLink(ctx, id, mode, { onSession: (s) => void this.receive(s), onEvent: (e) => this.event(e) });
     this.unbind = ctx.keys.bind(shortcuts, (a) => this.onShortcut(a));
   }
 
@@ -39,17 +42,50 @@ export abstract class SessionScreen implements View {
   /** The screen below the header (built once, on the first session state). */
   protected abstract body(): HTMLElement;
   /** Show a session state (from a load, an action or a reconnect). */
-  protected abstract adopt(s: SessionPublic): Promise<void>;
+  protected abstract adopt(s: SessionState): Promise<void>;
   protected abstract onShortcut(action: string): void;
   protected onEvent(_e: SessionEvent): void {}
 
-  private async receive(s: SessionPublic): Promise<void> {
+  private event(e: SessionEvent): void {
+    if (e.type === "status") void this.link.reload();
+    this.onEvent(e);
+  }
+
+  private async receive(s: SessionState): Promise<void> {
     if (!this.header) {
       this.header = sessionHeader(this.ctx, s, this.link, this.count);
-      replace(this.el, this.header, this.body());
+      replace(this.el, this.header, this.failure, this.body());
     }
+    this.showFailure(s);
     this.updateCount();
     await this.adopt(s);
+  }
+
+  /** A failed session says why and offers to retry it (it stays failed until then). */
+  private showFailure(s: SessionState): void {
+    this.failure.hidden = s.status !== "failed";
+    if (s.status !== "failed") return;
+    const retry = h("button", { type: "button", class: "primary", onclick: () => void this.retry(retry) }, "Retry");
+    replace(this.failure, h("strong", {}, "This session stopped: "), h("span", {}, s.error ?? "unknown error"), " ", retry);
+  }
+
+  private async retry(button: HTMLButtonElement): Promise<void> {
+    const s = await busy([button], this.ctx.notify, "Could not retry the session", () => this.ctx.api.retry(this.id));
+    if (s) this.link.apply(s);
+  }
+
+  /** Tell the server a generation is on screen now (the decision log's "shown"), once per
+   *  display: the time since shown of what the person then decides counts from here. */
+  protected reportShown(generation: number): void {
+    if (generation === this.lastShown) return;
+    this.lastShown = generation;
+    this.ctx.api.logEvent(this.id, { kind: "shown", generation, tile: null, detail: {} }).catch((e: unknown) => this.ctx.notify.error(e, "Logging what was shown"));
+  }
+
+  /** Log a tile's selection change (Swarm Chemistry). */
+  protected reportSelection(generation: number, tile: number, selected: boolean): void {
+    const kind = selected ? "selected" : "deselected";
+    this.ctx.api.logEvent(this.id, { kind, generation, tile, detail: {} }).catch((e: unknown) => this.ctx.notify.error(e, "Logging a selection"));
   }
 
   /** Preload ``urls`` with progress in ``info``; false when a newer state arrived meanwhile. */
@@ -82,7 +118,7 @@ export abstract class SessionScreen implements View {
   }
 
   /** Saved discoveries of this session in one generation: tile -> label. */
-  protected async savedLabels(s: SessionPublic, generation: number): Promise<Map<number, string>> {
+  protected async savedLabels(s: SessionState, generation: number): Promise<Map<number, string>> {
     const tax = await this.ctx.api.taxonomy(s.taxonomy_id).catch(() => null);
     const mine = (tax?.discoveries ?? []).filter((d) => d.session_id === this.id && d.generation === generation && d.tile !== null);
     return new Map(mine.map((d) => [d.tile as number, d.label]));

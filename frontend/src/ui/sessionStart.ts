@@ -1,10 +1,10 @@
 // The start panel of a mode's screen: the mode's options with the paper's defaults, the
 // taxonomy to save into (new or existing), and the open sessions of that mode to resume.
 
-import type { Api, SessionCreate, SessionPublic } from "../api/client";
+import type { Api, SessionState } from "../api/client";
 import { formatDate } from "../lib/format";
 import { routePath, screenTitle, type SessionMode } from "../lib/router";
-import { FALLBACK_OPTIONS, modeFields, OptionError, paramSummary, sessionBody, type FieldSpec, type ServerOptions } from "../lib/sessionOptions";
+import { modeFields, OptionError, paramSummary, sessionBody, type FieldSpec, type ServerOptions } from "../lib/sessionOptions";
 import type { AppContext } from "./context";
 import { h, replace } from "./dom";
 import { busy } from "./notify";
@@ -66,7 +66,7 @@ function taxonomyChooser(ctx: AppContext, mode: SessionMode): { el: HTMLElement;
 }
 
 /** The mode's options (the paper's defaults filled in) and the Start button. */
-function startForm(ctx: AppContext, mode: SessionMode, options: ServerOptions, warning: string | null): HTMLFormElement {
+function startForm(ctx: AppContext, mode: SessionMode, options: ServerOptions): HTMLFormElement {
   const fields = modeFields(options)[mode];
   const taxonomy = taxonomyChooser(ctx, mode);
   const start = h("button", { type: "submit", class: "primary" }, `Start ${screenTitle(mode)} session`);
@@ -75,7 +75,6 @@ function startForm(ctx: AppContext, mode: SessionMode, options: ServerOptions, w
   const form = h(
     "form",
     { class: "start-form", "aria-label": `Start ${article(screenTitle(mode))} ${screenTitle(mode)} session` },
-    warning ? h("p", { class: "error-text", role: "alert" }, warning) : null,
     h("div", { class: "fields" }, main),
     more.length ? h("details", { class: "more" }, h("summary", {}, "More options"), h("div", { class: "fields" }, more)) : null,
     taxonomy.el,
@@ -89,9 +88,9 @@ function startForm(ctx: AppContext, mode: SessionMode, options: ServerOptions, w
     });
     void busy([start], ctx.notify, "Could not start the session", async () => {
       try {
-        const body = sessionBody(mode, values, null, fields); // checks the options before anything is created
-        body.taxonomy_id = await taxonomy.resolve();
-        const s = await ctx.api.createSession(body as unknown as SessionCreate);
+        sessionBody(mode, values, null, fields); // checks the options before anything is created
+        const body = sessionBody(mode, values, await taxonomy.resolve(), fields);
+        const s = await ctx.api.createSession(body);
         ctx.taxonomies.currentId = s.taxonomy_id;
         ctx.navigate(routePath(mode, s.id));
       } catch (err) {
@@ -113,13 +112,18 @@ export function sessionStartPanel(ctx: AppContext, mode: SessionMode, intro: str
       ctx.notify.error(e, "Listing sessions");
     });
   const title = `Start ${article(screenTitle(mode))} ${screenTitle(mode)} session`;
-  const form = h("div", { class: "start-form-holder" }, h("p", { class: "muted" }, "Loading the options…"));
-  void serverOptions(ctx.api)
-    .then((o) => replace(form, startForm(ctx, mode, o, null)))
-    .catch((e: unknown) => {
-      const why = e instanceof Error ? e.message : String(e);
-      replace(form, startForm(ctx, mode, FALLBACK_OPTIONS, `Could not load this server's options (${why}); showing the built-in list, which may not match the server.`));
-    });
+  const form = h("div", { class: "start-form-holder" });
+  const load = (): void => {
+    replace(form, h("p", { class: "muted" }, "Loading the options…"));
+    void serverOptions(ctx.api)
+      .then((o) => replace(form, startForm(ctx, mode, o)))
+      .catch((e: unknown) => {
+        const why = e instanceof Error ? e.message : String(e);
+        const again = h("button", { type: "button", onclick: load }, "Try again");
+        replace(form, h("p", { class: "error-text", role: "alert" }, `Could not load this server's options (${why}). `, again));
+      });
+  };
+  load();
   return h(
     "div",
     { class: "start" },
@@ -128,7 +132,7 @@ export function sessionStartPanel(ctx: AppContext, mode: SessionMode, intro: str
   );
 }
 
-function resumeList(ctx: AppContext, mode: SessionMode, sessions: SessionPublic[]): HTMLElement {
+function resumeList(ctx: AppContext, mode: SessionMode, sessions: SessionState[]): HTMLElement {
   if (!sessions.length) return h("p", { class: "muted" }, `No ${screenTitle(mode)} sessions yet.`);
   const rows = [...sessions].sort((a, b) => b.id - a.id);
   return h(

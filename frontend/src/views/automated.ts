@@ -2,7 +2,7 @@
 // cluster representatives one by one. The distinct-behaviour count is the paper's Table I figure.
 
 import { archiveNote, fetchArchive } from "../api/archive";
-import type { SessionPublic, TilePublic } from "../api/client";
+import type { SessionState, Tile } from "../api/client";
 import type { SessionEvent } from "../api/events";
 import { formatNumber } from "../lib/format";
 import type { Shortcut } from "../lib/keys";
@@ -27,7 +27,7 @@ const INTRO =
   "A novelty-search (or random) archive is clustered into k groups; you label each cluster's representative. The number of distinct labels is the method's discovery count.";
 
 class AutomatedScreen extends SessionScreen {
-  private reps: TilePublic[] = [];
+  private reps: Tile[] = [];
   private labels = new Map<number, string>();
   private index = 0;
   private readonly progress = h("div", { class: "panel auto-progress" });
@@ -45,7 +45,7 @@ class AutomatedScreen extends SessionScreen {
     return this.holder;
   }
 
-  private showProgress(s: SessionPublic): void {
+  private showProgress(s: SessionState): void {
     const p = s.progress;
     const samples = Number(s.params.samples ?? 0);
     const phase = p.phase === "clustering" ? `Clustering ${samples} behaviours into k = ${s.params.k} with ${s.params.clustering}…` : `Simulating the archive: ${p.simulations_done} of ${samples} swarms`;
@@ -57,7 +57,7 @@ class AutomatedScreen extends SessionScreen {
     );
   }
 
-  private info(t: TilePublic): HTMLElement {
+  private info(t: Tile): HTMLElement {
     const i = this.index;
     const label = this.labels.get(i);
     const labelBtn = h("button", { type: "button", class: "primary", onclick: () => void this.labelCurrent() }, label ? `Relabel cluster ${i + 1}` : `Label cluster ${i + 1}`);
@@ -85,7 +85,7 @@ class AutomatedScreen extends SessionScreen {
     this.updateCount();
   }
 
-  private async refreshLabels(s: SessionPublic): Promise<void> {
+  private async refreshLabels(s: SessionState): Promise<void> {
     const tax = await this.ctx.api.taxonomy(s.taxonomy_id);
     const mine = tax.discoveries.filter((d) => d.session_id === this.id && d.tile !== null);
     this.labels = new Map(mine.map((d) => [d.tile as number, d.label]));
@@ -93,9 +93,9 @@ class AutomatedScreen extends SessionScreen {
     this.map.setPoints(archivePoints(archive.entries, mine, "cluster"), `Behaviour vectors: ${archive.representation}. ${archiveNote(archive)}`.trim());
   }
 
-  protected async adopt(s: SessionPublic): Promise<void> {
-    if (s.status === "failed") {
-      replace(this.holder, h("section", { class: "panel" }, h("h3", {}, "This session failed"), h("p", { class: "error-text" }, s.error ?? "unknown error")));
+  protected async adopt(s: SessionState): Promise<void> {
+    if (s.status === "failed" && !s.current) {
+      replace(this.holder, h("section", { class: "panel" }, h("h3", {}, "This session stopped"), h("p", { class: "muted" }, "Retry it above to continue building its archive.")));
       return;
     }
     if (!s.current) {
@@ -114,6 +114,7 @@ class AutomatedScreen extends SessionScreen {
     }
     await this.refreshLabels(s).catch((e) => this.ctx.notify.error(e, "Loading labels"));
     this.renderFocus();
+    this.reportShown(s.generation);
     this.preloadNext();
   }
 

@@ -1,7 +1,7 @@
 // Swarm Chemistry: 8 animated tiles (4 x 2); select 1 or 2 and Advance, or Back, or Skip; the
 // server's tree of generations, where clicking any node shows that generation again.
 
-import type { SessionPublic, TilePublic } from "../api/client";
+import type { SessionState, Tile } from "../api/client";
 import type { SessionEvent } from "../api/events";
 import { describeNode, HistoryTree } from "../lib/history";
 import { digitShortcuts, parseAction, type Shortcut } from "../lib/keys";
@@ -31,7 +31,7 @@ class ChemistryScreen extends SessionScreen {
   private treeToken = 0;
   private shown: number | null = null; // the tree node whose tiles are displayed
   private shownNumber: number | null = null; // its generation number (depth + 1)
-  private tiles: TilePublic[] = [];
+  private tiles: Tile[] = [];
   private selected: number[] = [];
   private loading = false;
   private readonly grid = h("div", { class: "chem-grid", "aria-label": "Swarms of this generation", "data-testid": "chem-grid" });
@@ -83,7 +83,7 @@ class ChemistryScreen extends SessionScreen {
   }
 
   /** Show a session state: preload its 8 GIFs (the old tiles keep playing), then swap. */
-  protected async adopt(s: SessionPublic): Promise<void> {
+  protected async adopt(s: SessionState): Promise<void> {
     if (!this.tree.nodes.has(s.generation)) void this.refreshTree();
     if (s.generation === this.shown || !s.current) {
       this.supersede();
@@ -102,6 +102,7 @@ class ChemistryScreen extends SessionScreen {
     this.loading = false;
     this.renderTiles();
     this.grid.dataset.ready = "true";
+    this.reportShown(s.generation);
     this.renderStatic();
   }
 
@@ -166,8 +167,10 @@ class ChemistryScreen extends SessionScreen {
 
   private toggle(i: number): void {
     if (this.loading) return;
-    const r = toggleTile(this.selected, i, this.tiles.length || 8);
+    const r = toggleTile(this.selected, i, this.tiles.length);
+    const was = this.selected.includes(i);
     this.selected = r.selected;
+    if (this.shown !== null && was !== this.selected.includes(i)) this.reportSelection(this.shown, i, !was);
     this.showMessage(r.refused ?? "");
     this.controls();
   }

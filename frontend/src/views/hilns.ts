@@ -2,7 +2,7 @@
 // saves the interesting ones with a label and moves to the next generation.
 
 import { archiveNote, fetchArchive } from "../api/archive";
-import type { SessionPublic, TilePublic } from "../api/client";
+import type { SessionState, Tile } from "../api/client";
 import type { SessionEvent } from "../api/events";
 import { aheadText, formatNumber, generationText } from "../lib/format";
 import { digitShortcuts, parseAction, type Shortcut } from "../lib/keys";
@@ -27,7 +27,7 @@ const INTRO =
 
 class HilNsScreen extends SessionScreen {
   private shown: number | null = null;
-  private tiles: TilePublic[] = [];
+  private tiles: Tile[] = [];
   private saved = new Map<number, string>(); // tile -> label, for the shown generation
   private waitingFor: number | null = null;
   private readonly row = h("div", { class: "ns-row", "data-testid": "ns-tiles" });
@@ -77,7 +77,7 @@ class HilNsScreen extends SessionScreen {
     this.controls();
   }
 
-  private tile(t: TilePublic, i: number): HTMLElement {
+  private tile(t: Tile, i: number): HTMLElement {
     const label = this.saved.get(i);
     const meta = h("div", { class: "ns-meta" },
       h("span", { class: "tile-num" }, String(i + 1)),
@@ -106,7 +106,7 @@ class HilNsScreen extends SessionScreen {
     }
   }
 
-  protected async adopt(s: SessionPublic): Promise<void> {
+  protected async adopt(s: SessionState): Promise<void> {
     if (s.pending || !s.current) {
       this.supersede();
       this.waitingFor = s.generation;
@@ -134,6 +134,7 @@ class HilNsScreen extends SessionScreen {
     this.waitingFor = null;
     this.renderTiles();
     this.row.dataset.ready = "true";
+    this.reportShown(s.generation);
     this.renderStatus();
     void this.refreshMap();
   }
@@ -142,8 +143,8 @@ class HilNsScreen extends SessionScreen {
     const s = this.link.session;
     if (!s) return;
     if (e.type === "progress") {
-      const { generations_done, generations_total, simulations_done, phase } = e;
-      s.progress = { generations_done, generations_total, simulations_done, phase };
+      const { generations_done, generations_total, simulations_done, phase, queue_position } = e;
+      s.progress = { generations_done, generations_total, simulations_done, phase, queue_position };
       this.renderStatus();
     } else if (e.type === "generation-ready") {
       if (this.waitingFor === e.generation && this.shown !== e.generation) void this.link.reload();

@@ -1,6 +1,6 @@
 // HIL-Rand: the paper's 150 uniform random swarms, 8 to a page; save the interesting ones.
 
-import type { SessionPublic, TilePublic } from "../api/client";
+import type { SessionState, Tile } from "../api/client";
 import type { SessionEvent } from "../api/events";
 import { digitShortcuts, parseAction, type Shortcut } from "../lib/keys";
 import type { Route } from "../lib/router";
@@ -21,7 +21,7 @@ const INTRO = "The paper's baseline: 150 swarms drawn uniformly from the genome 
 
 class HilRandScreen extends SessionScreen {
   private shown: number | null = null;
-  private tiles: TilePublic[] = [];
+  private tiles: Tile[] = [];
   private saved = new Map<number, string>();
   private loading = false;
   private readonly grid = h("div", { class: "chem-grid", "data-testid": "rand-grid" });
@@ -85,7 +85,7 @@ class HilRandScreen extends SessionScreen {
     this.grid.dataset.page = String(this.shown);
   }
 
-  protected async adopt(s: SessionPublic): Promise<void> {
+  protected async adopt(s: SessionState): Promise<void> {
     if (!s.current || s.generation === this.shown) {
       this.supersede();
       this.loading = false;
@@ -102,6 +102,7 @@ class HilRandScreen extends SessionScreen {
     this.saved = await saved;
     this.renderTiles();
     this.grid.dataset.ready = "true";
+    this.reportShown(s.generation);
     this.renderStatus();
   }
 

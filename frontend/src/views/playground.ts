@@ -3,11 +3,13 @@
 
 import type { SimulationPublic } from "../api/client";
 import { AGNOSTIC_NAMES, formatNumber } from "../lib/format";
-import { agentCounts, DEFAULT_AGENTS, DEFAULT_STEPS, EXAMPLE_GENOME, formatGenome, GENE_NAMES, geneDescription, genomeParam, GenomeParseError, parseGenome } from "../lib/genome";
+import { agentCounts, EXAMPLE_GENOME, formatGenome, GENE_NAMES, geneDescription, genomeParam, GenomeParseError, parseGenome, toGenome } from "../lib/genome";
 import { routePath } from "../lib/router";
 import { shortcutBar, type AppContext, type View } from "../ui/context";
 import { h, replace } from "../ui/dom";
 import { pickLabel } from "../ui/labelPicker";
+import { serverOptions } from "../ui/sessionStart";
+import type { ServerOptions } from "../lib/sessionOptions";
 import { busy } from "../ui/notify";
 import { gifImage } from "../ui/tile";
 
@@ -43,6 +45,7 @@ class Playground implements View {
   private readonly seed: HTMLInputElement;
   private readonly agents: HTMLInputElement;
   private readonly steps: HTMLInputElement;
+  private readonly options: Promise<ServerOptions>;
   private readonly simulate = h("button", { type: "button", class: "primary", onclick: () => void this.run() }, "Simulate");
   private readonly save = h("button", { type: "button", disabled: true, onclick: () => void this.saveResult() }, "Save to taxonomy");
   private readonly result = h("div", { class: "pg-result" }, h("p", { class: "muted" }, "Press Simulate (or Enter in the genome field) to run this swarm."));
@@ -54,8 +57,11 @@ class Playground implements View {
     this.genome = this.initialGenome();
     this.text = h("input", { type: "text", class: "genome-text", id: "genome-text", "aria-label": "Genome", spellcheck: "false", value: formatGenome(this.genome) });
     this.seed = h("input", { type: "number", id: "pg-seed", min: 0, value: String(intParam(query.seed, 0)) });
-    this.agents = h("input", { type: "number", id: "pg-agents", min: 2, max: 200, value: String(intParam(query.agents, DEFAULT_AGENTS)) });
-    this.steps = h("input", { type: "number", id: "pg-steps", min: 1, max: 20000, value: String(intParam(query.steps, DEFAULT_STEPS)) });
+    // the run size's defaults and limits are the server's (GET /api/options); a link may set them
+    this.agents = h("input", { type: "number", id: "pg-agents", value: query.agents ?? "" });
+    this.steps = h("input", { type: "number", id: "pg-steps", value: query.steps ?? "" });
+    this.options = serverOptions(ctx.api);
+    this.options.then((o) => this.applyOptions(o)).catch((e: unknown) => ctx.notify.error(e, "Loading the server's options"));
     this.text.addEventListener("input", () => this.readText());
     this.text.addEventListener("keydown", (e) => {
       if (e.key === "Enter") {
@@ -67,6 +73,17 @@ class Playground implements View {
     this.el = this.layout();
     this.sync("all");
     if (query.genome && this.text.getAttribute("aria-invalid") !== "true") void this.run();
+  }
+
+  private applyOptions(o: ServerOptions): void {
+    const d = o.defaults.simulation ?? {};
+    for (const [input, name, limit] of [[this.agents, "n_agents", o.limits.agents], [this.steps, "steps", o.limits.steps]] as const) {
+      input.min = String(limit[0]);
+      input.max = String(limit[1]);
+      const value = d[name];
+      if (!input.value && typeof value === "number") input.value = String(value);
+    }
+    this.sync("sliders");
   }
 
   private initialGenome(): number[] {
@@ -142,17 +159,22 @@ class Playground implements View {
       this.text.value = formatGenome(this.genome);
       this.setTextError("");
     }
-    const n = Math.max(2, Number(this.agents.value) || DEFAULT_AGENTS);
+    const n = Number(this.agents.value);
+    if (!(n >= 2)) {
+      this.counts.textContent = "";
+      return;
+    }
     const [a, b] = agentCounts(this.genome[8], n);
     this.counts.textContent = `${a} type-A (red) and ${b} type-B (green) agents`;
   }
 
   private async run(): Promise<void> {
+    await this.options.catch(() => undefined); // the run size's defaults come with them
     if (this.text.getAttribute("aria-invalid") === "true") {
       this.ctx.notify.show(`Fix the genome first: ${this.textError.textContent}`, "error");
       return;
     }
-    const body = { genome: [...this.genome], seed: Number(this.seed.value), n_agents: Number(this.agents.value), steps: Number(this.steps.value) };
+    const body = { genome: toGenome(this.genome), seed: Number(this.seed.value), n_agents: Number(this.agents.value), steps: Number(this.steps.value) };
     replace(this.result, h("div", { class: "gif placeholder" }, h("span", { class: "spinner" }), h("span", {}, "Simulating…")));
     const res = await busy([this.simulate, this.save], this.ctx.notify, "Simulation failed", () => this.ctx.api.simulate(body));
     if (!res) {
@@ -183,8 +205,8 @@ class Playground implements View {
     const picked = await pickLabel({ title: `Save to “${tax.name}”`, labels: tax.labels, imageUrl: res.gif_url, initial: this.query.name ?? "" });
     if (!picked) return;
     await busy([this.save], this.ctx.notify, "Could not save", async () => {
-      const { genome, seed, n_agents, steps } = res;
-      await this.ctx.api.saveDiscovery(tax.id, { genome, seed, n_agents, steps, label: picked.label, note: picked.note });
+      const { seed, n_agents, steps } = res;
+      await this.ctx.api.saveDiscovery(tax.id, { genome: toGenome(res.genome), seed, n_agents, steps, label: picked.label, note: picked.note });
       this.ctx.notify.success(`Saved as “${picked.label}” in ${tax.name}.`);
       await this.ctx.taxonomies.refresh();
     });

@@ -1,7 +1,7 @@
 // Taxonomy: every discovery grouped by label (GIF, genome, seed, source); relabel, delete, note;
 // rename / merge labels; JSON and CSV export; discovery counts per session, side by side.
 
-import type { DiscoveryPublic, SessionPublic, SweepTablePublic, TaxonomyDetail } from "../api/client";
+import type { DiscoveryPublic, SessionState, SweepTablePublic, TaxonomyDetail } from "../api/client";
 import { formatDate, plural, sourceText } from "../lib/format";
 import { formatGenome, genomeParam } from "../lib/genome";
 import { routePath, screenTitle, type Route } from "../lib/router";
@@ -17,7 +17,7 @@ import { gifImage } from "../ui/tile";
 const COMPARED = ["hil-ns", "swarm-chemistry", "hil-rand", "automated"] as const;
 
 /** Bars of distinct behaviours per session, grouped by mode (the paper's comparison figure). */
-function comparison(sessions: SessionPublic[], taxonomyId: number): HTMLElement {
+function comparison(sessions: SessionState[], taxonomyId: number): HTMLElement {
   const groups = countsByMode(sessions, taxonomyId, COMPARED);
   const max = Math.max(1, ...groups.flatMap((g) => g.sessions.map((s) => s.count)));
   if (!groups.some((g) => g.sessions.length)) return h("p", { class: "muted" }, "No sessions save into this taxonomy yet.");
@@ -162,7 +162,7 @@ class TaxonomyScreen implements View {
     await this.load();
   };
 
-  private render(t: TaxonomyDetail, sessions: SessionPublic[], sweep: SweepTablePublic | null): void {
+  private render(t: TaxonomyDetail, sessions: SessionState[], sweep: SweepTablePublic | null): void {
     const groups = groupByLabel(t.discoveries, t.labels);
     const empty = t.labels.filter((l) => !groups.some((g) => g.label === l));
     const used = groups.filter((g) => g.label !== UNLABELLED).length;

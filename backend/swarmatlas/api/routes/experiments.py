@@ -12,10 +12,10 @@ from typing import Any, Literal
 from fastapi import APIRouter
 from pydantic import BaseModel, Field
 
-from swarmatlas.api.deps import ServicesDep, SessionDep
+from swarmatlas.api.deps import DbDep, ServicesDep
 from swarmatlas.experiments.sessions import SWEEP_TAXONOMY
 from swarmatlas.experiments.table import sweep_table
-from swarmatlas.store import repo
+from swarmatlas.store import taxonomies
 
 router = APIRouter(prefix="/experiments", tags=["experiments"])
 
@@ -115,8 +115,8 @@ def table_public(table: dict[str, Any], *, taxonomy_id: int | None = None) -> Sw
 
 
 @router.get("/automated/table", response_model=SweepTablePublic)
-def read_automated_table(services: ServicesDep, db: SessionDep) -> SweepTablePublic:
+def read_automated_table(services: ServicesDep, db: DbDep) -> SweepTablePublic:
     """Table I from the labels saved so far into the sweep's sessions (``swarmatlas experiment
     automated --data-dir`` creates them): mean ± standard error of distinct behaviours."""
-    tax_id = next((t.id for t in repo.list_taxonomies(db) if t.name == SWEEP_TAXONOMY), None)
+    tax_id = next((t.id for t in taxonomies.list_taxonomies(db) if t.name == SWEEP_TAXONOMY), None)
     return table_public(sweep_table(services.engine), taxonomy_id=tax_id)

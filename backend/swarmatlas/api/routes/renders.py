@@ -4,40 +4,37 @@ from __future__ import annotations
 
 from typing import Literal
 
-from fastapi import APIRouter
+from fastapi import APIRouter, Path
 from fastapi.responses import FileResponse
 
-from swarmatlas.api.deps import ServicesDep, SessionDep
-from swarmatlas.sessions.renders import KEY_LENGTH, KEY_PATTERN, RenderJob
-from swarmatlas.store import records
-from swarmatlas.store.repo import NotFoundError
+from swarmatlas.api.deps import DbDep, ServicesDep
+from swarmatlas.api.errors import responses
+from swarmatlas.sessions.renders import KEY_LENGTH, RenderJob
+from swarmatlas.store import renders as render_rows
 
 router = APIRouter(tags=["renders"])
 
 _MEDIA = {"gif": "image/gif", "png": "image/png"}
+RenderKey = Path(
+    pattern=f"^[0-9a-f]{{{KEY_LENGTH}}}$", description=f"{KEY_LENGTH} lowercase hex digits"
+)
 
 
 @router.get(
     "/renders/{key}.{kind}",
     response_class=FileResponse,
-    responses={200: {"content": {"image/gif": {}, "image/png": {}}}, 404: {}},
+    responses={
+        200: {"content": {"image/gif": {}, "image/png": {}}},
+        **responses(404, 422, e404="no render has this key"),
+    },
 )
 async def read_render(
-    key: str, kind: Literal["gif", "png"], services: ServicesDep, db: SessionDep
+    services: ServicesDep, db: DbDep, kind: Literal["gif", "png"], key: str = RenderKey
 ) -> FileResponse:
     """A render file; waits for an in-flight render and re-renders a missing file on demand."""
-    if not KEY_PATTERN.match(key):
-        raise NotFoundError(f"render key must be {KEY_LENGTH} lowercase hex digits, got {key!r}")
     store = services.renders
     if not store.exists(key):
-        spec = records.get_render_spec(db, key=key)
-        job = RenderJob(
-            genome=tuple(spec.genome),
-            seed=spec.seed,
-            n_agents=spec.n_agents,
-            steps=spec.steps,
-            settings=tuple(sorted(spec.settings.items())),
-        )
+        job = RenderJob.from_spec(render_rows.get_render_spec(db, key=key))
         db.close()  # hold no connection while the render runs
         await store.ensure(job)
     return FileResponse(

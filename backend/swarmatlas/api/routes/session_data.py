@@ -7,9 +7,11 @@ from typing import Annotated
 from fastapi import APIRouter, Query
 from fastapi.responses import JSONResponse
 
-from swarmatlas.api.deps import ServicesDep
-from swarmatlas.api.schemas import ArchivePublic, TreeNodePublic
+from swarmatlas.api.deps import SessionId, SessionsDep
+from swarmatlas.api.errors import responses
+from swarmatlas.api.schemas import ArchivePublic
 from swarmatlas.config import LIMITS
+from swarmatlas.sessions.vocabulary import TreeNode
 
 router = APIRouter(prefix="/sessions", tags=["sessions"])
 
@@ -28,19 +30,19 @@ MaxEntries = Annotated[
 @router.get(
     "/{session_id}/archive",
     response_model=ArchivePublic,
-    responses={409: {"description": "the session's mode computes no behaviour vectors"}},
+    responses=responses(404, 409, 422, e409="the session's mode computes no behaviour vectors"),
 )
 async def read_session_archive(
-    session_id: int, services: ServicesDep, max_entries: MaxEntries = None
+    session_id: SessionId, sessions: SessionsDep, max_entries: MaxEntries = None
 ) -> JSONResponse:
     """HIL-NS: every evaluated genome of the finished generations; automated: the archive so
     far and, once clustered, each entry's cluster. Other modes answer 409."""
-    runner = await services.sessions.get(session_id)
+    runner = await sessions.get(session_id)
     data = await runner.archive(max_entries)
     entries = data["entries"]
     body = {
         "session_id": runner.id,
-        "mode": runner.mode,
+        "mode": runner.mode.value,
         "representation": data["representation"],
         "dim": len(entries[0]["vector"]) if entries else None,
         "total": data["total"],
@@ -53,13 +55,10 @@ async def read_session_archive(
 
 @router.get(
     "/{session_id}/tree",
-    response_model=list[TreeNodePublic],
-    responses={409: {"description": "not a Swarm Chemistry session"}},
+    response_model=list[TreeNode],
+    responses=responses(404, 409, 422, e409="not a Swarm Chemistry session"),
 )
-async def read_session_tree(session_id: int, services: ServicesDep) -> list[TreeNodePublic]:
+async def read_session_tree(session_id: SessionId, sessions: SessionsDep) -> list[TreeNode]:
     """Swarm Chemistry: every generation ever made, in id order (a tree: Back then Advance
     branches); ``generation_number`` is what a person calls it."""
-    runner = await services.sessions.get(session_id)
-    return [
-        TreeNodePublic(**node, generation_number=node["depth"] + 1) for node in runner.tree_nodes()
-    ]
+    return (await sessions.get(session_id)).tree_nodes()

@@ -1,4 +1,4 @@
-"""Discovery sessions: create, list, read, the person's actions, decision log export."""
+"""Discovery sessions: create, list, read (reads only), the person's actions, retry, decisions."""
 
 from __future__ import annotations
 
@@ -9,23 +9,22 @@ from collections.abc import Awaitable, Callable
 from typing import Any, Literal
 
 from fastapi import APIRouter, Response
-from sqlmodel import Session
 
-from swarmatlas.api.deps import ServicesDep, SessionDep
-from swarmatlas.api.links import register_render
+from swarmatlas.api.deps import DbDep, DiscoveriesDep, SessionId, SessionsDep
+from swarmatlas.api.errors import responses
 from swarmatlas.api.schemas import (
     AdvanceRequest,
     EventCreate,
     EventPublic,
-    GenerationPublic,
     GotoRequest,
-    ProgressPublic,
     SessionCreate,
-    SessionPublic,
-    TilePublic,
 )
 from swarmatlas.sessions.base import BaseSession
-from swarmatlas.store import records, repo
+from swarmatlas.sessions.manager import SessionManager
+from swarmatlas.sessions.view import session_state
+from swarmatlas.sessions.vocabulary import Mode, SessionState
+from swarmatlas.store import decisions
+from swarmatlas.store import sessions as session_rows
 from swarmatlas.store.models import DecisionEvent
 
 router = APIRouter(prefix="/sessions", tags=["sessions"])
@@ -43,149 +42,119 @@ EVENT_COLUMNS = (
     "created_at",
     "detail",
 )
+ACTION_ERRORS = responses(
+    404, 409, 422, e409="not an action of this mode, not possible now, or the session failed"
+)
 
 
-def session_view(
-    db: Session, services: Any, runner: BaseSession, *, with_current: bool = True
-) -> SessionPublic:
-    """The public state of a session; presenting a generation logs it as "shown"."""
-    row = records.get_session_row(db, session_id=runner.id)
-    shown = runner.shown_index()
-    current = None
-    tiles = runner.current_tiles() if with_current else None
-    if tiles is not None:
-        public = []
-        for i, t in enumerate(tiles):
-            _, links = register_render(
-                db,
-                services.renders,
-                genome=t["genome"],
-                seed=t["seed"],
-                n_agents=runner.n_agents,
-                steps=runner.steps,
-            )
-            public.append(
-                TilePublic(
-                    tile=i,
-                    genome=t["genome"],
-                    seed=t["seed"],
-                    n_agents=runner.n_agents,
-                    steps=runner.steps,
-                    score=t.get("score"),
-                    **links,
-                )
-            )
-        current = GenerationPublic(index=shown, tiles=public)
-        runner.mark_shown(shown, len(public))
-    labels = repo.distinct_labels(db, session_id=runner.id)
-    return SessionPublic(
-        id=runner.id,
-        mode=runner.mode,
-        seed=runner.seed,
-        taxonomy_id=runner.taxonomy_id,
-        params=runner.params,
-        status=runner.status,
-        error=runner.error,
-        created_at=row.created_at,
-        updated_at=row.updated_at,
-        generation=shown,
-        depth=runner.shown_depth(),
-        generation_number=runner.generation_number(),
-        pending=with_current and tiles is None,
-        can_back=runner.can_back(),
-        discovery_count=repo.discovery_count(labels),
-        labels=labels,
-        progress=ProgressPublic(**runner.progress()),
-        current=current,
-    )
-
-
-@router.post("", response_model=SessionPublic, status_code=201)
-async def create_session(
-    body: SessionCreate, services: ServicesDep, db: SessionDep
-) -> SessionPublic:
+@router.post(
+    "",
+    response_model=SessionState,
+    status_code=201,
+    responses=responses(
+        404, 409, 422, e404="the taxonomy does not exist",
+        e409="the representation cannot run on this server (see detail: what to install)",
+    ),
+)
+async def create_session(body: SessionCreate, sessions: SessionsDep, db: DbDep) -> SessionState:
     """Start a session; mode options are checked against the documented limits."""
     params = body.model_dump(exclude={"mode", "seed", "taxonomy_id"})
-    runner = await services.sessions.create(
-        db, mode=body.mode, seed=body.seed, taxonomy_id=body.taxonomy_id, params=params
+    runner = await sessions.create(
+        mode=Mode(body.mode), seed=body.seed, taxonomy_id=body.taxonomy_id, params=params
     )
-    return session_view(db, services, runner)
+    return session_state(db, runner)
 
 
-@router.get("", response_model=list[SessionPublic])
-async def list_sessions(services: ServicesDep, db: SessionDep) -> list[SessionPublic]:
+@router.get("", response_model=list[SessionState])
+async def list_sessions(sessions: SessionsDep, db: DbDep) -> list[SessionState]:
+    """Every session (without its shown generation's tiles); starts none."""
     out = []
-    for row in services.sessions.list_rows(db):
+    for row in session_rows.list_session_rows(db):
         assert row.id is not None
-        runner = await services.sessions.get(row.id)
-        out.append(session_view(db, services, runner, with_current=False))
+        out.append(session_state(db, await sessions.get(row.id), with_current=False))
     return out
 
 
-@router.get("/{session_id}", response_model=SessionPublic)
-async def read_session(session_id: int, services: ServicesDep, db: SessionDep) -> SessionPublic:
-    """State, the shown generation with its render URLs, progress and discovery count."""
-    return session_view(db, services, await services.sessions.get(session_id))
+@router.get("/{session_id}", response_model=SessionState, responses=responses(404, 422))
+async def read_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) -> SessionState:
+    """State, the shown generation with its render URLs, progress and discovery count.
+    Reading writes nothing: the browser reports what it showed (``POST .../events``)."""
+    return session_state(db, await sessions.get(session_id))
 
 
-async def _drive(
+async def _act(
     session_id: int,
-    services: ServicesDep,
-    db: SessionDep,
+    sessions: SessionManager,
+    db: DbDep,
     action: Callable[[BaseSession], Awaitable[Any]],
-) -> SessionPublic:
-    """Run one person's action on a session under its lock, then return the new state."""
-    runner = await services.sessions.get(session_id)
+) -> SessionState:
+    """Run one person's action on a (started) session under its lock; the new state."""
+    runner = await sessions.act(session_id)
     async with runner.lock:
         await action(runner)
-    return session_view(db, services, runner)
+    return session_state(db, runner)
 
 
-@router.post("/{session_id}/advance", response_model=SessionPublic)
+@router.post("/{session_id}/advance", response_model=SessionState, responses=ACTION_ERRORS)
 async def advance_session(
-    session_id: int, body: AdvanceRequest, services: ServicesDep, db: SessionDep
-) -> SessionPublic:
+    session_id: SessionId, body: AdvanceRequest, sessions: SessionsDep, db: DbDep
+) -> SessionState:
     """Swarm Chemistry: breed the next generation from 1 or 2 selected tiles."""
-    return await _drive(session_id, services, db, lambda r: r.advance(body.selected))
+    return await _act(session_id, sessions, db, lambda r: r.advance(body.selected))
 
 
-@router.post("/{session_id}/back", response_model=SessionPublic)
-async def back_session(session_id: int, services: ServicesDep, db: SessionDep) -> SessionPublic:
+@router.post("/{session_id}/back", response_model=SessionState, responses=ACTION_ERRORS)
+async def back_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) -> SessionState:
     """Return to the previous generation (Swarm Chemistry: exactly; HIL-NS/HIL-Rand: view)."""
-    return await _drive(session_id, services, db, lambda r: r.back())
+    return await _act(session_id, sessions, db, lambda r: r.back())
 
 
-@router.post("/{session_id}/goto", response_model=SessionPublic)
+@router.post("/{session_id}/goto", response_model=SessionState, responses=ACTION_ERRORS)
 async def goto_session(
-    session_id: int, body: GotoRequest, services: ServicesDep, db: SessionDep
-) -> SessionPublic:
+    session_id: SessionId, body: GotoRequest, sessions: SessionsDep, db: DbDep
+) -> SessionState:
     """Swarm Chemistry: show any generation of the tree again, exactly (logged as "goto")."""
-    return await _drive(session_id, services, db, lambda r: r.goto(body.generation))
+    return await _act(session_id, sessions, db, lambda r: r.goto(body.generation))
 
 
-@router.post("/{session_id}/skip", response_model=SessionPublic)
-async def skip_session(session_id: int, services: ServicesDep, db: SessionDep) -> SessionPublic:
+@router.post("/{session_id}/skip", response_model=SessionState, responses=ACTION_ERRORS)
+async def skip_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) -> SessionState:
     """Swarm Chemistry: 8 fresh random controllers."""
-    return await _drive(session_id, services, db, lambda r: r.skip())
+    return await _act(session_id, sessions, db, lambda r: r.skip())
 
 
-@router.post("/{session_id}/next", response_model=SessionPublic)
-async def next_session(session_id: int, services: ServicesDep, db: SessionDep) -> SessionPublic:
+@router.post("/{session_id}/next", response_model=SessionState, responses=ACTION_ERRORS)
+async def next_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) -> SessionState:
     """HIL-NS / HIL-Rand: move on; ``pending`` is true until the generation is ready."""
-    return await _drive(session_id, services, db, lambda r: r.next())
+    return await _act(session_id, sessions, db, lambda r: r.next())
 
 
-@router.post("/{session_id}/events", response_model=EventPublic, status_code=201)
+@router.post(
+    "/{session_id}/retry",
+    response_model=SessionState,
+    responses=responses(404, 409, 422, e409="the session has not failed"),
+)
+async def retry_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) -> SessionState:
+    """Run a failed session again from its last finished generation (its ``error`` says why it
+    failed); a session that has not failed is a 409."""
+    return session_state(db, await sessions.retry(session_id))
+
+
+@router.post(
+    "/{session_id}/events",
+    response_model=EventPublic,
+    status_code=201,
+    responses=responses(404, 422),
+)
 async def create_session_event(
-    session_id: int, body: EventCreate, services: ServicesDep, db: SessionDep
+    session_id: SessionId, body: EventCreate, discoveries: DiscoveriesDep, db: DbDep
 ) -> DecisionEvent:
-    """Log a decision made in the browser (tile shown, selected, deselected)."""
-    runner = await services.sessions.get(session_id)
-    return records.log_event(
+    """Log a decision made in the browser: a generation shown (``tile`` null) or a tile shown,
+    selected or deselected. The time since shown of later decisions counts from these."""
+    return await discoveries.log_browser(
         db,
+        session_id=session_id,
         kind=body.kind,
-        session_id=runner.id,
-        taxonomy_id=runner.taxonomy_id,
         generation=body.generation,
         tile=body.tile,
         detail=body.detail,
@@ -194,16 +163,19 @@ async def create_session_event(
 
 @router.get(
     "/{session_id}/events/export",
-    responses={200: {"content": {"application/json": {}, "text/csv": {}}}},
+    responses={
+        200: {"content": {"application/json": {}, "text/csv": {}}},
+        **responses(404, 422),
+    },
 )
 def export_session_events(
-    session_id: int, db: SessionDep, format: Literal["json", "csv"] = "json"
+    session_id: SessionId, db: DbDep, format: Literal["json", "csv"] = "json"
 ) -> Response:
     """The decision log with timestamps and the time since each behaviour was shown."""
-    records.get_session_row(db, session_id=session_id)
+    session_rows.get_session_row(db, session_id=session_id)
     rows = [
         EventPublic.model_validate(e, from_attributes=True).model_dump(mode="json")
-        for e in records.list_events(db, session_id=session_id)
+        for e in decisions.list_events(db, session_id=session_id)
     ]
     if format == "json":
         return Response(

@@ -5,11 +5,11 @@ from __future__ import annotations
 import json
 from typing import Any, Literal
 
-from fastapi import APIRouter, Response
+from fastapi import APIRouter, Path, Response
 from sqlmodel import Session
 
-from swarmatlas.api.deps import ServicesDep, SessionDep
-from swarmatlas.api.links import register_render
+from swarmatlas.api.deps import DbDep, DiscoveriesDep, ServicesDep, TaxonomyId
+from swarmatlas.api.errors import responses
 from swarmatlas.api.schemas import (
     DiscoveryCreate,
     DiscoveryPublic,
@@ -20,17 +20,22 @@ from swarmatlas.api.schemas import (
     TaxonomyDetail,
     TaxonomyImport,
     TaxonomyPublic,
+    TileDiscoveryCreate,
 )
+from swarmatlas.config import LIMITS
+from swarmatlas.sessions.discoveries import RunSource, TileSource
 from swarmatlas.sessions.renders import RenderStore
-from swarmatlas.store import exchange, repo
+from swarmatlas.store import exchange, taxonomies
 from swarmatlas.store.models import Discovery, Taxonomy
 
 router = APIRouter(prefix="/taxonomies", tags=["taxonomies"])
 
+LabelPath = Path(max_length=LIMITS.label_length, description="a label of the taxonomy")
+
 
 def taxonomy_public(db: Session, tax: Taxonomy) -> TaxonomyPublic:
     assert tax.id is not None
-    count = len(repo.list_discoveries(db, taxonomy_id=tax.id))
+    count = len(taxonomies.list_discoveries(db, taxonomy_id=tax.id))
     return TaxonomyPublic(
         id=tax.id,
         name=tax.name,
@@ -40,84 +45,145 @@ def taxonomy_public(db: Session, tax: Taxonomy) -> TaxonomyPublic:
     )
 
 
-def discovery_public(db: Session, renders: RenderStore, disc: Discovery) -> DiscoveryPublic:
-    _, links = register_render(
-        db, renders, genome=disc.genome, seed=disc.seed, n_agents=disc.n_agents, steps=disc.steps
-    )
+def discovery_public(renders: RenderStore, disc: Discovery) -> DiscoveryPublic:
+    """A discovery with its render links (registered when it was saved)."""
+    key = renders.job(disc.genome, disc.seed, disc.n_agents, disc.steps).key
     # attribute access (not model_dump) reloads a row expired by an earlier commit
     data: dict[str, Any] = {name: getattr(disc, name) for name in Discovery.model_fields}
-    return DiscoveryPublic(**{**data, **links})
+    return DiscoveryPublic(**{**data, **renders.links(key).model_dump()})
 
 
-@router.post("", response_model=TaxonomyPublic, status_code=201)
-def create_taxonomy(body: TaxonomyCreate, db: SessionDep) -> TaxonomyPublic:
+@router.post("", response_model=TaxonomyPublic, status_code=201, responses=responses(422))
+def create_taxonomy(body: TaxonomyCreate, db: DbDep) -> TaxonomyPublic:
     """A new taxonomy; without labels it starts with the paper's 23 behaviours plus Random."""
-    return taxonomy_public(db, repo.create_taxonomy(db, name=body.name, labels=body.labels))
+    return taxonomy_public(db, taxonomies.create_taxonomy(db, name=body.name, labels=body.labels))
 
 
 @router.get("", response_model=list[TaxonomyPublic])
-def list_taxonomies(db: SessionDep) -> list[TaxonomyPublic]:
-    return [taxonomy_public(db, t) for t in repo.list_taxonomies(db)]
+def list_taxonomies(db: DbDep) -> list[TaxonomyPublic]:
+    return [taxonomy_public(db, t) for t in taxonomies.list_taxonomies(db)]
 
 
-@router.post("/import", response_model=TaxonomyPublic, status_code=201)
-def import_taxonomy(body: TaxonomyImport, db: SessionDep) -> TaxonomyPublic:
+@router.post(
+    "/import", response_model=TaxonomyPublic, status_code=201, responses=responses(422)
+)
+def import_taxonomy(
+    body: TaxonomyImport, db: DbDep, discoveries: DiscoveriesDep
+) -> TaxonomyPublic:
     """Create a taxonomy from a JSON export (the export round-trips)."""
-    payload = body.model_dump(exclude={"name"})
-    return taxonomy_public(db, exchange.import_json(db, payload=payload, name=body.name))
+    payload = body.model_dump(mode="json", exclude={"name"})
+    tax = exchange.import_json(db, payload=payload, name=body.name)
+    assert tax.id is not None
+    discoveries.register_imported(db, taxonomy_id=tax.id)
+    return taxonomy_public(db, tax)
 
 
-@router.get("/{taxonomy_id}", response_model=TaxonomyDetail)
-def read_taxonomy(taxonomy_id: int, services: ServicesDep, db: SessionDep) -> TaxonomyDetail:
-    tax = repo.get_taxonomy(db, taxonomy_id=taxonomy_id)
+@router.get("/{taxonomy_id}", response_model=TaxonomyDetail, responses=responses(404, 422))
+def read_taxonomy(taxonomy_id: TaxonomyId, services: ServicesDep, db: DbDep) -> TaxonomyDetail:
+    tax = taxonomies.get_taxonomy(db, taxonomy_id=taxonomy_id)
     discs = [
-        discovery_public(db, services.renders, d)
-        for d in repo.list_discoveries(db, taxonomy_id=taxonomy_id)
+        discovery_public(services.renders, d)
+        for d in taxonomies.list_discoveries(db, taxonomy_id=taxonomy_id)
     ]
     return TaxonomyDetail(**taxonomy_public(db, tax).model_dump(), discoveries=discs)
 
 
-@router.post("/{taxonomy_id}/labels", response_model=TaxonomyPublic)
-def add_taxonomy_label(taxonomy_id: int, body: LabelCreate, db: SessionDep) -> TaxonomyPublic:
-    return taxonomy_public(db, repo.add_label(db, taxonomy_id=taxonomy_id, label=body.label))
+@router.post(
+    "/{taxonomy_id}/labels",
+    response_model=TaxonomyPublic,
+    responses=responses(404, 409, 422, e409="the taxonomy holds as many labels as it may"),
+)
+def add_taxonomy_label(taxonomy_id: TaxonomyId, body: LabelCreate, db: DbDep) -> TaxonomyPublic:
+    """Append a label (nothing changes when it is there already)."""
+    tax = taxonomies.add_label(db, taxonomy_id=taxonomy_id, label=body.label)
+    return taxonomy_public(db, tax)
 
 
-@router.patch("/{taxonomy_id}/labels/{label}", response_model=TaxonomyPublic)
+@router.patch(
+    "/{taxonomy_id}/labels/{label}",
+    response_model=TaxonomyPublic,
+    responses=responses(404, 409, 422, e409="the new name is a label already (merge instead)"),
+)
 def rename_taxonomy_label(
-    taxonomy_id: int, label: str, body: LabelRename, db: SessionDep
+    taxonomy_id: TaxonomyId, body: LabelRename, db: DbDep, label: str = LabelPath
 ) -> TaxonomyPublic:
     """Rename a label, here and on every discovery that carries it."""
-    tax = repo.rename_label(db, taxonomy_id=taxonomy_id, old=label, new=body.name)
+    tax = taxonomies.rename_label(db, taxonomy_id=taxonomy_id, old=label, new=body.name)
     return taxonomy_public(db, tax)
 
 
-@router.delete("/{taxonomy_id}/labels/{label}", response_model=TaxonomyPublic)
-def delete_taxonomy_label(taxonomy_id: int, label: str, db: SessionDep) -> TaxonomyPublic:
-    return taxonomy_public(db, repo.delete_label(db, taxonomy_id=taxonomy_id, label=label))
+@router.delete(
+    "/{taxonomy_id}/labels/{label}",
+    response_model=TaxonomyPublic,
+    responses=responses(404, 409, 422, e409="discoveries carry the label (merge it instead)"),
+)
+def delete_taxonomy_label(
+    taxonomy_id: TaxonomyId, db: DbDep, label: str = LabelPath
+) -> TaxonomyPublic:
+    """Remove a label no discovery carries."""
+    tax = taxonomies.delete_label(db, taxonomy_id=taxonomy_id, label=label)
+    return taxonomy_public(db, tax)
 
 
-@router.post("/{taxonomy_id}/labels/merge", response_model=TaxonomyPublic)
-def merge_taxonomy_labels(taxonomy_id: int, body: LabelMerge, db: SessionDep) -> TaxonomyPublic:
+@router.post(
+    "/{taxonomy_id}/labels/merge",
+    response_model=TaxonomyPublic,
+    responses=responses(404, 409, 422, e404="the taxonomy, or a source label, does not exist"),
+)
+def merge_taxonomy_labels(
+    taxonomy_id: TaxonomyId, body: LabelMerge, db: DbDep
+) -> TaxonomyPublic:
     """Relabel every discovery of ``sources`` as ``into``; the sources leave the label set."""
-    tax = repo.merge_labels(db, taxonomy_id=taxonomy_id, sources=body.sources, into=body.into)
+    tax = taxonomies.merge_labels(
+        db, taxonomy_id=taxonomy_id, sources=body.sources, into=body.into
+    )
     return taxonomy_public(db, tax)
 
 
-@router.post("/{taxonomy_id}/discoveries", response_model=DiscoveryPublic, status_code=201)
+@router.post(
+    "/{taxonomy_id}/discoveries",
+    response_model=DiscoveryPublic,
+    status_code=201,
+    responses=responses(
+        404, 409, 422, e404="the taxonomy, session, generation or tile does not exist",
+        e409="a new label, but the taxonomy holds as many labels as it may",
+    ),
+)
 async def create_taxonomy_discovery(
-    taxonomy_id: int, body: DiscoveryCreate, services: ServicesDep, db: SessionDep
+    taxonomy_id: TaxonomyId,
+    body: DiscoveryCreate,
+    services: ServicesDep,
+    discoveries: DiscoveriesDep,
+    db: DbDep,
 ) -> DiscoveryPublic:
-    """Save a behaviour: a genome + seed, or a session's tile (copied, and logged as "saved")."""
-    disc = await services.sessions.save_discovery(db, taxonomy_id=taxonomy_id, body=body)
-    return discovery_public(db, services.renders, disc)
+    """Save a behaviour: a session's tile (copied, and logged as "saved"), or a genome + seed."""
+    source: TileSource | RunSource
+    if isinstance(body, TileDiscoveryCreate):
+        source = TileSource(session_id=body.session_id, generation=body.generation, tile=body.tile)
+    else:
+        source = RunSource(
+            genome=body.genome,
+            seed=body.seed,
+            n_agents=body.n_agents,
+            steps=body.steps,
+            generation=body.generation,
+            tile=body.tile,
+        )
+    disc = await discoveries.save(
+        db, taxonomy_id=taxonomy_id, source=source, label=body.label, note=body.note
+    )
+    return discovery_public(services.renders, disc)
 
 
 @router.get(
     "/{taxonomy_id}/export",
-    responses={200: {"content": {"application/json": {}, "text/csv": {}}}},
+    responses={
+        200: {"content": {"application/json": {}, "text/csv": {}}},
+        **responses(404, 422),
+    },
 )
 def export_taxonomy(
-    taxonomy_id: int, db: SessionDep, format: Literal["json", "csv"] = "json"
+    taxonomy_id: TaxonomyId, db: DbDep, format: Literal["json", "csv"] = "json"
 ) -> Response:
     """Every discovery with label, genome (9 numbers), seed, counts, mode, session, generation."""
     if format == "csv":

@@ -11,8 +11,10 @@ from sqlalchemy import text
 from sqlmodel import Session
 
 from swarmatlas.config import PAPER_LABELS
-from swarmatlas.store import exchange, records, repo
+from swarmatlas.store import decisions, exchange, taxonomies
+from swarmatlas.store import sessions as session_rows
 from swarmatlas.store.db import init_db, make_engine
+from swarmatlas.store.errors import NameTakenError, NotFoundError, StoreError
 
 GENOME = [-0.7, 0.3, 1.0, 1.0, -0.7, 0.3, 1.0, 1.0, 0.5]
 
@@ -32,58 +34,62 @@ def test_sqlite_runs_in_wal_mode_with_full_sync(db: Session) -> None:
 
 
 def test_default_taxonomy_is_created_once(db: Session) -> None:
-    a = repo.ensure_default_taxonomy(db)
-    b = repo.ensure_default_taxonomy(db)
+    a = taxonomies.ensure_default_taxonomy(db)
+    b = taxonomies.ensure_default_taxonomy(db)
     assert a.id == b.id
     assert a.labels == list(PAPER_LABELS)
     assert len(a.labels) == 24
 
 
 def test_labels_are_cleaned_and_checked(db: Session) -> None:
-    with pytest.raises(repo.StoreError, match="non-empty"):
-        repo.create_taxonomy(db, name="t", labels=["  "])
-    with pytest.raises(repo.StoreError, match="at most 80"):
-        repo.create_taxonomy(db, name="t", labels=["x" * 81])
-    tax = repo.create_taxonomy(db, name="t", labels=[" a ", "b"])
+    with pytest.raises(StoreError, match="non-empty"):
+        taxonomies.create_taxonomy(db, name="t", labels=["  "])
+    with pytest.raises(StoreError, match="at most 80"):
+        taxonomies.create_taxonomy(db, name="t", labels=["x" * 81])
+    tax = taxonomies.create_taxonomy(db, name="t", labels=[" a ", "b"])
     assert tax.labels == ["a", "b"]
+    with pytest.raises(StoreError, match="valid Unicode"):
+        taxonomies.create_taxonomy(db, name="t", labels=["bad \udc80 surrogate"])
     assert tax.id is not None
-    with pytest.raises(repo.StoreError, match="already exists"):
-        repo.rename_label(db, taxonomy_id=tax.id, old="a", new="b")
+    with pytest.raises(NameTakenError, match="already exists"):  # a 409, not a 422
+        taxonomies.rename_label(db, taxonomy_id=tax.id, old="a", new="b")
 
 
 def test_merge_keeps_the_targets_position(db: Session) -> None:
-    tax = repo.create_taxonomy(db, name="t", labels=["a", "b", "c", "d"])
+    tax = taxonomies.create_taxonomy(db, name="t", labels=["a", "b", "c", "d"])
     assert tax.id is not None
-    repo.create_discovery(
+    taxonomies.create_discovery(
         db, taxonomy_id=tax.id, genome=GENOME, seed=1, n_agents=24, steps=10, label="c"
     )
-    out = repo.merge_labels(db, taxonomy_id=tax.id, sources=["c", "a"], into="b")
+    out = taxonomies.merge_labels(db, taxonomy_id=tax.id, sources=["c", "a"], into="b")
     assert out.labels == ["b", "d"]
-    assert [d.label for d in repo.list_discoveries(db, taxonomy_id=tax.id)] == ["b"]
+    assert [d.label for d in taxonomies.list_discoveries(db, taxonomy_id=tax.id)] == ["b"]
 
 
 def test_event_since_shown_counts_from_the_latest_show(db: Session) -> None:
-    tax = repo.ensure_default_taxonomy(db)
+    tax = taxonomies.ensure_default_taxonomy(db)
     assert tax.id is not None
-    row = records.create_session_row(db, mode="hil-rand", seed=0, taxonomy_id=tax.id, params={})
+    row = session_rows.create_session_row(
+        db, mode="hil-rand", seed=0, taxonomy_id=tax.id, params={}
+    )
     assert row.id is not None
-    records.log_event(db, kind="shown", session_id=row.id, generation=0, tile=1)
+    decisions.log_event(db, kind="shown", session_id=row.id, generation=0, tile=1)
     time.sleep(0.02)
-    saved = records.log_event(db, kind="saved", session_id=row.id, generation=0, tile=1)
-    other = records.log_event(db, kind="saved", session_id=row.id, generation=0, tile=2)
+    saved = decisions.log_event(db, kind="saved", session_id=row.id, generation=0, tile=1)
+    other = decisions.log_event(db, kind="saved", session_id=row.id, generation=0, tile=2)
     assert saved.since_shown_s is not None and saved.since_shown_s >= 0.02
     assert other.since_shown_s is None
-    with pytest.raises(repo.StoreError, match="kind must be one of"):
-        records.log_event(db, kind="danced", session_id=row.id)
+    with pytest.raises(StoreError, match="kind must be one of"):
+        decisions.log_event(db, kind="danced", session_id=row.id)
 
 
 def test_unknown_ids_raise_not_found_naming_them(db: Session) -> None:
-    with pytest.raises(repo.NotFoundError, match="taxonomy 7"):
-        repo.get_taxonomy(db, taxonomy_id=7)
-    with pytest.raises(repo.NotFoundError, match="discovery 8"):
-        repo.get_discovery(db, discovery_id=8)
-    with pytest.raises(repo.NotFoundError, match="session 9"):
-        records.get_session_row(db, session_id=9)
+    with pytest.raises(NotFoundError, match="taxonomy 7"):
+        taxonomies.get_taxonomy(db, taxonomy_id=7)
+    with pytest.raises(NotFoundError, match="discovery 8"):
+        taxonomies.get_discovery(db, discovery_id=8)
+    with pytest.raises(NotFoundError, match="session 9"):
+        session_rows.get_session_row(db, session_id=9)
 
 
 def test_committed_discovery_survives_a_new_engine(tmp_path: Path) -> None:
@@ -91,22 +97,22 @@ def test_committed_discovery_survives_a_new_engine(tmp_path: Path) -> None:
     engine = make_engine(url)
     init_db(engine)
     with Session(engine) as db:
-        tax = repo.ensure_default_taxonomy(db)
+        tax = taxonomies.ensure_default_taxonomy(db)
         assert tax.id is not None
-        repo.create_discovery(
+        taxonomies.create_discovery(
             db, taxonomy_id=tax.id, genome=GENOME, seed=3, n_agents=24, steps=5, label="Milling"
         )
     engine2 = make_engine(url)  # a second process's view: no close of the first engine
     with Session(engine2) as db:
-        assert [d.label for d in repo.list_discoveries(db)] == ["Milling"]
+        assert [d.label for d in taxonomies.list_discoveries(db)] == ["Milling"]
     engine.dispose()
     engine2.dispose()
 
 
 def test_export_import_round_trip_in_the_store(db: Session) -> None:
-    tax = repo.create_taxonomy(db, name="t", labels=["a"])
+    tax = taxonomies.create_taxonomy(db, name="t", labels=["a"])
     assert tax.id is not None
-    repo.create_discovery(
+    taxonomies.create_discovery(
         db,
         taxonomy_id=tax.id,
         genome=GENOME,

@@ -1,7 +1,8 @@
-"""Keyword-only data access: every read and write of the tables goes through these functions.
+"""Taxonomies, their ordered labels and the discoveries saved under them (keyword-only access).
 
-Errors: :class:`NotFoundError` (an unknown id, the message names it) and :class:`StoreError`
-(a request that contradicts the stored data, e.g. renaming a label that does not exist).
+Errors (:mod:`swarmatlas.store.errors`): :class:`NotFoundError` (an unknown id, the message
+names it), :class:`StoreError` (a request that contradicts the stored data, e.g. renaming a
+label that does not exist) and :class:`NameTakenError` (a label name the taxonomy already has).
 """
 
 from __future__ import annotations
@@ -12,41 +13,61 @@ from datetime import datetime
 from sqlmodel import Session, col, func, select
 
 from swarmatlas.config import LIMITS, PAPER_LABELS
-from swarmatlas.store.models import (
-    Discovery,
-    Taxonomy,
-    utcnow,
-)
+from swarmatlas.store.errors import FullError, InUseError, NameTakenError, NotFoundError, StoreError
+from swarmatlas.store.models import Discovery, Taxonomy, utcnow
+
+__all__ = ["FullError", "InUseError", "NameTakenError", "NotFoundError", "StoreError"]
+
+#: What is stripped from both ends of a label: the ASCII whitespace the API's schema knows.
+SPACE = " \t\n\r\f\v"
 
 DEFAULT_TAXONOMY_NAME = "Paper behaviours"
 
 
-class StoreError(ValueError):
-    """A request that the stored data does not allow; the message says why."""
+def clean_text(text: str, *, field: str, max_length: int) -> str:
+    """Strip a name and check it is valid text of 1..max_length characters."""
+    out = text.strip(SPACE)
+    try:
+        out.encode("utf-8")
+    except UnicodeEncodeError:
+        raise StoreError(
+            f"{field} must be valid Unicode text (no lone surrogates)", field=field
+        ) from None
+    if not out:
+        raise StoreError(f"{field} must be a non-empty text", field=field)
+    if len(out) > max_length:
+        raise StoreError(f"{field} must be at most {max_length} characters", field=field)
+    return out
 
 
-class NotFoundError(LookupError):
-    """An id that does not exist; the message names it."""
+def check_note(note: str) -> str:
+    """A note may be empty or any valid text up to LIMITS.note_length characters."""
+    try:
+        note.encode("utf-8")
+    except UnicodeEncodeError:
+        message = "note must be valid Unicode text (no lone surrogates)"
+        raise StoreError(message, field="note") from None
+    if len(note) > LIMITS.note_length:
+        raise StoreError(f"note must be at most {LIMITS.note_length} characters", field="note")
+    return note
 
 
 def clean_label(label: str, *, field: str = "label") -> str:
-    """Strip a label and check its length (1..LIMITS.label_length characters)."""
-    text = label.strip()
-    if not text:
-        raise StoreError(f"{field} must be a non-empty text")
-    if len(text) > LIMITS.label_length:
-        raise StoreError(f"{field} must be at most {LIMITS.label_length} characters")
-    return text
+    """Strip a label and check it is text of 1..LIMITS.label_length characters."""
+    return clean_text(label, field=field, max_length=LIMITS.label_length)
 
 
-def _unique_labels(labels: Sequence[str]) -> list[str]:
+def _unique_labels(labels: Sequence[str], *, adding: bool = False) -> list[str]:
+    """Cleaned labels without repeats; ``adding`` one to a taxonomy that is full is a
+    ConflictError, too many in a request an error of the request."""
     out: list[str] = []
     for raw in labels:
         text = clean_label(raw, field="labels")
         if text not in out:
             out.append(text)
     if len(out) > LIMITS.labels_per_taxonomy:
-        raise StoreError(f"a taxonomy holds at most {LIMITS.labels_per_taxonomy} labels")
+        message = f"a taxonomy holds at most {LIMITS.labels_per_taxonomy} labels"
+        raise FullError(message) if adding else StoreError(message, field="labels")
     return out
 
 
@@ -55,9 +76,7 @@ def _unique_labels(labels: Sequence[str]) -> list[str]:
 
 def create_taxonomy(db: Session, *, name: str, labels: Sequence[str] | None = None) -> Taxonomy:
     """A new taxonomy; ``labels=None`` seeds it with the paper's 23 behaviours plus "Random"."""
-    name = name.strip()
-    if not name:
-        raise StoreError("name must be a non-empty text")
+    name = clean_text(name, field="name", max_length=LIMITS.name_length)
     tax = Taxonomy(name=name, labels=_unique_labels(PAPER_LABELS if labels is None else labels))
     db.add(tax)
     db.commit()
@@ -96,7 +115,7 @@ def add_label(db: Session, *, taxonomy_id: int, label: str) -> Taxonomy:
     text = clean_label(label)
     if text in tax.labels:
         return tax
-    return _set_labels(db, tax, _unique_labels([*tax.labels, text]))
+    return _set_labels(db, tax, _unique_labels([*tax.labels, text], adding=True))
 
 
 def rename_label(db: Session, *, taxonomy_id: int, old: str, new: str) -> Taxonomy:
@@ -104,9 +123,9 @@ def rename_label(db: Session, *, taxonomy_id: int, old: str, new: str) -> Taxono
     tax = get_taxonomy(db, taxonomy_id=taxonomy_id)
     new_text = clean_label(new, field="name")
     if old not in tax.labels:
-        raise StoreError(f"label {old!r} is not in taxonomy {taxonomy_id}; labels: {tax.labels}")
+        raise NotFoundError(f"label {old!r} is not in taxonomy {taxonomy_id}")
     if new_text != old and new_text in tax.labels:
-        raise StoreError(f"label {new_text!r} already exists; merge the labels instead")
+        raise NameTakenError(f"label {new_text!r} already exists; merge the labels instead")
     for disc in db.exec(
         select(Discovery).where(Discovery.taxonomy_id == taxonomy_id, Discovery.label == old)
     ):
@@ -120,11 +139,11 @@ def merge_labels(db: Session, *, taxonomy_id: int, sources: Sequence[str], into:
     """Relabel every discovery of ``sources`` as ``into`` and drop the sources from the set."""
     tax = get_taxonomy(db, taxonomy_id=taxonomy_id)
     target = clean_label(into, field="into")
+    if not sources:
+        raise StoreError("sources must list at least one label", field="sources")
     missing = [s for s in sources if s not in tax.labels]
     if missing:
-        raise StoreError(f"sources {missing} are not labels of taxonomy {taxonomy_id}")
-    if not sources:
-        raise StoreError("sources must list at least one label")
+        raise NotFoundError(f"sources {missing} are not labels of taxonomy {taxonomy_id}")
     for disc in db.exec(
         select(Discovery).where(
             Discovery.taxonomy_id == taxonomy_id, col(Discovery.label).in_(list(sources))
@@ -150,7 +169,7 @@ def delete_label(db: Session, *, taxonomy_id: int, label: str) -> Taxonomy:
         .where(Discovery.taxonomy_id == taxonomy_id, Discovery.label == label)
     ).one()
     if used:
-        raise StoreError(f"label {label!r} is used by {used} discoveries; merge it instead")
+        raise InUseError(f"label {label!r} is used by {used} discoveries; merge it instead")
     return _set_labels(db, tax, [x for x in tax.labels if x != label])
 
 
@@ -177,7 +196,7 @@ def create_discovery(
     tax = get_taxonomy(db, taxonomy_id=taxonomy_id)
     text = clean_label(label) if label.strip() else ""
     if text and text not in tax.labels:
-        tax.labels = _unique_labels([*tax.labels, text])
+        tax.labels = _unique_labels([*tax.labels, text], adding=True)
         db.add(tax)
     disc = Discovery(
         taxonomy_id=taxonomy_id,
@@ -186,7 +205,7 @@ def create_discovery(
         n_agents=int(n_agents),
         steps=int(steps),
         label=text,
-        note=note,
+        note=check_note(note),
         session_id=session_id,
         mode=mode,
         generation=generation,
@@ -215,11 +234,11 @@ def update_discovery(
         text = clean_label(label) if label.strip() else ""
         tax = get_taxonomy(db, taxonomy_id=disc.taxonomy_id)
         if text and text not in tax.labels:
-            tax.labels = _unique_labels([*tax.labels, text])
+            tax.labels = _unique_labels([*tax.labels, text], adding=True)
             db.add(tax)
         disc.label = text
     if note is not None:
-        disc.note = note
+        disc.note = check_note(note)
     db.add(disc)
     db.commit()
     db.refresh(disc)

@@ -1,0 +1,80 @@
+"""The services a server's sessions share, in one container built once per app.
+
+``build_services(settings)`` makes the database engine (tables created, the default taxonomy
+seeded), the worker pool and its async face, the render store, the event hub and the turns of
+background searches. Nothing is built at import time; tests build as many as they like.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from sqlalchemy.engine import Engine
+from sqlmodel import Session
+
+from swarmatlas.config import Settings
+from swarmatlas.sessions.compute import Compute
+from swarmatlas.sessions.hub import EventHub
+from swarmatlas.sessions.renders import RenderStore
+from swarmatlas.sessions.slots import SearchSlots
+from swarmatlas.store import renders as render_rows
+from swarmatlas.store import taxonomies
+from swarmatlas.store.db import init_db, make_engine
+from swarmatlas.store.renders import RenderSpecFields
+from swarmatlas.workers.pool import make_pool
+
+
+@dataclass
+class Services:
+    """Settings, database engine, compute, renders, live events and background turns."""
+
+    settings: Settings
+    engine: Engine
+    compute: Compute
+    renders: RenderStore
+    hub: EventHub
+    slots: SearchSlots
+
+    def db(self) -> Session:
+        """A new database session (use it in a ``with`` block)."""
+        return Session(self.engine)
+
+    def close(self) -> None:
+        self.compute.close()
+        self.engine.dispose()
+
+
+def spec_writer(engine: Engine) -> Callable[[list[RenderSpecFields]], int]:
+    """A ``save_specs`` callable for :class:`RenderStore` that writes through ``engine``."""
+
+    def save(specs: list[RenderSpecFields]) -> int:
+        with Session(engine) as db:
+            return render_rows.save_render_specs(db, specs=specs)
+
+    return save
+
+
+def build_services(settings: Settings, *, render_url_prefix: str) -> Services:
+    """Everything one server's sessions need; ``render_url_prefix`` is where renders are served."""
+    settings.data_dir.mkdir(parents=True, exist_ok=True)
+    engine = make_engine(settings.db_url)
+    init_db(engine)
+    with Session(engine) as db:
+        taxonomies.ensure_default_taxonomy(db)
+    compute = Compute(make_pool(settings.workers))
+    renders = RenderStore(
+        settings.renders_dir,
+        compute,
+        {"size": settings.render_size, "frame_every": settings.render_frame_every},
+        save_specs=spec_writer(engine),
+        url_prefix=render_url_prefix,
+    )
+    return Services(
+        settings=settings,
+        engine=engine,
+        compute=compute,
+        renders=renders,
+        hub=EventHub(),
+        slots=SearchSlots(settings.background_searches),
+    )

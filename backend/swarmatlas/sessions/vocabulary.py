@@ -1,0 +1,215 @@
+"""The session layer's vocabulary: one typed model per thing that crosses a boundary.
+
+Defined once here; the API returns these models, the WebSocket pushes the events below, and
+through the OpenAPI schema (``api/openapi.py`` adds the events) ``frontend/src/api/schema.d.ts``
+carries the same types, so the browser casts nothing.
+
+- A *stored tile* (:class:`StoredTile`) is what a generation record keeps of a shown behaviour:
+  genome, seed, score. A *tile* (:class:`Tile`) is what a person sees: the stored tile with the
+  session's run size, its position and its render links; :mod:`swarmatlas.sessions.tiles`
+  builds every one of them.
+- A *generation* is the tiles shown together (a HIL-NS generation, a Swarm Chemistry node, a
+  HIL-Rand page, the Automated representatives).
+"""
+
+from __future__ import annotations
+
+from datetime import datetime
+from enum import StrEnum
+from typing import Annotated, Any, Literal, TypedDict
+
+from pydantic import BaseModel, Field
+
+
+class Mode(StrEnum):
+    """The discovery modes."""
+
+    HIL_NS = "hil-ns"
+    SWARM_CHEMISTRY = "swarm-chemistry"
+    HIL_RAND = "hil-rand"
+    AUTOMATED = "automated"
+
+
+MODES: tuple[str, ...] = tuple(m.value for m in Mode)
+
+#: ``running``: background work is going on (or queued); ``ready``: nothing runs, the session
+#: waits for the person; ``failed``: background work stopped with an error (see ``error``) and
+#: stays stopped until the person asks to retry.
+Status = Literal["running", "ready", "failed"]
+
+#: What a session is doing: ``simulating`` a generation, ``queued`` behind other background
+#: searches for a turn on the workers, ``waiting`` for the person (HIL-NS ran as far ahead as
+#: it may), ``clustering`` (Automated), ``ready`` (nothing to compute), ``done`` (finished),
+#: ``failed``.
+Phase = Literal["simulating", "queued", "waiting", "clustering", "ready", "done", "failed"]
+
+
+class StoredTile(TypedDict):
+    """A shown behaviour as a generation record keeps it."""
+
+    genome: list[float]
+    seed: int
+    score: float | None
+
+
+class RenderLinks(BaseModel):
+    key: str = Field(description="content address of the render (32 hex digits)")
+    gif_url: str
+    png_url: str
+
+
+class Tile(RenderLinks):
+    """One behaviour shown to the person."""
+
+    tile: int = Field(description="position in its generation, 0-based")
+    genome: list[float]
+    seed: int
+    n_agents: int
+    steps: int
+    score: float | None = Field(default=None, description="novelty (HIL-NS) or cluster size")
+
+
+class Generation(BaseModel):
+    index: int
+    tiles: list[Tile]
+
+
+class Progress(BaseModel):
+    generations_done: int
+    generations_total: int | None
+    simulations_done: int
+    phase: Phase
+    queue_position: int | None = Field(
+        default=None,
+        description="phase queued: how many background searches wait before this one (0 = next)",
+    )
+
+
+class SessionState(BaseModel):
+    """A session as the person sees it (``GET /api/sessions/{id}``)."""
+
+    id: int
+    mode: Mode
+    seed: int
+    taxonomy_id: int
+    params: dict[str, Any]
+    status: Status
+    error: str | None = Field(description="why the session failed (status failed)")
+    created_at: datetime
+    updated_at: datetime
+    generation: int = Field(
+        description="index of the generation (or page) shown to the person; Swarm Chemistry: "
+        "the id of the shown node of the tree (node ids count creations: see depth)"
+    )
+    depth: int | None = Field(
+        description="Swarm Chemistry: depth of the shown node (0 = the first generation); "
+        "null in the other modes"
+    )
+    generation_number: int = Field(
+        description="1-based number of the shown generation (or page) as a person counts it; "
+        "Swarm Chemistry: depth + 1"
+    )
+    pending: bool = Field(description="the shown generation is still being computed")
+    can_back: bool
+    discovery_count: int = Field(
+        description='distinct behaviours saved from this session: distinct labels except "Random"'
+    )
+    labels: list[str]
+    progress: Progress
+    current: Generation | None
+
+
+class TreeNode(BaseModel):
+    """One generation of a Swarm Chemistry tree."""
+
+    id: int = Field(description="node id (= the session state's generation when shown)")
+    parent_id: int | None
+    origin: Literal["initial", "advance", "skip"]
+    selected: list[int] = Field(description="the parent's tiles it was bred from (advance)")
+    depth: int = Field(description="0 for the first generation, parent's + 1")
+    generation_number: int = Field(description="depth + 1, as a person counts generations")
+
+
+# --- WebSocket events (``/api/sessions/{id}/events``) -----------------------------------------
+
+
+class HelloEvent(BaseModel):
+    """Sent once on connect: where the session is."""
+
+    type: Literal["hello"] = "hello"
+    session_id: int
+    generation: int
+    status: Status
+    progress: Progress
+
+
+class GenerationReadyEvent(BaseModel):
+    """A generation can be shown (HIL-NS: computed and rendered; others: created)."""
+
+    type: Literal["generation-ready"] = "generation-ready"
+    session_id: int
+    generation: int
+    tiles: list[Tile]
+
+
+class RenderReadyEvent(BaseModel):
+    """One tile's GIF and PNG exist (Swarm Chemistry pushes one per tile)."""
+
+    type: Literal["render-ready"] = "render-ready"
+    session_id: int
+    generation: int
+    tile: Tile
+
+
+class ProgressEvent(Progress):
+    """The session's progress changed (the fields of :class:`Progress`)."""
+
+    type: Literal["progress"] = "progress"
+    session_id: int
+
+
+class DiscoveriesEvent(BaseModel):
+    """A discovery of this session was saved, relabelled or deleted."""
+
+    type: Literal["discoveries"] = "discoveries"
+    session_id: int
+    discovery_count: int
+
+
+class StatusEvent(BaseModel):
+    """The session's status changed (failed, or running again after a retry)."""
+
+    type: Literal["status"] = "status"
+    session_id: int
+    status: Status
+    error: str | None
+
+
+class ErrorEvent(BaseModel):
+    """Background work failed; ``detail`` says why (the session is now failed)."""
+
+    type: Literal["error"] = "error"
+    session_id: int
+    detail: str
+
+
+SessionEvent = Annotated[
+    HelloEvent
+    | GenerationReadyEvent
+    | RenderReadyEvent
+    | ProgressEvent
+    | DiscoveriesEvent
+    | StatusEvent
+    | ErrorEvent,
+    Field(discriminator="type"),
+]
+#: Every event model, for the OpenAPI schema.
+EVENT_MODELS: tuple[type[BaseModel], ...] = (
+    HelloEvent,
+    GenerationReadyEvent,
+    RenderReadyEvent,
+    ProgressEvent,
+    DiscoveriesEvent,
+    StatusEvent,
+    ErrorEvent,
+)
