@@ -39,13 +39,14 @@ MAX_INT = 2**63 - 1
 NOT_BLANK = r"[^ \t\n\r\f\v]"
 
 
-def _check_genome(value: Any) -> list[float]:
-    """Our own checks first, so a bad genome's message names the gene and what is allowed."""
+def _check_genome(value: Any) -> Any:
+    """Our own checks first, so a bad genome's message names the gene and what is allowed
+    (anything that is not a list of numbers is left to the schema's own errors)."""
     if isinstance(value, list | tuple) and all(
         isinstance(x, int | float) and not isinstance(x, bool) for x in value
     ):
         return [float(x) for x in validate_genome(list(value))]
-    return value  # type: ignore[no-any-return]  # (the schema's own errors say what is wrong)
+    return value
 
 
 def _valid_text(value: str) -> str:
