@@ -144,8 +144,9 @@ def test_ids_outside_sqlite_integers_are_refused_not_a_server_error(
     client: TestClient, url: str
 ) -> None:
     status, detail = _detail(client, "GET", url)
-    assert status == 422, detail
-    assert "_id" in detail and "9223372036854775807" in detail or "1" in detail
+    assert status in (404, 422), detail  # not a number the route takes (404), or out of range
+    if status == 422:
+        assert "_id" in detail and ("9007199254740991" in detail or "greater than or" in detail)
 
 
 def test_bad_export_format(client: TestClient) -> None:
@@ -165,3 +166,43 @@ def test_session_with_unknown_taxonomy_is_404(client: TestClient) -> None:
         client, "POST", "/api/sessions", json={"mode": "hil-rand", "taxonomy_id": 42}
     )
     assert status == 404 and "taxonomy 42" in detail
+
+
+@pytest.mark.parametrize(
+    ("method", "url", "allow"),
+    [
+        ("PUT", "/api/discoveries/1", "DELETE, GET, PATCH"),
+        ("GET", "/api/simulations", "POST"),
+        ("DELETE", "/api/sessions", "GET, POST"),
+        ("TRACE", "/api/health", "GET"),
+        ("GET", "/api/sessions/1/next", "POST"),
+    ],
+)
+def test_a_method_a_path_lacks_is_405_allowing_every_method_it_has(
+    client: TestClient, method: str, url: str, allow: str
+) -> None:
+    r = client.request(method, url)
+    assert r.status_code == 405 and r.headers["allow"] == allow
+    assert method in r.json()["detail"] and allow in r.json()["detail"]
+
+
+def test_an_api_path_no_route_has_is_404(client: TestClient) -> None:
+    for method in ("GET", "POST"):
+        r = client.request(method, "/api/nothing/here")
+        assert r.status_code == 404 and "no route" in r.json()["detail"]
+
+
+def test_true_and_false_are_not_numbers(client: TestClient) -> None:
+    body = {"genome": GOOD_GENOME, "seed": True}
+    status, detail = _detail(client, "POST", "/api/simulations", json=body)
+    assert status == 422 and "seed" in detail and "number" in detail
+    status, detail = _detail(
+        client, "POST", "/api/simulations", json={"genome": GOOD_GENOME, "steps": "50"}
+    )
+    assert status == 422 and "steps" in detail
+
+
+def test_a_label_name_that_collides_is_a_409(client: TestClient) -> None:
+    tid = client.post("/api/taxonomies", json={"name": "t", "labels": ["a", "b"]}).json()["id"]
+    r = client.patch(f"/api/taxonomies/{tid}/labels/a", json={"name": "b"})
+    assert r.status_code == 409 and "already exists" in r.json()["detail"]

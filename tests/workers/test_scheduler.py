@@ -78,7 +78,7 @@ def test_promote_moves_a_group_ahead_of_other_background_work() -> None:
         a = d.submit(_calls(rec, "a1", "a2"), group="a")
         b = d.submit(_calls(rec, "b1", "b2"), group="b")
         assert d.promote("b") == 2
-        assert d.queued() == {"interactive": 2, "background": 2, "running": 1}
+        assert d.queued() == {"interactive": 2, "soon": 0, "background": 2, "running": 1}
         rec.gate.set()
         a.result(5), b.result(5)
         assert rec.order == ["b1", "b2", "a1", "a2"]
@@ -168,3 +168,23 @@ def test_closing_fails_queued_jobs() -> None:
     assert rec.order == []
     with pytest.raises(WorkerError, match="closed"):
         d.submit(_calls(rec, "after"))
+
+
+def test_three_levels_each_before_the_next_and_round_robin_within() -> None:
+    rec, d = Recorder(), one_worker()
+    try:
+        d.submit([(rec.blocker, (), {})], group="x")
+        time.sleep(0.05)
+        futs = [
+            d.submit(_calls(rec, "b1", "b2"), priority=Priority.BACKGROUND, group="b"),
+            d.submit(_calls(rec, "s1", "s2"), priority=Priority.SOON, group="s"),
+            d.submit(_calls(rec, "t1"), priority=Priority.SOON, group="t"),
+            d.submit(_calls(rec, "i1"), priority=Priority.INTERACTIVE),
+        ]
+        assert d.promote("b", Priority.SOON) == 2  # a person now waits for b
+        rec.gate.set()
+        for fut in futs:
+            fut.result(5)
+        assert rec.order == ["i1", "s1", "t1", "b1", "s2", "b2"]
+    finally:
+        d.close()

@@ -2,7 +2,7 @@
 
 ``DbDep`` is a database session (in SwarmAtlas "session" means a discovery session: those come
 from ``SessionsDep``, the session manager). Ids are SQLite integers: a path id outside
-``[1, 2**63 - 1]`` is refused with a 422 before it reaches the database.
+``[1, 2**53 - 1]`` is refused with a 422 before it reaches the database.
 """
 
 from __future__ import annotations
@@ -18,8 +18,9 @@ from swarmatlas.sessions.discoveries import Discoveries
 from swarmatlas.sessions.manager import SessionManager
 from swarmatlas.sessions.services import Services
 
-#: The largest id SQLite stores (a signed 64-bit integer).
-MAX_ID = 2**63 - 1
+#: The largest id a path may name: JSON and JavaScript numbers carry it exactly (2**53 - 1,
+#: well inside SQLite's 64-bit integers).
+MAX_ID = 2**53 - 1
 
 
 @dataclass

@@ -130,18 +130,23 @@ async def _conflict(_: Request, exc: Exception) -> JSONResponse:
     return JSONResponse(status_code=409, content={"detail": str(exc)})
 
 
+_METHODS = ("GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS", "TRACE")
+
+
 def allowed_methods(app: FastAPI, scope: dict[str, Any]) -> set[str]:
     """Every method some route serves at this request's path (API paths: API routes only)."""
     path = scope.get("path", "")
-    methods: set[str] = set()
-    for route in app.router.routes:
-        route_path = getattr(route, "path", "")
-        if path.startswith("/api") and not str(route_path).startswith("/api"):
-            continue  # the frontend's catch-all serves pages, not API paths
-        match, _ = route.matches({**scope, "method": "GET", "type": "http"})
-        if match is not Match.NONE:
-            methods.update(getattr(route, "methods", None) or ())
-    return methods
+    routes = [
+        r
+        for r in app.router.routes
+        if not (path.startswith("/api") and getattr(r, "path", None) == "/{path:path}")
+    ]  # the frontend's catch-all serves pages, not API paths
+    allowed = set()
+    for method in _METHODS:
+        probe = {**scope, "type": "http", "method": method}
+        if any(route.matches(probe)[0] is Match.FULL for route in routes):
+            allowed.add(method)
+    return allowed
 
 
 async def _http(request: Request, exc: Exception) -> JSONResponse:

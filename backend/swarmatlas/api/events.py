@@ -19,7 +19,7 @@ from swarmatlas.sessions.vocabulary import HelloEvent
 router = APIRouter(tags=["sessions"])
 
 
-@router.websocket("/sessions/{session_id}/events")
+@router.websocket("/sessions/{session_id:int}/events")
 async def session_events(websocket: WebSocket, session_id: int) -> None:
     state: AppState = websocket.app.state.swarmatlas
     try:

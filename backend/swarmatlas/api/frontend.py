@@ -5,7 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from fastapi import FastAPI
-from fastapi.responses import FileResponse, HTMLResponse, JSONResponse, Response
+from fastapi.responses import FileResponse, HTMLResponse, Response
+from starlette.exceptions import HTTPException
 
 HOW_TO_BUILD = """<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>SwarmAtlas</title></head>
@@ -24,8 +25,8 @@ def mount_frontend(app: FastAPI, root: Path) -> None:
 
     @app.get("/{path:path}", include_in_schema=False)
     async def frontend(path: str) -> Response:
-        if path.startswith("api/") or path == "api":
-            return JSONResponse(status_code=404, content={"detail": f"no API route /{path}"})
+        if path.startswith("api/") or path == "api":  # an API path without a GET: 405 or 404
+            raise HTTPException(status_code=405)
         index = base / "index.html"
         if not index.is_file():
             return HTMLResponse(HOW_TO_BUILD)

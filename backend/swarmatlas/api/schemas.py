@@ -11,110 +11,35 @@ something it names does not exist (404) or the state forbids it (409).
 from __future__ import annotations
 
 from datetime import datetime
-from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias
+from typing import Annotated, Any, Literal
 
-from pydantic import (
-    AfterValidator,
-    BaseModel,
-    BeforeValidator,
-    ConfigDict,
-    Discriminator,
-    Field,
-    PlainSerializer,
-    Tag,
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag
+
+from swarmatlas.api.fields import (
+    MAX_INT,
+    Agents,
+    Clustering,
+    Genome,
+    Index,
+    IsoTime,
+    JsonNumber,
+    Label,
+    Name,
+    Note,
+    OptionalLabel,
+    Representation,
+    RowId,
+    Seed,
+    Source,
+    Steps,
+    Strict,
 )
-
-from swarmatlas.clustering import METHODS
 from swarmatlas.config import LIMITS
 from swarmatlas.defaults import PAPER
-from swarmatlas.genome import GENE_NAMES, validate_genome
-from swarmatlas.representations import representation_names
-from swarmatlas.sessions.options import SOURCES
 from swarmatlas.sessions.vocabulary import Mode, RenderLinks
 from swarmatlas.store.exchange import EXPORT_FORMAT, EXPORT_VERSION
 
-#: The largest integer SQLite stores.
-MAX_INT = 2**63 - 1
-#: "Contains a character that is not ASCII whitespace" (the store strips ASCII whitespace).
-NOT_BLANK = r"[^ \t\n\r\f\v]"
-
-
-def _check_genome(value: Any) -> Any:
-    """Our own checks first, so a bad genome's message names the gene and what is allowed
-    (anything that is not a list of numbers is left to the schema's own errors)."""
-    if isinstance(value, list | tuple) and all(
-        isinstance(x, int | float) and not isinstance(x, bool) for x in value
-    ):
-        return [float(x) for x in validate_genome(list(value))]
-    return value
-
-
-def _valid_text(value: str) -> str:
-    try:
-        value.encode("utf-8")
-    except UnicodeEncodeError:
-        raise ValueError("must be valid Unicode text (no lone surrogates)") from None
-    return value
-
-
-Velocity = Annotated[float, Field(ge=-1.0, le=1.0)]
-Eta = Annotated[float, Field(gt=0.0, lt=1.0)]
-if TYPE_CHECKING:  # what the validators give the code; the schemas below are what they check
-    Genome: TypeAlias = list[float]
-    Representation: TypeAlias = str
-    Clustering: TypeAlias = str
-    Source: TypeAlias = str
-else:
-    Genome = Annotated[
-        tuple[Velocity, Velocity, Velocity, Velocity, Velocity, Velocity, Velocity, Velocity, Eta],
-        Field(
-            description=f"9 numbers [{', '.join(GENE_NAMES)}]: velocities in [-1, 1], "
-            "eta in (0, 1)",
-            examples=[[-0.7, 0.3, 1.0, 1.0, -0.7, 0.3, 1.0, 1.0, 0.5]],
-        ),
-        BeforeValidator(_check_genome),
-        AfterValidator(list),
-        PlainSerializer(list, return_type=list[float]),
-    ]
-    # checked against the registry when a session is made (a representation may be registered
-    # after this module is imported); the schema lists the names registered when it is built
-    Representation = Annotated[
-        str,
-        Field(
-            description="a registered representation (GET /api/options)",
-            json_schema_extra=lambda schema: schema.update(enum=list(representation_names())),
-        ),
-    ]
-    Clustering = Literal[tuple(METHODS)]
-    Source = Literal[tuple(SOURCES)]
-Seed = Annotated[int, Field(ge=LIMITS.seed[0], le=LIMITS.seed[1], description="random seed")]
-Agents = Annotated[int, Field(ge=LIMITS.agents[0], le=LIMITS.agents[1], description="swarm size")]
-Steps = Annotated[int, Field(ge=LIMITS.steps[0], le=LIMITS.steps[1], description="ticks per run")]
-Index = Annotated[int, Field(ge=0, le=MAX_INT)]
-RowId = Annotated[int, Field(ge=1, le=MAX_INT)]
-Label = Annotated[
-    str,
-    Field(min_length=1, max_length=LIMITS.label_length, pattern=NOT_BLANK),
-    AfterValidator(_valid_text),
-]
-OptionalLabel = Annotated[
-    str,
-    Field(max_length=LIMITS.label_length, description='"" for none'),
-    AfterValidator(_valid_text),
-]
-Note = Annotated[str, Field(max_length=LIMITS.note_length), AfterValidator(_valid_text)]
-Name = Annotated[
-    str,
-    Field(min_length=1, max_length=LIMITS.name_length, pattern=NOT_BLANK),
-    AfterValidator(_valid_text),
-]
-
-
-class Strict(BaseModel):
-    """Request bodies reject unknown fields, so a typo is an error, not a silent default."""
-
-    model_config = ConfigDict(extra="forbid")
-
+__all__ = ["MAX_INT", "Genome", "Strict"]
 
 class HealthPublic(BaseModel):
     status: Literal["ok"]
@@ -215,7 +140,7 @@ class TaxonomyDetail(TaxonomyPublic):
 
 
 class TaxonomyImportLabels(Strict):
-    id: int | None = None
+    id: Index | None = None
     name: Name
     labels: Annotated[list[Label], Field(max_length=LIMITS.labels_per_taxonomy)]
 
@@ -235,7 +160,7 @@ class DiscoveryImport(BaseModel):
     session_id: Index | None = None
     generation: Index | None = None
     tile: Index | None = None
-    created_at: datetime | None = None
+    created_at: IsoTime = None
 
 
 class TaxonomyImport(Strict):
@@ -286,6 +211,9 @@ def _range(name: str) -> Any:
     return Field(ge=lo, le=hi)
 
 
+
+
+
 class SessionBase(Strict):
     seed: Seed = 0
     taxonomy_id: RowId | None = Field(default=None, description="default: the first taxonomy")
@@ -296,10 +224,10 @@ class SessionBase(Strict):
 class HilNsCreate(SessionBase):
     mode: Literal[Mode.HIL_NS]
     representation: Representation = PAPER.representation
-    population: Annotated[int, _range("population")] = PAPER.population
-    generations: Annotated[int, _range("generations")] = PAPER.generations
-    novelty_k: Annotated[int, _range("novelty_k")] | None = None
-    top: Annotated[int, _range("top")] = PAPER.top
+    population: Annotated[int, _range("population"), JsonNumber] = PAPER.population
+    generations: Annotated[int, _range("generations"), JsonNumber] = PAPER.generations
+    novelty_k: Annotated[int, _range("novelty_k"), JsonNumber] | None = None
+    top: Annotated[int, _range("top"), JsonNumber] = PAPER.top
 
 
 class ChemistryCreate(SessionBase):
@@ -308,8 +236,8 @@ class ChemistryCreate(SessionBase):
 
 class HilRandCreate(SessionBase):
     mode: Literal[Mode.HIL_RAND]
-    samples: Annotated[int, _range("samples")] = PAPER.hil_rand_samples
-    page_size: Annotated[int, _range("page_size")] = PAPER.page_size
+    samples: Annotated[int, _range("samples"), JsonNumber] = PAPER.hil_rand_samples
+    page_size: Annotated[int, _range("page_size"), JsonNumber] = PAPER.page_size
 
 
 class AutomatedCreate(SessionBase):
@@ -317,12 +245,12 @@ class AutomatedCreate(SessionBase):
     source: Source = "novelty"
     representation: Representation = PAPER.representation
     clustering: Clustering = "kmedoids"
-    k: Annotated[int, _range("k")] = Field(
+    k: Annotated[int, _range("k"), JsonNumber] = Field(
         default=PAPER.clusters, description="clusters; at most samples"
     )
-    samples: Annotated[int, _range("samples")] = PAPER.random_samples
-    population: Annotated[int, _range("population")] = PAPER.population
-    novelty_k: Annotated[int, _range("novelty_k")] | None = None
+    samples: Annotated[int, _range("samples"), JsonNumber] = PAPER.random_samples
+    population: Annotated[int, _range("population"), JsonNumber] = PAPER.population
+    novelty_k: Annotated[int, _range("novelty_k"), JsonNumber] | None = None
 
 
 SessionCreate = Annotated[
@@ -338,7 +266,7 @@ CREATE_MODELS: dict[Mode, type[SessionBase]] = {
 
 class AdvanceRequest(Strict):
     selected: Annotated[
-        list[Annotated[int, Field(ge=0, le=PAPER.chemistry_tiles - 1)]],
+        list[Annotated[int, Field(ge=0, le=PAPER.chemistry_tiles - 1), JsonNumber]],
         Field(min_length=1, max_length=2, json_schema_extra={"uniqueItems": True}),
     ] = Field(description="1 or 2 distinct tile indices of the shown generation")
 

@@ -31,7 +31,7 @@ HIL_RAND_SIZE = PAPER.hil_rand_samples
 
 
 def random_sequence(
-    seed: int, n: int, *, genome_purpose: int, seed_purpose: int
+    seed: int, n: int, *, genome_purpose: Purpose, seed_purpose: Purpose
 ) -> tuple[np.ndarray, np.ndarray]:
     """``n`` uniform discrete genomes ``(n, 9)`` and evaluation seeds ``(n,) int64``."""
     check_seed(seed)

@@ -22,6 +22,7 @@ from swarmatlas.search.novelty import NoveltySearch
 from swarmatlas.search.random_archive import RANDOM_BLOCK, RandomSearch
 from swarmatlas.sessions.archive import ArchiveBuffer, payload_entries
 from swarmatlas.sessions.base import BaseSession
+from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.hil_ns import novelty_config
 from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
 from swarmatlas.sessions.vocabulary import (
@@ -123,7 +124,8 @@ class AutomatedSession(BaseSession):
             [float(m.representative.size) for m in members],
         )
         jobs = self.register(tiles)
-        await asyncio.gather(*(self.services.renders.ensure(job) for job in jobs))
+        renders = self.services.renders
+        await asyncio.gather(*(renders.ensure(job, priority=Priority.SOON) for job in jobs))
         self.save_generation(
             0,
             {

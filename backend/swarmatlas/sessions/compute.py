@@ -1,10 +1,10 @@
 """The async face of the worker pool: evaluate (behaviour vectors), simulate and render.
 
 Sessions and routes ``await`` these calls; the work runs in the pool's processes (or, for the
-in-process pool, in its thread), never on the event loop. Each call says how urgent it is:
-work a person is waiting for is :attr:`Priority.INTERACTIVE` and goes before the background
-searches, which share the workers round-robin by ``group`` (the session id). Retrying work lost
-to a dead worker is the pool's job (:mod:`swarmatlas.workers.scheduler`), not this layer's.
+in-process pool, in its thread), never on the event loop. Each call says how urgent it is
+(:class:`Priority`: interactive, soon, background; see :mod:`swarmatlas.workers.scheduler`),
+and work of one level is shared round-robin by ``group`` (a session id, a render key).
+Retrying work lost to a dead worker is the pool's job, not this layer's.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from swarmatlas.genome import ETA_INDEX, agent_counts
-from swarmatlas.sessions.renders import RenderJob
+from swarmatlas.sessions.renders import RenderJob, render_group
 from swarmatlas.workers.base import EvaluationPool
 from swarmatlas.workers.scheduler import Priority
 
@@ -102,15 +102,16 @@ class Compute:
             gif_path=str(gif_path),
             png_path=str(png_path),
             priority=priority,
+            group=render_group(job.key),
             **dict(job.settings),
         )
         await asyncio.wrap_future(fut)
 
-    def promote(self, group: Hashable) -> None:
-        """A person waits for ``group``'s queued background work: run it as interactive."""
+    def promote(self, group: Hashable, to: Priority = Priority.INTERACTIVE) -> None:
+        """A person now waits for ``group``'s queued work: run it at ``to``."""
         promote = getattr(self.pool, "promote", None)
         if promote is not None:
-            promote(group)
+            promote(group, to)
 
     async def warm(self) -> None:
         await asyncio.to_thread(self.pool.warm)

@@ -8,7 +8,8 @@ and its top tiles; the search is rebuilt exactly from those records on start
 The search runs at most ``hil_ns_lookahead`` generations ahead of the person, one background
 turn (:mod:`swarmatlas.sessions.slots`) per generation. A generation the person is waiting for
 (the shown one is not computed yet) is urgent: it skips the queue of turns and its simulations
-run as interactive work.
+run at ``Priority.SOON``, before every search running ahead (but after single simulations and
+renders someone is waiting for, which are short).
 """
 
 from __future__ import annotations
@@ -98,13 +99,13 @@ class HilNsSession(BaseSession):
                     n_agents=self.n_agents,
                     steps=self.steps,
                     representation=self.config.representation,
-                    priority=Priority.INTERACTIVE if self._awaited(g) else Priority.BACKGROUND,
+                    priority=Priority.SOON if self._awaited(g) else Priority.BACKGROUND,
                     group=self.id,
                 )
             # scoring and the large record write run in a thread: the loop keeps serving
             report = await asyncio.to_thread(search.tell, vectors)
             assert report.novelty is not None
-            priority = Priority.INTERACTIVE if self._awaited(g) else Priority.BACKGROUND
+            priority = Priority.SOON if self._awaited(g) else Priority.BACKGROUND
             top = [int(i) for i in report.top]
             tiles = stored_tiles(genomes[top], seeds[top], report.novelty[top])
             jobs = self.register(tiles)
@@ -190,7 +191,7 @@ class HilNsSession(BaseSession):
         self.log("advanced", generation=shown, detail={"action": "next", "to": shown + 1})
         self._wake.set()
         if self._done <= shown + 1:  # the person now waits for it: it goes first
-            self.services.compute.promote(self.id)
+            self.services.compute.promote(self.id, Priority.SOON)
             self.services.slots.nudge()
 
     async def back(self) -> None:

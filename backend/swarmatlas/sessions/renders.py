@@ -26,6 +26,11 @@ from swarmatlas.sessions.vocabulary import RenderLinks
 from swarmatlas.store.renders import RenderSpecFields
 from swarmatlas.workers.scheduler import Priority
 
+
+def render_group(key: str) -> str:
+    """The dispatch group of one render (so a GET for it can promote just that render)."""
+    return f"render:{key}"
+
 KEY_LENGTH = 32
 KEY_PATTERN = re.compile(rf"^[0-9a-f]{{{KEY_LENGTH}}}$")
 RENDER_KINDS = ("gif", "png")
@@ -69,11 +74,14 @@ class RenderJob:
 
 
 class Renderer(Protocol):
-    """Anything that writes a :class:`RenderJob`'s GIF and PNG to two paths, off the loop."""
+    """Anything that writes a :class:`RenderJob`'s GIF and PNG to two paths, off the loop, and
+    can run a queued render sooner (``promote(render_group(key), to=...)``)."""
 
     async def render(
         self, job: RenderJob, gif_path: Path, png_path: Path, *, priority: Priority
     ) -> None: ...
+
+    def promote(self, group: Any, to: Priority = ...) -> None: ...
 
 
 def render_key(
@@ -124,6 +132,7 @@ class RenderStore:
         self.url_prefix = url_prefix.rstrip("/")
         self._save_specs = save_specs
         self._inflight: dict[str, asyncio.Future[None]] = {}
+        self._urgency: dict[str, Priority] = {}  # in-flight key -> the priority it runs at
         self._tasks: set[asyncio.Task[str]] = set()
         self._registered: set[str] = set()  # keys whose spec row exists (saves a query each)
 
@@ -161,19 +170,24 @@ class RenderStore:
     async def ensure(self, job: RenderJob, *, priority: Priority = Priority.INTERACTIVE) -> str:
         """Render ``job`` unless its files exist; concurrent calls share one render.
 
-        ``priority``: interactive for what someone is (about to be) looking at.
+        ``priority``: interactive when someone waits for the file now (a GET): a render already
+        queued at a lower priority is promoted.
         """
         key = job.key
         if self.exists(key):
             return key
         running = self._inflight.get(key)
         if running is not None:
+            if priority < self._urgency.get(key, priority) and self.renderer is not None:
+                self._urgency[key] = priority
+                self.renderer.promote(render_group(key), priority)
             await asyncio.shield(running)
             return key
         if self.renderer is None:
             raise RuntimeError("this render store has no renderer")
         fut: asyncio.Future[None] = asyncio.get_running_loop().create_future()
         self._inflight[key] = fut
+        self._urgency[key] = priority
         try:
             tmp = {k: self.root / f".{key}.{uuid.uuid4().hex}.{k}" for k in RENDER_KINDS}
             try:
@@ -190,12 +204,14 @@ class RenderStore:
             raise
         finally:
             self._inflight.pop(key, None)
+            self._urgency.pop(key, None)
         return key
 
     def ensure_soon(
-        self, job: RenderJob, *, priority: Priority = Priority.INTERACTIVE
+        self, job: RenderJob, *, priority: Priority = Priority.SOON
     ) -> asyncio.Task[str]:
-        """Start rendering now, without waiting for it; the task is kept until done."""
+        """Render ahead of being asked (at ``SOON``: the GET that then asks for the file promotes
+        it); the task is kept until done."""
         task = asyncio.create_task(self.ensure(job, priority=priority))
         self._tasks.add(task)
         task.add_done_callback(self._done)

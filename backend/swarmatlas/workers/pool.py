@@ -156,9 +156,9 @@ class _DispatchingPool:
         ).result()
         return result
 
-    def promote(self, group: Hashable) -> int:
-        """Run the queued background chunks of ``group`` as interactive (a person waits)."""
-        return self._dispatcher.promote(group)
+    def promote(self, group: Hashable, to: Priority = Priority.INTERACTIVE) -> int:
+        """Run the queued chunks of ``group`` at ``to`` (a person now waits for them)."""
+        return self._dispatcher.promote(group, to)
 
     def queued(self) -> dict[str, int]:
         return self._dispatcher.queued()

@@ -3,12 +3,16 @@
 A *job* is one call of a pool (a batch of genomes split into chunks, or one render); each chunk
 is a *task*. The :class:`Dispatcher` keeps at most ``slots`` tasks on the executor at once (one
 per worker), so a new task never waits behind more than one task per worker. It picks the next
-task in this order:
+task from the most urgent level that has one:
 
-1. interactive tasks (a playground simulation, a render for a tile on someone's screen, a
-   generation a person is waiting for), first come first served;
-2. background tasks (searches running ahead), round-robin over their *groups* (one group per
-   session), so every search advances at the same rate whatever its batch size.
+1. ``INTERACTIVE``: small jobs a person waits for right now (a playground simulation, the
+   render of a GIF the browser asked for);
+2. ``SOON``: work a person will look at next (a generation they wait for, renders made before
+   the browser asks for them); a GET for such a render promotes it to interactive;
+3. ``BACKGROUND``: searches running ahead of the person.
+
+Within a level the tasks are taken round-robin over their *groups* (one group per session, or
+per render), so one large batch never starves the others, whatever its size.
 
 A worker that dies takes its task with it: the executor is replaced and every task it lost is
 queued again (at the front), so a killed worker costs time, not results. A job whose tasks were
@@ -31,10 +35,11 @@ from typing import Any
 
 
 class Priority(IntEnum):
-    """How soon a job's tasks run: all interactive tasks go before any background one."""
+    """How soon a job's tasks run: every task of a level goes before any of the next."""
 
     INTERACTIVE = 0
-    BACKGROUND = 1
+    SOON = 1
+    BACKGROUND = 2
 
 
 class WorkerError(RuntimeError):
@@ -82,8 +87,9 @@ class Dispatcher:
         self.max_restarts = max_restarts
         self.restarts = 0
         self._cond = threading.Condition()
-        self._interactive: deque[_Task] = deque()
-        self._background: OrderedDict[Hashable, deque[_Task]] = OrderedDict()
+        self._queues: dict[Priority, OrderedDict[Hashable, deque[_Task]]] = {
+            p: OrderedDict() for p in Priority
+        }
         self._inflight = 0
         self._epoch = 0
         self._broken_epoch: int | None = None
@@ -114,25 +120,27 @@ class Dispatcher:
             self._cond.notify_all()
         return job.future
 
-    def promote(self, group: Hashable) -> int:
-        """Make every queued background task of ``group`` interactive; returns how many."""
+    def promote(self, group: Hashable, to: Priority = Priority.INTERACTIVE) -> int:
+        """Move the queued tasks of ``group`` from less urgent levels to ``to``; how many."""
+        moved = 0
         with self._cond:
-            tasks = self._background.pop(group, deque())
-            for job, _ in tasks:
-                job.priority = Priority.INTERACTIVE
-            self._interactive.extend(tasks)
+            for level in Priority:
+                if level <= to:
+                    continue
+                tasks = self._queues[level].pop(group, deque())
+                for job, index in tasks:
+                    job.priority = to
+                    self._queue(job, index)
+                moved += len(tasks)
             self._cond.notify_all()
-            return len(tasks)
+        return moved
 
     def queued(self) -> dict[str, int]:
-        """Tasks waiting: ``{"interactive": n, "background": m, "running": r}``."""
+        """Tasks waiting at each level and running: ``{"interactive": n, "soon": m,
+        "background": b, "running": r}``."""
         with self._cond:
-            back = sum(len(q) for q in self._background.values())
-            return {
-                "interactive": len(self._interactive),
-                "background": back,
-                "running": self._inflight,
-            }
+            out = {p.name.lower(): sum(map(len, self._queues[p].values())) for p in Priority}
+            return {**out, "running": self._inflight}
 
     def worker_executor(self) -> Executor:
         """The current executor (tests look at its processes)."""
@@ -145,11 +153,9 @@ class Dispatcher:
             if self._closed:
                 return
             self._closed = True
-            pending = list(self._interactive)
-            for q in self._background.values():
-                pending.extend(q)
-            self._interactive.clear()
-            self._background.clear()
+            pending = [task for p in Priority for q in self._queues[p].values() for task in q]
+            for queues in self._queues.values():
+                queues.clear()
             self._cond.notify_all()
             executor = self._executor
         for job in {job for job, _ in pending}:
@@ -159,31 +165,26 @@ class Dispatcher:
 
     # --- the dispatch thread -----------------------------------------------------------------
     def _queue(self, job: _Job, index: int, *, front: bool = False) -> None:
-        task = (job, index)
-        if job.priority is Priority.INTERACTIVE:
-            (self._interactive.appendleft if front else self._interactive.append)(task)
-            return
-        q = self._background.get(job.group)
+        queues = self._queues[job.priority]
+        q = queues.get(job.group)
         if q is None:
-            q = self._background[job.group] = deque()
+            q = queues[job.group] = deque()
             if front:
-                self._background.move_to_end(job.group, last=False)
-        (q.appendleft if front else q.append)(task)
+                queues.move_to_end(job.group, last=False)
+        (q.appendleft if front else q.append)((job, index))
 
     def _pick(self) -> _Task | None:
-        while self._interactive:
-            task = self._interactive.popleft()
-            if not task[0].future.done():
-                return task
-        while self._background:
-            group, q = next(iter(self._background.items()))
-            task = q.popleft()
-            if q:
-                self._background.move_to_end(group)  # round-robin: the group goes last
-            else:
-                del self._background[group]
-            if not task[0].future.done():
-                return task
+        for level in Priority:
+            queues = self._queues[level]
+            while queues:
+                group, q = next(iter(queues.items()))
+                task = q.popleft()
+                if q:
+                    queues.move_to_end(group)  # round-robin: the group goes last
+                else:
+                    del queues[group]
+                if not task[0].future.done():
+                    return task
         return None
 
     def _loop(self) -> None:

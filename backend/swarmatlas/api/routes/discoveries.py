@@ -13,7 +13,7 @@ from swarmatlas.store import taxonomies
 router = APIRouter(prefix="/discoveries", tags=["discoveries"])
 
 
-@router.get("/{discovery_id}", response_model=DiscoveryPublic, responses=responses(404, 422))
+@router.get("/{discovery_id:int}", response_model=DiscoveryPublic, responses=responses(404, 422))
 def read_discovery(
     discovery_id: DiscoveryId, services: ServicesDep, db: DbDep
 ) -> DiscoveryPublic:
@@ -22,7 +22,7 @@ def read_discovery(
 
 
 @router.patch(
-    "/{discovery_id}",
+    "/{discovery_id:int}",
     response_model=DiscoveryPublic,
     responses=responses(
         404, 409, 422, e409="a new label, but the taxonomy holds as many labels as it may"
@@ -41,7 +41,7 @@ def update_discovery(
 
 
 @router.delete(
-    "/{discovery_id}", status_code=204, response_class=Response, responses=responses(404, 422)
+    "/{discovery_id:int}", status_code=204, response_class=Response, responses=responses(404, 422)
 )
 def delete_discovery(discovery_id: DiscoveryId, discoveries: DiscoveriesDep, db: DbDep) -> Response:
     discoveries.delete(db, discovery_id=discovery_id)

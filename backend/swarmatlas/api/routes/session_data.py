@@ -28,7 +28,7 @@ MaxEntries = Annotated[
 
 
 @router.get(
-    "/{session_id}/archive",
+    "/{session_id:int}/archive",
     response_model=ArchivePublic,
     responses=responses(404, 409, 422, e409="the session's mode computes no behaviour vectors"),
 )
@@ -54,7 +54,7 @@ async def read_session_archive(
 
 
 @router.get(
-    "/{session_id}/tree",
+    "/{session_id:int}/tree",
     response_model=list[TreeNode],
     responses=responses(404, 409, 422, e409="not a Swarm Chemistry session"),
 )

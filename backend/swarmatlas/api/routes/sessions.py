@@ -75,7 +75,7 @@ async def list_sessions(sessions: SessionsDep, db: DbDep) -> list[SessionState]:
     return out
 
 
-@router.get("/{session_id}", response_model=SessionState, responses=responses(404, 422))
+@router.get("/{session_id:int}", response_model=SessionState, responses=responses(404, 422))
 async def read_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) -> SessionState:
     """State, the shown generation with its render URLs, progress and discovery count.
     Reading writes nothing: the browser reports what it showed (``POST .../events``)."""
@@ -95,7 +95,7 @@ async def _act(
     return session_state(db, runner)
 
 
-@router.post("/{session_id}/advance", response_model=SessionState, responses=ACTION_ERRORS)
+@router.post("/{session_id:int}/advance", response_model=SessionState, responses=ACTION_ERRORS)
 async def advance_session(
     session_id: SessionId, body: AdvanceRequest, sessions: SessionsDep, db: DbDep
 ) -> SessionState:
@@ -103,13 +103,13 @@ async def advance_session(
     return await _act(session_id, sessions, db, lambda r: r.advance(body.selected))
 
 
-@router.post("/{session_id}/back", response_model=SessionState, responses=ACTION_ERRORS)
+@router.post("/{session_id:int}/back", response_model=SessionState, responses=ACTION_ERRORS)
 async def back_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) -> SessionState:
     """Return to the previous generation (Swarm Chemistry: exactly; HIL-NS/HIL-Rand: view)."""
     return await _act(session_id, sessions, db, lambda r: r.back())
 
 
-@router.post("/{session_id}/goto", response_model=SessionState, responses=ACTION_ERRORS)
+@router.post("/{session_id:int}/goto", response_model=SessionState, responses=ACTION_ERRORS)
 async def goto_session(
     session_id: SessionId, body: GotoRequest, sessions: SessionsDep, db: DbDep
 ) -> SessionState:
@@ -117,20 +117,20 @@ async def goto_session(
     return await _act(session_id, sessions, db, lambda r: r.goto(body.generation))
 
 
-@router.post("/{session_id}/skip", response_model=SessionState, responses=ACTION_ERRORS)
+@router.post("/{session_id:int}/skip", response_model=SessionState, responses=ACTION_ERRORS)
 async def skip_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) -> SessionState:
     """Swarm Chemistry: 8 fresh random controllers."""
     return await _act(session_id, sessions, db, lambda r: r.skip())
 
 
-@router.post("/{session_id}/next", response_model=SessionState, responses=ACTION_ERRORS)
+@router.post("/{session_id:int}/next", response_model=SessionState, responses=ACTION_ERRORS)
 async def next_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) -> SessionState:
     """HIL-NS / HIL-Rand: move on; ``pending`` is true until the generation is ready."""
     return await _act(session_id, sessions, db, lambda r: r.next())
 
 
 @router.post(
-    "/{session_id}/retry",
+    "/{session_id:int}/retry",
     response_model=SessionState,
     responses=responses(404, 409, 422, e409="the session has not failed"),
 )
@@ -141,7 +141,7 @@ async def retry_session(session_id: SessionId, sessions: SessionsDep, db: DbDep)
 
 
 @router.post(
-    "/{session_id}/events",
+    "/{session_id:int}/events",
     response_model=EventPublic,
     status_code=201,
     responses=responses(404, 422),
@@ -162,7 +162,7 @@ async def create_session_event(
 
 
 @router.get(
-    "/{session_id}/events/export",
+    "/{session_id:int}/events/export",
     responses={
         200: {"content": {"application/json": {}, "text/csv": {}}},
         **responses(404, 422),

@@ -78,7 +78,7 @@ def import_taxonomy(
     return taxonomy_public(db, tax)
 
 
-@router.get("/{taxonomy_id}", response_model=TaxonomyDetail, responses=responses(404, 422))
+@router.get("/{taxonomy_id:int}", response_model=TaxonomyDetail, responses=responses(404, 422))
 def read_taxonomy(taxonomy_id: TaxonomyId, services: ServicesDep, db: DbDep) -> TaxonomyDetail:
     tax = taxonomies.get_taxonomy(db, taxonomy_id=taxonomy_id)
     discs = [
@@ -89,7 +89,7 @@ def read_taxonomy(taxonomy_id: TaxonomyId, services: ServicesDep, db: DbDep) -> 
 
 
 @router.post(
-    "/{taxonomy_id}/labels",
+    "/{taxonomy_id:int}/labels",
     response_model=TaxonomyPublic,
     responses=responses(404, 409, 422, e409="the taxonomy holds as many labels as it may"),
 )
@@ -100,7 +100,7 @@ def add_taxonomy_label(taxonomy_id: TaxonomyId, body: LabelCreate, db: DbDep) ->
 
 
 @router.patch(
-    "/{taxonomy_id}/labels/{label}",
+    "/{taxonomy_id:int}/labels/{label}",
     response_model=TaxonomyPublic,
     responses=responses(404, 409, 422, e409="the new name is a label already (merge instead)"),
 )
@@ -113,7 +113,7 @@ def rename_taxonomy_label(
 
 
 @router.delete(
-    "/{taxonomy_id}/labels/{label}",
+    "/{taxonomy_id:int}/labels/{label}",
     response_model=TaxonomyPublic,
     responses=responses(404, 409, 422, e409="discoveries carry the label (merge it instead)"),
 )
@@ -126,7 +126,7 @@ def delete_taxonomy_label(
 
 
 @router.post(
-    "/{taxonomy_id}/labels/merge",
+    "/{taxonomy_id:int}/labels/merge",
     response_model=TaxonomyPublic,
     responses=responses(404, 409, 422, e404="the taxonomy, or a source label, does not exist"),
 )
@@ -141,7 +141,7 @@ def merge_taxonomy_labels(
 
 
 @router.post(
-    "/{taxonomy_id}/discoveries",
+    "/{taxonomy_id:int}/discoveries",
     response_model=DiscoveryPublic,
     status_code=201,
     responses=responses(
@@ -176,7 +176,7 @@ async def create_taxonomy_discovery(
 
 
 @router.get(
-    "/{taxonomy_id}/export",
+    "/{taxonomy_id:int}/export",
     responses={
         200: {"content": {"application/json": {}, "text/csv": {}}},
         **responses(404, 422),
