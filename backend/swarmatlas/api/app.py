@@ -23,9 +23,11 @@ from swarmatlas.api.openapi import install_openapi
 from swarmatlas.api.router import API_PREFIX, api_router
 from swarmatlas.api.routes.gallery import gallery_jobs
 from swarmatlas.config import Settings, get_settings
+from swarmatlas.defaults import PAPER
 from swarmatlas.sessions.discoveries import Discoveries
 from swarmatlas.sessions.manager import SessionManager
 from swarmatlas.sessions.services import build_services
+from swarmatlas.store import taxonomies
 
 log = logging.getLogger(__name__)
 
@@ -57,6 +59,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.state.swarmatlas = state
         # spawn + numba cache load off the critical path; early jobs simply queue behind it
         warming = asyncio.create_task(state.services.compute.warm())
+        # the gallery prior and the default taxonomy's labels, for the first suggestions
+        with state.services.db() as db:
+            first = taxonomies.ensure_default_taxonomy(db).id
+        assert first is not None
+        state.services.knowledge.refresh_later(first, PAPER.representation)
         if settings.resume_sessions:
             n = await state.sessions.resume_all()
             log.info("resumed %d sessions", n)

@@ -36,7 +36,7 @@ from swarmatlas.api.fields import (
 )
 from swarmatlas.config import LIMITS
 from swarmatlas.defaults import PAPER
-from swarmatlas.sessions.vocabulary import Mode, RenderLinks
+from swarmatlas.sessions.vocabulary import Mode, RenderLinks, Suggestion
 from swarmatlas.store.exchange import EXPORT_FORMAT, EXPORT_VERSION
 
 __all__ = ["MAX_INT", "Genome", "Strict"]
@@ -181,6 +181,20 @@ class SimulationCreate(Strict):
     seed: Seed = 0
     n_agents: Agents = PAPER.n_agents
     steps: Steps = PAPER.steps
+    taxonomy_id: RowId | None = Field(
+        default=None, description="whose labels to suggest (default: the first taxonomy)"
+    )
+
+
+class SuggestionCreate(Strict):
+    """A run to suggest labels for, in a representation."""
+
+    genome: Genome
+    seed: Seed = 0
+    n_agents: Agents = PAPER.n_agents
+    steps: Steps = PAPER.steps
+    representation: Representation = PAPER.representation
+    suggestions: SuggestionOption = "prior"
 
 
 class SimulationPublic(RenderLinks):
@@ -191,6 +205,9 @@ class SimulationPublic(RenderLinks):
     counts: list[int] = Field(description="(n_A, n_B)")
     agnostic: list[float] = Field(description="[speed, angular momentum, radial variance, ...]")
     aware: list[float] = Field(description="[A(5), B(5), all(5)]")
+    suggestions: list[Suggestion] = Field(
+        default_factory=list, description="up to 3 labels it may deserve, most likely first"
+    )
 
 
 class GalleryItem(RenderLinks):
@@ -214,11 +231,20 @@ def _range(name: str) -> Any:
 
 
 
+SuggestionOption = Literal["prior", "own", "off"]
+ShowOption = Literal["most-novel", "new-to-you"]
+
+
 class SessionBase(Strict):
     seed: Seed = 0
     taxonomy_id: RowId | None = Field(default=None, description="default: the first taxonomy")
     n_agents: Agents = PAPER.n_agents
     steps: Steps = PAPER.steps
+    suggestions: SuggestionOption = Field(
+        default="prior",
+        description='label suggestions on tiles: "prior" (the taxonomy\'s discoveries, the '
+        'paper\'s gallery for labels that have none yet), "own" (the taxonomy only), "off"',
+    )
 
 
 class HilNsCreate(SessionBase):
@@ -228,6 +254,16 @@ class HilNsCreate(SessionBase):
     generations: Annotated[int, _range("generations"), JsonNumber] = PAPER.generations
     novelty_k: Annotated[int, _range("novelty_k"), JsonNumber] | None = None
     top: Annotated[int, _range("top"), JsonNumber] = PAPER.top
+    show: ShowOption = Field(
+        default="most-novel",
+        description='"most-novel": the paper\'s; "new-to-you": novel and far from everything '
+        "shown so far",
+    )
+    learn_from_labels: bool = Field(
+        default=False,
+        description="measure novelty in a metric learned from the taxonomy's labels (once it "
+        'has 2 labels with 2 discoveries each) and hide what looks like "Random" discoveries',
+    )
 
 
 class ChemistryCreate(SessionBase):
@@ -251,6 +287,10 @@ class AutomatedCreate(SessionBase):
     samples: Annotated[int, _range("samples"), JsonNumber] = PAPER.random_samples
     population: Annotated[int, _range("population"), JsonNumber] = PAPER.population
     novelty_k: Annotated[int, _range("novelty_k"), JsonNumber] | None = None
+    learn_from_labels: bool = Field(
+        default=False,
+        description="allow re-clustering the archive in a metric learned from the labels",
+    )
 
 
 SessionCreate = Annotated[
@@ -334,6 +374,8 @@ class OptionsPublic(BaseModel):
     default_representation: str
     clustering_methods: list[str]
     sources: list[str] = Field(description="archives an automated session can cluster")
+    shows: list[str] = Field(description="what a HIL-NS generation shows (option show)")
+    suggestion_modes: list[str] = Field(description="the suggestions option of every mode")
     limits: LimitsPublic
     defaults: dict[str, dict[str, Any]] = Field(
         description='mode -> the default value of each of its options; "simulation" -> the '

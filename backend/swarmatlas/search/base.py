@@ -9,7 +9,7 @@ it). The command line's ``--resume``, HIL-NS and Automated sessions all resume t
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -17,6 +17,9 @@ import numpy as np
 
 from swarmatlas.errors import InvalidInputError
 from swarmatlas.search.archive import Archive, ArchiveEntry
+
+#: Maps archive vectors ``(n, D)`` into the space novelty is measured in.
+Embed = Callable[[np.ndarray], np.ndarray]
 
 
 class SearchError(InvalidInputError):
@@ -85,20 +88,23 @@ class Search(Protocol):
         """The next generation: genomes ``(P, 9) float64`` and seeds ``(P,) int64``."""
         ...
 
-    def tell(self, vectors: np.ndarray) -> GenerationReport:
-        """Absorb the behaviour vectors ``(P, D)`` of what ``ask()`` returned, in order."""
+    def tell(self, vectors: np.ndarray, *, embed: Embed | None = None) -> GenerationReport:
+        """Absorb the behaviour vectors ``(P, D)`` of what ``ask()`` returned, in order
+        (``embed``: the space novelty is measured in, where the search scores any)."""
         ...
 
 
 @dataclass(frozen=True)
 class StoredGeneration:
     """One finished generation as it was saved: ``genomes (P, 9)``, ``seeds (P,)``,
-    ``vectors (P, D)`` and, when the search scored it, ``novelty (P,)``."""
+    ``vectors (P, D)``, when the search scored it ``novelty (P,)``, and the ``embed`` it was
+    scored in (a learned metric; None: the vectors as they are)."""
 
     genomes: np.ndarray
     seeds: np.ndarray
     vectors: np.ndarray
     novelty: np.ndarray | None = None
+    embed: Embed | None = None
 
     @classmethod
     def from_json(cls, payload: dict[str, Any]) -> StoredGeneration:
@@ -169,7 +175,7 @@ def replay(
                 f"stored generation {told} does not match what this search proposes with its "
                 "settings and seed: it belongs to another run"
             )
-        report = search.tell(stored.vectors)
+        report = search.tell(stored.vectors, embed=stored.embed)
         if (
             stored.novelty is not None
             and report.novelty is not None

@@ -33,6 +33,7 @@ from swarmatlas.rng import SEED_BOUND, Purpose, derive_rng, derive_seeds
 from swarmatlas.search.archive import Archive
 from swarmatlas.search.base import (
     ConfigError,
+    Embed,
     GenerationReport,
     SearchError,
     archive_generations,
@@ -180,8 +181,13 @@ class NoveltySearch:
         seeds = derive_seeds(self.seed, g, Purpose.NOVELTY_SEEDS, n=p)
         return from_indices(self._population), seeds
 
-    def tell(self, vectors: np.ndarray) -> GenerationReport:
-        """Absorb the behaviour vectors ``(P, D)`` of the genomes ``ask()`` returned, in order."""
+    def tell(self, vectors: np.ndarray, *, embed: Embed | None = None) -> GenerationReport:
+        """Absorb the behaviour vectors ``(P, D)`` of the genomes ``ask()`` returned, in order.
+
+        ``embed`` maps archive vectors ``(n, D)`` into the space novelty is measured in (a
+        learned metric); None: the vectors as they are (the paper). The archive keeps the raw
+        vectors, so a later metric re-embeds all of it.
+        """
         genomes, seeds = self.ask()
         v = np.asarray(vectors, dtype=np.float64)
         p = self.config.population
@@ -189,7 +195,8 @@ class NoveltySearch:
             raise SearchError(f"tell() needs vectors of shape ({p}, D), got {v.shape}")
         g = self._generation
         idx = self.archive.append(genomes=genomes, seeds=seeds, vectors=v, generation=g)
-        nov = novelty_scores(self.archive.vectors, idx, self.config.k)
+        space = self.archive.vectors if embed is None else embed(self.archive.vectors)
+        nov = novelty_scores(space, idx, self.config.k)
         self.archive.set_novelty(idx, nov)
         report = GenerationReport(
             generation=g,

@@ -18,6 +18,7 @@ from swarmatlas.genome import GENOME_LENGTH, random_genomes
 from swarmatlas.rng import Purpose, derive_rng, derive_seeds
 from swarmatlas.search.archive import Archive
 from swarmatlas.search.base import (
+    Embed,
     GenerationReport,
     SearchError,
     archive_generations,
@@ -97,8 +98,9 @@ class RandomSearch:
         sl = slice(len(self.archive), min(len(self.archive) + RANDOM_BLOCK, self.samples))
         return self._genomes[sl].copy(), self._seeds[sl].copy()
 
-    def tell(self, vectors: np.ndarray) -> GenerationReport:
-        """Append the block's vectors ``(m, D)``; the report holds their archive indices."""
+    def tell(self, vectors: np.ndarray, *, embed: Embed | None = None) -> GenerationReport:
+        """Append the block's vectors ``(m, D)``; the report holds their archive indices
+        (``embed`` is ignored: nothing is scored)."""
         genomes, seeds = self.ask()
         v = np.asarray(vectors, dtype=np.float64)
         if v.ndim != 2 or v.shape[0] != genomes.shape[0]:

@@ -16,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from swarmatlas.clustering import cluster, taxonomy
+from swarmatlas.clustering import cluster, representatives, taxonomy
+from swarmatlas.errors import ConflictError
 from swarmatlas.search.base import Search, StoredGeneration, replay
 from swarmatlas.search.novelty import NoveltySearch
 from swarmatlas.search.random_archive import RANDOM_BLOCK, RandomSearch
@@ -24,9 +25,11 @@ from swarmatlas.sessions.archive import ArchiveBuffer, payload_entries
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.hil_ns import novelty_config
+from swarmatlas.sessions.learned import Space, current_space, learning_state
 from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
 from swarmatlas.sessions.vocabulary import (
     GenerationReadyEvent,
+    Learning,
     Mode,
     Phase,
     Progress,
@@ -45,6 +48,7 @@ class AutomatedSession(BaseSession):
         self._archive = ArchiveBuffer()
         self._archive_lock = asyncio.Lock()
         self._labels: list[int] | None = None
+        self._labels_of: int | None = None  # the representatives' page the labels belong to
 
     def _new_search(self) -> Search:
         if self.params["source"] == "novelty":
@@ -72,8 +76,13 @@ class AutomatedSession(BaseSession):
         await super().start()
         if self.clustered:
             self._blocks = self.search.total
-            for job in self.register(self.state["representatives"]):
+            reps = self.state["representatives"]
+            for job in self.register(reps):
                 self.services.renders.ensure_soon(job)
+            if self.tile_vectors(self.shown_index()) is None:  # e.g. clustered by the sweep
+                vectors = await self.vectors_of(reps, priority=Priority.SOON)
+                if vectors is not None:
+                    self._vectors[self.shown_index()] = vectors
             return
         stored = [StoredGeneration.from_json(p) for _, p in self.load_payloads(since=1)]
         await asyncio.to_thread(replay, self.search, stored)
@@ -126,21 +135,22 @@ class AutomatedSession(BaseSession):
         jobs = self.register(tiles)
         renders = self.services.renders
         await asyncio.gather(*(renders.ensure(job, priority=Priority.SOON) for job in jobs))
+        index = [m.representative.index for m in members]
         self.save_generation(
             0,
             {
                 "tiles": tiles,
-                "archive_index": [m.representative.index for m in members],
+                "archive_index": index,
                 "labels": clustering.labels.tolist(),
+                "tile_vectors": self.search.archive.vectors[index].tolist(),
             },
         )
         self.state["representatives"] = tiles
         self.state["shown"] = 0
         self._clustering = False
         self.persist(status="ready")
-        self.publish(
-            GenerationReadyEvent(session_id=self.id, generation=0, tiles=self.tiles(tiles))
-        )
+        ready = self.tiles(tiles, self.tile_vectors(0))
+        self.publish(GenerationReadyEvent(session_id=self.id, generation=0, tiles=ready))
         self.publish_progress()
 
     # --- the view --------------------------------------------------------------------------
@@ -177,9 +187,9 @@ class AutomatedSession(BaseSession):
             if index != buf.records + 1:
                 break
             buf.add(payload_entries(payload, generation=index - 1))
-        if not self.clustered or self._labels is not None:
+        if not self.clustered or self._labels_of == self.shown_index():
             return
-        reps = self.load_generation(0) or {}
+        reps = self.load_generation(self.shown_index()) or {}
         labels = reps.get("labels")
         if labels is None:  # clustered elsewhere (the sweep): the clustering is repeatable
             if not buf.entries:
@@ -198,6 +208,7 @@ class AutomatedSession(BaseSession):
             buf.entries[i]["gif_url"] = self.services.renders.links(job.key).gif_url
         buf.keep = shown
         self._labels = [int(c) for c in labels]
+        self._labels_of = self.shown_index()
 
     async def archive(self, max_entries: int | None = None) -> dict[str, Any]:
         """The archive (so far); once clustered every entry has its cluster."""
@@ -208,3 +219,80 @@ class AutomatedSession(BaseSession):
             "total": len(self._archive.entries),
             "entries": self._archive.view(max_entries, clusters=self._labels),
         }
+
+    # --- learning from the labels ----------------------------------------------------------
+    def learning(self) -> Learning | None:
+        if not self.params.get("learn_from_labels"):
+            return None
+        page = self.load_generation(self.shown_index()) if self.clustered else None
+        return learning_state(Space.from_json((page or {}).get("space")), 0)
+
+    def metric_space(self) -> Space | None:
+        if not self.clustered:
+            return None
+        space = Space.from_json((self.load_generation(self.shown_index()) or {}).get("space"))
+        return space if space.metric is not None else None
+
+    async def recluster(self) -> None:
+        """Cluster the archive again in the metric learned from the labels given so far; the
+        new representatives are shown (the earlier pages stay, with their discoveries)."""
+        if not self.params.get("learn_from_labels"):
+            raise ConflictError(
+                f"session {self.id} was started without learn_from_labels; only such sessions "
+                "re-cluster in a learned metric"
+            )
+        if not self.clustered:
+            raise ConflictError(f"session {self.id} has not clustered its archive yet")
+        if len(self.search.archive) == 0:
+            stored = [StoredGeneration.from_json(p) for _, p in self.load_payloads(since=1)]
+            stored = [g for g in stored if g.genomes.size]
+            if not stored:
+                raise ConflictError(
+                    f"session {self.id} has no archive in the database (it was made by the "
+                    "sweep, whose archives are in its results folder)"
+                )
+            self.search = self._new_search()
+            await asyncio.to_thread(replay, self.search, stored[: self.search.total])
+        knowledge = self.services.knowledge
+        space, _ = await current_space(
+            knowledge,
+            taxonomy_id=self.taxonomy_id,
+            representation=self.representation,
+            seed=self.seed,
+            learn=True,
+            show="most-novel",
+        )
+        if space.metric is None:
+            raise ConflictError(
+                f"taxonomy {self.taxonomy_id} needs at least 2 labels with 2 discoveries each "
+                "before a metric can be learned"
+            )
+        archive = self.search.archive
+        points = space.points(archive.vectors)
+        method, k = self.params["clustering"], int(self.params["k"])
+        result = await asyncio.to_thread(cluster, points, method, k=k, seed=self.seed)
+        reps = representatives(points, result)
+        index = [r.index for r in reps]
+        tiles = stored_tiles(
+            archive.genomes[index], archive.seeds[index], [float(r.size) for r in reps]
+        )
+        for job in self.register(tiles):
+            self.services.renders.ensure_soon(job)
+        done = int(self.state.get("reclusterings", 0))
+        page = self.search.total + 1 + done  # after the archive's blocks
+        self.save_generation(
+            page,
+            {
+                "tiles": tiles,
+                "archive_index": index,
+                "labels": result.labels.tolist(),
+                "tile_vectors": archive.vectors[index].tolist(),
+                "space": space.to_json(),
+            },
+        )
+        previous = self.shown_index()
+        self.state.update(representatives=tiles, shown=page, reclusterings=done + 1)
+        self.persist()
+        self.log("reclustered", generation=previous, detail={"to": page, "metric": "nca"})
+        ready = self.tiles(tiles, self.tile_vectors(page))
+        self.publish(GenerationReadyEvent(session_id=self.id, generation=page, tiles=ready))

@@ -22,14 +22,19 @@ import logging
 from collections.abc import Coroutine, Sequence
 from typing import Any, ClassVar
 
+import numpy as np
 from sqlmodel import Session
 
+from swarmatlas.defaults import PAPER
 from swarmatlas.errors import ConflictError, NotFoundError
+from swarmatlas.sessions.compute import Priority
+from swarmatlas.sessions.knowledge import Run, SuggestionMode
 from swarmatlas.sessions.renders import RenderJob
 from swarmatlas.sessions.services import Services
 from swarmatlas.sessions.tiles import make_tiles, register_tiles
 from swarmatlas.sessions.vocabulary import (
     ErrorEvent,
+    Learning,
     Mode,
     Progress,
     ProgressEvent,
@@ -66,6 +71,7 @@ class BaseSession:
         self.started = False
         self._tasks: set[asyncio.Task[Any]] = set()
         self._tiles: dict[int, list[StoredTile]] = {}  # generation -> tiles (records are final)
+        self._vectors: dict[int, np.ndarray] = {}  # generation -> its tiles' behaviour vectors
 
     # --- shape of the runs -------------------------------------------------------------------
     @property
@@ -100,6 +106,8 @@ class BaseSession:
             session_rows.save_generation(db, session_id=self.id, index=index, payload=payload)
         if "tiles" in payload:
             self._tiles[index] = list(payload["tiles"])
+        if payload.get("tile_vectors") is not None:
+            self._vectors[index] = np.asarray(payload["tile_vectors"], dtype=np.float64)
 
     def load_generation(self, index: int) -> dict[str, Any] | None:
         with self.db() as db:
@@ -125,6 +133,17 @@ class BaseSession:
             tiles = self._tiles[index] = list(payload["tiles"])
         return tiles
 
+    def tile_vectors(self, index: int) -> np.ndarray | None:
+        """``(T, D)`` the behaviour vectors of a stored generation's tiles, in the session's
+        representation (None when they were not kept)."""
+        cached = self._vectors.get(index)
+        if cached is None:
+            payload = self.load_generation(index)
+            if payload is None or payload.get("tile_vectors") is None:
+                return None
+            cached = self._vectors[index] = np.asarray(payload["tile_vectors"], dtype=np.float64)
+        return cached
+
     # --- tiles, events, decisions ------------------------------------------------------------
     def register(self, stored: Sequence[StoredTile]) -> list[RenderJob]:
         """Register the renders of tiles this session has just made; returns their jobs."""
@@ -132,9 +151,54 @@ class BaseSession:
             self.services.renders, stored, n_agents=self.n_agents, steps=self.steps
         )
 
-    def tiles(self, stored: Sequence[StoredTile]) -> list[Tile]:
-        """The tiles a person sees of stored tiles (reads and writes nothing)."""
-        return make_tiles(self.services.renders, stored, n_agents=self.n_agents, steps=self.steps)
+    @property
+    def representation(self) -> str:
+        """The representation its behaviour vectors (and suggestions) are in."""
+        return str(self.params.get("representation") or PAPER.representation)
+
+    @property
+    def suggestion_mode(self) -> SuggestionMode:
+        mode = self.params.get("suggestions", "prior")
+        return "own" if mode == "own" else ("off" if mode == "off" else "prior")
+
+    def tiles(self, stored: Sequence[StoredTile], vectors: np.ndarray | None = None) -> list[Tile]:
+        """The tiles a person sees of stored tiles, with label suggestions when their
+        ``vectors (T, D)`` are known (reads and writes nothing)."""
+        suggestions = None
+        if vectors is not None and len(vectors) == len(stored):
+            suggestions = self.services.knowledge.suggest(
+                self.taxonomy_id, self.representation, vectors, self.suggestion_mode
+            )
+        return make_tiles(
+            self.services.renders,
+            stored,
+            n_agents=self.n_agents,
+            steps=self.steps,
+            suggestions=suggestions,
+        )
+
+    def learning(self) -> Learning | None:
+        """What a learn_from_labels session learned (None for the others)."""
+        return None
+
+    def metric_space(self) -> Any:
+        """The learned space its archive can be shown in (a ``learned.Space``), or None."""
+        return None
+
+    async def vectors_of(
+        self, stored: Sequence[StoredTile], *, priority: Priority = Priority.INTERACTIVE
+    ) -> np.ndarray | None:
+        """The tiles' behaviour vectors for their suggestions (None when suggestions are off)."""
+        if self.suggestion_mode == "off" or not stored:
+            return None
+        runs = [Run(tuple(t["genome"]), int(t["seed"]), self.n_agents, self.steps) for t in stored]
+        try:
+            return await self.services.knowledge.vectors(
+                runs, self.representation, priority=priority
+            )
+        except Exception as exc:  # suggestions are an aid: the person's action goes on
+            log.warning("session %s: no vectors for suggestions: %r", self.id, exc)
+            return None
 
     def publish(self, event: Any) -> None:
         self.services.hub.publish(event)
@@ -155,6 +219,8 @@ class BaseSession:
     async def start(self) -> None:
         """Resume the engine and its background work (subclasses extend it)."""
         self.started = True
+        if self.suggestion_mode != "off":  # what the labels say, ready for the first views
+            self.services.knowledge.refresh_later(self.taxonomy_id, self.representation)
 
     def spawn(self, coro: Coroutine[Any, Any, Any]) -> asyncio.Task[Any]:
         task = asyncio.create_task(coro)
@@ -245,6 +311,9 @@ class BaseSession:
 
     async def goto(self, generation: int) -> None:
         raise self._unsupported("goto")
+
+    async def recluster(self) -> None:
+        raise self._unsupported("recluster")
 
     def tree_nodes(self) -> list[TreeNode]:
         """The history tree (Swarm Chemistry)."""

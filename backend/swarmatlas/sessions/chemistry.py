@@ -17,6 +17,7 @@ from typing import Any
 from swarmatlas.errors import ConflictError, InvalidInputError, NotFoundError
 from swarmatlas.search.chemistry import ChemistryError, ChemistryNode, ChemistryTree
 from swarmatlas.sessions.base import BaseSession
+from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
 from swarmatlas.sessions.vocabulary import (
     GenerationReadyEvent,
@@ -49,18 +50,25 @@ class ChemistrySession(BaseSession):
         await super().start()
         for node in self.tree.nodes.values():  # a crash can leave the newest node unrecorded
             if self.load_generation(node.id) is None:
-                self._record(node)
+                await self._record(node)
         if self.status != "ready":
             self.persist(status="ready")
-        self._queue_renders(self.tree.node(self.shown_index()))
+        shown = self.tree.node(self.shown_index())
+        if self.tile_vectors(shown.id) is None:  # recorded before vectors were kept
+            vectors = await self.vectors_of(node_tiles(shown), priority=Priority.SOON)
+            if vectors is not None:
+                self._vectors[shown.id] = vectors
+        self._queue_renders(shown)
 
-    def _record(self, node: ChemistryNode) -> None:
+    async def _record(self, node: ChemistryNode) -> None:
         tiles = node_tiles(node)
         self.register(tiles)
+        vectors = await self.vectors_of(tiles)
         self.save_generation(
             node.id,
             {
                 "tiles": tiles,
+                "tile_vectors": None if vectors is None else vectors.tolist(),
                 "parent_id": node.parent_id,
                 "origin": node.origin,
                 "selected": node.selected,
@@ -71,7 +79,7 @@ class ChemistrySession(BaseSession):
     def _queue_renders(self, node: ChemistryNode) -> None:
         stored = node_tiles(node)
         jobs = tile_jobs(self.services.renders, stored, n_agents=self.n_agents, steps=self.steps)
-        for job, tile in zip(jobs, self.tiles(stored), strict=True):
+        for job, tile in zip(jobs, self.tiles(stored, self.tile_vectors(node.id)), strict=True):
             task = self.services.renders.ensure_soon(job)
             task.add_done_callback(functools.partial(self._render_done, node.id, tile))
 
@@ -83,7 +91,7 @@ class ChemistrySession(BaseSession):
         self.state["shown"] = node.id
         self.state["tree"] = self.tree.to_json()
         self.persist()
-        tiles = self.tiles(node_tiles(node))
+        tiles = self.tiles(node_tiles(node), self.tile_vectors(node.id))
         self.publish(GenerationReadyEvent(session_id=self.id, generation=node.id, tiles=tiles))
         self._queue_renders(node)
 
@@ -139,14 +147,14 @@ class ChemistrySession(BaseSession):
             node = self.tree.advance(current, selected)
         except ChemistryError as exc:
             raise InvalidInputError(f"selected: {exc}", field="selected") from None
-        self._record(node)
+        await self._record(node)
         self.log("advanced", generation=current, detail={"selected": node.selected, "to": node.id})
         self._show(node)
 
     async def skip(self) -> None:
         current = self.shown_index()
         node = self.tree.skip(current)
-        self._record(node)
+        await self._record(node)
         self.log("skipped", generation=current, detail={"to": node.id})
         self._show(node)
 

@@ -93,6 +93,7 @@ class Discoveries:
         )
         renders = self.services.renders
         renders.register([renders.job(disc.genome, disc.seed, disc.n_agents, disc.steps)])
+        self._learn(taxonomy_id)
         if disc.session_id is not None:
             kinds: tuple[decisions.DecisionKind, ...] = (
                 ("saved", "labelled") if disc.label else ("saved",)
@@ -120,6 +121,7 @@ class Discoveries:
                 for d in taxonomies.list_discoveries(db, taxonomy_id=taxonomy_id)
             ]
         )
+        self._learn(taxonomy_id)
 
     def update(
         self, db: Session, *, discovery_id: int, label: str | None, note: str | None
@@ -127,6 +129,7 @@ class Discoveries:
         """Change a label (logged as "labelled" or "relabelled") and/or the note."""
         before = taxonomies.get_discovery(db, discovery_id=discovery_id).label
         disc = taxonomies.update_discovery(db, discovery_id=discovery_id, label=label, note=note)
+        self._learn(disc.taxonomy_id)
         if label is not None and disc.label != before and disc.session_id is not None:
             decisions.log_event(
                 db,
@@ -145,6 +148,7 @@ class Discoveries:
     def delete(self, db: Session, *, discovery_id: int) -> None:
         """Delete a discovery (logged as "unsaved")."""
         disc = taxonomies.delete_discovery(db, discovery_id=discovery_id)
+        self._learn(disc.taxonomy_id)
         if disc.session_id is not None:
             decisions.log_event(
                 db,
@@ -179,6 +183,10 @@ class Discoveries:
             tile=tile,
             detail=detail,
         )
+
+    def _learn(self, taxonomy_id: int) -> None:
+        """The taxonomy changed: suggestions and metrics learn it, off the request."""
+        self.services.knowledge.refresh_soon(taxonomy_id)
 
     def _announce(self, db: Session, session_id: int) -> None:
         count = taxonomies.discovery_count(taxonomies.distinct_labels(db, session_id=session_id))

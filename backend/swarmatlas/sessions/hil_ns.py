@@ -26,8 +26,9 @@ from swarmatlas.search.novelty import NoveltyConfig, NoveltySearch
 from swarmatlas.sessions.archive import ArchiveBuffer, payload_entries
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
+from swarmatlas.sessions.learned import Space, choose, current_space, learning_state
 from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
-from swarmatlas.sessions.vocabulary import GenerationReadyEvent, Mode, Phase, Progress
+from swarmatlas.sessions.vocabulary import GenerationReadyEvent, Learning, Mode, Phase, Progress
 
 
 def novelty_config(params: dict[str, Any]) -> NoveltyConfig:
@@ -56,6 +57,11 @@ class HilNsSession(BaseSession):
         self._done = 0  # finished generations
         self._archive = ArchiveBuffer()
         self._archive_lock = asyncio.Lock()
+        self.learn = bool(self.params.get("learn_from_labels", False))
+        self.show = str(self.params.get("show", "most-novel"))
+        self._space = Space()  # the space of the last finished generation
+        self._hidden = 0  # behaviours hidden for looking "Random", all generations
+        self._seen: list[np.ndarray] = []  # the shown tiles' vectors, generation by generation
 
     @property
     def generations(self) -> int:
@@ -64,13 +70,22 @@ class HilNsSession(BaseSession):
     # --- lifecycle -----------------------------------------------------------------------
     async def load(self) -> None:
         self._done = self.count_generations()
+        if self._done and (self.learn or self.show != "most-novel"):
+            last = self.load_generation(self._done - 1) or {}
+            self._space = Space.from_json(last.get("space"))
+            self._hidden = int(last.get("hidden_total", 0))
 
     async def start(self) -> None:
         await super().start()
         search = NoveltySearch(self.config, self.seed)
-        stored = [StoredGeneration.from_json(p) for _, p in self.load_payloads()]
+        payloads = [p for _, p in self.load_payloads()]
+        stored = [stored_generation(p) for p in payloads]
         await asyncio.to_thread(replay, search, stored)  # rescoring is CPU work: off the loop
         self.search, self._done = search, search.generation
+        self._seen = [np.asarray(p["vectors"])[p["top"]] for p in payloads]
+        if payloads:
+            self._space = Space.from_json(payloads[-1].get("space"))
+            self._hidden = int(payloads[-1].get("hidden_total", 0))
         if not search.done:
             self.spawn(self._run(search))
         elif self.status != "ready":
@@ -102,11 +117,28 @@ class HilNsSession(BaseSession):
                     priority=Priority.SOON if self._awaited(g) else Priority.BACKGROUND,
                     group=self.id,
                 )
+            space, examples = await current_space(
+                self.services.knowledge,
+                taxonomy_id=self.taxonomy_id,
+                representation=self.config.representation,
+                seed=self.seed,
+                learn=self.learn,
+                show=self.show,
+            )
             # scoring and the large record write run in a thread: the loop keeps serving
-            report = await asyncio.to_thread(search.tell, vectors)
+            report = await asyncio.to_thread(search.tell, vectors, embed=space.novelty_embed)
             assert report.novelty is not None
             priority = Priority.SOON if self._awaited(g) else Priority.BACKGROUND
-            top = [int(i) for i in report.top]
+            shown, hidden = choose(
+                show=self.show,
+                top=self.config.top,
+                novelty=report.novelty,
+                vectors=vectors,
+                space=space,
+                seen=np.concatenate(self._seen) if self._seen else np.zeros((0, 0)),
+                examples=examples,
+            )
+            top = [int(i) for i in shown]
             tiles = stored_tiles(genomes[top], seeds[top], report.novelty[top])
             jobs = self.register(tiles)
             await asyncio.gather(
@@ -119,14 +151,20 @@ class HilNsSession(BaseSession):
                 "novelty": report.novelty.tolist(),
                 "top": top,
                 "tiles": tiles,
+                "tile_vectors": np.asarray(vectors)[top].tolist(),
             }
+            if self.learn or self.show != "most-novel":
+                payload["space"] = space.to_json()
+                payload["hidden"] = hidden
+                payload["hidden_total"] = self._hidden + hidden
             await asyncio.to_thread(self.save_generation, g, payload)
+            self._seen.append(np.asarray(vectors)[top])
+            self._space, self._hidden = space, self._hidden + hidden
             self._done = g + 1
             self.state["generations_done"] = self._done
             self.persist(status="running" if not search.done else "ready")
-            self.publish(
-                GenerationReadyEvent(session_id=self.id, generation=g, tiles=self.tiles(tiles))
-            )
+            ready = self.tiles(tiles, np.asarray(vectors)[top])
+            self.publish(GenerationReadyEvent(session_id=self.id, generation=g, tiles=ready))
             self.publish_progress()
 
     # --- the view --------------------------------------------------------------------------
@@ -153,6 +191,22 @@ class HilNsSession(BaseSession):
 
     def can_back(self) -> bool:
         return self.shown_index() > 0
+
+    def tile_vectors(self, index: int) -> np.ndarray | None:
+        cached = super().tile_vectors(index)
+        if cached is None:  # a record written before tile vectors were kept
+            payload = self.load_generation(index)
+            if payload is None:
+                return None
+            cached = np.asarray(payload["vectors"], dtype=np.float64)[payload["top"]]
+            self._vectors[index] = cached
+        return cached
+
+    def learning(self) -> Learning | None:
+        return learning_state(self._space, self._hidden) if self.learn else None
+
+    def metric_space(self) -> Space | None:
+        return self._space if self._space.metric is not None else None
 
     def _extend_archive(self) -> None:
         """Add the generations finished since the last call (runs in a thread)."""
@@ -201,3 +255,12 @@ class HilNsSession(BaseSession):
         self.state["shown"] = shown - 1
         self.persist()
         self.log("back", generation=shown, detail={"to": shown - 1})
+
+
+def stored_generation(payload: dict[str, Any]) -> StoredGeneration:
+    """A record as the search replays it, in the space it was scored in."""
+    stored = StoredGeneration.from_json(payload)
+    embed = Space.from_json(payload.get("space")).novelty_embed
+    if embed is None:
+        return stored
+    return StoredGeneration(stored.genomes, stored.seeds, stored.vectors, stored.novelty, embed)

@@ -9,9 +9,12 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
+import numpy as np
+
 from swarmatlas.errors import ConflictError, NotFoundError
 from swarmatlas.search.random_archive import hil_rand_sequence
 from swarmatlas.sessions.base import BaseSession
+from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.tiles import stored_tiles
 from swarmatlas.sessions.vocabulary import GenerationReadyEvent, Mode, Progress, StoredTile
 
@@ -33,6 +36,7 @@ class HilRandSession(BaseSession):
         await super().start()
         if self.status != "ready":
             self.persist(status="ready")
+        await self._page_vectors(self.shown_index(), Priority.SOON)
         self._prefetch()
 
     def _prefetch(self) -> None:
@@ -41,6 +45,17 @@ class HilRandSession(BaseSession):
             if page < self.pages:
                 for job in self.register(self.page_tiles(page)):
                     self.services.renders.ensure_soon(job)
+        if shown + 1 < self.pages:  # the next page's suggestions, ahead of the person
+            self.spawn(self._page_vectors(shown + 1, Priority.SOON))  # never raises
+
+    async def _page_vectors(self, page: int, priority: Priority) -> None:
+        if page not in self._vectors:
+            vectors = await self.vectors_of(self.page_tiles(page), priority=priority)
+            if vectors is not None:
+                self._vectors[page] = vectors
+
+    def tile_vectors(self, index: int) -> np.ndarray | None:
+        return self._vectors.get(index)  # pages are not records: kept here once computed
 
     def current_tiles(self) -> list[StoredTile] | None:
         return self.page_tiles(self.shown_index())
@@ -66,23 +81,24 @@ class HilRandSession(BaseSession):
     def can_back(self) -> bool:
         return self.shown_index() > 0
 
-    def _go(self, page: int, kind: Literal["advanced", "back"]) -> None:
+    async def _go(self, page: int, kind: Literal["advanced", "back"]) -> None:
         shown = self.shown_index()
         self.state["shown"] = page
         self.persist()
         self.log(kind, generation=shown, detail={"to": page})
+        await self._page_vectors(page, Priority.INTERACTIVE)
         self._prefetch()
-        tiles = self.tiles(self.page_tiles(page))
+        tiles = self.tiles(self.page_tiles(page), self.tile_vectors(page))
         self.publish(GenerationReadyEvent(session_id=self.id, generation=page, tiles=tiles))
 
     async def next(self) -> None:
         shown = self.shown_index()
         if shown + 1 >= self.pages:
             raise ConflictError(f"page {shown} is the last of {self.pages}; there is no next")
-        self._go(shown + 1, "advanced")
+        await self._go(shown + 1, "advanced")
 
     async def back(self) -> None:
         shown = self.shown_index()
         if shown == 0:
             raise ConflictError("the first page is shown; there is nothing to go back to")
-        self._go(shown - 1, "back")
+        await self._go(shown - 1, "back")

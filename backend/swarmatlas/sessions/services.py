@@ -16,6 +16,7 @@ from sqlmodel import Session
 from swarmatlas.config import Settings
 from swarmatlas.sessions.compute import Compute
 from swarmatlas.sessions.hub import EventHub
+from swarmatlas.sessions.knowledge import Knowledge
 from swarmatlas.sessions.renders import RenderStore
 from swarmatlas.sessions.slots import SearchSlots
 from swarmatlas.store import renders as render_rows
@@ -27,7 +28,8 @@ from swarmatlas.workers.pool import make_pool
 
 @dataclass
 class Services:
-    """Settings, database engine, compute, renders, live events and background turns."""
+    """Settings, database engine, compute, renders, live events, background turns and what the
+    labels taught (vectors, suggestions, metrics)."""
 
     settings: Settings
     engine: Engine
@@ -35,6 +37,7 @@ class Services:
     renders: RenderStore
     hub: EventHub
     slots: SearchSlots
+    knowledge: Knowledge
 
     def db(self) -> Session:
         """A new database session (use it in a ``with`` block)."""
@@ -77,4 +80,5 @@ def build_services(settings: Settings, *, render_url_prefix: str) -> Services:
         renders=renders,
         hub=EventHub(),
         slots=SearchSlots(settings.background_searches),
+        knowledge=Knowledge(engine, compute),
     )

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from swarmatlas.sessions.renders import RenderJob, RenderStore
-from swarmatlas.sessions.vocabulary import StoredTile, Tile
+from swarmatlas.sessions.vocabulary import StoredTile, Suggestion, Tile
 
 
 def stored_tiles(
@@ -51,13 +51,17 @@ def register_tiles(
 
 
 def make_tiles(
-    renders: RenderStore, stored: Sequence[StoredTile], *, n_agents: int, steps: int
+    renders: RenderStore,
+    stored: Sequence[StoredTile],
+    *,
+    n_agents: int,
+    steps: int,
+    suggestions: Sequence[list[Suggestion]] | None = None,
 ) -> list[Tile]:
     """The tiles a person sees, in order (``tile`` = position); reads nothing, writes nothing."""
     out = []
-    for i, (t, job) in enumerate(
-        zip(stored, tile_jobs(renders, stored, n_agents=n_agents, steps=steps), strict=True)
-    ):
+    jobs = tile_jobs(renders, stored, n_agents=n_agents, steps=steps)
+    for i, (t, job) in enumerate(zip(stored, jobs, strict=True)):
         out.append(
             Tile(
                 tile=i,
@@ -66,6 +70,7 @@ def make_tiles(
                 n_agents=n_agents,
                 steps=steps,
                 score=t.get("score"),
+                suggestions=list(suggestions[i]) if suggestions is not None else [],
                 **renders.links(job.key).model_dump(),
             )
         )

@@ -15,7 +15,10 @@ def session_state(db: Session, runner: BaseSession, *, with_current: bool = True
     row = session_rows.get_session_row(db, session_id=runner.id)
     shown = runner.shown_index()
     stored = runner.current_tiles() if with_current else None
-    current = None if stored is None else Generation(index=shown, tiles=runner.tiles(stored))
+    current = None
+    if stored is not None:
+        tiles = runner.tiles(stored, runner.tile_vectors(shown))
+        current = Generation(index=shown, tiles=tiles)
     labels = taxonomies.distinct_labels(db, session_id=runner.id)
     return SessionState(
         id=runner.id,
@@ -36,4 +39,5 @@ def session_state(db: Session, runner: BaseSession, *, with_current: bool = True
         labels=labels,
         progress=runner.progress(),
         current=current,
+        learning=runner.learning(),
     )

@@ -52,6 +52,16 @@ class StoredTile(TypedDict):
     score: float | None
 
 
+class Suggestion(BaseModel):
+    """A label a shown behaviour may deserve: the nearest saved discoveries', in the session's
+    representation; ``source`` "gallery" when no discovery has the label yet and the paper's
+    gallery behaviour stands in for it."""
+
+    label: str
+    confidence: float = Field(description="calibrated on the taxonomy itself: 0..1")
+    source: Literal["taxonomy", "gallery"]
+
+
 class RenderLinks(BaseModel):
     key: str = Field(description="content address of the render (32 hex digits)")
     gif_url: str
@@ -67,6 +77,9 @@ class Tile(RenderLinks):
     n_agents: int
     steps: int
     score: float | None = Field(default=None, description="novelty (HIL-NS) or cluster size")
+    suggestions: list[Suggestion] = Field(
+        default_factory=list, description="up to 3 labels it may deserve, most likely first"
+    )
 
 
 class Generation(BaseModel):
@@ -83,6 +96,19 @@ class Progress(BaseModel):
         default=None,
         description="phase queued: how many background searches wait before this one (0 = next)",
     )
+
+
+class Learning(BaseModel):
+    """What a ``learn_from_labels`` session learned from the person's labels."""
+
+    metric: Literal["paper", "nca"] = Field(
+        description='"paper": novelty in the representation as it is (not enough labels yet); '
+        '"nca": in the metric learned from the labels'
+    )
+    labels: int = Field(description="distinct labels it learned from")
+    discoveries: int = Field(description="labelled discoveries it learned from")
+    weight: float = Field(description="weight of the learned map against the identity (0..1)")
+    hidden: int = Field(description='behaviours not shown because they look like "Random" ones')
 
 
 class SessionState(BaseModel):
@@ -117,6 +143,9 @@ class SessionState(BaseModel):
     labels: list[str]
     progress: Progress
     current: Generation | None
+    learning: Learning | None = Field(
+        default=None, description="learn_from_labels sessions: the metric in use"
+    )
 
 
 class TreeNode(BaseModel):

@@ -25,6 +25,7 @@ DecisionKind = Literal[
     "goto",
     "labelled",
     "relabelled",
+    "reclustered",
 ]
 EVENT_KINDS: tuple[str, ...] = get_args(DecisionKind)
 

@@ -105,3 +105,18 @@ class RenderSpec(SQLModel, table=True):
     steps: int
     settings: dict[str, Any] = Field(default_factory=dict, sa_column=Column(JSON, nullable=False))
     created_at: datetime = Field(default_factory=utcnow)
+
+
+class BehaviourVector(SQLModel, table=True):
+    """A run's behaviour vector in one representation, kept so it is computed once.
+
+    ``key`` is a content address of (genome, seed, agents, steps, representation); the vector
+    is a pure function of those, so a row never changes once written.
+    """
+
+    __tablename__ = "behaviour_vector"
+
+    key: str = Field(primary_key=True)
+    representation: str = Field(index=True)
+    vector: list[float] = Field(sa_column=Column(JSON, nullable=False))
+    created_at: datetime = Field(default_factory=utcnow)

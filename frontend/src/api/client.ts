@@ -181,6 +181,10 @@ export class Api {
   next(id: number) {
     return this.call("/api/sessions/{session_id}/next", "post", { session_id: id });
   }
+  /** Automated with learn_from_labels: cluster again in the metric learned from the labels. */
+  recluster(id: number) {
+    return this.call("/api/sessions/{session_id}/recluster", "post", { session_id: id });
+  }
   /** Run a failed session again (its ``error`` said why it stopped). */
   retry(id: number) {
     return this.call("/api/sessions/{session_id}/retry", "post", { session_id: id });

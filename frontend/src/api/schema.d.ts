@@ -78,7 +78,7 @@ export interface paths {
         /**
          * Create Simulation
          * @description Simulate one run (interactive: before any background search); its GIF/PNG start
-         *     rendering at once (GET waits for them).
+         *     rendering at once (GET waits for them). ``suggestions`` come from the taxonomy's labels.
          */
         post: operations["create_simulation"];
         delete?: never;
@@ -243,6 +243,28 @@ export interface paths {
          * @description Save a behaviour: a session's tile (copied, and logged as "saved"), or a genome + seed.
          */
         post: operations["create_taxonomy_discovery"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/taxonomies/{taxonomy_id}/suggestions": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Suggest Taxonomy Labels
+         * @description Up to 3 labels of this taxonomy a run may deserve (its nearest labelled discoveries in
+         *     the representation, with calibrated confidence; gallery behaviours stand in for labels
+         *     without discoveries unless ``suggestions`` is "own").
+         */
+        post: operations["suggest_taxonomy_labels"];
         delete?: never;
         options?: never;
         head?: never;
@@ -436,6 +458,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/sessions/{session_id}/recluster": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Recluster Session
+         * @description Automated with ``learn_from_labels``: cluster the archive again in the metric learned
+         *     from the labels so far; the new representatives are shown (logged as "reclustered").
+         */
+        post: operations["recluster_session"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/sessions/{session_id}/retry": {
         parameters: {
             query?: never;
@@ -508,7 +551,8 @@ export interface paths {
         /**
          * Read Session Archive
          * @description HIL-NS: every evaluated genome of the finished generations; automated: the archive so
-         *     far and, once clustered, each entry's cluster. Other modes answer 409.
+         *     far and, once clustered, each entry's cluster. Other modes answer 409, and so does
+         *     ``space=learned`` while the session has no learned metric.
          */
         get: operations["read_session_archive"];
         put?: never;
@@ -659,6 +703,13 @@ export interface components {
              */
             steps?: number;
             /**
+             * Suggestions
+             * @description label suggestions on tiles: "prior" (the taxonomy's discoveries, the paper's gallery for labels that have none yet), "own" (the taxonomy only), "off"
+             * @default prior
+             * @enum {string}
+             */
+            suggestions?: "prior" | "own" | "off";
+            /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
              */
@@ -700,6 +751,12 @@ export interface components {
             population?: number;
             /** Novelty K */
             novelty_k?: number | null;
+            /**
+             * Learn From Labels
+             * @description allow re-clustering the archive in a metric learned from the labels
+             * @default false
+             */
+            learn_from_labels?: boolean;
         };
         /** ChemistryCreate */
         ChemistryCreate: {
@@ -726,6 +783,13 @@ export interface components {
              * @default 1200
              */
             steps?: number;
+            /**
+             * Suggestions
+             * @description label suggestions on tiles: "prior" (the taxonomy's discoveries, the paper's gallery for labels that have none yet), "own" (the taxonomy only), "off"
+             * @default prior
+             * @enum {string}
+             */
+            suggestions?: "prior" | "own" | "off";
             /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
@@ -1010,6 +1074,13 @@ export interface components {
              */
             steps?: number;
             /**
+             * Suggestions
+             * @description label suggestions on tiles: "prior" (the taxonomy's discoveries, the paper's gallery for labels that have none yet), "own" (the taxonomy only), "off"
+             * @default prior
+             * @enum {string}
+             */
+            suggestions?: "prior" | "own" | "off";
+            /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
              */
@@ -1038,6 +1109,19 @@ export interface components {
              * @default 3
              */
             top?: number;
+            /**
+             * Show
+             * @description "most-novel": the paper's; "new-to-you": novel and far from everything shown so far
+             * @default most-novel
+             * @enum {string}
+             */
+            show?: "most-novel" | "new-to-you";
+            /**
+             * Learn From Labels
+             * @description measure novelty in a metric learned from the taxonomy's labels (once it has 2 labels with 2 discoveries each) and hide what looks like "Random" discoveries
+             * @default false
+             */
+            learn_from_labels?: boolean;
         };
         /** HilRandCreate */
         HilRandCreate: {
@@ -1064,6 +1148,13 @@ export interface components {
              * @default 1200
              */
             steps?: number;
+            /**
+             * Suggestions
+             * @description label suggestions on tiles: "prior" (the taxonomy's discoveries, the paper's gallery for labels that have none yet), "own" (the taxonomy only), "off"
+             * @default prior
+             * @enum {string}
+             */
+            suggestions?: "prior" | "own" | "off";
             /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
@@ -1096,6 +1187,38 @@ export interface components {
         LabelRename: {
             /** Name */
             name: string;
+        };
+        /**
+         * Learning
+         * @description What a ``learn_from_labels`` session learned from the person's labels.
+         */
+        Learning: {
+            /**
+             * Metric
+             * @description "paper": novelty in the representation as it is (not enough labels yet); "nca": in the metric learned from the labels
+             * @enum {string}
+             */
+            metric: "paper" | "nca";
+            /**
+             * Labels
+             * @description distinct labels it learned from
+             */
+            labels: number;
+            /**
+             * Discoveries
+             * @description labelled discoveries it learned from
+             */
+            discoveries: number;
+            /**
+             * Weight
+             * @description weight of the learned map against the identity (0..1)
+             */
+            weight: number;
+            /**
+             * Hidden
+             * @description behaviours not shown because they look like "Random" ones
+             */
+            hidden: number;
         };
         /**
          * LimitsPublic
@@ -1191,6 +1314,16 @@ export interface components {
              * @description archives an automated session can cluster
              */
             sources: string[];
+            /**
+             * Shows
+             * @description what a HIL-NS generation shows (option show)
+             */
+            shows: string[];
+            /**
+             * Suggestion Modes
+             * @description the suggestions option of every mode
+             */
+            suggestion_modes: string[];
             limits: components["schemas"]["LimitsPublic"];
             /**
              * Defaults
@@ -1371,6 +1504,8 @@ export interface components {
             labels: string[];
             progress: components["schemas"]["Progress"];
             current: components["schemas"]["Generation"] | null;
+            /** @description learn_from_labels sessions: the metric in use */
+            learning?: components["schemas"]["Learning"] | null;
         };
         /** SimulationCreate */
         SimulationCreate: {
@@ -1418,6 +1553,11 @@ export interface components {
              * @default 1200
              */
             steps?: number;
+            /**
+             * Taxonomy Id
+             * @description whose labels to suggest (default: the first taxonomy)
+             */
+            taxonomy_id?: number | null;
         };
         /** SimulationPublic */
         SimulationPublic: {
@@ -1453,6 +1593,94 @@ export interface components {
              * @description [A(5), B(5), all(5)]
              */
             aware: number[];
+            /**
+             * Suggestions
+             * @description up to 3 labels it may deserve, most likely first
+             */
+            suggestions?: components["schemas"]["Suggestion"][];
+        };
+        /**
+         * Suggestion
+         * @description A label a shown behaviour may deserve: the nearest saved discoveries', in the session's
+         *     representation; ``source`` "gallery" when no discovery has the label yet and the paper's
+         *     gallery behaviour stands in for it.
+         */
+        Suggestion: {
+            /** Label */
+            label: string;
+            /**
+             * Confidence
+             * @description calibrated on the taxonomy itself: 0..1
+             */
+            confidence: number;
+            /**
+             * Source
+             * @enum {string}
+             */
+            source: "taxonomy" | "gallery";
+        };
+        /**
+         * SuggestionCreate
+         * @description A run to suggest labels for, in a representation.
+         */
+        SuggestionCreate: {
+            /**
+             * Genome
+             * @description 9 numbers [vA_l0, vA_r0, vA_l1, vA_r1, vB_l0, vB_r0, vB_l1, vB_r1, eta]: velocities in [-1, 1], eta in (0, 1)
+             * @example [
+             *       -0.7,
+             *       0.3,
+             *       1,
+             *       1,
+             *       -0.7,
+             *       0.3,
+             *       1,
+             *       1,
+             *       0.5
+             *     ]
+             */
+            genome: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ];
+            /**
+             * Seed
+             * @description random seed
+             * @default 0
+             */
+            seed?: number;
+            /**
+             * N Agents
+             * @description swarm size
+             * @default 24
+             */
+            n_agents?: number;
+            /**
+             * Steps
+             * @description ticks per run
+             * @default 1200
+             */
+            steps?: number;
+            /**
+             * Representation
+             * @description a registered representation (GET /api/options)
+             * @default handcrafted-aware
+             * @enum {string}
+             */
+            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware";
+            /**
+             * Suggestions
+             * @default prior
+             * @enum {string}
+             */
+            suggestions?: "prior" | "own" | "off";
         };
         /**
          * SweepCellPublic
@@ -1686,6 +1914,11 @@ export interface components {
              * @description novelty (HIL-NS) or cluster size
              */
             score?: number | null;
+            /**
+             * Suggestions
+             * @description up to 3 labels it may deserve, most likely first
+             */
+            suggestions?: components["schemas"]["Suggestion"][];
         };
         /**
          * TileDiscoveryCreate
@@ -1982,6 +2215,15 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["SimulationPublic"];
+                };
+            };
+            /** @description the taxonomy does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description a value is not allowed (detail names the field and what is allowed) */
@@ -2416,6 +2658,60 @@ export interface operations {
                 };
             };
             /** @description a new label, but the taxonomy holds as many labels as it may */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    suggest_taxonomy_labels: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a taxonomy id */
+                taxonomy_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SuggestionCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Suggestion"][];
+                };
+            };
+            /** @description the taxonomy does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the representation cannot run on this server */
             409: {
                 headers: {
                     [name: string]: unknown;
@@ -2983,6 +3279,56 @@ export interface operations {
             };
         };
     };
+    recluster_session: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a session id */
+                session_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SessionState"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description not an automated session with learn_from_labels, not clustered yet, or too few labels (2 labels with 2 discoveries each) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
     retry_session: {
         parameters: {
             query?: never;
@@ -3127,6 +3473,8 @@ export interface operations {
             query?: {
                 /** @description return at most this many entries: the shown tiles, then evenly spaced others (deterministic); default all */
                 max?: number | null;
+                /** @description "learned": the vectors in the metric learned from the labels */
+                space?: "representation" | "learned";
             };
             header?: never;
             path: {
@@ -3155,7 +3503,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
-            /** @description the session's mode computes no behaviour vectors */
+            /** @description the session's mode computes no behaviour vectors (or has no learned metric yet) */
             409: {
                 headers: {
                     [name: string]: unknown;

@@ -67,6 +67,19 @@ export function sourceText(d: SourceLike): string {
   return parts.join(", ");
 }
 
+/** What a HIL-NS session shows and learns, for its screen ("" with the paper's options). */
+export function learningText(s: { params: Record<string, unknown>; learning?: { metric: string; labels: number; discoveries: number; hidden: number } | null }): string {
+  const parts: string[] = [];
+  if (s.params.show === "new-to-you") parts.push("Showing what is novel and new to you");
+  const l = s.learning;
+  if (l) {
+    parts.push(l.metric === "nca" ? `novelty in a metric learned from ${l.labels} labels (${l.discoveries} discoveries)` : "novelty as in the paper until 2 labels have 2 discoveries each");
+    if (l.hidden) parts.push(`${l.hidden} hidden as like your "Random" ones`);
+  }
+  const text = parts.join(" · ");
+  return text ? text[0].toUpperCase() + text.slice(1) : "";
+}
+
 /** A server error body's detail as one sentence. */
 export function errorDetail(status: number, body: unknown, fallback: string): string {
   if (body && typeof body === "object" && "detail" in body) {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { filterLabels, labelError, labelOptions, moveHighlight } from "./labels";
+import { filterLabels, labelError, labelOptions, moveHighlight, suggestionText } from "./labels";
 
 const LABELS = ["Nested Cycles", "Eye", "Cyclic Pursuit", "Milling", "Mill-Followers", "Milling + Disp.", "Dispersal"];
 
@@ -42,5 +42,25 @@ describe("labelError and moveHighlight", () => {
     expect(moveHighlight(2, 1, 3)).toBe(0);
     expect(moveHighlight(0, -1, 3)).toBe(2);
     expect(moveHighlight(0, 1, 0)).toBe(-1);
+  });
+});
+
+describe("suggested labels", () => {
+  it("come first with nothing typed, the taxonomy's labels after them", () => {
+    const opts = labelOptions(["Milling", "Dispersal", "Random"], "", [
+      { label: "Dispersal", confidence: 0.8, source: "taxonomy" },
+      { label: "Snake", confidence: 0.1, source: "gallery" },
+    ]);
+    expect(opts.map((o) => [o.label, o.isNew, o.suggested?.confidence ?? null])).toEqual([
+      ["Dispersal", false, 0.8],
+      ["Snake", true, 0.1],
+      ["Milling", false, null],
+      ["Random", false, null],
+    ]);
+    expect(suggestionText({ confidence: 0.834, source: "gallery" })).toBe("83 % · paper's gallery");
+  });
+  it("give way to what is typed", () => {
+    const opts = labelOptions(["Milling", "Dispersal"], "mil", [{ label: "Dispersal", confidence: 0.8, source: "taxonomy" }]);
+    expect(opts.map((o) => o.label)).toEqual(["Milling", "mil"]);
   });
 });

@@ -4,6 +4,14 @@ export interface LabelOption {
   label: string;
   /** True for the "create this label" option (the typed text is not a label yet). */
   isNew: boolean;
+  /** The server suggested it: how likely (0..1), and whether a saved discovery or the paper's gallery says so. */
+  suggested?: { confidence: number; source: "taxonomy" | "gallery" };
+}
+
+export interface SuggestedLabel {
+  label: string;
+  confidence: number;
+  source: "taxonomy" | "gallery";
 }
 
 /** Labels matching ``query``: the exact label first (so typing "Aggregation" + Enter never
@@ -26,13 +34,25 @@ export function filterLabels(labels: readonly string[], query: string): string[]
     .map((x) => x.label);
 }
 
-/** The options to show: matching labels, plus a new label when the text matches none exactly. */
-export function labelOptions(labels: readonly string[], query: string): LabelOption[] {
+/** The options to show: with nothing typed, the suggestions first (most likely first), then the
+ * other labels; otherwise the matching labels, plus a new label when the text matches none. */
+export function labelOptions(labels: readonly string[], query: string, suggestions: readonly SuggestedLabel[] = []): LabelOption[] {
   const text = normaliseLabel(query);
+  const known = (l: string) => labels.some((x) => x.toLowerCase() === l.toLowerCase());
+  if (!text && suggestions.length) {
+    const first: LabelOption[] = suggestions.map((s) => ({ label: s.label, isNew: !known(s.label), suggested: { confidence: s.confidence, source: s.source } }));
+    const taken = new Set(first.map((o) => o.label.toLowerCase()));
+    return [...first, ...labels.filter((l) => !taken.has(l.toLowerCase())).map((label) => ({ label, isNew: false }))];
+  }
   const out: LabelOption[] = filterLabels(labels, text).map((label) => ({ label, isNew: false }));
-  const exact = labels.some((l) => l.toLowerCase() === text.toLowerCase());
-  if (text && !exact) out.push({ label: text, isNew: true });
+  if (text && !known(text)) out.push({ label: text, isNew: true });
   return out;
+}
+
+/** "83 %" and where the suggestion comes from, for the picker. */
+export function suggestionText(s: { confidence: number; source: "taxonomy" | "gallery" }): string {
+  const pct = `${Math.round(s.confidence * 100)} %`;
+  return s.source === "gallery" ? `${pct} · paper's gallery` : pct;
 }
 
 /** Trim and collapse inner whitespace; labels are compared case-insensitively elsewhere. */

@@ -27,6 +27,8 @@ const BASE: ServerOptions = {
   default_representation: "handcrafted-aware",
   clustering_methods: ["kmedoids", "hierarchical", "spectral"],
   sources: ["novelty", "random"],
+  shows: ["most-novel", "new-to-you"],
+  suggestion_modes: ["prior", "own", "off"],
   limits: { population: [2, 1000], generations: [1, 500], steps: [1, 20000], agents: [2, 200], k: [2, 100], samples: [1, 100000], novelty_k: [1, 100], seed: [0, 2 ** 32 - 1], lookahead: [0, 5], page_size: [1, 64], top: [1, 20], label_length: 80, note_length: 2000, name_length: 120, labels_per_taxonomy: 500 },
   defaults: documentedDefaults(),
 };
@@ -46,10 +48,12 @@ const SERVER: ServerOptions = {
 
 describe("sessionBody", () => {
   it("fills the paper's defaults", () => {
-    expect(sessionBody("hil-ns", {}, 2, FIELDS["hil-ns"])).toEqual({ mode: "hil-ns", seed: 0, representation: "handcrafted-aware", population: 100, generations: 50, n_agents: 24, steps: 1200, taxonomy_id: 2 });
+    expect(sessionBody("hil-ns", {}, 2, FIELDS["hil-ns"])).toEqual({ mode: "hil-ns", seed: 0, representation: "handcrafted-aware", population: 100, generations: 50, n_agents: 24, steps: 1200, taxonomy_id: 2, show: "most-novel", learn_from_labels: false, suggestions: "prior" });
+    expect(sessionBody("hil-ns", { show: "new-to-you", learn_from_labels: "yes", suggestions: "own" }, null, FIELDS["hil-ns"])).toMatchObject({ show: "new-to-you", learn_from_labels: true, suggestions: "own" });
+    expect(() => sessionBody("hil-ns", { learn_from_labels: "maybe" }, null, FIELDS["hil-ns"])).toThrow(/Learn from my labels must be yes or no/);
     expect(sessionBody("automated", {}, null, FIELDS.automated)).toMatchObject({ k: 20, samples: 5000, clustering: "kmedoids", source: "novelty" });
     expect(sessionBody("hil-rand", {}, null, FIELDS["hil-rand"])).toMatchObject({ samples: 150 });
-    expect(sessionBody("swarm-chemistry", {}, null, FIELDS["swarm-chemistry"])).toEqual({ mode: "swarm-chemistry", seed: 0, n_agents: 24, steps: 1200 });
+    expect(sessionBody("swarm-chemistry", {}, null, FIELDS["swarm-chemistry"])).toEqual({ mode: "swarm-chemistry", seed: 0, n_agents: 24, steps: 1200, suggestions: "prior" });
   });
   it("reads typed values and names the bad field", () => {
     expect(sessionBody("hil-ns", { population: "12", seed: "7" }, null, FIELDS["hil-ns"])).toMatchObject({ population: 12, seed: 7 });

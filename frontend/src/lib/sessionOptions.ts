@@ -5,7 +5,7 @@
 import type { OptionsPublic, Schemas, SessionCreate } from "../api/client";
 import type { SessionMode } from "./router";
 
-export type FieldKind = "int" | "select";
+export type FieldKind = "int" | "select" | "bool";
 
 export interface Choice {
   value: string;
@@ -19,7 +19,7 @@ export interface FieldSpec {
   name: string;
   label: string;
   kind: FieldKind;
-  default: number | string;
+  default: number | string | boolean;
   min?: number;
   max?: number;
   choices?: readonly Choice[];
@@ -53,11 +53,14 @@ function named(values: readonly string[], labels: Record<string, string>): Choic
 }
 
 /** The default of one option of a mode, as the server gives it. */
-function serverDefault(options: ServerOptions, mode: SessionMode, name: string): number | string {
+function serverDefault(options: ServerOptions, mode: SessionMode, name: string): number | string | boolean {
   const value = options.defaults[mode]?.[name];
-  if (typeof value === "number" || typeof value === "string") return value;
+  if (typeof value === "number" || typeof value === "string" || typeof value === "boolean") return value;
   throw new Error(`the server gave no default for ${mode} option ${name}`);
 }
+
+const SHOW_LABELS: Record<string, string> = { "most-novel": "The 3 most novel (the paper's)", "new-to-you": "Novel and new to you" };
+const SUGGESTION_LABELS: Record<string, string> = { prior: "From my labels, the paper's gallery until then", own: "From my labels only", off: "None" };
 
 /** The start form's fields of every mode with the server's defaults, choices and limits. */
 export function modeFields(options: ServerOptions): Record<SessionMode, FieldSpec[]> {
@@ -70,10 +73,22 @@ export function modeFields(options: ServerOptions): Record<SessionMode, FieldSpe
   const steps = (m: SessionMode): FieldSpec => ({ name: "steps", label: "Steps per run", kind: "int", default: def(m, "steps"), ...range("steps"), advanced: true });
   const representation = (m: SessionMode): FieldSpec => ({ name: "representation", label: "Representation", kind: "select", default: def(m, "representation"), choices: reps });
   const population = (m: SessionMode, advanced?: boolean): FieldSpec => ({ name: "population", label: "Population", kind: "int", default: def(m, "population"), ...range("population"), advanced });
+  const suggestions = (m: SessionMode): FieldSpec => ({ name: "suggestions", label: "Label suggestions", kind: "select", default: def(m, "suggestions"), choices: named(options.suggestion_modes, SUGGESTION_LABELS), advanced: true });
+  const learn = (m: SessionMode, help: string): FieldSpec => ({ name: "learn_from_labels", label: "Learn from my labels", kind: "bool", default: def(m, "learn_from_labels"), help, advanced: true });
   return {
-    "hil-ns": [seed("hil-ns"), representation("hil-ns"), population("hil-ns"), { name: "generations", label: "Generations", kind: "int", default: def("hil-ns", "generations"), ...range("generations") }, agents("hil-ns"), steps("hil-ns")],
-    "swarm-chemistry": [seed("swarm-chemistry"), agents("swarm-chemistry"), steps("swarm-chemistry")],
-    "hil-rand": [seed("hil-rand"), { name: "samples", label: "Swarms", kind: "int", default: def("hil-rand", "samples"), ...range("samples") }, agents("hil-rand"), steps("hil-rand")],
+    "hil-ns": [
+      seed("hil-ns"),
+      representation("hil-ns"),
+      population("hil-ns"),
+      { name: "generations", label: "Generations", kind: "int", default: def("hil-ns", "generations"), ...range("generations") },
+      { name: "show", label: "Show", kind: "select", default: def("hil-ns", "show"), choices: named(options.shows, SHOW_LABELS), advanced: true },
+      learn("hil-ns", 'novelty in a metric learned from your labels; hides what looks like your "Random" ones'),
+      suggestions("hil-ns"),
+      agents("hil-ns"),
+      steps("hil-ns"),
+    ],
+    "swarm-chemistry": [seed("swarm-chemistry"), suggestions("swarm-chemistry"), agents("swarm-chemistry"), steps("swarm-chemistry")],
+    "hil-rand": [seed("hil-rand"), { name: "samples", label: "Swarms", kind: "int", default: def("hil-rand", "samples"), ...range("samples") }, suggestions("hil-rand"), agents("hil-rand"), steps("hil-rand")],
     automated: [
       seed("automated"),
       { name: "source", label: "Archive", kind: "select", default: def("automated", "source"), choices: named(options.sources, SOURCE_LABELS) },
@@ -82,6 +97,8 @@ export function modeFields(options: ServerOptions): Record<SessionMode, FieldSpe
       { name: "k", label: "Clusters (k)", kind: "int", default: def("automated", "k"), ...range("k") },
       { name: "samples", label: "Archive size", kind: "int", default: def("automated", "samples"), ...range("samples") },
       population("automated", true),
+      learn("automated", "lets you re-cluster the archive in a metric learned from your labels"),
+      suggestions("automated"),
       agents("automated"),
       steps("automated"),
     ],
@@ -91,8 +108,12 @@ export function modeFields(options: ServerOptions): Record<SessionMode, FieldSpe
 export class OptionError extends Error {}
 
 /** Check one field's text; returns the typed value or throws OptionError naming the field. */
-export function readField(spec: FieldSpec, raw: string): number | string {
+export function readField(spec: FieldSpec, raw: string): number | string | boolean {
   const text = raw.trim();
+  if (spec.kind === "bool") {
+    if (text !== "yes" && text !== "no") throw new OptionError(`${spec.label} must be yes or no, got "${text}"`);
+    return text === "yes";
+  }
   if (spec.kind === "select") {
     const choice = spec.choices?.find((c) => c.value === text);
     const allowed = (spec.choices ?? []).filter((c) => !c.disabled).map((c) => c.value);
@@ -108,7 +129,15 @@ export function readField(spec: FieldSpec, raw: string): number | string {
   return n;
 }
 
-function num(values: Record<string, number | string>, name: string): number {
+type Values = Record<string, number | string | boolean>;
+
+function flag(values: Values, name: string): boolean {
+  const v = values[name];
+  if (typeof v !== "boolean") throw new OptionError(`${name} must be yes or no`);
+  return v;
+}
+
+function num(values: Values, name: string): number {
   const v = values[name];
   if (typeof v !== "number") throw new OptionError(`${name} must be a number`);
   return v;
@@ -117,41 +146,65 @@ function num(values: Record<string, number | string>, name: string): number {
 type Representation = NonNullable<Schemas["HilNsCreate"]["representation"]>;
 type Clustering = NonNullable<Schemas["AutomatedCreate"]["clustering"]>;
 type Source = NonNullable<Schemas["AutomatedCreate"]["source"]>;
+type Show = NonNullable<Schemas["HilNsCreate"]["show"]>;
+type Suggestions = NonNullable<Schemas["HilNsCreate"]["suggestions"]>;
+
+function isShow(fields: readonly FieldSpec[], v: number | string | boolean | undefined): v is Show {
+  return offered(fields, "show", v);
+}
+
+function isSuggestions(fields: readonly FieldSpec[], v: number | string | boolean | undefined): v is Suggestions {
+  return offered(fields, "suggestions", v);
+}
 
 /** A select's value is one of the choices the server offered (checked, not assumed). */
-function offered(fields: readonly FieldSpec[], name: string, value: number | string | undefined): value is string {
+function offered(fields: readonly FieldSpec[], name: string, value: number | string | boolean | undefined): value is string {
   const spec = fields.find((f) => f.name === name);
   return typeof value === "string" && (spec?.choices ?? []).some((c) => c.value === value && !c.disabled);
 }
 
-function isRepresentation(fields: readonly FieldSpec[], v: number | string | undefined): v is Representation {
+function isRepresentation(fields: readonly FieldSpec[], v: number | string | boolean | undefined): v is Representation {
   return offered(fields, "representation", v);
 }
 
-function isClustering(fields: readonly FieldSpec[], v: number | string | undefined): v is Clustering {
+function isClustering(fields: readonly FieldSpec[], v: number | string | boolean | undefined): v is Clustering {
   return offered(fields, "clustering", v);
 }
 
-function isSource(fields: readonly FieldSpec[], v: number | string | undefined): v is Source {
+function isSource(fields: readonly FieldSpec[], v: number | string | boolean | undefined): v is Source {
   return offered(fields, "source", v);
 }
 
-function choice<T extends string>(name: string, v: number | string | undefined, ok: (v: number | string | undefined) => v is T): T {
+function choice<T extends string>(name: string, v: number | string | boolean | undefined, ok: (v: number | string | boolean | undefined) => v is T): T {
   if (ok(v)) return v;
   throw new OptionError(`${name} must be one of the choices the server offers, got "${v}"`);
 }
 
 /** The POST /api/sessions body for a mode from the form's text values (unset: the default). */
 export function sessionBody(mode: SessionMode, values: Record<string, string>, taxonomyId: number | null, fields: readonly FieldSpec[]): SessionCreate {
-  const v: Record<string, number | string> = {};
+  const v: Values = {};
   for (const spec of fields) {
     const raw = values[spec.name];
     v[spec.name] = raw === undefined || raw === "" ? spec.default : readField(spec, raw);
   }
-  const common = { seed: num(v, "seed"), n_agents: num(v, "n_agents"), steps: num(v, "steps"), ...(taxonomyId === null ? {} : { taxonomy_id: taxonomyId }) };
+  const common = {
+    seed: num(v, "seed"),
+    n_agents: num(v, "n_agents"),
+    steps: num(v, "steps"),
+    suggestions: choice("suggestions", v.suggestions, (x) => isSuggestions(fields, x)),
+    ...(taxonomyId === null ? {} : { taxonomy_id: taxonomyId }),
+  };
   switch (mode) {
     case "hil-ns":
-      return { mode, ...common, representation: choice("representation", v.representation, (x) => isRepresentation(fields, x)), population: num(v, "population"), generations: num(v, "generations") };
+      return {
+        mode,
+        ...common,
+        representation: choice("representation", v.representation, (x) => isRepresentation(fields, x)),
+        population: num(v, "population"),
+        generations: num(v, "generations"),
+        show: choice("show", v.show, (x) => isShow(fields, x)),
+        learn_from_labels: flag(v, "learn_from_labels"),
+      };
     case "swarm-chemistry":
       return { mode, ...common };
     case "hil-rand":
@@ -169,6 +222,7 @@ export function sessionBody(mode: SessionMode, values: Record<string, string>, t
         k,
         samples,
         population: num(v, "population"),
+        learn_from_labels: flag(v, "learn_from_labels"),
       };
     }
   }

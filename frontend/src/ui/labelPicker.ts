@@ -1,7 +1,7 @@
 // The label picker: a dialog where typing filters the taxonomy's labels (or names a new one),
 // arrows move, Enter confirms, Escape cancels.
 
-import { labelError, labelOptions, moveHighlight, normaliseLabel, type LabelOption } from "../lib/labels";
+import { labelError, labelOptions, moveHighlight, normaliseLabel, suggestionText, type LabelOption, type SuggestedLabel } from "../lib/labels";
 import { openModal } from "./dialogs";
 import { h, kbd, replace } from "./dom";
 
@@ -20,6 +20,8 @@ export interface PickerOptions {
   withNote?: boolean;
   /** An image shown in the dialog, so the person sees what they label. */
   imageUrl?: string;
+  /** The server's suggestions for this behaviour: listed first, the top one selected, so Enter accepts it. */
+  suggestions?: readonly SuggestedLabel[];
 }
 
 class LabelPicker {
@@ -86,13 +88,16 @@ class LabelPicker {
       this.highlight = i;
       this.done();
     };
-    return h("li", { role: "option", id: `picker-option-${i}`, class: cls, "aria-selected": String(i === this.highlight), onmousedown: pick }, o.isNew ? `New label “${o.label}”` : o.label);
+    const text = o.isNew && !o.suggested ? `New label “${o.label}”` : o.label;
+    const badge = o.suggested ? h("span", { class: "suggested", title: "suggested: how likely, calibrated on your taxonomy" }, suggestionText(o.suggested)) : null;
+    return h("li", { role: "option", id: `picker-option-${i}`, class: `${cls}${o.suggested ? " suggestion" : ""}`, "aria-selected": String(i === this.highlight), onmousedown: pick }, text, badge);
   }
 
   private render(): void {
-    this.options = labelOptions(this.opts.labels, this.input.value);
+    this.options = labelOptions(this.opts.labels, this.input.value, this.opts.suggestions ?? []);
     if (this.highlight >= this.options.length) this.highlight = this.options.length - 1;
-    if (this.highlight < 0 && this.options.length && this.input.value.trim()) this.highlight = 0;
+    const suggested = Boolean(this.options[0]?.suggested);
+    if (this.highlight < 0 && this.options.length && (this.input.value.trim() || suggested)) this.highlight = 0;
     replace(this.list, this.options.map((o, i) => this.option(o, i)));
     if (!this.options.length) this.list.append(h("li", { class: "picker-empty" }, "No labels yet: type one"));
     if (this.highlight >= 0) {

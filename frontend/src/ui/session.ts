@@ -6,6 +6,7 @@ import { SessionSocket, type ConnectionState, type SessionEvent } from "../api/e
 import { routePath, screenTitle, type SessionMode } from "../lib/router";
 import type { AppContext } from "./context";
 import { h } from "./dom";
+import type { SuggestedLabel } from "../lib/labels";
 import { pickLabel } from "./labelPicker";
 
 export interface SessionHooks {
@@ -84,11 +85,11 @@ export class SessionLink {
   }
 
   /** Ask for a label and save tile ``tile`` of ``generation``; returns the label or null. */
-  async saveTile(generation: number, tile: number, title: string, imageUrl?: string): Promise<string | null> {
+  async saveTile(generation: number, tile: number, title: string, imageUrl?: string, suggestions: readonly SuggestedLabel[] = []): Promise<string | null> {
     const s = this.session;
     if (!s) return null;
     await this.ctx.taxonomies.refresh().catch(() => undefined);
-    const picked = await pickLabel({ title, labels: this.ctx.taxonomies.labels(s.taxonomy_id), imageUrl });
+    const picked = await pickLabel({ title, labels: this.ctx.taxonomies.labels(s.taxonomy_id), imageUrl, suggestions });
     if (!picked) return null;
     try {
       await this.ctx.api.saveDiscovery(s.taxonomy_id, { session_id: s.id, generation, tile, label: picked.label, note: picked.note });

@@ -31,10 +31,13 @@ function fieldInput(spec: FieldSpec, mode: SessionMode): HTMLElement {
   const id = `${mode}-${spec.name}`;
   const option = (c: NonNullable<FieldSpec["choices"]>[number]) =>
     h("option", { value: c.value, selected: c.value === spec.default, disabled: c.disabled, title: c.reason }, c.label);
+  const yesNo = (v: boolean) => h("option", { value: v ? "yes" : "no", selected: v === spec.default }, v ? "yes" : "no");
   const control =
     spec.kind === "select"
       ? h("select", { id, name: spec.name }, (spec.choices ?? []).map(option))
-      : h("input", { id, name: spec.name, type: "number", inputmode: "numeric", value: String(spec.default), min: spec.min, max: spec.max, step: 1 });
+      : spec.kind === "bool"
+        ? h("select", { id, name: spec.name }, [yesNo(false), yesNo(true)])
+        : h("input", { id, name: spec.name, type: "number", inputmode: "numeric", value: String(spec.default), min: spec.min, max: spec.max, step: 1 });
   return h("div", { class: "field" }, h("label", { class: "field-label", for: id }, spec.label), control, spec.help ? h("small", {}, spec.help) : null);
 }
 

@@ -11,6 +11,7 @@ import type { Route } from "../lib/router";
 import { BehaviourMap, simulatedGif } from "../ui/behaviourMap";
 import { shortcutBar, type AppContext, type View } from "../ui/context";
 import { h, kbd, replace } from "../ui/dom";
+import { busy } from "../ui/notify";
 import { preloadAll } from "../ui/images";
 import { pickLabel } from "../ui/labelPicker";
 import { SessionScreen } from "../ui/sessionScreen";
@@ -68,7 +69,26 @@ class AutomatedScreen extends SessionScreen {
       h("div", { class: "action-row" }, labelBtn, kbd("Enter")),
       h("div", { class: "action-row" },
         h("button", { type: "button", disabled: i === 0, onclick: () => this.move(-1) }, "Previous"), kbd("←"),
-        h("button", { type: "button", disabled: i + 1 >= this.reps.length, onclick: () => this.move(1) }, "Next"), kbd("→")));
+        h("button", { type: "button", disabled: i + 1 >= this.reps.length, onclick: () => this.move(1) }, "Next"), kbd("→")),
+      this.learningPanel());
+  }
+
+  /** learn_from_labels: which metric the representatives came from, and Re-cluster. */
+  private learningPanel(): HTMLElement | null {
+    const s = this.link.session;
+    if (!s?.learning) return null;
+    const l = s.learning;
+    const text = l.metric === "nca" ? `Clustered in a metric learned from ${l.labels} labels (${l.discoveries} discoveries).` : "Clustered in the representation as it is; label 2 behaviours with each of 2 labels to learn a metric.";
+    const btn = h("button", { type: "button", "data-testid": "recluster", onclick: () => void this.recluster(btn) }, "Re-cluster with my labels");
+    return h("div", { class: "learning", "data-testid": "learning" }, h("p", { class: "muted" }, text), btn);
+  }
+
+  private async recluster(btn: HTMLButtonElement): Promise<void> {
+    const s = await busy([btn], this.ctx.notify, "Could not re-cluster", () => this.ctx.api.recluster(this.id));
+    if (!s) return;
+    this.index = 0;
+    this.reps = [];
+    this.link.apply(s);
   }
 
   private renderFocus(): void {
@@ -87,7 +107,7 @@ class AutomatedScreen extends SessionScreen {
 
   private async refreshLabels(s: SessionState): Promise<void> {
     const tax = await this.ctx.api.taxonomy(s.taxonomy_id);
-    const mine = tax.discoveries.filter((d) => d.session_id === this.id && d.tile !== null);
+    const mine = tax.discoveries.filter((d) => d.session_id === this.id && d.generation === s.generation && d.tile !== null);
     this.labels = new Map(mine.map((d) => [d.tile as number, d.label]));
     const archive = await fetchArchive(this.ctx.api, this.id);
     this.map.setPoints(archivePoints(archive.entries, mine, "cluster"), `Behaviour vectors: ${archive.representation}. ${archiveNote(archive)}`.trim());
@@ -156,7 +176,8 @@ class AutomatedScreen extends SessionScreen {
     if (!t || !this.link.session) return;
     const existing = this.labels.get(this.index);
     if (existing !== undefined) return this.relabel(existing);
-    const label = await this.link.saveTile(0, this.index, `Label cluster ${this.index + 1}`, t.gif_url);
+    const page = this.link.session?.generation ?? 0;
+    const label = await this.link.saveTile(page, this.index, `Label cluster ${this.index + 1}`, t.gif_url, t.suggestions);
     if (!label) return;
     this.labels.set(this.index, label);
     const nextOpen = this.reps.findIndex((_, i) => i > this.index && !this.labels.has(i));

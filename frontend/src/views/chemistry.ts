@@ -85,6 +85,7 @@ class ChemistryScreen extends SessionScreen {
   /** Show a session state: preload its 8 GIFs (the old tiles keep playing), then swap. */
   protected async adopt(s: SessionState): Promise<void> {
     if (!this.tree.nodes.has(s.generation)) void this.refreshTree();
+    if (s.current && s.generation === this.shown) this.tiles = s.current.tiles; // fresher suggestions
     if (s.generation === this.shown || !s.current) {
       this.supersede();
       this.loading = false;
@@ -212,7 +213,7 @@ class ChemistryScreen extends SessionScreen {
 
   private async saveTile(i: number): Promise<void> {
     if (this.shown === null || !this.tiles[i]) return;
-    await this.link.saveTile(this.shown, i, `Save swarm ${i + 1}`, this.tiles[i].gif_url);
+    await this.link.saveTile(this.shown, i, `Save swarm ${i + 1}`, this.tiles[i].gif_url, this.tiles[i].suggestions);
   }
 
   protected onEvent(e: SessionEvent): void {

@@ -4,7 +4,7 @@
 import { archiveNote, fetchArchive } from "../api/archive";
 import type { SessionState, Tile } from "../api/client";
 import type { SessionEvent } from "../api/events";
-import { aheadText, formatNumber, generationText } from "../lib/format";
+import { aheadText, formatNumber, generationText, learningText } from "../lib/format";
 import { digitShortcuts, parseAction, type Shortcut } from "../lib/keys";
 import { archivePoints } from "../lib/mapPoints";
 import type { Route } from "../lib/router";
@@ -33,6 +33,7 @@ class HilNsScreen extends SessionScreen {
   private readonly row = h("div", { class: "ns-row", "data-testid": "ns-tiles" });
   private readonly genTitle = h("h3", { class: "gen-title", "data-testid": "generation" });
   private readonly ahead = h("p", { class: "muted", "data-testid": "ahead" });
+  private readonly learned = h("p", { class: "muted learning", "data-testid": "learning" });
   private readonly wait = h("p", { class: "load-info", "aria-live": "polite" });
   private readonly next = h("button", { type: "button", class: "primary", onclick: () => void this.go("next") }, "Next generation");
   private readonly prev = h("button", { type: "button", onclick: () => void this.go("back") }, "Previous");
@@ -49,6 +50,7 @@ class HilNsScreen extends SessionScreen {
       { class: "panel side" },
       this.genTitle,
       this.ahead,
+      this.learned,
       h("div", { class: "side-actions" }, h("div", { class: "action-row" }, this.next, kbd("N")), h("div", { class: "action-row" }, this.prev, kbd("B"))),
       this.wait,
       this.map.el,
@@ -73,6 +75,8 @@ class HilNsScreen extends SessionScreen {
     const g = this.shown ?? s.generation;
     this.genTitle.textContent = generationText(g, s.progress.generations_total);
     this.ahead.textContent = `${aheadText(g, s.progress)} · ${s.progress.simulations_done} simulations done`;
+    this.learned.textContent = learningText(s);
+    this.learned.hidden = !this.learned.textContent;
     this.updateCount();
     this.controls();
   }
@@ -117,6 +121,7 @@ class HilNsScreen extends SessionScreen {
       return;
     }
     if (s.generation === this.shown) {
+      this.tiles = s.current.tiles; // the same behaviours, maybe fresher suggestions
       this.supersede();
       this.waitingFor = null;
       this.wait.textContent = "";
@@ -164,7 +169,7 @@ class HilNsScreen extends SessionScreen {
   private async save(i: number): Promise<void> {
     if (this.shown === null || !this.tiles[i] || this.waitingFor !== null) return;
     const g = this.shown;
-    const label = await this.link.saveTile(g, i, `Save behaviour ${i + 1}`, this.tiles[i].gif_url);
+    const label = await this.link.saveTile(g, i, `Save behaviour ${i + 1}`, this.tiles[i].gif_url, this.tiles[i].suggestions);
     if (label && this.shown === g) {
       this.saved.set(i, label);
       this.renderTiles();

@@ -86,6 +86,7 @@ class HilRandScreen extends SessionScreen {
   }
 
   protected async adopt(s: SessionState): Promise<void> {
+    if (s.current && s.generation === this.shown) this.tiles = s.current.tiles; // fresher suggestions
     if (!s.current || s.generation === this.shown) {
       this.supersede();
       this.loading = false;
@@ -122,7 +123,7 @@ class HilRandScreen extends SessionScreen {
   private async save(i: number): Promise<void> {
     if (this.shown === null || !this.tiles[i] || this.loading) return;
     const page = this.shown;
-    const label = await this.link.saveTile(page, i, `Save swarm ${i + 1}`, this.tiles[i].gif_url);
+    const label = await this.link.saveTile(page, i, `Save swarm ${i + 1}`, this.tiles[i].gif_url, this.tiles[i].suggestions);
     if (label && this.shown === page) {
       this.saved.set(i, label);
       this.renderTiles();

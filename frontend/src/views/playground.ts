@@ -202,7 +202,7 @@ class Playground implements View {
       this.ctx.notify.show(tax ? "Simulate first, then save." : "Create a taxonomy first (Taxonomy screen).", "error");
       return;
     }
-    const picked = await pickLabel({ title: `Save to “${tax.name}”`, labels: tax.labels, imageUrl: res.gif_url, initial: this.query.name ?? "" });
+    const picked = await pickLabel({ title: `Save to “${tax.name}”`, labels: tax.labels, imageUrl: res.gif_url, initial: this.query.name ?? "", suggestions: res.suggestions });
     if (!picked) return;
     await busy([this.save], this.ctx.notify, "Could not save", async () => {
       const { seed, n_agents, steps } = res;

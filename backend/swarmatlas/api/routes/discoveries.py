@@ -14,9 +14,7 @@ router = APIRouter(prefix="/discoveries", tags=["discoveries"])
 
 
 @router.get("/{discovery_id:int}", response_model=DiscoveryPublic, responses=responses(404, 422))
-def read_discovery(
-    discovery_id: DiscoveryId, services: ServicesDep, db: DbDep
-) -> DiscoveryPublic:
+def read_discovery(discovery_id: DiscoveryId, services: ServicesDep, db: DbDep) -> DiscoveryPublic:
     disc = taxonomies.get_discovery(db, discovery_id=discovery_id)
     return discovery_public(services.renders, disc)
 
@@ -28,7 +26,7 @@ def read_discovery(
         404, 409, 422, e409="a new label, but the taxonomy holds as many labels as it may"
     ),
 )
-def update_discovery(
+async def update_discovery(
     discovery_id: DiscoveryId,
     body: DiscoveryUpdate,
     services: ServicesDep,
@@ -43,6 +41,8 @@ def update_discovery(
 @router.delete(
     "/{discovery_id:int}", status_code=204, response_class=Response, responses=responses(404, 422)
 )
-def delete_discovery(discovery_id: DiscoveryId, discoveries: DiscoveriesDep, db: DbDep) -> Response:
+async def delete_discovery(
+    discovery_id: DiscoveryId, discoveries: DiscoveriesDep, db: DbDep
+) -> Response:
     discoveries.delete(db, discovery_id=discovery_id)
     return Response(status_code=204)

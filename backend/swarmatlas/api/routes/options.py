@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import asdict
+from typing import get_args
 
 from fastapi import APIRouter
 from pydantic import BaseModel
@@ -12,7 +13,9 @@ from swarmatlas.api.schemas import (
     LimitsPublic,
     OptionsPublic,
     RepresentationOption,
+    ShowOption,
     SimulationCreate,
+    SuggestionOption,
 )
 from swarmatlas.config import LIMITS
 from swarmatlas.defaults import PAPER
@@ -52,6 +55,8 @@ def read_options() -> OptionsPublic:
         default_representation=PAPER.representation,
         clustering_methods=options.clustering_methods(),
         sources=list(options.SOURCES),
+        shows=list(get_args(ShowOption)),
+        suggestion_modes=list(get_args(SuggestionOption)),
         limits=LimitsPublic(**asdict(LIMITS)),
         defaults=mode_defaults(),
     )

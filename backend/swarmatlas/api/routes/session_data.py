@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Literal
 
+import numpy as np
 from fastapi import APIRouter, Query
 from fastapi.responses import JSONResponse
 
@@ -11,6 +12,7 @@ from swarmatlas.api.deps import SessionId, SessionsDep
 from swarmatlas.api.errors import responses
 from swarmatlas.api.schemas import ArchivePublic
 from swarmatlas.config import LIMITS
+from swarmatlas.errors import ConflictError
 from swarmatlas.sessions.vocabulary import TreeNode
 
 router = APIRouter(prefix="/sessions", tags=["sessions"])
@@ -30,16 +32,34 @@ MaxEntries = Annotated[
 @router.get(
     "/{session_id:int}/archive",
     response_model=ArchivePublic,
-    responses=responses(404, 409, 422, e409="the session's mode computes no behaviour vectors"),
+    responses=responses(
+        404,
+        409,
+        422,
+        e409="the session's mode computes no behaviour vectors (or has no learned metric yet)",
+    ),
 )
 async def read_session_archive(
-    session_id: SessionId, sessions: SessionsDep, max_entries: MaxEntries = None
+    session_id: SessionId,
+    sessions: SessionsDep,
+    max_entries: MaxEntries = None,
+    space: Annotated[
+        Literal["representation", "learned"],
+        Query(description='"learned": the vectors in the metric learned from the labels'),
+    ] = "representation",
 ) -> JSONResponse:
     """HIL-NS: every evaluated genome of the finished generations; automated: the archive so
-    far and, once clustered, each entry's cluster. Other modes answer 409."""
+    far and, once clustered, each entry's cluster. Other modes answer 409, and so does
+    ``space=learned`` while the session has no learned metric."""
     runner = await sessions.get(session_id)
     data = await runner.archive(max_entries)
     entries = data["entries"]
+    if space == "learned" and entries:
+        learned = runner.metric_space()
+        if learned is None:
+            raise ConflictError(f"session {session_id} has no metric learned from labels yet")
+        points = learned.points(np.asarray([e["vector"] for e in entries], dtype=np.float64))
+        entries = [{**e, "vector": p} for e, p in zip(entries, points.tolist(), strict=True)]
     body = {
         "session_id": runner.id,
         "mode": runner.mode.value,

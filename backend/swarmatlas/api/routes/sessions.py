@@ -52,7 +52,10 @@ ACTION_ERRORS = responses(
     response_model=SessionState,
     status_code=201,
     responses=responses(
-        404, 409, 422, e404="the taxonomy does not exist",
+        404,
+        409,
+        422,
+        e404="the taxonomy does not exist",
         e409="the representation cannot run on this server (see detail: what to install)",
     ),
 )
@@ -127,6 +130,25 @@ async def skip_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) 
 async def next_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) -> SessionState:
     """HIL-NS / HIL-Rand: move on; ``pending`` is true until the generation is ready."""
     return await _act(session_id, sessions, db, lambda r: r.next())
+
+
+@router.post(
+    "/{session_id:int}/recluster",
+    response_model=SessionState,
+    responses=responses(
+        404,
+        409,
+        422,
+        e409="not an automated session with learn_from_labels, not clustered "
+        "yet, or too few labels (2 labels with 2 discoveries each)",
+    ),
+)
+async def recluster_session(
+    session_id: SessionId, sessions: SessionsDep, db: DbDep
+) -> SessionState:
+    """Automated with ``learn_from_labels``: cluster the archive again in the metric learned
+    from the labels so far; the new representatives are shown (logged as "reclustered")."""
+    return await _act(session_id, sessions, db, lambda r: r.recluster())
 
 
 @router.post(

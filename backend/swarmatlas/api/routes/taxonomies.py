@@ -10,12 +10,14 @@ from sqlmodel import Session
 
 from swarmatlas.api.deps import DbDep, DiscoveriesDep, ServicesDep, TaxonomyId
 from swarmatlas.api.errors import responses
+from swarmatlas.api.routes.simulations import suggestions_for
 from swarmatlas.api.schemas import (
     DiscoveryCreate,
     DiscoveryPublic,
     LabelCreate,
     LabelMerge,
     LabelRename,
+    SuggestionCreate,
     TaxonomyCreate,
     TaxonomyDetail,
     TaxonomyImport,
@@ -23,8 +25,12 @@ from swarmatlas.api.schemas import (
     TileDiscoveryCreate,
 )
 from swarmatlas.config import LIMITS
+from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.discoveries import RunSource, TileSource
+from swarmatlas.sessions.knowledge import Run
+from swarmatlas.sessions.manager import check_params
 from swarmatlas.sessions.renders import RenderStore
+from swarmatlas.sessions.vocabulary import Mode, Suggestion
 from swarmatlas.store import exchange, taxonomies
 from swarmatlas.store.models import Discovery, Taxonomy
 
@@ -64,10 +70,8 @@ def list_taxonomies(db: DbDep) -> list[TaxonomyPublic]:
     return [taxonomy_public(db, t) for t in taxonomies.list_taxonomies(db)]
 
 
-@router.post(
-    "/import", response_model=TaxonomyPublic, status_code=201, responses=responses(422)
-)
-def import_taxonomy(
+@router.post("/import", response_model=TaxonomyPublic, status_code=201, responses=responses(422))
+async def import_taxonomy(
     body: TaxonomyImport, db: DbDep, discoveries: DiscoveriesDep
 ) -> TaxonomyPublic:
     """Create a taxonomy from a JSON export (the export round-trips)."""
@@ -130,13 +134,9 @@ def delete_taxonomy_label(
     response_model=TaxonomyPublic,
     responses=responses(404, 409, 422, e404="the taxonomy, or a source label, does not exist"),
 )
-def merge_taxonomy_labels(
-    taxonomy_id: TaxonomyId, body: LabelMerge, db: DbDep
-) -> TaxonomyPublic:
+def merge_taxonomy_labels(taxonomy_id: TaxonomyId, body: LabelMerge, db: DbDep) -> TaxonomyPublic:
     """Relabel every discovery of ``sources`` as ``into``; the sources leave the label set."""
-    tax = taxonomies.merge_labels(
-        db, taxonomy_id=taxonomy_id, sources=body.sources, into=body.into
-    )
+    tax = taxonomies.merge_labels(db, taxonomy_id=taxonomy_id, sources=body.sources, into=body.into)
     return taxonomy_public(db, tax)
 
 
@@ -145,7 +145,10 @@ def merge_taxonomy_labels(
     response_model=DiscoveryPublic,
     status_code=201,
     responses=responses(
-        404, 409, 422, e404="the taxonomy, session, generation or tile does not exist",
+        404,
+        409,
+        422,
+        e404="the taxonomy, session, generation or tile does not exist",
         e409="a new label, but the taxonomy holds as many labels as it may",
     ),
 )
@@ -173,6 +176,35 @@ async def create_taxonomy_discovery(
         db, taxonomy_id=taxonomy_id, source=source, label=body.label, note=body.note
     )
     return discovery_public(services.renders, disc)
+
+
+@router.post(
+    "/{taxonomy_id:int}/suggestions",
+    response_model=list[Suggestion],
+    responses=responses(
+        404,
+        409,
+        422,
+        e404="the taxonomy does not exist",
+        e409="the representation cannot run on this server",
+    ),
+)
+async def suggest_taxonomy_labels(
+    taxonomy_id: TaxonomyId, body: SuggestionCreate, services: ServicesDep, db: DbDep
+) -> list[Suggestion]:
+    """Up to 3 labels of this taxonomy a run may deserve (its nearest labelled discoveries in
+    the representation, with calibrated confidence; gallery behaviours stand in for labels
+    without discoveries unless ``suggestions`` is "own")."""
+    taxonomies.get_taxonomy(db, taxonomy_id=taxonomy_id)
+    db.close()
+    await check_params(Mode.HIL_NS, {"representation": body.representation})
+    run = Run(tuple(body.genome), body.seed, body.n_agents, body.steps)
+    vector = await services.knowledge.vectors(
+        [run], body.representation, priority=Priority.INTERACTIVE
+    )
+    return await suggestions_for(
+        services, taxonomy_id, body.representation, vector, body.suggestions
+    )
 
 
 @router.get(
