@@ -73,10 +73,15 @@ def test_scale_standardises_and_keeps_constant_dimensions() -> None:
     assert np.allclose(s.apply(x), [[-1.0, 0.0], [1.0, 0.0]])
 
 
-def test_the_metric_needs_two_labels_with_two_examples_each() -> None:
+def test_the_metric_needs_two_classes_with_two_examples_each() -> None:
     z = np.zeros((3, 2))
     assert fit_metric(z, ["a", "a", "b"], seed=0) is None
     assert fit_metric(z[:2], ["a", "b"], seed=0) is None
+    rng = np.random.default_rng(0)
+    z4 = rng.standard_normal((4, 2))
+    # one-of-a-kind labels learn together, as "other behaviours" against the bored ones
+    pooled = fit_metric(z4, ["Random", "Random", "Snake", "Flail"], seed=0)
+    assert pooled is not None and pooled.labels == 2 and pooled.examples == 4
 
 
 def test_nca_learns_to_ignore_a_noisy_dimension_and_blends_with_the_identity() -> None:

@@ -5,6 +5,12 @@ metric is a linear map ``M`` of standardised vectors (distances are ``|M (z - z'
 labels NCA overfits, so it is blended with the identity: ``M = w A + (1 - w) I`` with
 ``w = n / (n + FEW)`` for ``n`` labelled examples, and ``A`` rescaled to the identity's size
 (``|A|_F = sqrt(D)``) so the blend mixes shapes, not scales.
+
+The classes NCA separates are the labels; labels with a single discovery (a person often saves
+one example of a behaviour) are pooled into one class of "other behaviours", since a class of
+one has no neighbour of its own to be drawn to. Learning starts once there are 2 classes with 2
+discoveries each: for example 2 "Random" discoveries (what bores the person) and 2 behaviours
+they named, or 2 labels with 2 discoveries each.
 """
 
 from __future__ import annotations
@@ -60,26 +66,39 @@ def identity_metric(dim: int) -> Metric:
     return Metric(np.eye(dim), "identity", 0, 0, 0.0)
 
 
-def learnable(labels: Sequence[str]) -> list[str]:
-    """The labels with at least MIN_EXAMPLES examples, if there are MIN_LABELS of them."""
+#: The class of the labels that have one discovery each.
+OTHER = "\x00other behaviours"
+
+
+def classes(labels: Sequence[str]) -> list[str]:
+    """Each example's class: its label, or :data:`OTHER` for a label with one discovery."""
     counts: dict[str, int] = {}
     for label in labels:
         counts[label] = counts.get(label, 0) + 1
-    usable = [label for label, n in counts.items() if n >= MIN_EXAMPLES]
+    return [label if counts[label] >= MIN_EXAMPLES else OTHER for label in labels]
+
+
+def learnable(labels: Sequence[str]) -> list[str]:
+    """The classes with at least MIN_EXAMPLES examples, if there are MIN_LABELS of them."""
+    counts: dict[str, int] = {}
+    for c in classes(labels):
+        counts[c] = counts.get(c, 0) + 1
+    usable = [c for c, n in counts.items() if n >= MIN_EXAMPLES]
     return usable if len(usable) >= MIN_LABELS else []
 
 
 def fit_metric(standardised: np.ndarray, labels: Sequence[str], *, seed: int) -> Metric | None:
-    """NCA on the examples of the learnable labels, blended with the identity; None when the
-    labels do not allow learning yet (fewer than 2 labels with 2 examples each)."""
+    """NCA on the labelled examples (classes as above), blended with the identity; None when
+    the labels do not allow learning yet (fewer than 2 classes with 2 examples each)."""
     from sklearn.neighbors import NeighborhoodComponentsAnalysis
 
     z = np.atleast_2d(np.asarray(standardised, dtype=np.float64))
     usable = learnable(labels)
     if not usable:
         return None
-    keep = np.array([label in usable for label in labels])
-    x, y = z[keep], np.array([usable.index(lab) for lab, k in zip(labels, keep, strict=True) if k])
+    cls = classes(labels)
+    keep = np.array([c in usable for c in cls])
+    x, y = z[keep], np.array([usable.index(c) for c, k in zip(cls, keep, strict=True) if k])
     dim = z.shape[1]
     nca = NeighborhoodComponentsAnalysis(init="identity", max_iter=100, random_state=seed)
     nca.fit(x, y)

@@ -1,0 +1,246 @@
+"""Discovery power: how many of the paper's behaviours a simulated person finds in 150 shown.
+
+A real ``swarmatlas serve`` is driven through its REST API by a frozen simulated person who
+knows the 23 gallery behaviours plus "Random" (``SimulatedPerson``, defined here and nowhere
+else). It sees a swarm in its own space: the 15 type-aware features of the run, and for each
+behaviour the seed-to-seed spread of those features over seeds 0-19 (centre and per-feature
+spread). It names a shown swarm with the behaviour whose spread contains it (every feature
+within ``Z`` spreads of the centre; the nearest such behaviour when several do). What it cannot
+name it marks "Random" one time in four, as a bored person would, and otherwise passes over. It
+saves every swarm it can name, once per behaviour it has not saved yet.
+
+For each mode and seeds 0-4 it prints the distinct behaviours found within 150 shown swarms
+(mean and standard error) and the wall time: HIL-NS most-novel (the paper's), new-to-you,
+learn_from_labels, both together, HIL-Rand (150) and Automated (k-medoids, 20 representatives).
+
+    python benchmarks/bench_discovery.py [--seeds 0,1,2,3,4] [--modes ...] [--workers 2]
+    python benchmarks/bench_discovery.py --representation NAME   # HIL-NS/Automated in another
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import httpx
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).parent))
+from bench_api_support import BenchServer  # noqa: E402
+
+SHOWN = 150
+Z = 3.0  # spreads from a behaviour's centre that still look like it
+KNOWN_SEEDS = range(20)
+RANDOM = "Random"
+
+
+class SimulatedPerson:
+    """The frozen person: the gallery behaviours' spreads in the type-aware feature space."""
+
+    def __init__(self, seed: int) -> None:
+        from swarmatlas.gallery import gallery
+        from swarmatlas.sim.simulate import simulate_batch
+
+        self._simulate = simulate_batch
+        items = gallery()
+        self.names = [b.name for b in items]
+        g = np.repeat(np.array([b.genome for b in items]), len(KNOWN_SEEDS), axis=0)
+        s = np.tile(np.array(list(KNOWN_SEEDS), dtype=np.int64), len(items))
+        aware = simulate_batch(g, s).aware.reshape(len(items), len(KNOWN_SEEDS), -1)
+        self.centre = aware.mean(axis=1)
+        floor = 0.05 * aware.reshape(-1, aware.shape[-1]).std(axis=0) + 1e-9
+        self.spread = np.maximum(aware.std(axis=1), floor)
+        self.rng = np.random.default_rng([seed, 4242])  # its boredom, repeatable
+
+    def perceive(self, tiles: list[dict[str, Any]]) -> np.ndarray:
+        """What the person sees of shown tiles: their type-aware features ``(T, 15)``."""
+        by_size: dict[tuple[int, int], list[int]] = {}
+        for i, t in enumerate(tiles):
+            by_size.setdefault((t["n_agents"], t["steps"]), []).append(i)
+        out = np.zeros((len(tiles), self.centre.shape[1]))
+        for (n, steps), idx in by_size.items():
+            g = np.array([tiles[i]["genome"] for i in idx])
+            s = np.array([tiles[i]["seed"] for i in idx], dtype=np.int64)
+            out[idx] = self._simulate(g, s, n_agents=n, steps=steps).aware
+        return out
+
+    def name(self, vector: np.ndarray) -> str | None:
+        """The behaviour whose seed-to-seed spread contains it, or None."""
+        z = np.abs(vector[None, :] - self.centre) / self.spread  # (23, 15)
+        inside = np.flatnonzero(z.max(axis=1) <= Z)
+        if inside.size == 0:
+            return None
+        return self.names[int(inside[np.argmin(z[inside].mean(axis=1))])]
+
+    def bored(self) -> bool:
+        return bool(self.rng.random() < 0.25)
+
+
+@dataclass
+class Run:
+    found: set[str] = field(default_factory=set)
+    shown: int = 0
+    randoms: int = 0
+    seconds: float = 0.0
+
+
+class Driver:
+    """One simulated person working one session through the API."""
+
+    def __init__(self, c: httpx.Client, person: SimulatedPerson, sid: int, tax: int) -> None:
+        self.c, self.person, self.sid, self.tax = c, person, sid, tax
+        self.run = Run()
+
+    def state(self) -> dict[str, Any]:
+        r = self.c.get(f"/api/sessions/{self.sid}")
+        r.raise_for_status()
+        body: dict[str, Any] = r.json()
+        if body["status"] == "failed":
+            raise RuntimeError(f"session {self.sid} failed: {body['error']}")
+        return body
+
+    def current(self, timeout: float = 900.0) -> dict[str, Any]:
+        deadline = time.monotonic() + timeout
+        while True:
+            body = self.state()
+            if body["current"] is not None:
+                return body
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"session {self.sid} showed nothing within {timeout} s")
+            time.sleep(0.05)
+
+    def look(self, body: dict[str, Any], limit: int) -> None:
+        """Look at the shown tiles (at most ``limit`` of them) and save what deserves it."""
+        generation = body["generation"]
+        tiles = body["current"]["tiles"][:limit]
+        self.c.post(
+            f"/api/sessions/{self.sid}/events", json={"kind": "shown", "generation": generation}
+        )
+        for tile, vector in zip(tiles, self.person.perceive(tiles), strict=True):
+            self.run.shown += 1
+            label = self.person.name(vector)
+            if label is None:
+                if not self.person.bored():
+                    continue
+                label = RANDOM
+                self.run.randoms += 1
+            elif label in self.run.found:
+                continue
+            r = self.c.post(
+                f"/api/taxonomies/{self.tax}/discoveries",
+                json={
+                    "session_id": self.sid,
+                    "generation": generation,
+                    "tile": tile["tile"],
+                    "label": label,
+                },
+            )
+            r.raise_for_status()
+            if label != RANDOM:
+                self.run.found.add(label)
+
+
+def drive(c: httpx.Client, person: SimulatedPerson, mode: str, seed: int, rep: str) -> Run:
+    tax = c.post("/api/taxonomies", json={"name": f"{mode} seed {seed}", "labels": []}).json()["id"]
+    body: dict[str, Any] = {"seed": seed, "taxonomy_id": tax}
+    if mode.startswith("hil-ns"):
+        body |= {"mode": "hil-ns", "representation": rep}
+        body["show"] = "new-to-you" if "new" in mode else "most-novel"
+        body["learn_from_labels"] = "learn" in mode
+    elif mode == "hil-rand":
+        body |= {"mode": "hil-rand", "samples": SHOWN}
+    else:
+        body |= {
+            "mode": "automated",
+            "source": "novelty",
+            "clustering": "kmedoids",
+            "k": 20,
+            "representation": rep,
+        }
+    t0 = time.perf_counter()
+    sid = c.post("/api/sessions", json=body).json()["id"]
+    d = Driver(c, person, sid, tax)
+    while d.run.shown < SHOWN:
+        state = d.current()
+        d.look(state, SHOWN - d.run.shown)
+        if mode == "automated" or d.run.shown >= SHOWN:
+            break
+        r = c.post(f"/api/sessions/{sid}/next")
+        if r.status_code == 409:  # the last generation (or page)
+            break
+        r.raise_for_status()
+    d.run.seconds = time.perf_counter() - t0
+    return d.run
+
+
+MODES = (
+    "hil-ns",
+    "hil-ns new-to-you",
+    "hil-ns learn",
+    "hil-ns learn+new-to-you",
+    "hil-rand",
+    "automated",
+)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--seeds", default="0,1,2,3,4")
+    parser.add_argument("--modes", default=",".join(MODES))
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--representation", default="handcrafted-aware")
+    parser.add_argument("--json", default=None, help="also write the results to this file")
+    args = parser.parse_args()
+    seeds = [int(s) for s in args.seeds.split(",")]
+    modes = [m.strip() for m in args.modes.split(",") if m.strip()]
+
+    person = SimulatedPerson(0)
+    data = Path(tempfile.mkdtemp(prefix="swarmatlas-discovery-"))
+    small = {"SWARMATLAS_RENDER_SIZE": "64", "SWARMATLAS_RENDER_FRAME_EVERY": "20"}
+    server = BenchServer(data / "data", args.workers, env=small)
+    results: dict[str, list[dict[str, Any]]] = {}
+    try:
+        with httpx.Client(base_url=server.url, timeout=600) as c:
+            for mode in modes:
+                for seed in seeds:
+                    person.rng = np.random.default_rng([seed, 4242])  # the same person each run
+                    run = drive(c, person, mode, seed, args.representation)
+                    results.setdefault(mode, []).append(
+                        {
+                            "seed": seed,
+                            "found": sorted(run.found),
+                            "shown": run.shown,
+                            "randoms": run.randoms,
+                            "seconds": round(run.seconds, 1),
+                        }
+                    )
+                    print(
+                        f"{mode} seed {seed}: {len(run.found)} behaviours in {run.shown} shown "
+                        f"({run.randoms} marked Random), {run.seconds:.0f} s",
+                        flush=True,
+                    )
+    finally:
+        server.stop()
+    print(
+        f"\nrepresentation {args.representation}; distinct behaviours found within "
+        f"{SHOWN} shown, seeds {args.seeds}:"
+    )
+    for mode, runs in results.items():
+        counts = [len(r["found"]) for r in runs]
+        mean = statistics.fmean(counts)
+        se = statistics.stdev(counts) / len(counts) ** 0.5 if len(counts) > 1 else 0.0
+        wall = statistics.fmean(r["seconds"] for r in runs)
+        print(f"  {mode:26s} {mean:5.2f} ± {se:.2f}   (per seed {counts}; {wall:.0f} s a run)")
+    if args.json:
+        Path(args.json).write_text(json.dumps(results, indent=1))
+
+
+if __name__ == "__main__":
+    main()
