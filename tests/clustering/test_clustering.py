@@ -9,23 +9,12 @@ from swarmatlas.clustering import METHODS, ClusterError, cluster, representative
 from swarmatlas.clustering.methods import canonical_labels
 from swarmatlas.genome import random_genomes
 from swarmatlas.search.archive import Archive
-
-
-def _blobs(seed: int = 0, sizes=(40, 25, 60, 15, 30), dim: int = 15):
-    """Well separated Gaussian blobs, shuffled; returns (vectors, true labels)."""
-    rng = np.random.default_rng(seed)
-    centres = rng.normal(size=(len(sizes), dim)) * 10
-    x = np.concatenate(
-        [c + rng.normal(scale=0.3, size=(n, dim)) for c, n in zip(centres, sizes, strict=True)]
-    )
-    y = np.repeat(np.arange(len(sizes)), sizes)
-    order = rng.permutation(len(y))
-    return x[order], y[order]
+from tests.clustering.fixtures import blobs
 
 
 @pytest.mark.parametrize("method", METHODS)
-def test_every_method_recovers_separated_blobs(method: str) -> None:
-    x, y = _blobs()
+def test_every_method_recovers_separatedblobs(method: str) -> None:
+    x, y = blobs()
     result = cluster(x, method, k=5, seed=0)
     assert result.labels.shape == (len(y),) and result.k == 5
     assert np.array_equal(result.labels, canonical_labels(y)[0])
@@ -41,7 +30,7 @@ def test_same_seed_same_labels(method: str) -> None:
 
 
 def test_kmedoids_medoids_are_members_of_their_own_cluster() -> None:
-    x, _ = _blobs(2)
+    x, _ = blobs(2)
     result = cluster(x, "kmedoids", k=5, seed=1)
     assert result.medoids is not None
     for c, m in enumerate(result.medoids):
@@ -51,7 +40,7 @@ def test_kmedoids_medoids_are_members_of_their_own_cluster() -> None:
 
 
 def test_mean_rule_picks_the_member_nearest_the_cluster_mean() -> None:
-    x, _ = _blobs(3)
+    x, _ = blobs(3)
     result = cluster(x, "hierarchical", k=5)
     for rep in representatives(x, result):
         members = result.members(rep.cluster)
@@ -64,7 +53,7 @@ def test_mean_rule_picks_the_member_nearest_the_cluster_mean() -> None:
 
 def test_representatives_are_matched_back_by_index_not_by_value() -> None:
     # Equal vectors with different genomes: matching by value would return the first one.
-    x, _ = _blobs(4, sizes=(10, 10, 10))
+    x, _ = blobs(4, sizes=(10, 10, 10))
     x = np.repeat(x, 2, axis=0)
     archive = Archive()
     archive.append(
