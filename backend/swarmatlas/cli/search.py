@@ -152,13 +152,46 @@ def run_random_command(args: argparse.Namespace) -> int:
     return 0
 
 
+def _gib(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--memory-budget takes GiB, got {text!r}") from None
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"--memory-budget must be > 0 GiB, got {text}")
+    return value
+
+
 def add_cluster_parser(subparsers: Any) -> argparse.ArgumentParser:
-    """Register ``cluster RUN --method kmedoids|hierarchical|spectral --k 20 --out DIR``."""
-    from swarmatlas.clustering.methods import METHODS
+    """Register ``cluster RUN --method kmedoids|hierarchical|spectral --k 20 --out DIR``.
+
+    Family names are exact up to 10,000 entries and use the large-archive variant above; the
+    explicit ``<family>-<variant>`` names force one (``swarmatlas.clustering.variants``).
+    """
+    from swarmatlas.clustering.budget import DEFAULT_MEMORY_BUDGET, GIB
+    from swarmatlas.clustering.variants import ALL_METHODS, EXACT_MAX_SAMPLES
 
     p = subparsers.add_parser("cluster", help="cluster a run's archive into a taxonomy")
     p.add_argument("run", metavar="RUN", help="run folder written by 'swarmatlas search'")
-    p.add_argument("--method", choices=METHODS, default="kmedoids")
+    p.add_argument(
+        "--method",
+        choices=ALL_METHODS,
+        default="kmedoids",
+        metavar="METHOD",
+        help=(
+            "kmedoids, hierarchical or spectral: exact up to "
+            f"{EXACT_MAX_SAMPLES} entries, large-archive variant above; or force one of "
+            + ", ".join(ALL_METHODS[3:])
+            + " (default: %(default)s)"
+        ),
+    )
+    p.add_argument(
+        "--memory-budget",
+        type=_gib,
+        default=DEFAULT_MEMORY_BUDGET / GIB,
+        metavar="GIB",
+        help="refuse a clustering estimated to need more (default: %(default)g GiB)",
+    )
     p.add_argument("--k", type=int, default=20, help="number of clusters (default: 20)")
     p.add_argument("--seed", type=int, default=0, help="clustering seed (default: 0)")
     p.add_argument(
@@ -176,6 +209,7 @@ def add_cluster_parser(subparsers: Any) -> argparse.ArgumentParser:
 
 
 def run_cluster_command(args: argparse.Namespace) -> int:
+    from swarmatlas.clustering.budget import GIB, check_budget
     from swarmatlas.clustering.report import write_index_html
     from swarmatlas.clustering.representatives import taxonomy
     from swarmatlas.search.runs import read_archive, read_meta
@@ -186,8 +220,12 @@ def run_cluster_command(args: argparse.Namespace) -> int:
         config = meta.get("config", {})
         n_agents = int(config.get("n_agents", DEFAULT_AGENTS))
         steps = int(config.get("steps", DEFAULT_STEPS))
+        budget = int(args.memory_budget * GIB)
+        if len(archive) > 0:
+            dim = int(archive.vectors.shape[1])
+            check_budget(args.method, len(archive), dim, args.k, budget=budget)
         clustering, members = taxonomy(
-            archive, args.method, k=args.k, seed=args.seed, rule=args.rule
+            archive, args.method, k=args.k, seed=args.seed, rule=args.rule, memory_budget=budget
         )
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
@@ -209,30 +247,35 @@ def run_cluster_command(args: argparse.Namespace) -> int:
                 rows.append({**m.to_json(), "gif": f"{stem}.gif", "png": f"{stem}.png"})
             for fut in futures:
                 fut.result()
-        summary = _summary(args, meta, clustering.method, clustering.k, rows)
+        summary = _summary(args, meta, clustering, rows)
         (out / "representatives.json").write_text(
             json.dumps(summary, indent=2) + "\n", encoding="utf-8"
         )
         subtitle = (
             f"{len(rows)} representatives of {len(archive)} evaluations in {args.run}; "
-            f"{clustering.method}, k = {clustering.k}, seed {args.seed}, "
+            f"{clustering.name}, k = {clustering.k}, seed {args.seed}, "
             f"representation {config.get('representation', '?')}"
         )
         write_index_html(out / "index.html", "SwarmAtlas taxonomy", subtitle, rows)
     except (ValueError, OSError) as exc:
         return fail(str(exc))
-    print(f"wrote {len(rows)} representatives to {out / 'index.html'}", file=sys.stderr)
+    print(
+        f"wrote {len(rows)} representatives to {out / 'index.html'} ({clustering.name})",
+        file=sys.stderr,
+    )
     return 0
 
 
 def _summary(
-    args: argparse.Namespace, meta: dict[str, Any], method: str, k: int, rows: list[dict[str, Any]]
+    args: argparse.Namespace, meta: dict[str, Any], clustering: Any, rows: list[dict[str, Any]]
 ) -> dict[str, Any]:
+    method = clustering.method
     return {
         "run": str(args.run),
         "run_kind": meta.get("kind"),
         "method": method,
-        "k": k,
+        "variant": clustering.variant,
+        "k": clustering.k,
         "seed": args.seed,
         "rule": args.rule or ("medoid" if method == "kmedoids" else "mean"),
         "members": rows,

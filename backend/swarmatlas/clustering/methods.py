@@ -1,6 +1,6 @@
 """Clustering an archive's behaviour vectors into k clusters (spec §8, decisions table).
 
-Methods (all on the raw vectors, Euclidean):
+The exact methods (all on the raw vectors, Euclidean), the paper's algorithms:
 
 - ``kmedoids``: FasterPAM (``kmedoids`` package) on the exact pairwise distance matrix,
   ``init="random"`` with ``random_state=seed`` and one thread (``n_cpu=1``), so a seed fixes
@@ -9,6 +9,10 @@ Methods (all on the raw vectors, Euclidean):
 - ``spectral``: scikit-learn spectral clustering, ``affinity="nearest_neighbors"`` (10
   neighbours), ``random_state=seed`` (fixes both the eigensolver start and the k-means step).
 
+Above :data:`~swarmatlas.clustering.variants.EXACT_MAX_SAMPLES` vectors the family names run
+the large-archive variants of ``scalable.py`` instead (the table in ``variants.py``); every
+call first checks its memory estimate against a budget (``budget.py``).
+
 Labels are renumbered canonically: cluster 0 holds the first vector, cluster 1 the first vector
 not in cluster 0, and so on, so equal partitions always give equal labels.
 """
@@ -16,67 +20,39 @@ not in cluster 0, and so on, so equal partitions always give equal labels.
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
 
 import numpy as np
 from numba import njit, prange
 
-METHODS: tuple[str, ...] = ("kmedoids", "hierarchical", "spectral")
-DEFAULT_K = 20
+from swarmatlas.clustering.base import (
+    DEFAULT_K,
+    ClusterError,
+    Clustering,
+    canonical_labels,
+    check_vectors,
+)
+from swarmatlas.clustering.budget import DEFAULT_MEMORY_BUDGET, check_budget
+from swarmatlas.clustering.variants import (
+    ALL_METHODS,
+    EXACT_MAX_SAMPLES,
+    METHODS,
+    resolve_method,
+)
+
+__all__ = [
+    "ALL_METHODS",
+    "DEFAULT_K",
+    "METHODS",
+    "SPECTRAL_NEIGHBOURS",
+    "ClusterError",
+    "Clustering",
+    "canonical_labels",
+    "check_vectors",
+    "cluster",
+    "distance_matrix",
+]
+
 SPECTRAL_NEIGHBOURS = 10
-
-
-class ClusterError(ValueError):
-    """Bad clustering input: unknown method, k out of range, malformed vectors."""
-
-
-@dataclass(frozen=True)
-class Clustering:
-    """A partition of n vectors.
-
-    Attributes:
-        method: one of :data:`METHODS`.
-        k: number of clusters.
-        seed: the seed it was computed with.
-        labels: ``(n,) int64`` cluster of each vector, canonical numbering (see module doc).
-        medoids: ``(k,) int64`` index of each cluster's medoid (kmedoids only, else None).
-    """
-
-    method: str
-    k: int
-    seed: int
-    labels: np.ndarray
-    medoids: np.ndarray | None = None
-
-    def members(self, cluster: int) -> np.ndarray:
-        """Indices ``(m,) int64`` of the vectors in one cluster, ascending."""
-        return np.nonzero(self.labels == cluster)[0]
-
-    def sizes(self) -> np.ndarray:
-        """``(k,) int64`` number of members of each cluster."""
-        return np.bincount(self.labels, minlength=self.k).astype(np.int64)
-
-
-def check_vectors(vectors: np.ndarray, k: int) -> np.ndarray:
-    """Validate ``(n, D)`` finite vectors and ``2 <= k <= n``; returns float64 contiguous."""
-    x = np.ascontiguousarray(vectors, dtype=np.float64)
-    if x.ndim != 2 or x.shape[1] < 1:
-        raise ClusterError(f"vectors must have shape (n, D), got {x.shape}")
-    if not np.all(np.isfinite(x)):
-        raise ClusterError("vectors must be finite (no NaN or inf)")
-    if isinstance(k, bool) or not isinstance(k, int | np.integer) or not 2 <= k <= x.shape[0]:
-        raise ClusterError(f"k must be an integer in [2, n = {x.shape[0]}], got {k!r}")
-    return x
-
-
-def canonical_labels(labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Renumber labels by first appearance; returns (new labels ``(n,)``, old->new map)."""
-    lab = np.asarray(labels, dtype=np.int64)
-    _, first = np.unique(lab, return_index=True)
-    old_in_order = lab[np.sort(first)]
-    mapping = np.full(int(lab.max()) + 1, -1, dtype=np.int64)
-    mapping[old_in_order] = np.arange(old_in_order.size)
-    return mapping[lab], mapping
 
 
 @njit(cache=True, parallel=True)
@@ -154,17 +130,41 @@ def spectral_cluster(
 
 
 def cluster(
-    vectors: np.ndarray, method: str = "kmedoids", *, k: int = DEFAULT_K, seed: int = 0
+    vectors: np.ndarray,
+    method: str = "kmedoids",
+    *,
+    k: int = DEFAULT_K,
+    seed: int = 0,
+    memory_budget: int | None = DEFAULT_MEMORY_BUDGET,
+    exact_max_samples: int = EXACT_MAX_SAMPLES,
 ) -> Clustering:
-    """Cluster ``(n, D)`` vectors with one of :data:`METHODS`.
+    """Cluster ``(n, D)`` vectors with one of :data:`ALL_METHODS`.
+
+    A family name (``kmedoids``, ``hierarchical``, ``spectral``) runs the exact algorithm for
+    ``n <= exact_max_samples`` and its large-archive variant above; ``result.variant`` says
+    which. Before anything is allocated the memory estimate is checked against
+    ``memory_budget`` bytes (None: no check).
 
     Raises:
         ClusterError: unknown method (the message lists them), bad k or vectors.
+        ClusteringBudgetError: the estimate exceeds the budget (names ``samples`` or ``k``).
     """
-    if method == "kmedoids":
-        return kmedoids_cluster(vectors, k, seed=seed)
-    if method == "hierarchical":
-        return hierarchical_cluster(vectors, k, seed=seed)
-    if method == "spectral":
-        return spectral_cluster(vectors, k, seed=seed)
-    raise ClusterError(f"unknown clustering method {method!r}; allowed: {', '.join(METHODS)}")
+    from swarmatlas.clustering import scalable
+
+    shape = np.shape(vectors)
+    n = int(shape[0]) if len(shape) >= 1 else 0
+    family, variant = resolve_method(method, n, exact_max_samples=exact_max_samples)
+    x = check_vectors(vectors, k)
+    if memory_budget is not None:
+        check_budget(f"{family}-{variant}", n, x.shape[1], int(k), budget=memory_budget)
+    if variant == "clara":
+        return scalable.clara_cluster(x, k, seed=seed)
+    if variant == "knn":
+        return scalable.hierarchical_knn_cluster(x, k, seed=seed)
+    if variant == "lanczos":
+        return scalable.spectral_lanczos_cluster(x, k, seed=seed)
+    if family == "kmedoids":
+        return kmedoids_cluster(x, k, seed=seed)
+    if family == "hierarchical":
+        return hierarchical_cluster(x, k, seed=seed)
+    return spectral_cluster(x, k, seed=seed)

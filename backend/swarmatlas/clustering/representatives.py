@@ -2,7 +2,9 @@
 
 Rules (spec §8): ``medoid`` (k-medoids' own medoid, a real member) or ``mean`` (the member
 nearest, in Euclidean distance, to the cluster's mean vector; ties go to the lower index). The
-default is ``medoid`` for k-medoids and ``mean`` for the other methods, as in the paper.
+default is ``medoid`` for k-medoids and ``mean`` for the other methods, as in the paper. With
+``kmedoids-clara`` the medoids are those of the best sample's clusters: real archive members,
+each in its own cluster, but not always the exact medoid of the whole cluster.
 """
 
 from __future__ import annotations
@@ -12,7 +14,9 @@ from typing import Any
 
 import numpy as np
 
-from swarmatlas.clustering.methods import DEFAULT_K, ClusterError, Clustering, cluster
+from swarmatlas.clustering.base import DEFAULT_K, ClusterError, Clustering
+from swarmatlas.clustering.budget import DEFAULT_MEMORY_BUDGET
+from swarmatlas.clustering.methods import cluster
 from swarmatlas.search.archive import Archive, ArchiveEntry
 
 RULES: tuple[str, ...] = ("medoid", "mean")
@@ -93,10 +97,16 @@ def taxonomy(
     k: int = DEFAULT_K,
     seed: int = 0,
     rule: str | None = None,
+    memory_budget: int | None = DEFAULT_MEMORY_BUDGET,
 ) -> tuple[Clustering, list[TaxonomyMember]]:
-    """Cluster an archive's vectors and return the clustering and its representatives."""
+    """Cluster an archive's vectors and return the clustering and its representatives.
+
+    Raises:
+        ClusterError: empty archive, unknown method or rule, bad k.
+        ClusteringBudgetError: the clustering would not fit ``memory_budget`` bytes.
+    """
     if len(archive) == 0:
         raise ClusterError("the archive is empty: nothing to cluster")
-    result = cluster(archive.vectors, method, k=k, seed=seed)
+    result = cluster(archive.vectors, method, k=k, seed=seed, memory_budget=memory_budget)
     reps = representatives(archive.vectors, result, rule=rule)
     return result, [TaxonomyMember(r, archive.entry(r.index)) for r in reps]
