@@ -2,6 +2,9 @@
 
     python benchmarks/bench_cluster.py [--run RUN] [--samples 5000] [--k 20]
 
+(In-process, one archive size; for 5,000 / 20,000 / 100,000 with peak memory and the
+large-archive variants see bench_cluster_scale.py.)
+
 Without ``--run`` it first builds a real random archive (simulated, handcrafted-aware) of
 ``--samples`` entries; with ``--run`` it clusters that run folder's archive.
 """
@@ -43,7 +46,7 @@ def main() -> None:
         dt = time.perf_counter() - t
         sizes = sorted(result.sizes().tolist(), reverse=True)
         print(
-            f"  {method:12s} {dt:7.2f} s   {len(reps)} representatives, "
+            f"  {method:12s} {result.variant:8s} {dt:7.2f} s   {len(reps)} representatives, "
             f"largest clusters {sizes[:3]}, smallest {sizes[-1]}"
         )
 

@@ -139,3 +139,48 @@ def test_cluster_refuses_a_folder_without_a_run(tmp_path, capsys) -> None:
 def test_bad_sizes_exit_2(tmp_path, argv, capsys) -> None:
     assert run_cli([*argv, "--out", str(tmp_path / "z"), "--no-progress"]) == 2
     assert "must be an integer" in capsys.readouterr().err
+
+
+@pytest.fixture(scope="module")
+def small_run(tmp_path_factory):
+    run = tmp_path_factory.mktemp("cluster") / "rand"
+    argv = ["search", "random", "--samples", "150", "--steps", "60", "--seed", "5"]
+    assert (
+        run_cli([*argv, "--representation", "handcrafted", "--no-progress", "--out", str(run)]) == 0
+    )
+    return run
+
+
+def test_cluster_records_the_variant_it_ran(small_run, tmp_path, capsys) -> None:
+    out = tmp_path / "tax"
+    argv = ["cluster", str(small_run), "--method", "kmedoids-clara", "--k", "5"]
+    assert run_cli([*argv, "--size", "32", "--frame-every", "60", "--out", str(out)]) == 0
+    assert "(kmedoids-clara)" in capsys.readouterr().err
+    summary = json.loads((out / "representatives.json").read_text())
+    assert (summary["method"], summary["variant"], summary["rule"]) == (
+        "kmedoids",
+        "clara",
+        "medoid",
+    )
+    assert len(summary["members"]) == 5 and sum(m["size"] for m in summary["members"]) == 150
+    assert "kmedoids-clara, k = 5" in (out / "index.html").read_text()
+
+
+@pytest.mark.parametrize(
+    ("argv", "start"),
+    [
+        (["--memory-budget", "0.001"], "swarmatlas: error: samples: 150 entries of dimension 5"),
+        (
+            ["--k", "150", "--method", "spectral-lanczos", "--memory-budget", "0.032"],
+            "swarmatlas: error: k: ",
+        ),
+    ],
+)
+def test_cluster_refuses_what_exceeds_the_memory_budget(
+    small_run, tmp_path, capsys, argv, start
+) -> None:
+    out = tmp_path / "never"
+    assert run_cli(["cluster", str(small_run), *argv, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(start) and err.count("\n") == 1 and "the memory budget is" in err
+    assert not out.exists()

@@ -127,9 +127,11 @@ def max_samples(
         above = _largest(fits_as(scalable_method(method)), EXACT_MAX_SAMPLES + 1, _SEARCH_CAP)
         if above > EXACT_MAX_SAMPLES:
             return above
-        return max(_largest(fits_as(exact), lo, EXACT_MAX_SAMPLES), 0)
-    resolve_method(method, lo)  # unknown names raise
-    return max(_largest(fits_as(method), lo, _SEARCH_CAP), 0)
+        largest = _largest(fits_as(exact), lo, EXACT_MAX_SAMPLES)
+    else:
+        resolve_method(method, lo)  # unknown names raise
+        largest = _largest(fits_as(method), lo, _SEARCH_CAP)
+    return largest if largest >= lo else 0
 
 
 def max_k(method: str, n_samples: int, dim: int, *, budget: int = DEFAULT_MEMORY_BUDGET) -> int:
@@ -140,6 +142,8 @@ def max_k(method: str, n_samples: int, dim: int, *, budget: int = DEFAULT_MEMORY
 
 
 def _gib(nbytes: float) -> str:
+    if nbytes < GIB:
+        return f"{nbytes / 2**20:.3g} MiB"
     return f"{nbytes / GIB:.3g} GiB"
 
 
