@@ -7,9 +7,12 @@ clustering checks a memory estimate against a budget before it allocates (``budg
 from swarmatlas.clustering.base import DEFAULT_K, ClusterError, Clustering
 from swarmatlas.clustering.budget import (
     DEFAULT_MEMORY_BUDGET,
+    TESTED_MAX_SAMPLES,
     ClusteringBudgetError,
     check_budget,
     estimate_memory,
+    max_k,
+    max_samples,
 )
 from swarmatlas.clustering.methods import cluster
 from swarmatlas.clustering.representatives import (
@@ -32,6 +35,7 @@ __all__ = [
     "DEFAULT_MEMORY_BUDGET",
     "EXACT_MAX_SAMPLES",
     "METHODS",
+    "TESTED_MAX_SAMPLES",
     "VARIANT_METHODS",
     "ClusterError",
     "Clustering",
@@ -41,6 +45,8 @@ __all__ = [
     "check_budget",
     "cluster",
     "estimate_memory",
+    "max_k",
+    "max_samples",
     "representatives",
     "resolve_method",
     "taxonomy",
