@@ -163,3 +163,24 @@ def test_connect_components_links_the_centroid_tree_by_nearest_pairs() -> None:
         r, s = np.unravel_index(np.argmin(d[np.ix_(ia, ib)]), (ia.size, ib.size))
         expected.append(tuple(sorted((int(ia[r]), int(ib[s])))))
     assert pairs == sorted(expected)
+
+
+@pytest.mark.parametrize("k", [2, 7, 20])
+def test_compiled_structured_ward_merges_as_scikit_learn(k: int) -> None:
+    from sklearn.cluster import AgglomerativeClustering
+
+    from swarmatlas.clustering.ward import ward_labels
+
+    for x in (fixed_archive(), mixture(700, 5, seed=4)):
+        graph = connect_components(x, knn_graph(x, 10, include_self=False))
+        model = AgglomerativeClustering(n_clusters=k, linkage="ward", connectivity=graph)
+        expected = canonical_labels(model.fit_predict(x))[0]
+        assert np.array_equal(ward_labels(x, graph, k), expected)
+
+
+def test_compiled_ward_refuses_a_disconnected_graph() -> None:
+    from swarmatlas.clustering.ward import ward_labels
+
+    x, _ = blobs()
+    with pytest.raises(ValueError, match="connected"):
+        ward_labels(x, knn_graph(x, 3, include_self=False), 5)

@@ -140,15 +140,13 @@ def hierarchical_knn_cluster(
     vectors: np.ndarray, k: int, *, seed: int = 0, n_neighbors: int = WARD_NEIGHBOURS
 ) -> Clustering:
     """Ward agglomeration restricted to the ``n_neighbors``-NN graph (scikit-learn's structured
-    Ward): at each step the pair of *adjacent* clusters with the least increase in within-cluster
-    variance merges. Deterministic; ``seed`` is recorded only."""
-    from sklearn.cluster import AgglomerativeClustering
+    Ward, compiled: ``ward.py``): at each step the pair of *adjacent* clusters with the least
+    increase in within-cluster variance merges. Deterministic; ``seed`` is recorded only."""
+    from swarmatlas.clustering.ward import ward_labels
 
     x = check_vectors(vectors, k)
     graph = connect_components(x, knn_graph(x, n_neighbors, include_self=False))
-    model = AgglomerativeClustering(n_clusters=int(k), linkage="ward", connectivity=graph)
-    labels = model.fit_predict(x)
-    return Clustering("hierarchical", int(k), seed, canonical_labels(labels)[0], None, "knn")
+    return Clustering("hierarchical", int(k), seed, ward_labels(x, graph, int(k)), None, "knn")
 
 
 def _top_eigenvectors(
