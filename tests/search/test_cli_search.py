@@ -166,13 +166,29 @@ def test_cluster_records_the_variant_it_ran(small_run, tmp_path, capsys) -> None
     assert "kmedoids-clara, k = 5" in (out / "index.html").read_text()
 
 
+def _between_k2_and_k150() -> str:
+    """A budget in GiB that fits spectral-lanczos on 150 x 5 entries with k = 2 but not 150."""
+    from swarmatlas.clustering import estimate_memory
+
+    low, high = (estimate_memory("spectral-lanczos", 150, 5, k) for k in (2, 150))
+    assert low < high
+    return repr((low + high) / 2 / 2**30)
+
+
 @pytest.mark.parametrize(
     ("argv", "start"),
     [
         (["--memory-budget", "0.001"], "swarmatlas: error: samples: 150 entries of dimension 5"),
         (
-            ["--k", "150", "--method", "spectral-lanczos", "--memory-budget", "0.032"],
-            "swarmatlas: error: k: ",
+            [
+                "--k",
+                "150",
+                "--method",
+                "spectral-lanczos",
+                "--memory-budget",
+                _between_k2_and_k150(),
+            ],
+            "swarmatlas: error: k: 150 entries of dimension 5 with spectral-lanczos, k = 150",
         ),
     ],
 )

@@ -12,8 +12,8 @@ handcrafted-aware archives and on Gaussian mixtures of dimension 5 to 512), time
 - ``spectral-exact``: the sparse LU factors of the shift-invert eigensolver; their fill-in grew
   as about ``3.2 n^2`` bytes, the model takes ``6 n^2``.
 - ``kmedoids-clara``: one sample's distance matrix, ``8 m^2`` (m = 4,000: 128 MB), plus O(n).
-- ``hierarchical-knn``: scikit-learn's structured Ward keeps a map of neighbours per cluster,
-  about 460 bytes per graph edge (4.6 kB per vector with 10 neighbours).
+- ``hierarchical-knn``: the neighbour graph, the merge heap and neighbour lists (about 120
+  bytes per graph edge) and the cluster sums ``(2n, D)`` float64.
 - ``spectral-lanczos``: the graph and its Laplacian, the Lanczos basis ``n x (2k + 1)`` and the
   k-means copies ``n x 4k`` float64.
 
@@ -38,7 +38,7 @@ GIB = 2**30
 #: The default budget for one clustering: 4 GiB (a 24 GiB machine shared by several users).
 DEFAULT_MEMORY_BUDGET = 4 * GIB
 MARGIN = 1.25
-OVERHEAD = 32 * 2**20
+OVERHEAD = 64 * 2**20  # allocator slack; a first call also loads numba caches
 #: Largest archive measured to run here within 2 minutes and 4 GiB with every family name
 #: (k = 20, 15-dimensional vectors; benchmarks/bench_cluster_scale.py).
 TESTED_MAX_SAMPLES = 100_000
@@ -80,7 +80,7 @@ def _model(variant_name: str, n: float, dim: float, k: float) -> float:
         m = float(clara_sample_size(int(n), int(k)))
         return 8.0 * m * m + 8.0 * m * dim + 64.0 * n + 8.0 * n * k + vectors
     if variant_name == "hierarchical-knn":
-        return 480.0 * n * _NEIGHBOURS + 24.0 * n * dim + vectors
+        return 120.0 * n * _NEIGHBOURS + 16.0 * n * dim + vectors
     if variant_name == "spectral-lanczos":
         ncv = max(2 * k + 1, 20)
         return 150.0 * n * _NEIGHBOURS + 8.0 * n * (ncv + 4 * k) + vectors

@@ -71,7 +71,10 @@ def _child(args: argparse.Namespace) -> dict[str, Any]:
     n, dim = x.shape
     family, variant = resolve_method(args.method, n)
     name = f"{family}-{variant}"
-    cluster(mixture(300, dim, 1), name, k=min(args.k, 20), seed=args.seed)  # warm up
+    # warm up on two far-apart mixtures: every kernel of every path (component linking, dense
+    # and Lanczos eigensolvers) is compiled or loaded before the measurement
+    warm = np.concatenate([mixture(600, dim, 1), mixture(100, dim, 2) + 100.0])
+    cluster(warm, name, k=min(args.k, 20), seed=args.seed)
     gc.collect()
     with open("/proc/self/clear_refs", "w", encoding="ascii") as f:
         f.write("5")  # resets VmHWM to the current RSS

@@ -7,8 +7,8 @@ exact algorithm up to :data:`EXACT_MAX_SAMPLES` vectors, the large-archive varia
   ``kmedoids-clara`` runs FasterPAM on 5 samples of 4,000, assigns every vector to its nearest
   medoid, and keeps the medoids with the lowest total loss over all n.
 - ``hierarchical``: ``hierarchical-exact`` is Ward on all pairs; ``hierarchical-knn`` is Ward
-  that merges only clusters joined in the 10-nearest-neighbour graph (its components linked by
-  nearest pairs).
+  that merges only clusters joined in the 10-nearest-neighbour graph (scikit-learn's structured
+  Ward, compiled; its components linked by nearest pairs).
 - ``spectral``: ``spectral-exact`` is the 10-NN affinity with the shift-invert ARPACK
   eigensolver at machine precision; ``spectral-lanczos`` is the same affinity, its
   eigenvectors from Lanczos (no factorisation) to a relative tolerance of 1e-4.
