@@ -1,7 +1,9 @@
-"""Embedding speed: ms to embed 100 captures with the learned network (NumPy) and ResNet18.
+"""Embedding speed: ms to embed 100 captures with the learned networks (NumPy) and ResNet18.
 
 Run: ``python benchmarks/bench_embed.py [--repeats 20] [--resnet-weights FILE]``. The captures
-come from 100 random 1,200-tick simulations; capture time is excluded (see bench_render.py).
+come from 100 random 1,200-tick simulations; capture time is excluded (see bench_render.py),
+except for the ssl embeddings, whose input-making from the 100 trajectories (the time-sliced
+density captures) is timed on its own line.
 Without ``--resnet-weights`` (or ``$SWARMATLAS_RESNET_WEIGHTS``) ResNet18 is timed with a
 randomly initialised network of the same architecture (same cost). Medians after a warm-up.
 """
@@ -20,7 +22,9 @@ import numpy as np
 
 from swarmatlas.genome import random_genomes
 from swarmatlas.render.capture import capture_both
+from swarmatlas.render.motion import motion_captures
 from swarmatlas.representations.learned import learned, learned_aware
+from swarmatlas.representations.ssl import ssl, ssl_aware
 from swarmatlas.sim.simulate import simulate_batch
 
 
@@ -56,6 +60,16 @@ def main() -> None:
     ms_aware = median_ms(lambda: aware.embed_images(colour), args.repeats)
     print(f"learned       (NumPy/numba) 100 captures: {ms_agn:8.2f} ms")
     print(f"learned-aware (NumPy/numba) 100 captures: {ms_aware:8.2f} ms (3 images per capture)")
+    trajs = list(batch.trajectories)
+    for rep in (ssl(), ssl_aware()):
+        inputs = motion_captures(trajs, aware=rep.type_aware)
+        ms_in = median_ms(lambda r=rep: motion_captures(trajs, aware=r.type_aware), args.repeats)
+        ms_net = median_ms(lambda r=rep, x=inputs: r.embed_inputs(x), args.repeats)
+        print(
+            f"{rep.name:<13} (NumPy)       100 inputs:   {ms_net:8.2f} ms "
+            f"(inputs {tuple(inputs.shape[1:])}; making them from 100 trajectories: "
+            f"{ms_in:.2f} ms)"
+        )
     if args.no_resnet:
         return
     from swarmatlas.representations.resnet import resnet, resnet_aware, write_random_state_dict

@@ -1,8 +1,10 @@
-"""``swarmatlas train dataset`` and ``swarmatlas train embedding``: the learned embedding's weights.
+"""``swarmatlas train ...``: the weights of the learned embeddings.
 
 ``train dataset`` simulates random homogeneous controllers and stores their grey captures (no
-PyTorch needed); ``train embedding`` trains the network on them (PyTorch needed: the optional
-extra ``pip install "swarmatlas[torch]"``) and writes the NumPy weights file plus a JSON card.
+PyTorch needed); ``train embedding`` trains the paper's network on them (PyTorch needed: the
+optional extra ``pip install "swarmatlas[torch]"``) and writes the NumPy weights file plus a
+JSON card. ``train ssl-dataset`` and ``train ssl`` do the same for the self-supervised ``ssl`` /
+``ssl-aware`` embeddings (random heterogeneous genomes, two seeds each; SimCLR).
 """
 
 from __future__ import annotations
@@ -23,7 +25,9 @@ from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, MAX_AGENTS, MAX_STE
 def add_train_parser(subparsers: Any) -> argparse.ArgumentParser:
     """Register ``train dataset`` and ``train embedding``."""
     train = subparsers.add_parser("train", help="build the embedding dataset, train the embedding")
-    sub = train.add_subparsers(dest="train_kind", required=True, metavar="{dataset,embedding}")
+    sub = train.add_subparsers(
+        dest="train_kind", required=True, metavar="{dataset,embedding,ssl-dataset,ssl}"
+    )
 
     ds = sub.add_parser(
         "dataset",
@@ -63,6 +67,7 @@ def add_train_parser(subparsers: Any) -> argparse.ArgumentParser:
     )
     emb.add_argument("--no-progress", action="store_true", help="no per-epoch lines")
     emb.set_defaults(func=run_embedding)
+    _add_ssl_parsers(sub)
     return train
 
 
@@ -196,5 +201,160 @@ def run_embedding(args: argparse.Namespace) -> int:
     card["seconds_total"] = round(time.perf_counter() - started, 1)
     card["load_average_1min_at_end"] = round(os.getloadavg()[0], 2)
     save_weights(args.out, net, card)
+    print(f"weights written to {args.out} (card {args.out.with_suffix('.json')})")
+    return 0
+
+
+# --- the self-supervised ssl / ssl-aware embeddings (issue #13) --------------------------------
+def _add_ssl_parsers(sub: Any) -> None:
+    ds = sub.add_parser(
+        "ssl-dataset",
+        help="simulate random heterogeneous genomes (two seeds each) for the ssl embeddings",
+    )
+    ds.add_argument("--out", type=Path, required=True, metavar="DIR", help="dataset folder")
+    ds.add_argument("--genomes", type=positive_int("--genomes", 2, 1_000_000), default=8000)
+    ds.add_argument("--seeds", type=positive_int("--seeds", 1, 16), default=2)
+    ds.add_argument("--homogeneous", type=float, default=0.2, help="share with B = A")
+    ds.add_argument("--seed", type=positive_int("--seed", 0, 2**32 - 1), default=0)
+    ds.add_argument("--steps", type=positive_int("--steps", 2, MAX_STEPS), default=DEFAULT_STEPS)
+    ds.add_argument(
+        "--agents", type=positive_int("--agents", 2, MAX_AGENTS), default=DEFAULT_AGENTS
+    )
+    ds.add_argument("--threads", type=positive_int("--threads", 1, 64), default=None)
+    ds.add_argument("--no-progress", action="store_true", help="no progress bar")
+    ds.set_defaults(func=run_ssl_dataset)
+
+    tr = sub.add_parser("ssl", help="train the ssl and ssl-aware embeddings (needs PyTorch)")
+    tr.add_argument("--data", type=Path, required=True, metavar="DIR", help="ssl dataset folder")
+    tr.add_argument("--out", type=Path, required=True, metavar="WEIGHTS.npz")
+    tr.add_argument("--seed", type=positive_int("--seed", 0, 2**32 - 1), default=0)
+    tr.add_argument(
+        "--steps", type=positive_int("--steps", 1, 1_000_000), default=1000, help="agnostic network"
+    )
+    tr.add_argument(
+        "--aware-steps",
+        type=positive_int("--aware-steps", 1, 1_000_000),
+        default=400,
+        help="steps of the type-aware network (default: %(default)s)",
+    )
+    tr.add_argument("--batch-size", type=positive_int("--batch-size", 2, 65_536), default=256)
+    tr.add_argument("--lr", type=float, default=2e-3, help="peak AdamW learning rate")
+    tr.add_argument("--temperature", type=float, default=0.1)
+    tr.add_argument("--holdout", type=positive_int("--holdout", 0, 1_000_000), default=500)
+    tr.add_argument("--variants", default="agnostic,aware", help="agnostic,aware or one of them")
+    tr.add_argument("--threads", type=positive_int("--threads", 1, 64), default=2)
+    tr.add_argument("--no-progress", action="store_true", help="no progress lines")
+    tr.set_defaults(func=run_ssl)
+
+
+def _quoted(parts: list[str]) -> str:
+    return " ".join(shlex.quote(p) for p in parts)
+
+
+def run_ssl_dataset(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from swarmatlas.genome import GenomeError
+    from swarmatlas.training.ssl_dataset import SslDatasetError, build_ssl_dataset
+    from swarmatlas.training.ssl_recipe import write_build_record
+
+    if not 0.0 <= args.homogeneous <= 1.0:
+        return fail(f"--homogeneous must be a share in [0, 1], got {args.homogeneous}")
+    bar = tqdm(
+        total=args.genomes,
+        desc="genomes",
+        unit="genome",
+        disable=args.no_progress,
+        file=sys.stderr,
+        dynamic_ncols=True,
+    )
+    started = time.perf_counter()
+    try:
+        build_ssl_dataset(
+            args.out,
+            size=args.genomes,
+            n_seeds=args.seeds,
+            seed=args.seed,
+            homogeneous=args.homogeneous,
+            n_agents=args.agents,
+            steps=args.steps,
+            threads=args.threads,
+            on_block=lambda done, _size: bar.update(done - bar.n),
+        )
+    except (SslDatasetError, GenomeError) as exc:
+        return fail(str(exc))
+    finally:
+        bar.close()
+    seconds = time.perf_counter() - started
+    command = ["swarmatlas", "train", "ssl-dataset", "--out", str(args.out)]
+    command += ["--genomes", str(args.genomes), "--seeds", str(args.seeds)]
+    command += ["--homogeneous", repr(args.homogeneous), "--seed", str(args.seed)]
+    command += ["--steps", str(args.steps), "--agents", str(args.agents)]
+    if args.threads is not None:
+        command += ["--threads", str(args.threads)]
+    write_build_record(args.out, _quoted(command), seconds)
+    runs = args.genomes * args.seeds
+    print(f"ssl dataset of {args.genomes} genomes x {args.seeds} seeds ({runs} runs) in {args.out}")
+    print(f"built in {seconds:.1f} s (1-minute load {os.getloadavg()[0]:.2f})")
+    return 0
+
+
+def run_ssl(args: argparse.Namespace) -> int:
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        return fail(
+            'training needs PyTorch: pip install "swarmatlas[torch]" (or pip install torch==2.13.0)'
+        )
+    from swarmatlas.training.contrastive import SslConfig, SslTrainingError
+    from swarmatlas.training.ssl_dataset import SslDatasetError, load_ssl_dataset
+    from swarmatlas.training.ssl_recipe import train_recipe
+
+    variants = [v.strip() for v in args.variants.split(",") if v.strip()]
+
+    def report(variant: str, step: int, loss: float, lr: float) -> None:
+        total = args.aware_steps if variant == "aware" else args.steps
+        if not args.no_progress and (step % 50 == 0 or step == total - 1):
+            print(
+                f"{variant} step {step + 1}/{total}: loss {loss:.4f} lr {lr:.2e}",
+                file=sys.stderr,
+                flush=True,
+            )
+
+    command = ["swarmatlas", "train", "ssl", "--data", str(args.data), "--out", str(args.out)]
+    command += ["--seed", str(args.seed), "--steps", str(args.steps)]
+    command += ["--aware-steps", str(args.aware_steps)]
+    command += ["--batch-size", str(args.batch_size), "--lr", repr(args.lr)]
+    command += ["--temperature", repr(args.temperature), "--holdout", str(args.holdout)]
+    command += ["--variants", ",".join(variants), "--threads", str(args.threads)]
+    try:
+        ds = load_ssl_dataset(args.data)
+        cfg = SslConfig(
+            steps=args.steps,
+            batch_size=args.batch_size,
+            lr=args.lr,
+            temperature=args.temperature,
+            threads=args.threads,
+        )
+        card = train_recipe(
+            ds,
+            args.out,
+            seed=args.seed,
+            config=cfg,
+            aware_steps=args.aware_steps,
+            variants=variants,
+            holdout=args.holdout,
+            command=_quoted(command),
+            dataset_folder=args.data,
+            on_step=report,
+        )
+    except (SslDatasetError, SslTrainingError, ValueError) as exc:
+        return fail(str(exc))
+    for name, net in card["networks"].items():
+        print(
+            f"{name}: {net['steps_run']} steps in {net['seconds']} s, loss "
+            f"{net['loss_last_50_steps']}, held-out same-genome 1-NN "
+            f"{net['held_out_same_genome_1nn']}"
+        )
     print(f"weights written to {args.out} (card {args.out.with_suffix('.json')})")
     return 0

@@ -1,5 +1,6 @@
 """Behaviour representations behind one Protocol and a registry of names."""
 
+from swarmatlas.representations._quality import quality
 from swarmatlas.representations.base import REQUIREMENTS, Representation, RepresentationError
 from swarmatlas.representations.registry import (
     DEFAULT_REPRESENTATION,
@@ -15,6 +16,7 @@ __all__ = [
     "Representation",
     "RepresentationError",
     "get_representation",
+    "quality",
     "register",
     "register_factory",
     "representation_names",

@@ -121,7 +121,22 @@ def _resnet_aware() -> Representation:
     return resnet_aware()
 
 
+def _ssl() -> Representation:
+    from swarmatlas.representations.ssl import ssl
+
+    return ssl()
+
+
+def _ssl_aware() -> Representation:
+    from swarmatlas.representations.ssl import ssl_aware
+
+    return ssl_aware()
+
+
 register_factory("learned", _learned)
 register_factory("learned-aware", _learned_aware)
 register_factory("resnet", _resnet)
 register_factory("resnet-aware", _resnet_aware)
+# the self-supervised embeddings of issue #13 (NumPy inference, shipped weights)
+register_factory("ssl", _ssl)
+register_factory("ssl-aware", _ssl_aware)
