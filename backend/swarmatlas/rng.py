@@ -30,8 +30,13 @@ class Purpose(IntEnum):
     HIL_RAND_SEEDS = 21
     CHEMISTRY_BREED = 30
     CHEMISTRY_SEEDS = 31
+    CLUSTER_CLARA = 40
+    CLUSTER_LANCZOS = 41
+    CLUSTER_PROBE_DATA = 42
     TRAINING_DATASET = 9100
     TRAINING_TRIPLETS = 9200
+    TRAINING_SSL_DATASET = 9300
+    TRAINING_SSL = 9400
 
 
 def derive_rng(seed: int, *keys: int) -> np.random.Generator:

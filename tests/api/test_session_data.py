@@ -313,3 +313,17 @@ def test_options_follow_the_registry(client: TestClient) -> None:
         unregister("test-broken")
     names = [r["name"] for r in client.get("/api/options").json()["representations"]]
     assert "test-broken" not in names
+
+
+def test_an_automated_clustering_that_cannot_fit_is_refused_naming_samples(
+    client: TestClient,
+) -> None:
+    body = {"mode": "automated", "samples": 100_000, "clustering": "kmedoids-exact"}
+    r = client.post("/api/sessions", json=body)
+    assert r.status_code == 422 and r.json()["field"] == "samples"
+    assert "memory budget" in r.json()["detail"] and "kmedoids-clara" in r.json()["detail"]
+    assert client.get("/api/sessions").json() == []  # nothing was created
+    options = client.get("/api/options").json()
+    assert "kmedoids-clara" in options["clustering_methods"]
+    quality = {r["name"]: r["quality"] for r in options["representations"]}
+    assert quality["ssl"]["nn1_accuracy"] > 0.5 and quality["handcrafted"]["triplet_accuracy"] > 0.5

@@ -20,7 +20,7 @@ from pydantic import (
     PlainSerializer,
 )
 
-from swarmatlas.clustering import METHODS
+from swarmatlas.clustering import ALL_METHODS
 from swarmatlas.config import LIMITS
 from swarmatlas.genome import GENE_NAMES, validate_genome
 from swarmatlas.representations import representation_names
@@ -96,7 +96,7 @@ else:
             json_schema_extra=lambda schema: schema.update(enum=list(representation_names())),
         ),
     ]
-    Clustering = Literal[tuple(METHODS)]
+    Clustering = Literal[tuple(ALL_METHODS)]
     Source = Literal[tuple(SOURCES)]
 # Field first, then the validator: the other way round the schema would lose the bounds
 Seed = Annotated[

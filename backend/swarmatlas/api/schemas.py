@@ -337,12 +337,24 @@ class ArchivePublic(BaseModel):
     entries: list[ArchiveEntryPublic]
 
 
+class RepresentationQuality(BaseModel):
+    """How well a representation tells the paper's 23 behaviours apart
+    (``benchmarks/bench_representations.py``: 23 genomes x 10 seeds)."""
+
+    nn1_accuracy: float = Field(description="leave-one-out 1-nearest-neighbour accuracy")
+    triplet_accuracy: float = Field(description="same behaviour nearer than another, share")
+    date: str | None = None
+
+
 class RepresentationOption(BaseModel):
     name: str
     available: bool = Field(description="whether sessions can use it on this server")
     reason: str | None = Field(description="why it is not available (what to install or set)")
     dim: int | None
     type_aware: bool | None
+    quality: RepresentationQuality | None = Field(
+        default=None, description="the benchmark's figures, when it measured this one"
+    )
 
 
 class LimitsPublic(BaseModel):

@@ -23,6 +23,8 @@ from typing import Any
 
 import numpy as np
 
+from swarmatlas.rng import Purpose, derive_rng
+
 
 @dataclass(frozen=True)
 class Probe:
@@ -50,7 +52,7 @@ def _status_bytes(field: str) -> int:
 
 def mixture(n_samples: int, dim: int, seed: int = 0) -> np.ndarray:
     """``(n, dim)`` float64: 30 Gaussian blobs of different spreads (a stand-in archive)."""
-    rng = np.random.default_rng([seed, 99])
+    rng = derive_rng(seed, Purpose.CLUSTER_PROBE_DATA)
     centres = rng.uniform(-3.0, 3.0, size=(30, dim))
     which = rng.integers(0, 30, size=n_samples)
     spread = rng.uniform(0.1, 1.0, size=30)[which, None]

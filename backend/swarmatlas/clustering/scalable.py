@@ -1,6 +1,6 @@
 """The large-archive variants: no n x n matrix, memory linear in n (see ``variants.py``).
 
-All randomness comes from ``np.random.default_rng([seed, PURPOSE_...])``; the BLAS and OpenMP
+All randomness comes from ``derive_rng(seed, Purpose.CLUSTER_...)``; the BLAS and OpenMP
 pools are held to one thread where floating-point sums would otherwise depend on the thread
 count (and where two cores shared with other work made ARPACK and k-means 10x slower).
 """
@@ -15,6 +15,7 @@ from numba import njit, prange
 
 from swarmatlas.clustering.base import Clustering, canonical_labels, check_vectors
 from swarmatlas.clustering.neighbours import connect_components, knn_graph
+from swarmatlas.rng import Purpose, derive_rng
 
 CLARA_SAMPLES = 5
 CLARA_SAMPLE_SIZE = 4000
@@ -24,8 +25,6 @@ LANCZOS_TOL = 1e-4
 #: Components up to this size get a dense eigendecomposition instead of Lanczos.
 DENSE_COMPONENT = 500
 
-PURPOSE_CLARA = 31
-PURPOSE_LANCZOS = 32
 
 
 def clara_sample_size(n_samples: int, k: int) -> int:
@@ -115,7 +114,7 @@ def clara_cluster(
     best: np.ndarray | None = None
     best_loss = np.inf
     for s in range(samples if m < n else 1):
-        rng = np.random.default_rng([seed, PURPOSE_CLARA, s])
+        rng = derive_rng(seed, Purpose.CLUSTER_CLARA, s)
         if best is None:
             idx = np.sort(rng.choice(n, m, replace=False))
             init: int | np.ndarray = k
@@ -216,7 +215,7 @@ def spectral_lanczos_cluster(
     x = check_vectors(vectors, k)
     graph = knn_graph(x, n_neighbors, include_self=True)
     adjacency = sp.csr_matrix(0.5 * (graph + graph.T))
-    rng = np.random.default_rng([seed, PURPOSE_LANCZOS])
+    rng = derive_rng(seed, Purpose.CLUSTER_LANCZOS)
     _, embedding = _top_eigenvectors(adjacency, int(k), rng, tol)
     # scikit-learn's _deterministic_vector_sign_flip: the largest |entry| of each is positive
     top = np.argmax(np.abs(embedding), axis=0)

@@ -20,8 +20,14 @@ from swarmatlas.clustering import METHODS
 from swarmatlas.store import sessions as session_rows
 from swarmatlas.store import taxonomies
 
+#: The paper's columns; a family beyond them (``ssl``) gets its columns when the sweep ran it.
 FAMILIES: tuple[str, ...] = ("handcrafted", "learned", "resnet")
-FAMILY_TITLES = {"handcrafted": "Hand-crafted", "learned": "Learned", "resnet": "ResNet18"}
+FAMILY_TITLES = {
+    "handcrafted": "Hand-crafted",
+    "learned": "Learned",
+    "resnet": "ResNet18",
+    "ssl": "Self-supervised",
+}
 ROWS: tuple[tuple[str, bool], ...] = (
     ("novelty", False),
     ("novelty", True),
@@ -86,7 +92,10 @@ def sweep_table(engine: Engine) -> dict[str, Any]:
                 ids.append(row.id)
             else:
                 pending.append(row.id)
-    columns = [(f, m, f"{FAMILY_TITLES[f]} {m}") for f in FAMILIES for m in METHODS]
+    extra = sorted({fam for _, _, fam, _ in found} - set(FAMILIES))
+    columns = [
+        (f, m, f"{FAMILY_TITLES.get(f, f)} {m}") for f in (*FAMILIES, *extra) for m in METHODS
+    ]
     rows = [(s, a, f"{ROW_TITLES[s]} {'aware' if a else 'agnostic'}") for s, a in ROWS]
     cells: dict[str, dict[str, Any]] = {}
     for source, aware, rtitle in rows:

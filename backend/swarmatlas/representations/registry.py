@@ -9,10 +9,11 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from swarmatlas.defaults import PAPER
 from swarmatlas.representations.base import REQUIREMENTS, Representation, RepresentationError
 from swarmatlas.representations.handcrafted import HANDCRAFTED, HANDCRAFTED_AWARE
 
-DEFAULT_REPRESENTATION = "handcrafted-aware"
+DEFAULT_REPRESENTATION = PAPER.representation
 
 _instances: dict[str, Representation] = {}
 _factories: dict[str, Callable[[], Representation]] = {}

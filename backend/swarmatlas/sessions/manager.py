@@ -13,7 +13,12 @@ import logging
 from collections import OrderedDict
 from typing import Any
 
-from swarmatlas.clustering import METHODS
+from swarmatlas.clustering import (
+    ALL_METHODS,
+    DEFAULT_MEMORY_BUDGET,
+    ClusteringBudgetError,
+    check_budget,
+)
 from swarmatlas.errors import ConflictError, InvalidInputError
 from swarmatlas.representations import RepresentationError, representation_names
 from swarmatlas.sessions.automated import AutomatedSession
@@ -21,7 +26,7 @@ from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.chemistry import ChemistrySession
 from swarmatlas.sessions.hil_ns import HilNsSession
 from swarmatlas.sessions.hil_rand import HilRandSession
-from swarmatlas.sessions.options import check_representation
+from swarmatlas.sessions.options import check_representation, representation_info
 from swarmatlas.sessions.services import Services
 from swarmatlas.sessions.vocabulary import Mode, StatusEvent
 from swarmatlas.store import sessions as session_rows
@@ -34,6 +39,8 @@ SESSION_TYPES: dict[Mode, type[BaseSession]] = {
 }
 #: Loaded (not live) sessions kept in memory for reads.
 LOADED_CACHE = 256
+#: What an Automated session's clustering may take (the clustering package's default, 4 GiB).
+MEMORY_BUDGET = DEFAULT_MEMORY_BUDGET
 
 
 async def check_params(mode: Mode, params: dict[str, Any]) -> None:
@@ -51,14 +58,20 @@ async def check_params(mode: Mode, params: dict[str, Any]) -> None:
             message = f"representation {rep!r} cannot run on this server: {exc}"
             raise ConflictError(message) from None
     method = params.get("clustering")
-    if method is not None and method not in METHODS:
+    if method is not None and method not in ALL_METHODS:
         raise InvalidInputError(
-            f"clustering must be one of {', '.join(METHODS)}, got {method!r}", field="clustering"
+            f"clustering must be one of {', '.join(ALL_METHODS)}, got {method!r}",
+            field="clustering",
         )
-    if mode is Mode.AUTOMATED and params.get("k", 0) > params.get("samples", 0):
-        raise InvalidInputError(
-            f"k ({params['k']}) must not exceed samples ({params['samples']})", field="k"
-        )
+    if mode is Mode.AUTOMATED:
+        k, samples = int(params.get("k", 0)), int(params.get("samples", 0))
+        if k > samples:
+            raise InvalidInputError(f"k ({k}) must not exceed samples ({samples})", field="k")
+        dim = representation_info(str(rep)).dim if rep is not None else None
+        try:  # before anything is simulated: would the clustering fit in memory here?
+            check_budget(str(method), samples, int(dim or 15), k, budget=MEMORY_BUDGET)
+        except ClusteringBudgetError as exc:
+            raise InvalidInputError(str(exc), field=exc.field) from None
 
 
 class SessionManager:

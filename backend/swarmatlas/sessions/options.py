@@ -12,11 +12,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 
-from swarmatlas.clustering import METHODS
+from swarmatlas.clustering import ALL_METHODS
 from swarmatlas.representations import (
     DEFAULT_REPRESENTATION,
     RepresentationError,
     get_representation,
+    quality,
     representation_names,
 )
 
@@ -33,9 +34,12 @@ class RepresentationInfo:
     reason: str | None = None
     dim: int | None = None
     type_aware: bool | None = None
+    quality: dict[str, object] | None = None
 
     def to_json(self) -> dict[str, object]:
-        return asdict(self)
+        out = asdict(self)
+        out["quality"] = quality(self.name)
+        return out
 
 
 def _resnet_probe(name: str) -> RepresentationInfo:
@@ -95,4 +99,6 @@ def check_representation(name: str) -> None:
 
 
 def clustering_methods() -> list[str]:
-    return list(METHODS)
+    """The families (exact up to 10,000 entries, their large-archive variant above) and then
+    each variant by its own name."""
+    return list(ALL_METHODS)

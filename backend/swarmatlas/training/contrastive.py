@@ -10,7 +10,7 @@ The other 2B - 2 views of the batch are the negatives. Loss: cross-entropy over 
 similarities / ``temperature``. AdamW, a linear warm-up then a cosine decay of the learning rate.
 
 Determinism: the network is initialised under ``torch.manual_seed(seed)``, every draw comes from
-``numpy.random.default_rng([seed, 9400])``, deterministic algorithms are requested and the
+``derive_rng(seed, Purpose.TRAINING_SSL)``, deterministic algorithms are requested and the
 thread count is fixed; with the same torch build, thread count and CPU the weights come out
 with the same bytes.
 """
@@ -28,6 +28,7 @@ import torch
 from torch.nn import functional as F  # noqa: N812 (the usual torch alias)
 
 from swarmatlas.render.motion import WINDOW_FRAMES, density_slices_batch
+from swarmatlas.rng import Purpose, derive_rng
 from swarmatlas.training.ssl_dataset import SslDataset
 from swarmatlas.training.ssl_model import Architecture, SslNet, new_net
 from swarmatlas.training.symmetry import N_SYMMETRIES
@@ -157,7 +158,7 @@ def train_ssl(
     torch.use_deterministic_algorithms(True, warn_only=True)
     net = new_net(arch, seed)
     opt = torch.optim.AdamW(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
-    rng = np.random.default_rng([seed, 9400])
+    rng = derive_rng(seed, Purpose.TRAINING_SSL)
     hist = SslHistory()
     start = time.perf_counter()
     net.train()

@@ -37,6 +37,7 @@ import numpy as np
 
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, agent_types, random_genomes
 from swarmatlas.render.motion import FRAME_STRIDE, WINDOW_FRAMES, window_frames
+from swarmatlas.rng import Purpose, derive_rng
 
 FORMAT = 1
 KIND = "swarmatlas-ssl-dataset"
@@ -91,7 +92,7 @@ def ssl_genomes(
     _int("n_seeds", n_seeds, 1)
     if not 0.0 <= homogeneous <= 1.0:
         raise SslDatasetError(f"homogeneous must be a share in [0, 1], got {homogeneous!r}")
-    rng = np.random.default_rng([seed, 9300])
+    rng = derive_rng(seed, Purpose.TRAINING_SSL_DATASET)
     genomes = random_genomes(rng, size)
     same = rng.random(size) < homogeneous
     genomes[same, 4:8] = genomes[same, 0:4]

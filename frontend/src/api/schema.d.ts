@@ -726,13 +726,13 @@ export interface components {
              * @default handcrafted-aware
              * @enum {string}
              */
-            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware";
+            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware" | "ssl" | "ssl-aware";
             /**
              * Clustering
              * @default kmedoids
              * @enum {string}
              */
-            clustering?: "kmedoids" | "hierarchical" | "spectral";
+            clustering?: "kmedoids" | "hierarchical" | "spectral" | "kmedoids-exact" | "kmedoids-clara" | "hierarchical-exact" | "hierarchical-knn" | "spectral-exact" | "spectral-lanczos";
             /**
              * K
              * @description clusters; at most samples
@@ -1091,7 +1091,7 @@ export interface components {
              * @default handcrafted-aware
              * @enum {string}
              */
-            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware";
+            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware" | "ssl" | "ssl-aware";
             /**
              * Population
              * @default 100
@@ -1372,6 +1372,27 @@ export interface components {
             dim: number | null;
             /** Type Aware */
             type_aware: boolean | null;
+            /** @description the benchmark's figures, when it measured this one */
+            quality?: components["schemas"]["RepresentationQuality"] | null;
+        };
+        /**
+         * RepresentationQuality
+         * @description How well a representation tells the paper's 23 behaviours apart
+         *     (``benchmarks/bench_representations.py``: 23 genomes x 10 seeds).
+         */
+        RepresentationQuality: {
+            /**
+             * Nn1 Accuracy
+             * @description leave-one-out 1-nearest-neighbour accuracy
+             */
+            nn1_accuracy: number;
+            /**
+             * Triplet Accuracy
+             * @description same behaviour nearer than another, share
+             */
+            triplet_accuracy: number;
+            /** Date */
+            date?: string | null;
         };
         /**
          * RunDiscoveryCreate
@@ -1674,7 +1695,7 @@ export interface components {
              * @default handcrafted-aware
              * @enum {string}
              */
-            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware";
+            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware" | "ssl" | "ssl-aware";
             /**
              * Suggestions
              * @default prior

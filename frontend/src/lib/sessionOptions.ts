@@ -39,13 +39,26 @@ const REPRESENTATION_LABELS: Record<string, string> = {
   "learned-aware": "Learned embedding, type-aware (15-d)",
   resnet: "ResNet18 features (512-d)",
   "resnet-aware": "ResNet18 features, colour capture (512-d)",
+  ssl: "Self-supervised embedding of motion (32-d)",
+  "ssl-aware": "Self-supervised embedding of motion, type-aware (32-d)",
 };
-const CLUSTERING_LABELS: Record<string, string> = { kmedoids: "k-medoids", hierarchical: "Ward hierarchical", spectral: "Spectral" };
+const CLUSTERING_LABELS: Record<string, string> = {
+  kmedoids: "k-medoids",
+  hierarchical: "Ward hierarchical",
+  spectral: "Spectral",
+  "kmedoids-exact": "k-medoids, exact (at most ~20,000)",
+  "kmedoids-clara": "k-medoids on samples (CLARA)",
+  "hierarchical-exact": "Ward, exact (at most ~20,000)",
+  "hierarchical-knn": "Ward on a nearest-neighbour graph",
+  "spectral-exact": "Spectral, exact",
+  "spectral-lanczos": "Spectral, sparse (Lanczos)",
+};
 const SOURCE_LABELS: Record<string, string> = { novelty: "Novelty search archive", random: "Uniform random archive" };
 
 function representationLabel(r: ServerOptions["representations"][number]): string {
   const base = REPRESENTATION_LABELS[r.name] ?? (r.dim ? `${r.name} (${r.dim}-d${r.type_aware ? ", type-aware" : ""})` : r.name);
-  return r.available ? base : `${base} — not available here`;
+  const q = r.quality ? ` — names the paper's behaviours ${Math.round(r.quality.nn1_accuracy * 100)} % right` : "";
+  return r.available ? `${base}${q}` : `${base} — not available here`;
 }
 
 function named(values: readonly string[], labels: Record<string, string>): Choice[] {

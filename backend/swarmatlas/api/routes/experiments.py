@@ -21,6 +21,7 @@ router = APIRouter(prefix="/experiments", tags=["experiments"])
 
 #: The paper's titles (Table I).
 FAMILY_TITLES = {
+    "ssl": "Self-Supervised Embedding",
     "handcrafted": "Hand-Crafted Features",
     "learned": "Learned Embedding",
     "resnet": "Pretrained ResNet18",
