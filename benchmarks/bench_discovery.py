@@ -151,7 +151,9 @@ def drive(c: httpx.Client, person: SimulatedPerson, mode: str, seed: int, rep: s
     tax = c.post("/api/taxonomies", json={"name": f"{mode} seed {seed}", "labels": []}).json()["id"]
     body: dict[str, Any] = {"seed": seed, "taxonomy_id": tax}
     if mode.startswith("hil-ns"):
-        body |= {"mode": "hil-ns", "representation": rep}
+        # the budget is 150 shown swarms: the paper's 3 a generation take 50 generations; a
+        # session that hides some (as like "Random") may go on for more to show its 150
+        body |= {"mode": "hil-ns", "representation": rep, "generations": 2 * SHOWN // 3}
         body["show"] = "new-to-you" if "new" in mode else "most-novel"
         body["learn_from_labels"] = "learn" in mode
     elif mode == "hil-rand":

@@ -11,7 +11,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 from swarmatlas.api.schemas import AutomatedCreate, LimitsPublic
-from swarmatlas.clustering import METHODS, cluster
+from swarmatlas.clustering import ALL_METHODS, METHODS, cluster
 from swarmatlas.config import LIMITS, Limits
 from swarmatlas.representations import representation_names
 from swarmatlas.representations.registry import register, unregister
@@ -242,6 +242,7 @@ def test_options_list_the_registered_engines_and_the_limits(client: TestClient) 
     assert sorted(names) == representation_names()
     assert names[0] == body["default_representation"] == "handcrafted-aware"
     by_name = {r["name"]: r for r in body["representations"]}
+    quality = by_name["handcrafted"].pop("quality")
     assert by_name["handcrafted"] == {
         "name": "handcrafted",
         "available": True,
@@ -249,7 +250,9 @@ def test_options_list_the_registered_engines_and_the_limits(client: TestClient) 
         "dim": 5,
         "type_aware": False,
     }
-    assert body["clustering_methods"] == list(METHODS)
+    assert 0 < quality["nn1_accuracy"] <= 1 and 0 < quality["triplet_accuracy"] <= 1
+    assert body["clustering_methods"] == list(ALL_METHODS)
+    assert body["clustering_methods"][:3] == list(METHODS)
     assert body["sources"] == list(get_args(AutomatedCreate.model_fields["source"].annotation))
     assert body["limits"]["population"] == list(LIMITS.population)
     limits = {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(LIMITS).items()}

@@ -115,3 +115,52 @@ def test_train_commands_build_a_dataset_and_weights_with_a_card(tmp_path: Path) 
     vec = learned(out).embed_images(np.zeros((1, 50, 50), dtype=np.uint8))
     assert vec.shape == (1, 5)
     assert _run(["train", "embedding", "--data", str(tmp_path / "none"), "--out", str(out)]) == 2
+
+
+def test_the_label_stage_runs_from_a_sessions_taxonomy(tmp_path: Path) -> None:
+    """``train embedding --session ID --data-dir DATA``: the session's taxonomy is the export."""
+    from sqlmodel import Session
+
+    from swarmatlas.cli.train import session_labels
+    from swarmatlas.store import sessions as session_rows
+    from swarmatlas.store import taxonomies
+    from swarmatlas.store.db import init_db, make_engine
+
+    data = tmp_path / "data"
+    engine = make_engine(f"sqlite:///{data / 'swarmatlas.db'}")
+    init_db(engine)
+    with Session(engine) as db:
+        tax = taxonomies.create_taxonomy(db, name="mine", labels=[])
+        assert tax.id is not None
+        sid = session_rows.create_session_row(
+            db, mode="hil-rand", seed=0, taxonomy_id=tax.id, params={}
+        ).id
+        for label, genome in (("Cyclic", CYCLIC), ("Cyclic", CYCLIC), ("", DISPERSAL)):
+            taxonomies.create_discovery(
+                db, taxonomy_id=tax.id, genome=genome, seed=1, n_agents=12, steps=60, label=label
+            )
+    engine.dispose()
+    assert sid is not None
+    runs = session_labels(data, sid)
+    assert [(r.label, r.n_agents) for r in runs] == [("Cyclic", 12), ("Cyclic", 12)]
+    with pytest.raises(LabelsError, match="session 99 does not exist"):
+        session_labels(data, 99)
+    with pytest.raises(LabelsError, match="needs --data-dir"):
+        session_labels(None, sid)
+    assert (
+        _run(
+            [
+                "train",
+                "embedding",
+                "--data",
+                str(tmp_path),
+                "--out",
+                "x.npz",
+                "--session",
+                "99",
+                "--data-dir",
+                str(data),
+            ]
+        )
+        == 2
+    )

@@ -71,6 +71,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             yield
         finally:
             warming.cancel()
+            await state.services.knowledge.close()
             await state.sessions.close()
             state.services.close()
 

@@ -109,6 +109,8 @@ Steps = Annotated[
     int, Field(ge=LIMITS.steps[0], le=LIMITS.steps[1], description="ticks per run"), JsonNumber
 ]
 Index = Annotated[int, Field(ge=0, le=MAX_INT), JsonNumber]
+#: A JSON true or false (not 0, 1 or "yes", which pydantic would otherwise take).
+Flag = Annotated[bool, Field(strict=True)]
 RowId = Annotated[int, Field(ge=1, le=MAX_INT), JsonNumber]
 Label = Annotated[
     str,

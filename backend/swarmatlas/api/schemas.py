@@ -19,6 +19,7 @@ from swarmatlas.api.fields import (
     MAX_INT,
     Agents,
     Clustering,
+    Flag,
     Genome,
     Index,
     IsoTime,
@@ -259,7 +260,7 @@ class HilNsCreate(SessionBase):
         description='"most-novel": the paper\'s; "new-to-you": novel and far from everything '
         "shown so far",
     )
-    learn_from_labels: bool = Field(
+    learn_from_labels: Flag = Field(
         default=False,
         description="measure novelty in a metric learned from the taxonomy's labels (once it "
         'has 2 labels with 2 discoveries each) and hide what looks like "Random" discoveries',
@@ -287,7 +288,7 @@ class AutomatedCreate(SessionBase):
     samples: Annotated[int, _range("samples"), JsonNumber] = PAPER.random_samples
     population: Annotated[int, _range("population"), JsonNumber] = PAPER.population
     novelty_k: Annotated[int, _range("novelty_k"), JsonNumber] | None = None
-    learn_from_labels: bool = Field(
+    learn_from_labels: Flag = Field(
         default=False,
         description="allow re-clustering the archive in a metric learned from the labels",
     )

@@ -58,6 +58,15 @@ def add_train_parser(subparsers: Any) -> argparse.ArgumentParser:
         metavar="EXPORT.json",
         help="a taxonomy export: fine-tune on its labelled discoveries afterwards",
     )
+    emb.add_argument(
+        "--session",
+        type=positive_int("--session", 1, 2**53 - 1),
+        metavar="ID",
+        help="fine-tune on the labels of this session's taxonomy (with --data-dir)",
+    )
+    emb.add_argument(
+        "--data-dir", type=Path, metavar="DATA", help="the server's data folder (for --session)"
+    )
     emb.add_argument("--label-epochs", type=positive_int("--label-epochs", 1, 10_000), default=20)
     emb.add_argument(
         "--label-triplets",
@@ -124,15 +133,48 @@ def _command(args: argparse.Namespace) -> str:
         str(args.threads),
     ]
     if args.labels is not None:
+        parts += ["--labels", str(args.labels)]
+    if args.session is not None:
+        parts += ["--session", str(args.session), "--data-dir", str(args.data_dir)]
+    if args.labels is not None or args.session is not None:
         parts += [
-            "--labels",
-            str(args.labels),
             "--label-epochs",
             str(args.label_epochs),
             "--label-triplets",
             str(args.label_triplets),
         ]
     return " ".join(shlex.quote(p) for p in parts)
+
+
+def session_labels(data_dir: Path | None, session_id: int) -> list[Any]:
+    """The labelled discoveries of a session's taxonomy, read from a data folder's database.
+
+    Raises:
+        LabelsError: no data folder, no database there, or no such session.
+    """
+    from sqlmodel import Session
+
+    from swarmatlas.store import exchange
+    from swarmatlas.store import sessions as session_rows
+    from swarmatlas.store.db import make_engine
+    from swarmatlas.store.errors import NotFoundError
+    from swarmatlas.training.labels import LabelsError, parse_export
+
+    if data_dir is None:
+        raise LabelsError("--session needs --data-dir, the server's data folder")
+    path = Path(data_dir) / "swarmatlas.db"
+    if not path.is_file():
+        raise LabelsError(f"--data-dir: no database {path}")
+    engine = make_engine(f"sqlite:///{path.resolve()}")
+    try:
+        with Session(engine) as db:
+            row = session_rows.get_session_row(db, session_id=session_id)
+            export = exchange.export_json(db, taxonomy_id=row.taxonomy_id)
+    except NotFoundError as exc:
+        raise LabelsError(f"--session: {exc}") from None
+    finally:
+        engine.dispose()
+    return parse_export(export)
 
 
 def run_embedding(args: argparse.Namespace) -> int:
@@ -161,6 +203,8 @@ def run_embedding(args: argparse.Namespace) -> int:
     try:
         ds = load_dataset(args.data)
         runs = read_export(args.labels) if args.labels is not None else []
+        if args.session is not None:
+            runs += session_labels(args.data_dir, args.session)
         cfg = TripletConfig(
             epochs=args.epochs, batch_size=args.batch_size, lr=args.lr, threads=args.threads
         )

@@ -18,6 +18,7 @@ when a session starts); everything it computes runs off the event loop at ``Prio
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import logging
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -175,6 +176,14 @@ class Knowledge:
         task = asyncio.create_task(self._refresh_logged(taxonomy_id, representation))
         self._tasks.add(task)
         task.add_done_callback(self._tasks.discard)
+
+    async def close(self) -> None:
+        """Stop the refreshes still running (the server is stopping)."""
+        for task in list(self._tasks):
+            task.cancel()
+        for task in list(self._tasks):
+            with contextlib.suppress(asyncio.CancelledError, Exception):
+                await task
 
     async def _refresh_logged(self, taxonomy_id: int, representation: str) -> None:
         try:
