@@ -195,7 +195,7 @@ def test_goto_jumps_to_any_node_exactly_and_is_logged(client: TestClient) -> Non
 def test_goto_refuses_a_node_that_does_not_exist(client: TestClient) -> None:
     sid = _branched(client)
     r = client.post(f"/api/sessions/{sid}/goto", json={"generation": 4})
-    assert r.status_code == 404
+    assert r.status_code == 409  # named in the body: the tree lacks it
     assert r.json()["detail"] == "generation 4 is not a node of this session's tree (0..3)"
     r = client.post(f"/api/sessions/{sid}/goto", json={"generation": -1})
     assert r.status_code == 422 and r.json()["detail"].startswith("generation:")

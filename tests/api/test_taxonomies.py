@@ -43,6 +43,8 @@ def test_rename_and_merge_labels_update_discoveries(client: TestClient) -> None:
     assert r.status_code == 404 and "nope" in r.json()["detail"]
     r = client.delete(f"/api/taxonomies/{tid}/labels/xy")
     assert r.status_code == 409 and "merge" in r.json()["detail"]
+    r = client.post(f"/api/taxonomies/{tid}/labels/merge", json={"sources": ["nah"], "into": "z"})
+    assert r.status_code == 409 and "nah" in r.json()["detail"]  # the body names what it lacks
     assert client.delete(f"/api/taxonomies/{tid}/labels/z").json()["labels"] == ["xy"]
     assert client.post(f"/api/taxonomies/{tid}/labels", json={"label": "w"}).json()["labels"] == [
         "xy",

@@ -89,12 +89,12 @@ def test_saving_a_tile_counts_distinct_labels_and_logs_decisions(client: TestCli
         "/api/taxonomies/1/discoveries",
         json={"session_id": sid, "generation": 0, "tile": 3, "label": "x"},
     )
-    assert r.status_code == 404 and "tile 3" in r.json()["detail"]
+    assert r.status_code == 409 and "tile 3" in r.json()["detail"]  # named in the body
     r = client.post(
         "/api/taxonomies/1/discoveries",
         json={"session_id": sid, "generation": 40, "tile": 0, "label": "x"},
     )
-    assert r.status_code == 404 and "generation 40" in r.json()["detail"]
+    assert r.status_code == 409 and "generation 40" in r.json()["detail"]
 
 
 def test_restart_continues_the_same_search(tmp_path: Path) -> None:

@@ -170,8 +170,8 @@ class ChemistrySession(BaseSession):
     async def goto(self, generation: int) -> None:
         """Show any node of the tree again, exactly as it was (same genomes and seeds)."""
         current = self.shown_index()
-        if generation not in self.tree.nodes:
-            raise NotFoundError(
+        if generation not in self.tree.nodes:  # named in the body: the tree lacks it
+            raise ConflictError(
                 f"generation {generation} is not a node of this session's tree "
                 f"(0..{len(self.tree.nodes) - 1})"
             )

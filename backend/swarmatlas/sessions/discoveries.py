@@ -16,6 +16,7 @@ from typing import Any, Literal
 from sqlmodel import Session
 
 from swarmatlas.defaults import PAPER
+from swarmatlas.errors import ConflictError, NotFoundError
 from swarmatlas.sessions.manager import SessionManager
 from swarmatlas.sessions.services import Services
 from swarmatlas.sessions.vocabulary import DiscoveriesEvent
@@ -67,8 +68,11 @@ class Discoveries:
         taxonomies.get_taxonomy(db, taxonomy_id=taxonomy_id)
         fields: dict[str, Any]
         if isinstance(source, TileSource):
-            runner = await self.sessions.get(source.session_id)
-            tile = runner.tile(source.generation, source.tile)
+            try:  # named in the body, not the path: what the state lacks is a conflict
+                runner = await self.sessions.get(source.session_id)
+                tile = runner.tile(source.generation, source.tile)
+            except NotFoundError as exc:
+                raise ConflictError(f"the tile to save cannot be found: {exc}") from None
             fields = {
                 "genome": tile["genome"],
                 "seed": tile["seed"],

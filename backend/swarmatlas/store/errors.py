@@ -7,6 +7,7 @@ from swarmatlas.errors import ConflictError, InvalidInputError, NotFoundError
 __all__ = [
     "FullError",
     "InUseError",
+    "MissingLabelError",
     "NameTakenError",
     "NotFoundError",
     "StoreError",
@@ -23,6 +24,11 @@ class NameTakenError(ConflictError):
 
 class FullError(ConflictError):
     """A taxonomy that holds as many labels as it may."""
+
+
+class MissingLabelError(ConflictError):
+    """A request body naming labels the taxonomy does not have (the path's taxonomy exists:
+    the body does not fit its current state)."""
 
 
 class InUseError(ConflictError):

@@ -13,7 +13,14 @@ from datetime import datetime
 from sqlmodel import Session, col, func, select
 
 from swarmatlas.config import LIMITS, PAPER_LABELS
-from swarmatlas.store.errors import FullError, InUseError, NameTakenError, NotFoundError, StoreError
+from swarmatlas.store.errors import (
+    FullError,
+    InUseError,
+    MissingLabelError,
+    NameTakenError,
+    NotFoundError,
+    StoreError,
+)
 from swarmatlas.store.models import Discovery, Taxonomy, utcnow
 
 __all__ = ["FullError", "InUseError", "NameTakenError", "NotFoundError", "StoreError"]
@@ -143,7 +150,7 @@ def merge_labels(db: Session, *, taxonomy_id: int, sources: Sequence[str], into:
         raise StoreError("sources must list at least one label", field="sources")
     missing = [s for s in sources if s not in tax.labels]
     if missing:
-        raise NotFoundError(f"sources {missing} are not labels of taxonomy {taxonomy_id}")
+        raise MissingLabelError(f"sources {missing} are not labels of taxonomy {taxonomy_id}")
     for disc in db.exec(
         select(Discovery).where(
             Discovery.taxonomy_id == taxonomy_id, col(Discovery.label).in_(list(sources))

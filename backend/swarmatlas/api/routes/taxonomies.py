@@ -132,7 +132,9 @@ def delete_taxonomy_label(
 @router.post(
     "/{taxonomy_id:int}/labels/merge",
     response_model=TaxonomyPublic,
-    responses=responses(404, 409, 422, e404="the taxonomy, or a source label, does not exist"),
+    responses=responses(
+        404, 409, 422, e404="the taxonomy does not exist", e409="a source is not a label of it"
+    ),
 )
 def merge_taxonomy_labels(taxonomy_id: TaxonomyId, body: LabelMerge, db: DbDep) -> TaxonomyPublic:
     """Relabel every discovery of ``sources`` as ``into``; the sources leave the label set."""
@@ -148,8 +150,9 @@ def merge_taxonomy_labels(taxonomy_id: TaxonomyId, body: LabelMerge, db: DbDep) 
         404,
         409,
         422,
-        e404="the taxonomy, session, generation or tile does not exist",
-        e409="a new label, but the taxonomy holds as many labels as it may",
+        e404="the taxonomy does not exist",
+        e409="the session, generation or tile named does not exist, or a new label but the "
+        "taxonomy holds as many labels as it may",
     ),
 )
 async def create_taxonomy_discovery(
