@@ -71,7 +71,7 @@ class Knowledge:
         self._prior: dict[str, tuple[Scale, Examples]] = {}
         self._examples: dict[tuple[int, str], Examples] = {}
         self._models: dict[tuple[int, str, str, object], LabelModel | None] = {}
-        self._metrics: dict[tuple[int, str, object], Metric | None] = {}
+        self._metrics: dict[tuple[int, str, int, object], Metric | None] = {}
         self._locks: dict[object, asyncio.Lock] = {}
         self._tasks: set[asyncio.Task[None]] = set()
 
@@ -237,6 +237,8 @@ class Knowledge:
                 keep = [i for i, label in enumerate(prior.labels) if label not in labels]
                 vectors.append(prior.vectors[keep])
                 labels.extend(prior.labels[i] for i in keep)
+            for old in [k for k in self._models if k[:3] == key[:3]]:
+                del self._models[old]  # only the latest version of the examples is asked for
             self._models[key] = (
                 fit_label_model(np.concatenate(vectors), labels, scale=scale) if labels else None
             )
@@ -250,8 +252,10 @@ class Knowledge:
         scale = self.scale(representation)
         if ex is None or scale is None or not ex.labels:
             return None
-        key = (taxonomy_id, representation, (ex.version, seed))
+        key = (taxonomy_id, representation, seed, ex.version)
         if key not in self._metrics:
+            for old in [k for k in self._metrics if k[:3] == key[:3]]:
+                del self._metrics[old]  # only the latest version is asked for
             self._metrics[key] = fit_metric(scale.apply(ex.vectors), ex.labels, seed=seed)
         return self._metrics[key]
 
