@@ -2,26 +2,13 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from pathlib import Path
-
 import pytest
 from sqlmodel import Session
 
 from swarmatlas.store import decisions, taxonomies
 from swarmatlas.store import renders as render_rows
 from swarmatlas.store import sessions as session_rows
-from swarmatlas.store.db import init_db, make_engine
 from swarmatlas.store.errors import StoreError
-
-
-@pytest.fixture
-def db(tmp_path: Path) -> Iterator[Session]:
-    engine = make_engine(f"sqlite:///{tmp_path / 'db' / 'x.db'}")
-    init_db(engine)
-    with Session(engine) as session:
-        yield session
-    engine.dispose()
 
 
 def _session(db: Session) -> int:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -17,15 +16,6 @@ from swarmatlas.store.db import init_db, make_engine
 from swarmatlas.store.errors import NameTakenError, NotFoundError, StoreError
 
 GENOME = [-0.7, 0.3, 1.0, 1.0, -0.7, 0.3, 1.0, 1.0, 0.5]
-
-
-@pytest.fixture
-def db(tmp_path: Path) -> Iterator[Session]:
-    engine = make_engine(f"sqlite:///{tmp_path / 'db' / 'x.db'}")
-    init_db(engine)
-    with Session(engine) as session:
-        yield session
-    engine.dispose()
 
 
 def test_sqlite_runs_in_wal_mode_with_full_sync(db: Session) -> None:

@@ -18,7 +18,6 @@ No PyTorch needed. Same (size, seed, n_agents, steps) -> same bytes.
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -29,6 +28,8 @@ import numpy as np
 
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, ETA_DOMAIN, VELOCITY_DOMAIN
 from swarmatlas.rng import Purpose, derive_rng
+from swarmatlas.training.folders import read_meta as read_folder_meta
+from swarmatlas.training.folders import write_meta
 
 FORMAT = 1
 KIND = "swarmatlas-embedding-dataset"
@@ -81,22 +82,11 @@ def _meta(size: int, seed: int, n_agents: int, steps: int, done: int) -> dict[st
 
 
 def _write_meta(folder: Path, meta: dict[str, Any]) -> None:
-    tmp = folder / "meta.json.tmp"
-    tmp.write_text(json.dumps(meta, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    os.replace(tmp, folder / "meta.json")
+    write_meta(folder, meta)
 
 
 def read_meta(folder: str | os.PathLike[str]) -> dict[str, Any]:
-    path = Path(folder) / "meta.json"
-    try:
-        meta = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise DatasetError(f"{path} not found: {folder} is not an embedding dataset") from None
-    except json.JSONDecodeError as exc:
-        raise DatasetError(f"{path} is not valid JSON: {exc.msg}") from None
-    if not isinstance(meta, dict) or meta.get("kind") != KIND:
-        raise DatasetError(f"{path}: kind must be {KIND!r}")
-    return meta
+    return read_folder_meta(folder, kind=KIND, error=DatasetError, what="an embedding dataset")
 
 
 def build_dataset(

@@ -26,7 +26,6 @@ No PyTorch needed. Same settings -> same bytes.
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -38,6 +37,8 @@ import numpy as np
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, agent_types, random_genomes
 from swarmatlas.render.motion import FRAME_STRIDE, WINDOW_FRAMES, window_frames
 from swarmatlas.rng import Purpose, derive_rng
+from swarmatlas.training.folders import read_meta as read_folder_meta
+from swarmatlas.training.folders import write_meta
 
 FORMAT = 1
 KIND = "swarmatlas-ssl-dataset"
@@ -124,22 +125,17 @@ def _meta(settings: dict[str, Any], done: int) -> dict[str, Any]:
 
 
 def _write_meta(folder: Path, meta: dict[str, Any]) -> None:
-    tmp = folder / "meta.json.tmp"
-    tmp.write_text(json.dumps(meta, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    os.replace(tmp, folder / "meta.json")
+    write_meta(folder, meta)
 
 
 def read_meta(folder: str | os.PathLike[str]) -> dict[str, Any]:
-    path = Path(folder) / "meta.json"
-    try:
-        meta = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise SslDatasetError(f"{path} not found: {folder} is not an ssl dataset") from None
-    except json.JSONDecodeError as exc:
-        raise SslDatasetError(f"{path} is not valid JSON: {exc.msg}") from None
-    if not isinstance(meta, dict) or meta.get("kind") != KIND:
-        raise SslDatasetError(f"{path}: kind must be {KIND!r} (build it with `train ssl-dataset`)")
-    return meta
+    return read_folder_meta(
+        folder,
+        kind=KIND,
+        error=SslDatasetError,
+        what="an ssl dataset",
+        hint=" (build it with `train ssl-dataset`)",
+    )
 
 
 def build_ssl_dataset(
