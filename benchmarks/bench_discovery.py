@@ -198,6 +198,13 @@ def main() -> None:
     parser.add_argument("--modes", default=",".join(MODES))
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--representation", default="handcrafted-aware")
+    parser.add_argument(
+        "--lookahead",
+        type=int,
+        default=0,
+        help="HIL-NS generations computed ahead (0: each generation waits for the person, so "
+        "the labels of one reach the next and every figure is repeatable; the app's default is 2)",
+    )
     parser.add_argument("--json", default=None, help="also write the results to this file")
     args = parser.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
@@ -205,7 +212,11 @@ def main() -> None:
 
     person = SimulatedPerson(0)
     data = Path(tempfile.mkdtemp(prefix="swarmatlas-discovery-"))
-    small = {"SWARMATLAS_RENDER_SIZE": "64", "SWARMATLAS_RENDER_FRAME_EVERY": "20"}
+    small = {
+        "SWARMATLAS_RENDER_SIZE": "64",
+        "SWARMATLAS_RENDER_FRAME_EVERY": "20",
+        "SWARMATLAS_HIL_NS_LOOKAHEAD": str(args.lookahead),
+    }
     server = BenchServer(data / "data", args.workers, env=small)
     results: dict[str, list[dict[str, Any]]] = {}
     try:
