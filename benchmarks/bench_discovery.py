@@ -242,8 +242,8 @@ def main() -> None:
     finally:
         server.stop()
     print(
-        f"\nrepresentation {args.representation}; distinct behaviours found within "
-        f"{SHOWN} shown, seeds {args.seeds}:"
+        f"\nrepresentation {args.representation}, lookahead {args.lookahead}; distinct "
+        f"behaviours found within {SHOWN} shown, seeds {args.seeds}:"
     )
     for mode, runs in results.items():
         counts = [len(r["found"]) for r in runs]
