@@ -39,10 +39,13 @@ def test_tiles_carry_gallery_suggestions_then_the_persons_own(client: TestClient
 
     def own() -> Any:
         rows = _suggested(client, sid)
-        return rows if rows[0] and rows[0][0]["label"] == "Wobble" else None
+        # both saves refresh the taxonomy in the background: wait for the second one too
+        top = [row[0]["label"] if row else None for row in rows[:2]]
+        return rows if top == ["Wobble", "Wobble"] else None
 
     rows = wait_for(own)
-    assert rows[0][0]["source"] == "taxonomy" and rows[1][0]["label"] == "Wobble"
+    assert rows[0][0]["source"] == rows[1][0]["source"] == "taxonomy"
+    assert rows[0][0]["confidence"] > 0.5  # its own vector is in the taxonomy
     off = client.post(
         "/api/sessions", json={"mode": "hil-rand", "seed": 4, "steps": 80, "suggestions": "off"}
     ).json()

@@ -2615,7 +2615,7 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"];
                 };
             };
-            /** @description the taxonomy, or a source label, does not exist */
+            /** @description the taxonomy does not exist */
             404: {
                 headers: {
                     [name: string]: unknown;
@@ -2624,7 +2624,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
-            /** @description the request is not possible in the current state (see detail) */
+            /** @description a source is not a label of it */
             409: {
                 headers: {
                     [name: string]: unknown;
@@ -2669,7 +2669,7 @@ export interface operations {
                     "application/json": components["schemas"]["DiscoveryPublic"];
                 };
             };
-            /** @description the taxonomy, session, generation or tile does not exist */
+            /** @description the taxonomy does not exist */
             404: {
                 headers: {
                     [name: string]: unknown;
@@ -2678,7 +2678,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
-            /** @description a new label, but the taxonomy holds as many labels as it may */
+            /** @description the session, generation or tile named does not exist, or a new label but the taxonomy holds as many labels as it may */
             409: {
                 headers: {
                     [name: string]: unknown;
