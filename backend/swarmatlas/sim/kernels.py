@@ -1,9 +1,16 @@
-"""Pure numba kernels of the simulator: one tick, the sensor, collisions and the features.
+"""Pure numba kernels of the simulator: one tick, the sensor, collisions, a whole run.
 
 Every kernel takes arrays and scalars and returns or fills arrays: no globals, no objects, no
 I/O, no random numbers. Coordinates are world units (the 500 x 500 arena), x to the right, y
 DOWN, headings in radians (never wrapped). Agents are processed in list order, type A first
 (reference spec §2.2).
+
+Where the time goes: per agent step, the cosine and sine of the new heading (one glibc ``sincos``,
+bit-identical to ``cos`` and ``sin``), and two scans over all agents (collision broad phase and
+ray sensor). Both scans run as one pass of the float32 prefilter of ``prefilter.py`` (8 agents per
+vector instruction); only its few candidates get the exact float64 tests, in list order, so every
+result is the one of the exact all-pairs tests. Numba's cache does not see edits to the modules
+imported here (``trig``, ``prefilter``, ``features``): clear ``__pycache__`` after editing them.
 """
 
 from __future__ import annotations
@@ -12,6 +19,19 @@ import math
 
 import numpy as np
 from numba import njit, prange
+
+from swarmatlas.sim.features import RADIAL_VARIANCE_WEIGHT, WORLD_RADIUS, group_features
+from swarmatlas.sim.prefilter import (
+    LANES,
+    bit_count,
+    block_masks,
+    float32_padded,
+    lowest_bit,
+    thresholds,
+)
+from swarmatlas.sim.trig import cos_sin
+
+__all__ = ["RADIAL_VARIANCE_WEIGHT", "WORLD_RADIUS", "group_features", "run", "run_batch", "sense"]
 
 WORLD_SIZE = 500.0
 AGENT_RADIUS = 5.0
@@ -22,175 +42,215 @@ CLAMP_HI = 480.0
 AXLE = 2.0 * AGENT_RADIUS
 COLLISION_DIST = 2.0 * AGENT_RADIUS
 COLLISION_PASSES = 10
-#: Normaliser of the features: |(W/2, H/2)| (spec §1.1).
-WORLD_RADIUS = math.sqrt(250.0**2 + 250.0**2)
-RADIAL_VARIANCE_WEIGHT = 20.0
+#: How far the collision passes of one step can carry an agent: each push is < 2r + 0.01.
+COLLISION_REACH = COLLISION_PASSES * (COLLISION_DIST + 0.01)
+#: The ray sees an agent whose centre is within r of its line (spec §3).
+R2 = AGENT_RADIUS * AGENT_RADIUS
 N_FEATURES = 5
 N_AWARE_FEATURES = 15
 FEATURE_WINDOW = 100
 
+#: Rows of the ``(16, N) float64`` state of :func:`step_tick`.
+X, Y, THETA, COS, SIN, BOX_X, BOX_Y, VEL_X, VEL_Y = range(9)
+V0, V1, W0, W1, SPEED, NEW_COS, NEW_SIN = range(9, 16)
+N_STATE = 16
+
 
 @njit(cache=True)
-def step_tick(x, y, theta, cos_h, sin_h, sensor, box_x, box_y, vel_x, vel_y, controllers, types):
+def step_tick(state, sensor, mirror, scratch, limits):
     """Advance every agent by one tick, in list order, in place.
 
     Args:
-        x, y, theta: ``(N,) float64`` poses; agent i sees agents j < i already moved this tick.
-        cos_h, sin_h: ``(N,) float64`` cos and sin of theta, kept in step with it (the heading an
-            agent senses along is the one it moves on next tick, so each is computed once).
+        state: ``(16, N) float64`` rows X, Y (positions), THETA (headings), COS, SIN (of THETA,
+            kept in step: an agent senses along the heading it moves on next tick), BOX_X, BOX_Y
+            (cached collision boxes: the post-clamp, pre-correction position of each agent's own
+            last step; spec §2.3 stale boxes), VEL_X, VEL_Y (filled with this tick's actual
+            displacements), V0, V1, W0, W1 (each agent's speed v_l + v_r and turn rate
+            (v_l - v_r) / 10 when its sensor is off / on), SPEED, NEW_COS, NEW_SIN (scratch of
+            :func:`_turn`). Agent i sees agents j < i already moved this tick (spec §2.2).
         sensor: ``(N,) int64`` sensor state left by each agent's previous step (drives this move).
-        box_x, box_y: ``(N,) float64`` centres of the cached collision boxes (post-clamp,
-            pre-correction position of each agent's own last step; spec §2.3 stale boxes).
-        vel_x, vel_y: ``(N,) float64`` filled with each agent's actual displacement this tick.
-        controllers: ``(2, 4) float64`` [v_l0, v_r0, v_l1, v_r1] for type A (row 0) and B (row 1).
-        types: ``(N,) int8`` 0 = A, 1 = B.
+        mirror: ``(4, M) float32`` rows x, y, box x, box y, M a multiple of 8, NaN padded.
+        scratch: ``(M // 8 + N,) int64``: candidate bits of each block of 8 agents (box bits
+            0-7, ray bits 8-15), then the list of colliding candidates.
+        limits: ``(3,) float32`` prefilter thresholds.
+
+    The step is one function on purpose: every array handed to a helper costs two reference
+    counting calls per agent step, which were a tenth of the time.
     """
-    n = x.shape[0]
-    for i in range(n):
-        t = types[i]
-        s = sensor[i]
-        v_l = controllers[t, 2 * s]
-        v_r = controllers[t, 2 * s + 1]
-        speed = v_l + v_r
-        omega = (v_l - v_r) / AXLE
-        old_x = x[i]
-        old_y = y[i]
-        # Move on the old heading, then turn.
-        nx = old_x + speed * cos_h[i]
-        ny = old_y + speed * sin_h[i]
-        if omega != 0.0:
-            theta[i] = theta[i] + omega
-            cos_h[i] = math.cos(theta[i])
-            sin_h[i] = math.sin(theta[i])
-        nx = min(max(nx, CLAMP_LO), CLAMP_HI)
-        ny = min(max(ny, CLAMP_LO), CLAMP_HI)
-        box_x[i] = nx
-        box_y[i] = ny
-        nx, ny = _collide(i, nx, ny, x, y, box_x, box_y)
-        x[i] = nx
-        y[i] = ny
-        vel_x[i] = nx - old_x
-        vel_y[i] = ny - old_y
-        sensor[i] = sense_dir(i, nx, ny, cos_h[i], sin_h[i], x, y)
+    _turn(state, sensor)
+    box, ahead, perp = limits[0], limits[1], limits[2]
+    n_blocks = mirror.shape[1] // LANES
+    for i in range(sensor.shape[0]):
+        v = state[SPEED, i]
+        nx = min(max(state[X, i] + v * state[COS, i], CLAMP_LO), CLAMP_HI)
+        ny = min(max(state[Y, i] + v * state[SIN, i], CLAMP_LO), CLAMP_HI)
+        state[BOX_X, i] = nx
+        state[BOX_Y, i] = ny
+        mirror[2, i] = np.float32(nx)
+        mirror[3, i] = np.float32(ny)
+        cx = np.float32(state[NEW_COS, i])
+        cy = np.float32(state[NEW_SIN, i])
+        px = nx
+        py = ny
+        pushed = False
+        while True:
+            # Candidates seen from (px, py): the post-clamp position, or where a collision push
+            # moved the agent (then only the ray bits are used). The agent's own bits are set.
+            qx = np.float32(px)
+            qy = np.float32(py)
+            mirror[0, i] = qx
+            mirror[1, i] = qy
+            boxes = np.int64(0)
+            rays = np.int64(0)
+            for b in range(n_blocks):
+                m = block_masks(mirror, b * LANES, qx, qy, cx, cy, box, ahead, perp)
+                scratch[b] = m
+                boxes += bit_count(m & 0xFF)
+                rays += bit_count(m >> LANES)
+            scratch[i // LANES] &= ~(np.int64(0x101) << (i % LANES))
+            if pushed or boxes <= 1:
+                break
+            px, py = _collide(i, nx, ny, state, scratch, n_blocks)
+            if px == nx and py == ny:
+                break
+            pushed = True
+        state[VEL_X, i] = px - state[X, i]
+        state[VEL_Y, i] = py - state[Y, i]
+        state[X, i] = px
+        state[Y, i] = py
+        # The exact sensor test on the ray candidates, in list order.
+        hit = 0
+        for b in range(n_blocks if rays > 1 else 0):
+            m = scratch[b] >> LANES
+            while m != 0:
+                j = b * LANES + lowest_bit(m)
+                m &= m - 1
+                rx = state[X, j] - px
+                ry = state[Y, j] - py
+                a = rx * state[NEW_COS, i] + ry * state[NEW_SIN, i]
+                if a >= 0.0 and rx * rx + ry * ry - a * a <= R2:
+                    hit = 1
+                    break
+            if hit:
+                break
+        sensor[i] = hit
+    state[COS] = state[NEW_COS]
+    state[SIN] = state[NEW_SIN]
 
 
 @njit(cache=True)
-def _collide(i, px, py, x, y, box_x, box_y):
-    """Self-only collision push of agent i at (px, py); returns its corrected position.
+def _turn(state, sensor):
+    """Each agent's speed for this tick and its new heading, with its cos and sin (rows SPEED,
+    THETA, NEW_COS, NEW_SIN), from its sensor state.
+
+    An agent moves on its old heading and then turns (spec §2.1), by an amount that depends only
+    on its own sensor state; no other agent's step changes that state before the agent's own, so
+    every turn of the tick can be taken first, with the libm calls away from the agents' loop.
+    """
+    for i in range(sensor.shape[0]):
+        on = sensor[i] != 0
+        state[SPEED, i] = state[V1, i] if on else state[V0, i]
+        w = state[W1, i] if on else state[W0, i]
+        if w != 0.0:
+            state[THETA, i] = state[THETA, i] + w
+            state[NEW_COS, i], state[NEW_SIN, i] = cos_sin(state[THETA, i])
+        else:
+            state[NEW_COS, i] = state[COS, i]
+            state[NEW_SIN, i] = state[SIN, i]
+
+
+@njit(cache=True)
+def _collide(i, qx, qy, state, scratch, n_blocks):
+    """Self-only collision push of agent i at (qx, qy); returns its corrected position.
 
     Up to 10 passes; each pass pushes agent i away from the first agent in list order whose cached
     box overlaps agent i's box (fixed at its post-clamp position for all passes) and whose centre is
-    within 2r, by the overlap plus 0.01 (spec §2.3). The other agent never moves. Since no box
-    changes during agent i's passes, the broad phase is done once, branch-free (vectorisable).
+    within 2r, by the overlap plus 0.01 (spec §2.3). The other agent never moves. No box and no
+    other agent moves during agent i's passes, so the overlapping boxes are listed once, in order,
+    by the exact test on the prefilter's box candidates (bits 0-7 of ``scratch[:n_blocks]``, agent
+    i's own cleared), into ``scratch[n_blocks:]``.
     """
-    n = x.shape[0]
+    x, y, box_x, box_y = state[X], state[Y], state[BOX_X], state[BOX_Y]
     bx = box_x[i]
     by = box_y[i]
-    n_candidates = 0
-    for j in range(n):
-        n_candidates += (abs(box_y[j] - by) < COLLISION_DIST) & (
-            abs(box_x[j] - bx) < COLLISION_DIST
-        )
-    if n_candidates <= 1:  # only agent i itself
-        return px, py
-    for _ in range(COLLISION_PASSES):
+    k = n_blocks
+    for b in range(n_blocks):
+        m = scratch[b] & 0xFF
+        while m != 0:
+            j = b * LANES + lowest_bit(m)
+            m &= m - 1
+            if abs(box_y[j] - by) < COLLISION_DIST and abs(box_x[j] - bx) < COLLISION_DIST:
+                scratch[k] = j
+                k += 1
+    for _ in range(COLLISION_PASSES if k > n_blocks else 0):
         hit = False
         dx = 0.0
         dy = 0.0
         d = 0.0
-        for j in range(n):
-            if j == i:
-                continue
-            if abs(box_y[j] - by) < COLLISION_DIST and abs(box_x[j] - bx) < COLLISION_DIST:
-                dx = px - x[j]
-                dy = py - y[j]
-                d = math.sqrt(dx * dx + dy * dy)
-                if d <= COLLISION_DIST:
-                    hit = True
-                    break
+        for c in range(n_blocks, k):
+            j = scratch[c]
+            dx = qx - x[j]
+            dy = qy - y[j]
+            d = math.sqrt(dx * dx + dy * dy)
+            if d <= COLLISION_DIST:
+                hit = True
+                break
         if not hit:
             break
         push = (COLLISION_DIST - d + 0.01) / (d + 0.001)
-        px = px + dx * push
-        py = py + dy * push
-    return px, py
+        qx = qx + dx * push
+        qy = qy + dy * push
+    return qx, qy
 
 
 @njit(cache=True)
 def sense(i, px, py, heading, x, y):
-    """Binary line-of-sight sensor of agent i at (px, py) looking along ``heading``.
+    """Binary line-of-sight sensor of agent i at (px, py) looking along ``heading``, exactly.
 
     Returns 1 when some other agent's centre lies ahead (projection >= 0) within perpendicular
     distance r of the infinite ray, else 0. Walls are invisible; both types are seen (spec §3).
+    ``x, y``: ``(N,) float64`` positions, agent i's own at (px, py).
     """
-    return sense_dir(i, px, py, math.cos(heading), math.sin(heading), x, y)
-
-
-@njit(cache=True)
-def sense_dir(i, px, py, cx, cy, x, y):
-    """:func:`sense` with the ray's unit direction (cx, cy) given (branch-free, vectorisable)."""
+    cx, cy = cos_sin(heading)
     r2 = AGENT_RADIUS * AGENT_RADIUS
-    hits = 0
     for j in range(x.shape[0]):
         rx = x[j] - px
         ry = y[j] - py
         a = rx * cx + ry * cy
-        hits += (a >= 0.0) & (rx * rx + ry * ry - a * a <= r2)
-    # agent i itself (rx = ry = 0) always passes the test above
-    self_hit = 1  # a = 0 >= 0 and 0 <= r2
-    return 1 if hits - self_hit > 0 else 0
+        if j != i and a >= 0.0 and rx * rx + ry * ry - a * a <= r2:
+            return 1
+    return 0
 
 
 @njit(cache=True)
-def group_features(x, y, vel_x, vel_y, lo, hi, out, offset):
-    """Brown et al.'s five features of agents ``lo..hi-1`` at one tick, added into ``out``.
+def initial_state(controllers, types, x, y, theta):
+    """The ``(16, N) float64`` state of :func:`step_tick` and its ``(4, M) float32`` mirror.
 
-    Writes ``out[offset + k] += feature_k`` for k in [speed, angular momentum, radial variance,
-    scatter, group rotation] (spec §6.2), using the group's own centre of mass. An agent sitting
-    exactly on the centre is skipped by group rotation (a one-agent group gives 0, never NaN).
+    Speeds v = v_l + v_r (world units per tick) and turn rates omega = (v_l - v_r) / 10
+    (radians per tick, spec §2.1) of agent i's controller ``controllers[types[i]]``.
     """
-    n = hi - lo
-    if n <= 0:
-        return
-    mx = 0.0
-    my = 0.0
-    for i in range(lo, hi):
-        mx += x[i]
-        my += y[i]
-    mx /= n
-    my /= n
-    speed = 0.0
-    ang = 0.0
-    dist_sum = 0.0
-    scatter = 0.0
-    rot = 0.0
-    for i in range(lo, hi):
-        rx = x[i] - mx
-        ry = y[i] - my
-        vx = vel_x[i]
-        vy = vel_y[i]
-        speed += math.sqrt(vx * vx + vy * vy)
-        cross = vx * ry - vy * rx
-        ang += cross
-        r2 = rx * rx + ry * ry
-        r = math.sqrt(r2)
-        dist_sum += r
-        scatter += r2
-        if r > 0.0:
-            rot += cross / r
-    mean_dist = dist_sum / n
-    var = 0.0
-    for i in range(lo, hi):
-        rx = x[i] - mx
-        ry = y[i] - my
-        dev = math.sqrt(rx * rx + ry * ry) - mean_dist
-        var += dev * dev
-    rw = WORLD_RADIUS
-    out[offset + 0] += speed / n
-    out[offset + 1] += ang / (n * rw)
-    out[offset + 2] += RADIAL_VARIANCE_WEIGHT * var / (n * rw * rw)
-    out[offset + 3] += scatter / (n * rw * rw)
-    out[offset + 4] += rot / n
+    n = x.shape[0]
+    state = np.zeros((N_STATE, n))
+    state[X] = x
+    state[Y] = y
+    state[THETA] = theta
+    state[BOX_X] = x
+    state[BOX_Y] = y
+    for i in range(n):
+        state[COS, i], state[SIN, i] = cos_sin(theta[i])
+        for s in range(2):  # sensor off, on
+            v_l = controllers[types[i], 2 * s]
+            v_r = controllers[types[i], 2 * s + 1]
+            state[V0 + s, i] = v_l + v_r
+            state[W0 + s, i] = (v_l - v_r) / AXLE
+    px = float32_padded(x)
+    py = float32_padded(y)
+    mirror = np.empty((4, px.shape[0]), dtype=np.float32)
+    mirror[0] = px
+    mirror[1] = py
+    mirror[2] = px
+    mirror[3] = py
+    return state, mirror
 
 
 @njit(cache=True)
@@ -210,33 +270,32 @@ def run(controllers, types, n_a, x, y, theta, steps, window, aware, traj_pos, tr
         ``(N,) int64`` final sensor states.
     """
     n = x.shape[0]
+    state, mirror = initial_state(controllers, types, x, y, theta)
+    scratch = np.zeros(mirror.shape[1] // LANES + n, dtype=np.int64)
+    limits = np.empty(3, dtype=np.float32)
+    limits[:] = thresholds(x, y, CLAMP_HI, COLLISION_REACH, COLLISION_DIST, AGENT_RADIUS)
     sensor = np.zeros(n, dtype=np.int64)
-    box_x = x.copy()
-    box_y = y.copy()
-    vel_x = np.zeros(n)
-    vel_y = np.zeros(n)
-    cos_h = np.empty(n)
-    sin_h = np.empty(n)
-    for i in range(n):
-        cos_h[i] = math.cos(theta[i])
-        sin_h[i] = math.sin(theta[i])
+    px, py, heading, vel_x, vel_y = state[X], state[Y], state[THETA], state[VEL_X], state[VEL_Y]
     record = traj_pos.shape[0] > 0
     if record:
-        _record(traj_pos, traj_head, traj_sens, 0, x, y, theta, sensor)
+        _record(traj_pos, traj_head, traj_sens, 0, px, py, heading, sensor)
     aware[:] = 0.0
     first = max(steps - window, 0)
     for t in range(steps):
-        step_tick(x, y, theta, cos_h, sin_h, sensor, box_x, box_y, vel_x, vel_y, controllers, types)
+        step_tick(state, sensor, mirror, scratch, limits)
         if t >= first:
-            group_features(x, y, vel_x, vel_y, 0, n_a, aware, 0)
-            group_features(x, y, vel_x, vel_y, n_a, n, aware, 5)
-            group_features(x, y, vel_x, vel_y, 0, n, aware, 10)
+            group_features(px, py, vel_x, vel_y, 0, n_a, aware, 0)
+            group_features(px, py, vel_x, vel_y, n_a, n, aware, 5)
+            group_features(px, py, vel_x, vel_y, 0, n, aware, 10)
         if record:
-            _record(traj_pos, traj_head, traj_sens, t + 1, x, y, theta, sensor)
+            _record(traj_pos, traj_head, traj_sens, t + 1, px, py, heading, sensor)
     counted = steps - first
     if counted > 0:
         for k in range(aware.shape[0]):
             aware[k] /= counted
+    x[:] = px
+    y[:] = py
+    theta[:] = heading
     return sensor
 
 
