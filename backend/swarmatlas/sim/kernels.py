@@ -22,8 +22,10 @@ from numba import njit, prange
 
 from swarmatlas.sim.features import RADIAL_VARIANCE_WEIGHT, WORLD_RADIUS, group_features
 from swarmatlas.sim.prefilter import (
+    BOX_BITS,
     LANES,
-    bit_count,
+    RAY_BITS,
+    SURE_BITS,
     block_masks,
     float32_padded,
     lowest_bit,
@@ -57,58 +59,56 @@ N_STATE = 16
 
 
 @njit(cache=True)
-def step_tick(state, sensor, mirror, scratch, limits):
+def step_tick(state, sensor, mirror, scratch, limits, prefilter):
     """Advance every agent by one tick, in list order, in place.
 
     Args:
-        state: ``(16, N) float64`` rows X, Y (positions), THETA (headings), COS, SIN (of THETA,
-            kept in step: an agent senses along the heading it moves on next tick), BOX_X, BOX_Y
-            (cached collision boxes: the post-clamp, pre-correction position of each agent's own
-            last step; spec §2.3 stale boxes), VEL_X, VEL_Y (filled with this tick's actual
-            displacements), V0, V1, W0, W1 (each agent's speed v_l + v_r and turn rate
+        state: ``(16, N) float64`` rows X, Y (positions), THETA (headings), COS, SIN (of THETA),
+            BOX_X, BOX_Y (cached collision boxes: the post-clamp, pre-correction position of each
+            agent's own last step; spec §2.3 stale boxes), VEL_X, VEL_Y (filled with this tick's
+            actual displacements), V0, V1, W0, W1 (each agent's speed v_l + v_r and turn rate
             (v_l - v_r) / 10 when its sensor is off / on), SPEED, NEW_COS, NEW_SIN (scratch of
             :func:`_turn`). Agent i sees agents j < i already moved this tick (spec §2.2).
         sensor: ``(N,) int64`` sensor state left by each agent's previous step (drives this move).
         mirror: ``(4, M) float32`` rows x, y, box x, box y, M a multiple of 8, NaN padded.
-        scratch: ``(M // 8 + N,) int64``: candidate bits of each block of 8 agents (box bits
-            0-7, ray bits 8-15), then the list of colliding candidates.
-        limits: ``(3,) float32`` prefilter thresholds.
+        scratch: ``(M // 8 + N,) int64``: the prefilter's bits of each block of 8 agents, then
+            the list of colliding candidates.
+        limits: ``(4,) float32`` prefilter thresholds; prefilter: False to test every agent
+            exactly (see ``prefilter.thresholds``).
 
-    The step is one function on purpose: every array handed to a helper costs two reference
-    counting calls per agent step, which were a tenth of the time.
+    The agents' loop is one function on purpose: every array handed to a helper costs two
+    reference counting calls, which were a tenth of the time; helpers run only on collisions and
+    on the rare rays the prefilter cannot decide.
     """
     _turn(state, sensor)
-    box, ahead, perp = limits[0], limits[1], limits[2]
+    box, ahead, near, far = limits[0], limits[1], limits[2], limits[3]
     n_blocks = mirror.shape[1] // LANES
     for i in range(sensor.shape[0]):
-        v = state[SPEED, i]
-        nx = min(max(state[X, i] + v * state[COS, i], CLAMP_LO), CLAMP_HI)
-        ny = min(max(state[Y, i] + v * state[SIN, i], CLAMP_LO), CLAMP_HI)
+        nx = min(max(state[X, i] + state[SPEED, i] * state[COS, i], CLAMP_LO), CLAMP_HI)
+        ny = min(max(state[Y, i] + state[SPEED, i] * state[SIN, i], CLAMP_LO), CLAMP_HI)
         state[BOX_X, i] = nx
         state[BOX_Y, i] = ny
-        mirror[2, i] = np.float32(nx)
-        mirror[3, i] = np.float32(ny)
         cx = np.float32(state[NEW_COS, i])
         cy = np.float32(state[NEW_SIN, i])
+        others = ~(np.int64(0x10101) << (i % LANES))  # clears agent i's own bits
         px = nx
         py = ny
         pushed = False
         while True:
-            # Candidates seen from (px, py): the post-clamp position, or where a collision push
-            # moved the agent (then only the ray bits are used). The agent's own bits are set.
+            # The prefilter from (px, py): the post-clamp position, or where a collision push
+            # moved the agent (then only the ray bits are used).
             qx = np.float32(px)
             qy = np.float32(py)
-            mirror[0, i] = qx
-            mirror[1, i] = qy
-            boxes = np.int64(0)
-            rays = np.int64(0)
+            seen = np.int64(0)
             for b in range(n_blocks):
-                m = block_masks(mirror, b * LANES, qx, qy, cx, cy, box, ahead, perp)
+                if prefilter:
+                    m = block_masks(mirror, b * LANES, qx, qy, cx, cy, box, ahead, near, far)
+                else:
+                    m = _every_agent(b, sensor.shape[0])
+                m &= others if b == i // LANES else np.int64(-1)
                 scratch[b] = m
-                boxes += bit_count(m & 0xFF)
-                rays += bit_count(m >> LANES)
-            scratch[i // LANES] &= ~(np.int64(0x101) << (i % LANES))
-            if pushed or boxes <= 1:
+                seen |= m
+            if pushed or (seen >> BOX_BITS) & 0xFF == 0:
                 break
             px, py = _collide(i, nx, ny, state, scratch, n_blocks)
             if px == nx and py == ny:
@@ -118,24 +118,44 @@ def step_tick(state, sensor, mirror, scratch, limits):
         state[VEL_Y, i] = py - state[Y, i]
         state[X, i] = px
         state[Y, i] = py
-        # The exact sensor test on the ray candidates, in list order.
-        hit = 0
-        for b in range(n_blocks if rays > 1 else 0):
-            m = scratch[b] >> LANES
-            while m != 0:
-                j = b * LANES + lowest_bit(m)
-                m &= m - 1
-                rx = state[X, j] - px
-                ry = state[Y, j] - py
-                a = rx * state[NEW_COS, i] + ry * state[NEW_SIN, i]
-                if a >= 0.0 and rx * rx + ry * ry - a * a <= R2:
-                    hit = 1
-                    break
-            if hit:
-                break
-        sensor[i] = hit
+        hit = (seen >> SURE_BITS) & 0xFF != 0
+        if not hit and (seen >> RAY_BITS) & 0xFF != 0:
+            hit = _ray_hit(i, px, py, state, scratch, n_blocks)
+        sensor[i] = 1 if hit else 0
+        # Written after the agent's own scans, which clear its bits: the loads of a block wait
+        # for a store into it that is still in flight.
+        mirror[0, i] = np.float32(px)
+        mirror[1, i] = np.float32(py)
+        mirror[2, i] = np.float32(nx)
+        mirror[3, i] = np.float32(ny)
     state[COS] = state[NEW_COS]
     state[SIN] = state[NEW_SIN]
+
+
+@njit(cache=True, inline="always")
+def _every_agent(b, n):
+    """Bits of :func:`block_masks` that make every agent of block b a box and ray candidate."""
+    valid = (np.int64(1) << min(LANES, n - b * LANES)) - 1
+    return (valid << BOX_BITS) | (valid << RAY_BITS)
+
+
+@njit(cache=True)
+def _ray_hit(i, qx, qy, state, scratch, n_blocks):
+    """The exact sensor test (centre ahead, a >= 0, and |r|^2 - a^2 <= r^2) of agent i at
+    (qx, qy) along its new heading, on the possible hits of ``scratch[:n_blocks]``, in order."""
+    cx = state[NEW_COS, i]
+    cy = state[NEW_SIN, i]
+    for b in range(n_blocks):
+        m = (scratch[b] >> RAY_BITS) & 0xFF
+        while m != 0:
+            j = b * LANES + lowest_bit(m)
+            m &= m - 1
+            rx = state[X, j] - qx
+            ry = state[Y, j] - qy
+            a = rx * cx + ry * cy
+            if a >= 0.0 and rx * rx + ry * ry - a * a <= R2:
+                return True
+    return False
 
 
 @njit(cache=True)
@@ -167,15 +187,15 @@ def _collide(i, qx, qy, state, scratch, n_blocks):
     box overlaps agent i's box (fixed at its post-clamp position for all passes) and whose centre is
     within 2r, by the overlap plus 0.01 (spec §2.3). The other agent never moves. No box and no
     other agent moves during agent i's passes, so the overlapping boxes are listed once, in order,
-    by the exact test on the prefilter's box candidates (bits 0-7 of ``scratch[:n_blocks]``, agent
-    i's own cleared), into ``scratch[n_blocks:]``.
+    by the exact test on the prefilter's box candidates (``scratch[:n_blocks]``, agent i's own
+    bits cleared), into ``scratch[n_blocks:]``.
     """
     x, y, box_x, box_y = state[X], state[Y], state[BOX_X], state[BOX_Y]
     bx = box_x[i]
     by = box_y[i]
     k = n_blocks
     for b in range(n_blocks):
-        m = scratch[b] & 0xFF
+        m = (scratch[b] >> BOX_BITS) & 0xFF
         while m != 0:
             j = b * LANES + lowest_bit(m)
             m &= m - 1
@@ -272,8 +292,8 @@ def run(controllers, types, n_a, x, y, theta, steps, window, aware, traj_pos, tr
     n = x.shape[0]
     state, mirror = initial_state(controllers, types, x, y, theta)
     scratch = np.zeros(mirror.shape[1] // LANES + n, dtype=np.int64)
-    limits = np.empty(3, dtype=np.float32)
-    limits[:] = thresholds(x, y, CLAMP_HI, COLLISION_REACH, COLLISION_DIST, AGENT_RADIUS)
+    limits = np.zeros(4, dtype=np.float32)
+    prefilter = thresholds(x, y, CLAMP_HI, COLLISION_REACH, COLLISION_DIST, AGENT_RADIUS, limits)
     sensor = np.zeros(n, dtype=np.int64)
     px, py, heading, vel_x, vel_y = state[X], state[Y], state[THETA], state[VEL_X], state[VEL_Y]
     record = traj_pos.shape[0] > 0
@@ -282,7 +302,7 @@ def run(controllers, types, n_a, x, y, theta, steps, window, aware, traj_pos, tr
     aware[:] = 0.0
     first = max(steps - window, 0)
     for t in range(steps):
-        step_tick(state, sensor, mirror, scratch, limits)
+        step_tick(state, sensor, mirror, scratch, limits, prefilter)
         if t >= first:
             group_features(px, py, vel_x, vel_y, 0, n_a, aware, 0)
             group_features(px, py, vel_x, vel_y, n_a, n, aware, 5)
