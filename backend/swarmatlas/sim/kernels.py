@@ -46,6 +46,9 @@ COLLISION_DIST = 2.0 * AGENT_RADIUS
 COLLISION_PASSES = 10
 #: How far the collision passes of one step can carry an agent: each push is < 2r + 0.01.
 COLLISION_REACH = COLLISION_PASSES * (COLLISION_DIST + 0.01)
+#: sqrt(d2) <= 2r exactly when d2 <= 100 + 2^-46 (the square root is correctly rounded), so the
+#: narrow phase only takes the square root of the pair it pushes from.
+CONTACT_D2 = float(np.nextafter(COLLISION_DIST * COLLISION_DIST, np.inf))
 #: The ray sees an agent whose centre is within r of its line (spec §3).
 R2 = AGENT_RADIUS * AGENT_RADIUS
 N_FEATURES = 5
@@ -59,8 +62,8 @@ N_STATE = 16
 
 
 @njit(cache=True)
-def step_tick(state, sensor, mirror, scratch, limits, prefilter):
-    """Advance every agent by one tick, in list order, in place.
+def step_ticks(state, sensor, mirror, scratch, limits, prefilter, ticks):
+    """Advance every agent by ``ticks`` ticks, in list order each tick, in place.
 
     Args:
         state: ``(16, N) float64`` rows X, Y (positions), THETA (headings), COS, SIN (of THETA),
@@ -76,13 +79,20 @@ def step_tick(state, sensor, mirror, scratch, limits, prefilter):
         limits: ``(4,) float32`` prefilter thresholds; prefilter: False to test every agent
             exactly (see ``prefilter.thresholds``).
 
-    The agents' loop is one function on purpose: every array handed to a helper costs two
-    reference counting calls, which were a tenth of the time; helpers run only on collisions and
-    on the rare rays the prefilter cannot decide.
+    The loops over ticks and agents are one function on purpose: every array handed to a helper
+    costs two atomic reference counting operations, which were a fifth of the time; helpers run
+    only on collisions and on the rare rays the prefilter cannot decide.
     """
-    _turn(state, sensor)
     box, ahead, near, far = limits[0], limits[1], limits[2], limits[3]
     n_blocks = mirror.shape[1] // LANES
+    for _ in range(ticks):
+        _turn(state, sensor)
+        _move(state, sensor, mirror, scratch, box, ahead, near, far, prefilter, n_blocks)
+
+
+@njit(cache=True, inline="always")
+def _move(state, sensor, mirror, scratch, box, ahead, near, far, prefilter, n_blocks):
+    """Every agent's move, collisions and sensor of one tick, in list order (after its turn)."""
     for i in range(sensor.shape[0]):
         nx = min(max(state[X, i] + state[SPEED, i] * state[COS, i], CLAMP_LO), CLAMP_HI)
         ny = min(max(state[Y, i] + state[SPEED, i] * state[SIN, i], CLAMP_LO), CLAMP_HI)
@@ -118,18 +128,20 @@ def step_tick(state, sensor, mirror, scratch, limits, prefilter):
         state[VEL_Y, i] = py - state[Y, i]
         state[X, i] = px
         state[Y, i] = py
-        hit = (seen >> SURE_BITS) & 0xFF != 0
-        if not hit and (seen >> RAY_BITS) & 0xFF != 0:
-            hit = _ray_hit(i, px, py, state, scratch, n_blocks)
-        sensor[i] = 1 if hit else 0
+        # Sure hits decide most rays; the exact test runs on possible hits only when there is no
+        # sure one (rare, and a predictable branch: the decision itself is data, not a branch).
+        sure = (seen >> SURE_BITS) & 0xFF
+        sensor[i] = sure != 0
+        if (sure == 0) & ((seen >> RAY_BITS) & 0xFF != 0):
+            sensor[i] = _ray_hit(i, px, py, state, scratch, n_blocks)
         # Written after the agent's own scans, which clear its bits: the loads of a block wait
         # for a store into it that is still in flight.
         mirror[0, i] = np.float32(px)
         mirror[1, i] = np.float32(py)
         mirror[2, i] = np.float32(nx)
         mirror[3, i] = np.float32(ny)
-    state[COS] = state[NEW_COS]
-    state[SIN] = state[NEW_SIN]
+        state[COS, i] = state[NEW_COS, i]
+        state[SIN, i] = state[NEW_SIN, i]
 
 
 @njit(cache=True, inline="always")
@@ -158,7 +170,7 @@ def _ray_hit(i, qx, qy, state, scratch, n_blocks):
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _turn(state, sensor):
     """Each agent's speed for this tick and its new heading, with its cos and sin (rows SPEED,
     THETA, NEW_COS, NEW_SIN), from its sensor state.
@@ -190,33 +202,34 @@ def _collide(i, qx, qy, state, scratch, n_blocks):
     by the exact test on the prefilter's box candidates (``scratch[:n_blocks]``, agent i's own
     bits cleared), into ``scratch[n_blocks:]``.
     """
-    x, y, box_x, box_y = state[X], state[Y], state[BOX_X], state[BOX_Y]
-    bx = box_x[i]
-    by = box_y[i]
+    bx = state[BOX_X, i]
+    by = state[BOX_Y, i]
     k = n_blocks
     for b in range(n_blocks):
         m = (scratch[b] >> BOX_BITS) & 0xFF
         while m != 0:
             j = b * LANES + lowest_bit(m)
             m &= m - 1
-            if abs(box_y[j] - by) < COLLISION_DIST and abs(box_x[j] - bx) < COLLISION_DIST:
+            if (
+                abs(state[BOX_Y, j] - by) < COLLISION_DIST
+                and abs(state[BOX_X, j] - bx) < COLLISION_DIST
+            ):
                 scratch[k] = j
                 k += 1
     for _ in range(COLLISION_PASSES if k > n_blocks else 0):
         hit = False
         dx = 0.0
         dy = 0.0
-        d = 0.0
         for c in range(n_blocks, k):
             j = scratch[c]
-            dx = qx - x[j]
-            dy = qy - y[j]
-            d = math.sqrt(dx * dx + dy * dy)
-            if d <= COLLISION_DIST:
+            dx = qx - state[X, j]
+            dy = qy - state[Y, j]
+            if dx * dx + dy * dy <= CONTACT_D2:
                 hit = True
                 break
         if not hit:
             break
+        d = math.sqrt(dx * dx + dy * dy)
         push = (COLLISION_DIST - d + 0.01) / (d + 0.001)
         qx = qx + dx * push
         qy = qy + dy * push
@@ -301,8 +314,10 @@ def run(controllers, types, n_a, x, y, theta, steps, window, aware, traj_pos, tr
         _record(traj_pos, traj_head, traj_sens, 0, px, py, heading, sensor)
     aware[:] = 0.0
     first = max(steps - window, 0)
-    for t in range(steps):
-        step_tick(state, sensor, mirror, scratch, limits, prefilter)
+    if not record:  # one call for the ticks before the feature window
+        step_ticks(state, sensor, mirror, scratch, limits, prefilter, first)
+    for t in range(first if not record else 0, steps):
+        step_ticks(state, sensor, mirror, scratch, limits, prefilter, 1)
         if t >= first:
             group_features(px, py, vel_x, vel_y, 0, n_a, aware, 0)
             group_features(px, py, vel_x, vel_y, n_a, n, aware, 5)
