@@ -120,7 +120,36 @@ def _move(state, sensor, mirror, scratch, box, ahead, near, far, prefilter, n_bl
                 seen |= m
             if pushed or (seen >> BOX_BITS) & 0xFF == 0:
                 break
-            px, py = _collide(i, nx, ny, state, scratch, n_blocks)
+            # Collision passes (spec §2.3), written out here rather than in a helper: see
+            # step_ticks. No box and no other agent moves during agent i's passes, so the
+            # overlapping boxes (the exact test on the box candidates) are listed once, in order.
+            k = n_blocks
+            for b in range(n_blocks):
+                m = (scratch[b] >> BOX_BITS) & 0xFF
+                while m != 0:
+                    j = b * LANES + lowest_bit(m)
+                    m &= m - 1
+                    if (abs(state[BOX_Y, j] - ny) < COLLISION_DIST) & (
+                        abs(state[BOX_X, j] - nx) < COLLISION_DIST
+                    ):
+                        scratch[k] = j
+                        k += 1
+            for _ in range(COLLISION_PASSES if k > n_blocks else 0):
+                hit = False
+                dx = 0.0
+                dy = 0.0
+                for c in range(n_blocks, k):
+                    dx = px - state[X, scratch[c]]
+                    dy = py - state[Y, scratch[c]]
+                    if dx * dx + dy * dy <= CONTACT_D2:
+                        hit = True
+                        break
+                if not hit:
+                    break
+                d = math.sqrt(dx * dx + dy * dy)
+                push = (COLLISION_DIST - d + 0.01) / (d + 0.001)
+                px = px + dx * push
+                py = py + dy * push
             if px == nx and py == ny:
                 break
             pushed = True
@@ -189,51 +218,6 @@ def _turn(state, sensor):
         else:
             state[NEW_COS, i] = state[COS, i]
             state[NEW_SIN, i] = state[SIN, i]
-
-
-@njit(cache=True)
-def _collide(i, qx, qy, state, scratch, n_blocks):
-    """Self-only collision push of agent i at (qx, qy); returns its corrected position.
-
-    Up to 10 passes; each pass pushes agent i away from the first agent in list order whose cached
-    box overlaps agent i's box (fixed at its post-clamp position for all passes) and whose centre is
-    within 2r, by the overlap plus 0.01 (spec §2.3). The other agent never moves. No box and no
-    other agent moves during agent i's passes, so the overlapping boxes are listed once, in order,
-    by the exact test on the prefilter's box candidates (``scratch[:n_blocks]``, agent i's own
-    bits cleared), into ``scratch[n_blocks:]``.
-    """
-    bx = state[BOX_X, i]
-    by = state[BOX_Y, i]
-    k = n_blocks
-    for b in range(n_blocks):
-        m = (scratch[b] >> BOX_BITS) & 0xFF
-        while m != 0:
-            j = b * LANES + lowest_bit(m)
-            m &= m - 1
-            if (
-                abs(state[BOX_Y, j] - by) < COLLISION_DIST
-                and abs(state[BOX_X, j] - bx) < COLLISION_DIST
-            ):
-                scratch[k] = j
-                k += 1
-    for _ in range(COLLISION_PASSES if k > n_blocks else 0):
-        hit = False
-        dx = 0.0
-        dy = 0.0
-        for c in range(n_blocks, k):
-            j = scratch[c]
-            dx = qx - state[X, j]
-            dy = qy - state[Y, j]
-            if dx * dx + dy * dy <= CONTACT_D2:
-                hit = True
-                break
-        if not hit:
-            break
-        d = math.sqrt(dx * dx + dy * dy)
-        push = (COLLISION_DIST - d + 0.01) / (d + 0.001)
-        qx = qx + dx * push
-        qy = qy + dy * push
-    return qx, qy
 
 
 @njit(cache=True)
