@@ -61,7 +61,7 @@ V0, V1, W0, W1, SPEED, NEW_COS, NEW_SIN = range(9, 16)
 N_STATE = 16
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def step_ticks(state, sensor, mirror, scratch, limits, prefilter, ticks):
     """Advance every agent by ``ticks`` ticks, in list order each tick, in place.
 
@@ -70,8 +70,8 @@ def step_ticks(state, sensor, mirror, scratch, limits, prefilter, ticks):
             BOX_X, BOX_Y (cached collision boxes: the post-clamp, pre-correction position of each
             agent's own last step; spec §2.3 stale boxes), VEL_X, VEL_Y (filled with this tick's
             actual displacements), V0, V1, W0, W1 (each agent's speed v_l + v_r and turn rate
-            (v_l - v_r) / 10 when its sensor is off / on), SPEED, NEW_COS, NEW_SIN (scratch of
-            :func:`_turn`). Agent i sees agents j < i already moved this tick (spec §2.2).
+            (v_l - v_r) / 10 when its sensor is off / on), SPEED, NEW_COS, NEW_SIN (scratch of a
+            tick). Agent i sees agents j < i already moved this tick (spec §2.2).
         sensor: ``(N,) int64`` sensor state left by each agent's previous step (drives this move).
         mirror: ``(4, M) float32`` rows x, y, box x, box y, M a multiple of 8, NaN padded.
         scratch: ``(M // 8 + N,) int64``: the prefilter's bits of each block of 8 agents, then
@@ -79,98 +79,108 @@ def step_ticks(state, sensor, mirror, scratch, limits, prefilter, ticks):
         limits: ``(4,) float32`` prefilter thresholds; prefilter: False to test every agent
             exactly (see ``prefilter.thresholds``).
 
-    The loops over ticks and agents are one function on purpose: every array handed to a helper
-    costs two atomic reference counting operations, which were a fifth of the time; helpers run
-    only on collisions and on the rare rays the prefilter cannot decide.
+    Each tick first turns every agent: an agent moves on its old heading and then turns by an
+    amount that depends only on its own sensor state (spec §2.1), which no other agent's step
+    changes before its own, so all turns (and their libm calls) can come first. Then each agent,
+    in list order, moves, resolves its collisions and senses. One prefilter pass finds its box
+    and ray candidates at the post-clamp position; only a collision push that moves the agent
+    makes the ray look again, from where it ended.
+
+    This is one long function on purpose: each array handed to a helper, even an inlined one,
+    costs two atomic reference-counting operations, and those were a fifth of the time. Helpers
+    run only on the rare rays the prefilter cannot decide. The error model "numpy" drops the
+    zero-division checks; no denominator here can be zero.
     """
     box, ahead, near, far = limits[0], limits[1], limits[2], limits[3]
     n_blocks = mirror.shape[1] // LANES
     for _ in range(ticks):
-        _turn(state, sensor)
-        _move(state, sensor, mirror, scratch, box, ahead, near, far, prefilter, n_blocks)
-
-
-@njit(cache=True, inline="always")
-def _move(state, sensor, mirror, scratch, box, ahead, near, far, prefilter, n_blocks):
-    """Every agent's move, collisions and sensor of one tick, in list order (after its turn)."""
-    for i in range(sensor.shape[0]):
-        nx = min(max(state[X, i] + state[SPEED, i] * state[COS, i], CLAMP_LO), CLAMP_HI)
-        ny = min(max(state[Y, i] + state[SPEED, i] * state[SIN, i], CLAMP_LO), CLAMP_HI)
-        state[BOX_X, i] = nx
-        state[BOX_Y, i] = ny
-        cx = np.float32(state[NEW_COS, i])
-        cy = np.float32(state[NEW_SIN, i])
-        others = ~(np.int64(0x10101) << (i % LANES))  # clears agent i's own bits
-        px = nx
-        py = ny
-        pushed = False
-        while True:
-            # The prefilter from (px, py): the post-clamp position, or where a collision push
-            # moved the agent (then only the ray bits are used).
-            qx = np.float32(px)
-            qy = np.float32(py)
-            seen = np.int64(0)
-            for b in range(n_blocks):
-                if prefilter:
-                    m = block_masks(mirror, b * LANES, qx, qy, cx, cy, box, ahead, near, far)
-                else:
-                    m = _every_agent(b, sensor.shape[0])
-                m &= others if b == i // LANES else np.int64(-1)
-                scratch[b] = m
-                seen |= m
-            if pushed or (seen >> BOX_BITS) & 0xFF == 0:
-                break
-            # Collision passes (spec §2.3), written out here rather than in a helper: see
-            # step_ticks. No box and no other agent moves during agent i's passes, so the
-            # overlapping boxes (the exact test on the box candidates) are listed once, in order.
-            k = n_blocks
-            for b in range(n_blocks):
-                m = (scratch[b] >> BOX_BITS) & 0xFF
-                while m != 0:
-                    j = b * LANES + lowest_bit(m)
-                    m &= m - 1
-                    if (abs(state[BOX_Y, j] - ny) < COLLISION_DIST) & (
-                        abs(state[BOX_X, j] - nx) < COLLISION_DIST
-                    ):
-                        scratch[k] = j
-                        k += 1
-            for _ in range(COLLISION_PASSES if k > n_blocks else 0):
-                hit = False
-                dx = 0.0
-                dy = 0.0
-                for c in range(n_blocks, k):
-                    dx = px - state[X, scratch[c]]
-                    dy = py - state[Y, scratch[c]]
-                    if dx * dx + dy * dy <= CONTACT_D2:
-                        hit = True
-                        break
-                if not hit:
+        for i in range(sensor.shape[0]):  # turn
+            on = sensor[i] != 0
+            state[SPEED, i] = state[V1, i] if on else state[V0, i]
+            w = state[W1, i] if on else state[W0, i]
+            if w != 0.0:
+                state[THETA, i] = state[THETA, i] + w
+                state[NEW_COS, i], state[NEW_SIN, i] = cos_sin(state[THETA, i])
+            else:
+                state[NEW_COS, i] = state[COS, i]
+                state[NEW_SIN, i] = state[SIN, i]
+        for i in range(sensor.shape[0]):
+            nx = min(max(state[X, i] + state[SPEED, i] * state[COS, i], CLAMP_LO), CLAMP_HI)
+            ny = min(max(state[Y, i] + state[SPEED, i] * state[SIN, i], CLAMP_LO), CLAMP_HI)
+            state[BOX_X, i] = nx
+            state[BOX_Y, i] = ny
+            cx = np.float32(state[NEW_COS, i])
+            cy = np.float32(state[NEW_SIN, i])
+            others = ~(np.int64(0x10101) << (i % LANES))  # clears agent i's own bits
+            px = nx
+            py = ny
+            pushed = False
+            while True:
+                # The prefilter from (px, py): the post-clamp position, or where a collision push
+                # moved the agent (then only the ray bits are used).
+                qx = np.float32(px)
+                qy = np.float32(py)
+                seen = np.int64(0)
+                for b in range(n_blocks):
+                    if prefilter:
+                        m = block_masks(mirror, b * LANES, qx, qy, cx, cy, box, ahead, near, far)
+                    else:
+                        m = _every_agent(b, sensor.shape[0])
+                    m &= others if b == i // LANES else np.int64(-1)
+                    scratch[b] = m
+                    seen |= m
+                if pushed or (seen >> BOX_BITS) & 0xFF == 0:
                     break
-                d = math.sqrt(dx * dx + dy * dy)
-                push = (COLLISION_DIST - d + 0.01) / (d + 0.001)
-                px = px + dx * push
-                py = py + dy * push
-            if px == nx and py == ny:
-                break
-            pushed = True
-        state[VEL_X, i] = px - state[X, i]
-        state[VEL_Y, i] = py - state[Y, i]
-        state[X, i] = px
-        state[Y, i] = py
-        # Sure hits decide most rays; the exact test runs on possible hits only when there is no
-        # sure one (rare, and a predictable branch: the decision itself is data, not a branch).
-        sure = (seen >> SURE_BITS) & 0xFF
-        sensor[i] = sure != 0
-        if (sure == 0) & ((seen >> RAY_BITS) & 0xFF != 0):
-            sensor[i] = _ray_hit(i, px, py, state, scratch, n_blocks)
-        # Written after the agent's own scans, which clear its bits: the loads of a block wait
-        # for a store into it that is still in flight.
-        mirror[0, i] = np.float32(px)
-        mirror[1, i] = np.float32(py)
-        mirror[2, i] = np.float32(nx)
-        mirror[3, i] = np.float32(ny)
-        state[COS, i] = state[NEW_COS, i]
-        state[SIN, i] = state[NEW_SIN, i]
+                # Collision passes (spec §2.3). No box and no other agent moves during agent i's
+                # passes, so the overlapping boxes (the exact test on the box candidates) are
+                # listed once, in order.
+                k = n_blocks
+                for b in range(n_blocks):
+                    m = (scratch[b] >> BOX_BITS) & 0xFF
+                    while m != 0:
+                        j = b * LANES + lowest_bit(m)
+                        m &= m - 1
+                        if (abs(state[BOX_Y, j] - ny) < COLLISION_DIST) & (
+                            abs(state[BOX_X, j] - nx) < COLLISION_DIST
+                        ):
+                            scratch[k] = j
+                            k += 1
+                for _ in range(COLLISION_PASSES if k > n_blocks else 0):
+                    hit = False
+                    dx = 0.0
+                    dy = 0.0
+                    for c in range(n_blocks, k):
+                        dx = px - state[X, scratch[c]]
+                        dy = py - state[Y, scratch[c]]
+                        if dx * dx + dy * dy <= CONTACT_D2:
+                            hit = True
+                            break
+                    if not hit:
+                        break
+                    d = math.sqrt(dx * dx + dy * dy)
+                    push = (COLLISION_DIST - d + 0.01) / (d + 0.001)
+                    px = px + dx * push
+                    py = py + dy * push
+                if px == nx and py == ny:
+                    break
+                pushed = True
+            state[VEL_X, i] = px - state[X, i]
+            state[VEL_Y, i] = py - state[Y, i]
+            state[X, i] = px
+            state[Y, i] = py
+            # Sure hits decide most rays; the exact test runs on possible hits only when there is
+            # no sure one (rare, so a predictable branch: the decision itself is data).
+            sure = (seen >> SURE_BITS) & 0xFF
+            sensor[i] = sure != 0
+            if (sure == 0) & ((seen >> RAY_BITS) & 0xFF != 0):
+                sensor[i] = _ray_hit(i, px, py, state, scratch, n_blocks)
+            # Written after the agent's own scans (which ignore its own lane).
+            mirror[0, i] = np.float32(px)
+            mirror[1, i] = np.float32(py)
+            mirror[2, i] = np.float32(nx)
+            mirror[3, i] = np.float32(ny)
+            state[COS, i] = state[NEW_COS, i]
+            state[SIN, i] = state[NEW_SIN, i]
 
 
 @njit(cache=True, inline="always")
@@ -197,27 +207,6 @@ def _ray_hit(i, qx, qy, state, scratch, n_blocks):
             if a >= 0.0 and rx * rx + ry * ry - a * a <= R2:
                 return True
     return False
-
-
-@njit(cache=True, inline="always")
-def _turn(state, sensor):
-    """Each agent's speed for this tick and its new heading, with its cos and sin (rows SPEED,
-    THETA, NEW_COS, NEW_SIN), from its sensor state.
-
-    An agent moves on its old heading and then turns (spec §2.1), by an amount that depends only
-    on its own sensor state; no other agent's step changes that state before the agent's own, so
-    every turn of the tick can be taken first, with the libm calls away from the agents' loop.
-    """
-    for i in range(sensor.shape[0]):
-        on = sensor[i] != 0
-        state[SPEED, i] = state[V1, i] if on else state[V0, i]
-        w = state[W1, i] if on else state[W0, i]
-        if w != 0.0:
-            state[THETA, i] = state[THETA, i] + w
-            state[NEW_COS, i], state[NEW_SIN, i] = cos_sin(state[THETA, i])
-        else:
-            state[NEW_COS, i] = state[COS, i]
-            state[NEW_SIN, i] = state[SIN, i]
 
 
 @njit(cache=True)

@@ -21,10 +21,10 @@ from swarmatlas.genome import (
     MAX_AGENTS,
     MAX_STEPS,
     GenomeError,
-    agent_counts,
     validate_genomes,
 )
 from swarmatlas.sim import kernels
+from swarmatlas.sim.placement import placements
 
 #: Initial placement: x, y ~ U(5, 495), heading ~ U[0, 2 pi) (decisions table, spec §1.3).
 PLACEMENT_LO = 5.0
@@ -128,6 +128,54 @@ def initial_poses(seed: int, n_agents: int) -> tuple[np.ndarray, np.ndarray, np.
     return x, y, theta
 
 
+def initial_poses_batch(seeds: np.ndarray, n_agents: int) -> tuple[np.ndarray, ...]:
+    """:func:`initial_poses` of every seed of ``(B,) int64`` seeds: three ``(B, N) float64``.
+
+    One kernel call (``placement.placements``), the same bits as B calls of
+    :func:`initial_poses`, which cost 30 us each in Python (with the JIT off, it makes those calls).
+    """
+    batch = seeds.shape[0]
+    x = np.empty((batch, n_agents))
+    y = np.empty((batch, n_agents))
+    theta = np.empty((batch, n_agents))
+    if numba.config.DISABLE_JIT:  # type: ignore[attr-defined]
+        for b in range(batch):
+            x[b], y[b], theta[b] = initial_poses(int(seeds[b]), n_agents)
+    else:
+        placements(seeds, n_agents, PLACEMENT_LO, PLACEMENT_HI, x, y, theta)
+    return x, y, theta
+
+
+def agent_counts_batch(etas: np.ndarray, n_agents: int) -> np.ndarray:
+    """``(B, 2) int64`` (n_A, n_B) of :func:`swarmatlas.genome.agent_counts` for ``(B,)`` etas.
+
+    ``np.rint`` rounds half to even like Python's ``round``.
+    """
+    n_a = np.clip(np.rint(n_agents * etas.astype(np.float64)), 1, n_agents - 1).astype(np.int64)
+    return np.stack([n_a, n_agents - n_a], axis=1)
+
+
+def _validated(genomes) -> np.ndarray:
+    """``(B, 9) float64`` genomes; one vectorised check, and the per-genome validation (with its
+    messages) only when that check fails or the input is not a plain numeric ``(B, 9)`` array."""
+    try:
+        g = np.asarray(genomes, dtype=np.float64)
+    except (TypeError, ValueError):
+        return validate_genomes(genomes)
+    if g.ndim == 2 and g.shape[1] == 9 and g.shape[0] > 0:
+        v = g[:, :8]
+        eta = g[:, 8]
+        if (
+            np.isfinite(g).all()
+            and (v >= -1.0).all()
+            and (v <= 1.0).all()
+            and (eta > 0.0).all()
+            and (eta < 1.0).all()
+        ):
+            return np.array(g, dtype=np.float64, order="C")
+    return validate_genomes(genomes)
+
+
 def check_run_size(n_agents: int, steps: int) -> None:
     """Raise :class:`GenomeError` unless 2 <= n_agents <= MAX_AGENTS and 1 <= steps <= MAX_STEPS."""
     if not isinstance(n_agents, int | np.integer) or not 2 <= n_agents <= MAX_AGENTS:
@@ -170,7 +218,7 @@ def simulate_batch(
         threads: numba threads for this call (default: numba's current setting).
     """
     check_run_size(n_agents, steps)
-    g = validate_genomes(genomes)
+    g = _validated(genomes)
     s = np.asarray(seeds, dtype=np.int64).reshape(-1)
     if s.shape[0] != g.shape[0]:
         raise GenomeError(f"got {g.shape[0]} genomes but {s.shape[0]} seeds")
@@ -178,18 +226,10 @@ def simulate_batch(
         raise GenomeError(f"seeds must be non-negative integers, got {int(s[s < 0][0])}")
     batch = g.shape[0]
     controllers = np.ascontiguousarray(g[:, :8].reshape(batch, 2, 4))
-    types = np.ones((batch, n_agents), dtype=np.int8)
-    n_a = np.empty(batch, dtype=np.int64)
-    counts = np.empty((batch, 2), dtype=np.int64)
-    x = np.empty((batch, n_agents))
-    y = np.empty((batch, n_agents))
-    theta = np.empty((batch, n_agents))
-    for b in range(batch):
-        a, bb = agent_counts(g[b, 8], n_agents)
-        n_a[b] = a
-        counts[b] = (a, bb)
-        types[b, :a] = 0
-        x[b], y[b], theta[b] = initial_poses(int(s[b]), n_agents)
+    counts = agent_counts_batch(g[:, 8], n_agents)
+    n_a = np.ascontiguousarray(counts[:, 0])
+    types = (np.arange(n_agents)[None, :] >= n_a[:, None]).astype(np.int8)
+    x, y, theta = initial_poses_batch(s, n_agents)
     frames = steps + 1 if trajectory else 0  # 0 frames: the kernel records nothing
     traj_pos = np.zeros((batch, frames, n_agents, 2), dtype=np.float32)
     traj_head = np.zeros((batch, frames, n_agents), dtype=np.float32)
