@@ -185,5 +185,6 @@ def test_kernels_run_the_same_with_the_jit_disabled():
     )
     got = json.loads(out.stdout)
     jit = simulate(GALLERY[5], 4, steps=60)
-    np.testing.assert_allclose(got["aware"], jit.aware, rtol=1e-12, atol=1e-14)
-    np.testing.assert_allclose(got["pos"], jit.final_positions, rtol=0, atol=1e-9)
+    # the same IEEE operations in the same order, and cos, sin for sincos: the same bits
+    np.testing.assert_array_equal(got["aware"], jit.aware)
+    np.testing.assert_array_equal(got["pos"], jit.final_positions)

@@ -85,6 +85,10 @@ def read_genomes_csv(path: Path) -> list[np.ndarray]:
             cells = [c.strip() for c in row if c.strip()]
             if not cells:
                 continue
+            plain = _plain_genome(cells)
+            if plain is not None:
+                genomes.append(plain)
+                continue
             try:
                 genomes.append(parse_genome(",".join(cells)))
             except GenomeError as exc:
@@ -92,6 +96,29 @@ def read_genomes_csv(path: Path) -> list[np.ndarray]:
                     continue  # a header row
                 raise GenomeError(f"{path}:{line_no}: {exc}") from None
     return genomes
+
+
+_PLAIN_CHARS = frozenset("0123456789+-.eE")
+
+
+def _plain_genome(cells: list[str]) -> np.ndarray | None:
+    """The genome of 9 plain decimal numbers that :func:`parse_genome` would return, or None.
+
+    Over the characters ``0-9 + - . e E`` Python's ``float`` accepts exactly the numbers that
+    ``parse_genome`` accepts, with the same value; anything else (fractions, brackets, a header,
+    an invalid genome, whose message names the gene) goes to ``parse_genome``. A tenth of its
+    time on a long file.
+    """
+    if len(cells) != 9 or not all(_PLAIN_CHARS.issuperset(c) for c in cells):
+        return None
+    try:
+        values = [float(c) for c in cells]
+    except ValueError:
+        return None
+    v = values[:8]
+    if not (all(-1.0 <= x <= 1.0 for x in v) and 0.0 < values[8] < 1.0):
+        return None  # includes inf and nan
+    return np.array(values, dtype=np.float64)
 
 
 def _numeric(cell: str) -> bool:
@@ -107,7 +134,7 @@ def _numbered(path: Path, index: int, many: bool) -> Path:
 
 
 def run_simulate(args: argparse.Namespace) -> int:
-    from swarmatlas.sim.simulate import simulate_batch
+    from swarmatlas.sim.simulate import check_run_size, simulate_batch
 
     try:
         genomes = [parse_genome(text) for text in args.genome]
@@ -124,13 +151,24 @@ def run_simulate(args: argparse.Namespace) -> int:
     except ValueError as exc:
         return fail(str(exc))
     want_traj = want_traj or any(_needs_trajectory(r) for r in reps)
+    all_genomes = np.array([g for g, _ in pairs], dtype=np.float64)
+    all_seeds = np.array([s for _, s in pairs], dtype=np.int64)
+    if not reps and not want_traj:
+        # Plain output: simulate in chunks, each next chunk in a background thread while this one
+        # prints (the kernel releases the GIL), so printing costs no extra wall time.
+        try:  # the checks of simulate_batch, before anything is printed
+            check_run_size(args.agents, args.steps)
+            if (all_seeds < 0).any():
+                first = int(all_seeds[all_seeds < 0][0])
+                raise GenomeError(f"seeds must be non-negative integers, got {first}")
+        except GenomeError as exc:
+            return fail(str(exc))
+        for batch in _chunked(all_genomes, all_seeds, args.agents, args.steps):
+            _write_batch(batch, {}, args.json)
+        return 0
     try:
         batch = simulate_batch(
-            [g for g, _ in pairs],
-            [s for _, s in pairs],
-            n_agents=args.agents,
-            steps=args.steps,
-            trajectory=want_traj,
+            all_genomes, all_seeds, n_agents=args.agents, steps=args.steps, trajectory=want_traj
         )
     except GenomeError as exc:
         return fail(str(exc))
@@ -148,23 +186,72 @@ def run_simulate(args: argparse.Namespace) -> int:
                 render_gif(traj, _numbered(args.gif, b, many))
             if args.png is not None:
                 render_png(traj, _numbered(args.png, b, many))
+    _write_batch(batch, extra, args.json)
+    return 0
+
+
+#: Simulations per chunk of the plain output path (small enough to print while the next runs).
+CHUNK = 64
+
+
+def _chunked(genomes: np.ndarray, seeds: np.ndarray, n_agents: int, steps: int):
+    """The batches of ``CHUNK`` simulations, in order; chunk k + 1 runs while k is consumed."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from swarmatlas.sim.simulate import simulate_batch
+
+    def run(start: int):
+        end = start + CHUNK
+        return simulate_batch(genomes[start:end], seeds[start:end], n_agents=n_agents, steps=steps)
+
+    with ThreadPoolExecutor(max_workers=1) as ex:
+        pending = ex.submit(run, 0)
+        for start in range(0, genomes.shape[0], CHUNK):
+            batch = pending.result()
+            if start + CHUNK < genomes.shape[0]:
+                pending = ex.submit(run, start + CHUNK)
+            yield batch
+
+
+def _write_batch(batch, extra: dict, as_json: bool) -> None:
+    """Print every run of ``batch``: JSON lines (see :func:`result_json`) or the text form."""
     out = sys.stdout
-    for b in range(len(batch)):
-        res = batch.result(b)
-        if args.json:
-            obj = result_json(res)
+    if as_json:
+        lines = []
+        for b in range(len(batch)):
+            obj = _batch_json(batch, b)
             for name, vectors in extra.items():
                 obj["features"][name] = [float(x) for x in vectors[b]]
-            out.write(json.dumps(obj) + "\n")
-        else:
-            out.write(
-                f"{format_genome(res.genome)} seed={res.seed} "
-                f"counts={res.counts[0]}+{res.counts[1]}"
-                f"\n  agnostic {_fmt(res.agnostic)}\n  aware    {_fmt(res.aware)}\n"
-            )
-            for name, vectors in extra.items():
-                out.write(f"  {name} {_fmt(vectors[b])}\n")
-    return 0
+            lines.append(json.dumps(obj) + "\n")
+        out.write("".join(lines))
+        return
+    for b in range(len(batch)):
+        res = batch.result(b)
+        out.write(
+            f"{format_genome(res.genome)} seed={res.seed} "
+            f"counts={res.counts[0]}+{res.counts[1]}"
+            f"\n  agnostic {_fmt(res.agnostic)}\n  aware    {_fmt(res.aware)}\n"
+        )
+        for name, vectors in extra.items():
+            out.write(f"  {name} {_fmt(vectors[b])}\n")
+
+
+def _batch_json(batch, b: int) -> dict:
+    """:func:`result_json` of ``batch.result(b)``, the same object built straight from the batch's
+    arrays (``tolist`` gives the same Python floats and ints, in a tenth of the time)."""
+    return {
+        "genome": batch.genomes[b].tolist(),
+        "seed": int(batch.seeds[b]),
+        "steps": int(batch.steps),
+        "n_agents": int(batch.n_agents),
+        "counts": batch.counts[b].tolist(),
+        "features": {"agnostic": batch.aware[b, 10:15].tolist(), "aware": batch.aware[b].tolist()},
+        "final": {
+            "positions": batch.final_positions[b].tolist(),
+            "headings": batch.final_headings[b].tolist(),
+            "types": batch.types[b].tolist(),
+        },
+    }
 
 
 # --- --representation NAME (issue #6) ---------------------------------------------------------

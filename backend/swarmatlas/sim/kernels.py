@@ -1,16 +1,18 @@
-"""Pure numba kernels of the simulator: one tick, the sensor, collisions, a whole run.
+"""Pure numba kernels of the simulator: ticks, the sensor, collisions, a whole run, a batch.
 
 Every kernel takes arrays and scalars and returns or fills arrays: no globals, no objects, no
 I/O, no random numbers. Coordinates are world units (the 500 x 500 arena), x to the right, y
 DOWN, headings in radians (never wrapped). Agents are processed in list order, type A first
 (reference spec §2.2).
 
-Where the time goes: per agent step, the cosine and sine of the new heading (one glibc ``sincos``,
-bit-identical to ``cos`` and ``sin``), and two scans over all agents (collision broad phase and
-ray sensor). Both scans run as one pass of the float32 prefilter of ``prefilter.py`` (8 agents per
-vector instruction); only its few candidates get the exact float64 tests, in list order, so every
-result is the one of the exact all-pairs tests. Numba's cache does not see edits to the modules
-imported here (``trig``, ``prefilter``, ``features``): clear ``__pycache__`` after editing them.
+Where the time goes, per agent step: the cosine and sine of the new heading (one glibc
+``sincos``, bit-identical to ``cos`` and ``sin``, see ``trig.py``), about a third; and the two
+scans over all agents (collision broad phase and ray sensor), which run as one pass of the float32
+prefilter of ``prefilter.py`` (8 agents per vector instruction) whose few candidates get the exact
+float64 tests, in list order, so every result is the one of the exact all-pairs tests.
+
+Numba's cache does not notice edits to the other modules these kernels call (``trig``,
+``prefilter``, ``features``): after editing one of them, delete ``__pycache__`` here.
 """
 
 from __future__ import annotations
@@ -55,7 +57,7 @@ N_FEATURES = 5
 N_AWARE_FEATURES = 15
 FEATURE_WINDOW = 100
 
-#: Rows of the ``(16, N) float64`` state of :func:`step_tick`.
+#: Rows of the ``(16, N) float64`` state of :func:`step_ticks`.
 X, Y, THETA, COS, SIN, BOX_X, BOX_Y, VEL_X, VEL_Y = range(9)
 V0, V1, W0, W1, SPEED, NEW_COS, NEW_SIN = range(9, 16)
 N_STATE = 16
@@ -230,7 +232,7 @@ def sense(i, px, py, heading, x, y):
 
 @njit(cache=True)
 def initial_state(controllers, types, x, y, theta):
-    """The ``(16, N) float64`` state of :func:`step_tick` and its ``(4, M) float32`` mirror.
+    """The ``(16, N) float64`` state of :func:`step_ticks` and its ``(4, M) float32`` mirror.
 
     Speeds v = v_l + v_r (world units per tick) and turn rates omega = (v_l - v_r) / 10
     (radians per tick, spec §2.1) of agent i's controller ``controllers[types[i]]``.
@@ -316,7 +318,7 @@ def _record(traj_pos, traj_head, traj_sens, frame, x, y, theta, sensor):
         traj_sens[frame, i] = sensor[i]
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, parallel=True, nogil=True)
 def run_batch(
     controllers,
     types,

@@ -62,7 +62,7 @@ if HAVE_SINCOS:
     @njit(cache=True)
     def cos_sin(theta):
         """``(cos(theta), sin(theta))`` as two float64, theta in radians."""
-        return _sincos(theta)
+        return _sincos(theta)  # type: ignore[call-arg]  # typingctx is numba's
 
 else:
 
