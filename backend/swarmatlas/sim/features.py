@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit
 
 #: Normaliser of the features: |(W/2, H/2)| (spec §1.1).
@@ -12,52 +13,65 @@ RADIAL_VARIANCE_WEIGHT = 20.0
 
 
 @njit(cache=True)
-def group_features(x, y, vel_x, vel_y, lo, hi, out, offset):
-    """Brown et al.'s five features of agents ``lo..hi-1`` at one tick, added into ``out``.
+def add_swarm_features(x, y, vel_x, vel_y, n_a, out):
+    """Brown et al.'s features of one tick, type-aware, added into ``out``: ``(15,) float64``.
 
-    Writes ``out[offset + k] += feature_k`` for k in [speed, angular momentum, radial variance,
-    scatter, group rotation] (spec §6.2), using the group's own centre of mass. An agent sitting
-    exactly on the centre is skipped by group rotation (a one-agent group gives 0, never NaN).
+    ``out[5 g + k] += feature_k`` of group g in [type A (agents 0..n_a-1), type B (the others),
+    all], k in [speed, angular momentum, radial variance, scatter, group rotation] (spec §6.2-3),
+    each group about its own centre of mass. ``x, y``: ``(N,) float64`` positions; ``vel_x,
+    vel_y``: ``(N,)`` this tick's displacements. An agent sitting exactly on its centre is skipped
+    by group rotation (a one-agent group gives 0, never NaN); an empty group adds nothing.
+
+    The three groups in one pass over the agents: each sum still runs over its group in list
+    order, so every number is the one of three separate passes.
     """
-    n = hi - lo
-    if n <= 0:
-        return
-    mx = 0.0
-    my = 0.0
-    for i in range(lo, hi):
-        mx += x[i]
-        my += y[i]
-    mx /= n
-    my /= n
-    speed = 0.0
-    ang = 0.0
-    dist_sum = 0.0
-    scatter = 0.0
-    rot = 0.0
-    for i in range(lo, hi):
-        rx = x[i] - mx
-        ry = y[i] - my
+    n = x.shape[0]
+    size = np.array([n_a, n - n_a, n], dtype=np.float64)
+    acc = np.zeros((3, 8))  # per group: sum x, sum y, speed, ang, dist, scatter, rot, var
+    dist = np.empty((2, n))  # |x_i - centre| in the agent's own group and in the swarm
+    for i in range(n):
+        g = 0 if i < n_a else 1
+        for h in (g, 2):
+            acc[h, 0] += x[i]
+            acc[h, 1] += y[i]
+    for h in range(3):
+        if size[h] > 0:
+            acc[h, 0] /= size[h]
+            acc[h, 1] /= size[h]
+    for i in range(n):
+        g = 0 if i < n_a else 1
         vx = vel_x[i]
         vy = vel_y[i]
-        speed += math.sqrt(vx * vx + vy * vy)
-        cross = vx * ry - vy * rx
-        ang += cross
-        r2 = rx * rx + ry * ry
-        r = math.sqrt(r2)
-        dist_sum += r
-        scatter += r2
-        if r > 0.0:
-            rot += cross / r
-    mean_dist = dist_sum / n
-    var = 0.0
-    for i in range(lo, hi):
-        rx = x[i] - mx
-        ry = y[i] - my
-        dev = math.sqrt(rx * rx + ry * ry) - mean_dist
-        var += dev * dev
+        speed = math.sqrt(vx * vx + vy * vy)
+        for slot in range(2):
+            h = g if slot == 0 else 2
+            rx = x[i] - acc[h, 0]
+            ry = y[i] - acc[h, 1]
+            acc[h, 2] += speed
+            cross = vx * ry - vy * rx
+            acc[h, 3] += cross
+            r2 = rx * rx + ry * ry
+            r = math.sqrt(r2)
+            dist[slot, i] = r
+            acc[h, 4] += r
+            acc[h, 5] += r2
+            if r > 0.0:
+                acc[h, 6] += cross / r
+    for h in range(3):
+        if size[h] > 0:
+            acc[h, 4] /= size[h]  # now the mean distance
+    for i in range(n):
+        g = 0 if i < n_a else 1
+        for slot in range(2):
+            h = g if slot == 0 else 2
+            dev = dist[slot, i] - acc[h, 4]
+            acc[h, 7] += dev * dev
     rw = WORLD_RADIUS
-    out[offset + 0] += speed / n
-    out[offset + 1] += ang / (n * rw)
-    out[offset + 2] += RADIAL_VARIANCE_WEIGHT * var / (n * rw * rw)
-    out[offset + 3] += scatter / (n * rw * rw)
-    out[offset + 4] += rot / n
+    for h in range(3):
+        m = size[h]
+        if m > 0:
+            out[5 * h + 0] += acc[h, 2] / m
+            out[5 * h + 1] += acc[h, 3] / (m * rw)
+            out[5 * h + 2] += RADIAL_VARIANCE_WEIGHT * acc[h, 7] / (m * rw * rw)
+            out[5 * h + 3] += acc[h, 5] / (m * rw * rw)
+            out[5 * h + 4] += acc[h, 6] / m

@@ -22,7 +22,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from swarmatlas.sim.features import RADIAL_VARIANCE_WEIGHT, WORLD_RADIUS, group_features
+from swarmatlas.sim.features import RADIAL_VARIANCE_WEIGHT, WORLD_RADIUS, add_swarm_features
 from swarmatlas.sim.prefilter import (
     BOX_BITS,
     LANES,
@@ -35,7 +35,14 @@ from swarmatlas.sim.prefilter import (
 )
 from swarmatlas.sim.trig import cos_sin
 
-__all__ = ["RADIAL_VARIANCE_WEIGHT", "WORLD_RADIUS", "group_features", "run", "run_batch", "sense"]
+__all__ = [
+    "RADIAL_VARIANCE_WEIGHT",
+    "WORLD_RADIUS",
+    "add_swarm_features",
+    "run",
+    "run_batch",
+    "sense",
+]
 
 WORLD_SIZE = 500.0
 AGENT_RADIUS = 5.0
@@ -294,9 +301,7 @@ def run(controllers, types, n_a, x, y, theta, steps, window, aware, traj_pos, tr
     for t in range(first if not record else 0, steps):
         step_ticks(state, sensor, mirror, scratch, limits, prefilter, 1)
         if t >= first:
-            group_features(px, py, vel_x, vel_y, 0, n_a, aware, 0)
-            group_features(px, py, vel_x, vel_y, n_a, n, aware, 5)
-            group_features(px, py, vel_x, vel_y, 0, n, aware, 10)
+            add_swarm_features(px, py, vel_x, vel_y, n_a, aware)
         if record:
             _record(traj_pos, traj_head, traj_sens, t + 1, px, py, heading, sensor)
     counted = steps - first
