@@ -87,3 +87,21 @@ def test_gif_and_png_are_written(tmp_path):
     _run("simulate", "--genome", CYCLIC, "--steps", "120", "--gif", str(gif), "--png", str(png))
     assert gif.read_bytes()[:6] in (b"GIF89a", b"GIF87a")
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_long_genome_file_prints_every_run_in_order_with_the_numbers_of_one_batch(tmp_path):
+    # more rows than one chunk of the printing path: the chunks must join seamlessly
+    from swarmatlas.cli.simulate import CHUNK
+    from swarmatlas.genome import random_genomes
+    from swarmatlas.sim.simulate import simulate_batch
+
+    genomes = random_genomes(np.random.default_rng(8), CHUNK + 7)
+    f = tmp_path / "many.csv"
+    f.write_text("\n".join(",".join(repr(float(v)) for v in g) for g in genomes) + "\n")
+    out = _run("simulate", "--genomes", str(f), "--seed", "4,9", "--steps", "60", "--json")
+    rows = [json.loads(line) for line in out.stdout.splitlines()]
+    pairs = [(g, s) for g in genomes for s in (4, 9)]
+    assert [(r["genome"], r["seed"]) for r in rows] == [(g.tolist(), s) for g, s in pairs]
+    direct = simulate_batch([g for g, _ in pairs], [s for _, s in pairs], steps=60)
+    assert [r["features"]["aware"] for r in rows] == direct.aware.tolist()
+    assert [r["final"]["positions"] for r in rows] == direct.final_positions.tolist()
