@@ -6,6 +6,7 @@ Nothing here builds an engine or a pool: :func:`swarmatlas.api.app.create_app` d
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -67,6 +68,20 @@ PAPER_LABELS: tuple[str, ...] = (
     "Random",
 )
 
+_SCHEDULER = re.compile(r"(?:local:[1-9][0-9]{0,2}|(?:tcp|tls|ws|wss)://[^\s/:]+(?::[0-9]{1,5})?)")
+
+
+def check_scheduler(text: str) -> str:
+    """A Dask scheduler choice: ``tcp://HOST:PORT`` (or tls://, ws://, wss://) of a running
+    scheduler, or ``local:N`` for a LocalCluster of N worker processes; returned stripped."""
+    value = text.strip()
+    if not _SCHEDULER.fullmatch(value):
+        raise ValueError(
+            "the Dask scheduler is tcp://HOST:PORT (a running `dask scheduler`) or local:N "
+            f"(a LocalCluster of N worker processes, 1 <= N <= 999), got {text!r}"
+        )
+    return value
+
 
 
 class Settings(BaseSettings):
@@ -79,6 +94,11 @@ class Settings(BaseSettings):
         default=None, description="SQLAlchemy URL; default sqlite:///<data_dir>/swarmatlas.db"
     )
     workers: int = Field(default=2, ge=0, le=64, description="worker processes; 0 = in-process")
+    dask_scheduler: str | None = Field(
+        default=None,
+        description="Dask scheduler (tcp://HOST:PORT or local:N) for searches running ahead; "
+        "renders and interactive simulations stay in the local workers",
+    )
     host: str = "127.0.0.1"
     port: int = Field(default=8000, ge=0, le=65535)
     render_size: int = Field(default=300, ge=32, le=1000, description="GIF/PNG side in pixels")
@@ -111,6 +131,13 @@ class Settings(BaseSettings):
     @classmethod
     def _empty_is_unset(cls, value: object) -> object:
         return None if value == "" else value
+
+    @field_validator("dask_scheduler", mode="before")
+    @classmethod
+    def _scheduler(cls, value: object) -> object:
+        if value is None or (isinstance(value, str) and not value.strip()):
+            return None
+        return check_scheduler(value) if isinstance(value, str) else value
 
     @property
     def db_url(self) -> str:

@@ -3,21 +3,81 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from typing import Any
 
+SCHEDULER_ENV = "SWARMATLAS_DASK_SCHEDULER"
 
-def make_pool(workers: int, n_agents: int, steps: int) -> Any:
-    """A warmed pool of ``workers`` processes, or the in-process pool for 0 (``--workers``)."""
-    from swarmatlas.workers.pool import SerialPool, WorkerPool
+
+def make_pool(workers: int, n_agents: int, steps: int, scheduler: str | None = None) -> Any:
+    """A warmed pool of ``workers`` processes, or the in-process pool for 0 (``--workers``), or
+    with ``scheduler`` (``--scheduler``) a :class:`~swarmatlas.workers.dask_pool.DaskPool`."""
+    from swarmatlas.workers.pool import SerialPool, WorkerPool, dask_pool
 
     if workers < 0:
         raise ValueError(f"--workers must be >= 0 (0 = in-process), got {workers}")
+    if scheduler is not None:
+        if workers:
+            raise ValueError(
+                f"--workers {workers} asks for local worker processes and --scheduler "
+                f"{scheduler} for a Dask cluster: give one of them"
+            )
+        dask = dask_pool(scheduler, n_agents=n_agents, steps=steps)
+        try:
+            dask.warm()
+        except BaseException:
+            dask.close()
+            raise
+        return dask
     if workers == 0:
         return SerialPool(n_agents=n_agents, steps=steps)
     pool = WorkerPool(workers, n_agents=n_agents, steps=steps)
     pool.warm()
     return pool
+
+
+def _scheduler_arg(text: str) -> str:
+    from swarmatlas.config import check_scheduler
+
+    try:
+        return check_scheduler(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def add_scheduler_option(p: argparse.ArgumentParser) -> None:
+    """``--scheduler tcp://HOST:PORT|local:N``: run on a Dask cluster (the ``dask`` extra)."""
+    p.add_argument(
+        "--scheduler",
+        type=_scheduler_arg,
+        default=None,
+        metavar="ADDRESS",
+        help="run on a Dask cluster: tcp://HOST:PORT of a running `dask scheduler`, or local:N "
+        f"for a LocalCluster of N worker processes (default ${SCHEDULER_ENV} when --workers is "
+        "not given; needs the dask extra)",
+    )
+
+
+def scheduler_choice(args: argparse.Namespace) -> str | None:
+    """``--scheduler``, else ``$SWARMATLAS_DASK_SCHEDULER`` unless ``--workers`` was given."""
+    from swarmatlas.config import check_scheduler
+
+    if args.scheduler is not None:
+        return str(args.scheduler)
+    env = os.environ.get(SCHEDULER_ENV, "").strip()
+    if not env or args.workers is not None:
+        return None
+    try:
+        return check_scheduler(env)
+    except ValueError as exc:
+        raise ValueError(f"{SCHEDULER_ENV}: {exc}") from None
+
+
+def compute_failed(message: str, hint: str) -> int:
+    """The pool could not finish (the Dask scheduler went away, workers kept dying): exit 1."""
+    print(f"swarmatlas: error: {message}\n{hint}", file=sys.stderr)
+    return 1
 
 
 def fail(message: str) -> int:

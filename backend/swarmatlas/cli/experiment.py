@@ -16,7 +16,14 @@ import time
 from pathlib import Path
 from typing import Any
 
-from swarmatlas.cli.common import fail, make_pool
+from swarmatlas.cli.common import (
+    add_scheduler_option,
+    compute_failed,
+    fail,
+    make_pool,
+    scheduler_choice,
+)
+from swarmatlas.workers.scheduler import WorkerError
 
 
 def _names(text: str) -> tuple[str, ...]:
@@ -85,9 +92,10 @@ def add_experiment_parser(subparsers: Any) -> argparse.ArgumentParser:
     auto.add_argument(
         "--workers",
         type=int,
-        default=0,
+        default=None,
         help="worker processes; 0 = in-process numba threads (default)",
     )
+    add_scheduler_option(auto)
     auto.add_argument("--no-renders", action="store_true", help="skip the GIF/PNG renders")
     auto.add_argument("--no-progress", action="store_true", help="no progress bar")
     auto.set_defaults(func=run_automated)
@@ -124,8 +132,9 @@ def config_from_args(args: argparse.Namespace) -> Any:
 def run_automated(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
+    from swarmatlas.experiments.driver import run_sweep
     from swarmatlas.experiments.plan import family
-    from swarmatlas.experiments.sweep import run_sweep, total_simulations, write_json
+    from swarmatlas.experiments.sweep import total_simulations, write_json
     from swarmatlas.representations import get_representation
 
     started = time.perf_counter()
@@ -154,14 +163,18 @@ def run_automated(args: argparse.Namespace) -> int:
             bar.update(done - bar.n)
 
         renders_dir = None if args.data_dir is None else args.data_dir / "renders"
-        with make_pool(args.workers, config.n_agents, config.steps) as pool, bar:
+        scheduler = scheduler_choice(args)
+        workers = args.workers or 0
+        with make_pool(workers, config.n_agents, config.steps, scheduler) as pool, bar:
             taxonomies, times = run_sweep(
                 args.out,
                 config,
-                pool.evaluate,
-                None if args.no_renders else pool.submit_render,
+                pool,
+                renders=not args.no_renders,
                 renders_dir=renders_dir,
                 progress=progress,
+                # in-process numba already uses every core within one batch
+                runs_at_once=1 if workers == 0 and scheduler is None else None,
             )
         sessions: dict[str, int] = {}
         if args.data_dir is not None:
@@ -178,6 +191,12 @@ def run_automated(args: argparse.Namespace) -> int:
         )
     except (ValueError, OSError) as exc:
         return fail(str(exc))
+    except WorkerError as exc:
+        return compute_failed(
+            str(exc),
+            f"every finished run, generation, clustering and render is saved in {args.out}: "
+            "run the same command again to continue from there",
+        )
     where = f"; {len(sessions)} sessions in {args.data_dir}" if sessions else ""
     print(
         f"{len(taxonomies)} taxonomies in {args.out}{where} "

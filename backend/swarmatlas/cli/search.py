@@ -13,8 +13,15 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from swarmatlas.cli.common import fail, make_pool
+from swarmatlas.cli.common import (
+    add_scheduler_option,
+    compute_failed,
+    fail,
+    make_pool,
+    scheduler_choice,
+)
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
+from swarmatlas.workers.scheduler import WorkerError
 
 DEFAULT_REPRESENTATION = "handcrafted-aware"
 
@@ -46,9 +53,10 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--workers",
         type=int,
-        default=0,
+        default=None,
         help="worker processes; 0 = in-process numba threads (default)",
     )
+    add_scheduler_option(p)
     p.add_argument(
         "--resume",
         action="store_true",
@@ -79,6 +87,18 @@ def add_search_parser(subparsers: Any) -> argparse.ArgumentParser:
     return search
 
 
+def _pool(args: argparse.Namespace) -> Any:
+    """Local worker processes (``--workers``) or a Dask cluster (``--scheduler``)."""
+    return make_pool(args.workers or 0, args.agents, args.steps, scheduler_choice(args))
+
+
+def _resume_hint(args: argparse.Namespace) -> str:
+    return (
+        f"every finished generation is saved in {args.out}: run the same command with "
+        "--resume to continue from there"
+    )
+
+
 def run_novelty_command(args: argparse.Namespace) -> int:
     from swarmatlas.search.novelty import NoveltyConfig
     from swarmatlas.search.runs import run_novelty
@@ -95,7 +115,7 @@ def run_novelty_command(args: argparse.Namespace) -> int:
             n_agents=args.agents,
             steps=args.steps,
         )
-        with make_pool(args.workers, args.agents, args.steps) as pool:
+        with _pool(args) as pool:
             bar = _progress(config.generations, 0, "novelty search", not args.no_progress)
 
             def tick(search: Any) -> None:
@@ -115,6 +135,8 @@ def run_novelty_command(args: argparse.Namespace) -> int:
                 )
     except ValueError as exc:
         return fail(str(exc))
+    except WorkerError as exc:
+        return compute_failed(str(exc), _resume_hint(args))
     print(f"wrote {Path(args.out) / 'archive.jsonl'} and top3.jsonl", file=sys.stderr)
     return 0
 
@@ -125,7 +147,7 @@ def run_random_command(args: argparse.Namespace) -> int:
 
     try:
         get_representation(args.representation)
-        with make_pool(args.workers, args.agents, args.steps) as pool:
+        with _pool(args) as pool:
             total = -(-args.samples // 100) if args.samples > 0 else 0
             bar = _progress(total, 0, "random archive", not args.no_progress)
 
@@ -148,6 +170,8 @@ def run_random_command(args: argparse.Namespace) -> int:
                 )
     except ValueError as exc:
         return fail(str(exc))
+    except WorkerError as exc:
+        return compute_failed(str(exc), _resume_hint(args))
     print(f"wrote {Path(args.out) / 'archive.jsonl'}", file=sys.stderr)
     return 0
 

@@ -17,7 +17,7 @@ def add_serve_parser(subparsers: Any) -> argparse.ArgumentParser:
         help="run the web server (API under /api, the frontend at /)",
         description="Run the SwarmAtlas server. Every option can also be set as an environment "
         "variable SWARMATLAS_HOST, SWARMATLAS_PORT, SWARMATLAS_DATA_DIR, SWARMATLAS_WORKERS, "
-        "SWARMATLAS_RESNET_WEIGHTS.",
+        "SWARMATLAS_DASK_SCHEDULER, SWARMATLAS_RESNET_WEIGHTS.",
     )
     p.add_argument("--host", default=None, help="interface to bind (default 127.0.0.1)")
     p.add_argument("--port", type=int, default=None, help="TCP port (default 8000)")
@@ -34,6 +34,14 @@ def add_serve_parser(subparsers: Any) -> argparse.ArgumentParser:
         help="simulation worker processes (default 2; 0 = in-process)",
     )
     p.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDRESS",
+        help="send searches running ahead to a Dask cluster: tcp://HOST:PORT or local:N "
+        "(SWARMATLAS_DASK_SCHEDULER; renders and interactive simulations stay in the local "
+        "workers; needs the dask extra)",
+    )
+    p.add_argument(
         "--resnet-weights",
         type=Path,
         default=None,
@@ -46,6 +54,12 @@ def add_serve_parser(subparsers: Any) -> argparse.ArgumentParser:
     )
     p.set_defaults(func=run_serve)
     return p
+
+
+def _dask_installed() -> bool:
+    import importlib.util
+
+    return all(importlib.util.find_spec(m) is not None for m in ("dask", "distributed"))
 
 
 def run_serve(args: argparse.Namespace) -> int:
@@ -62,6 +76,7 @@ def run_serve(args: argparse.Namespace) -> int:
             "port": args.port,
             "data_dir": args.data_dir,
             "workers": args.workers,
+            "dask_scheduler": args.scheduler,
             "resnet_weights": args.resnet_weights,
         }.items()
         if v is not None
@@ -74,6 +89,12 @@ def run_serve(args: argparse.Namespace) -> int:
         return 2
     if settings.resnet_weights is not None and not settings.resnet_weights.is_file():
         print(f"swarmatlas serve: resnet_weights: no file at {settings.resnet_weights}")
+        return 2
+    if settings.dask_scheduler is not None and not _dask_installed():
+        print(
+            "swarmatlas serve: dask_scheduler: the dask extra is not installed: "
+            'pip install "swarmatlas[dask]"'
+        )
         return 2
     app = create_app(settings)
     uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level)

@@ -8,14 +8,14 @@ interrupted sweep continues where it stopped and a finished one re-runs in secon
 2. each (run, method) clustering is written to ``taxonomies/.../<method>.json``;
 3. each representative is rendered into ``renders/<key>.gif|png`` (skipped when present).
 
-Sessions for the browser are created afterwards by :mod:`swarmatlas.experiments.sessions`.
+:mod:`swarmatlas.experiments.driver` runs these steps for every run at once on a pool; sessions
+for the browser are created afterwards by :mod:`swarmatlas.experiments.sessions`.
 """
 
 from __future__ import annotations
 
 import json
 import os
-import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,15 +27,14 @@ from swarmatlas.experiments.plan import FORMAT, PlanError, RunSpec, SweepConfig
 from swarmatlas.search.archive import Archive
 
 Evaluate = Callable[[np.ndarray, np.ndarray, str], np.ndarray]
-Render = Callable[..., Any]  # (genome, seed, *, gif_path, png_path, size, frame_every) -> Future
-Progress = Callable[[str, int], None]  # (what is running, simulations finished so far)
 
 SWEEP_FILE = "sweep.json"
 
 
 @dataclass
 class SweepTimes:
-    """Wall seconds per run slug, per clustering and for renders (for the benchmark)."""
+    """Wall seconds per run slug, per clustering (submitted to done) and of the renders (first
+    submitted to last done); runs overlap, so these do not add up to the sweep's wall time."""
 
     runs: dict[str, float] = field(default_factory=dict)
     clustering: dict[str, float] = field(default_factory=dict)
@@ -145,18 +144,14 @@ def _finished_archive(folder: Path, meta: dict[str, Any], size: int) -> Archive 
     return archive if len(archive) == size else None
 
 
-def cluster_run(
-    spec: RunSpec, config: SweepConfig, root: Path, archive: Archive, method: str
+def taxonomy_json(
+    spec: RunSpec, config: SweepConfig, archive: Archive, method: str
 ) -> dict[str, Any]:
-    """Cluster one archive with one method (or read the saved result); returns its JSON."""
+    """Cluster one archive with one method: the taxonomy's JSON (a pure task for a worker)."""
     from swarmatlas.clustering import taxonomy
 
-    path = spec.taxonomy_path(root, method)
-    if path.exists():
-        data: dict[str, Any] = json.loads(path.read_text("utf-8"))
-        return data
     clustering, members = taxonomy(archive, method, k=config.k, seed=spec.seed)
-    data = {
+    return {
         "key": spec.key(method),
         "representation": spec.representation,
         "source": spec.source,
@@ -167,92 +162,26 @@ def cluster_run(
         "labels": [int(x) for x in clustering.labels],
         "representatives": [m.to_json() for m in members],
     }
-    write_json(path, data)
+
+
+def saved_taxonomy(spec: RunSpec, root: Path, method: str) -> dict[str, Any] | None:
+    """The taxonomy a finished clustering wrote, or None."""
+    path = spec.taxonomy_path(root, method)
+    if not path.exists():
+        return None
+    data: dict[str, Any] = json.loads(path.read_text("utf-8"))
     return data
 
 
-def render_representatives(
-    taxonomy: dict[str, Any], config: SweepConfig, renders_dir: Path, submit_render: Render
-) -> int:
-    """Render every representative not yet on disk; returns how many were rendered.
-
-    ``submit_render(genome, seed, *, gif_path, png_path, size, frame_every)`` returns a
-    ``concurrent.futures.Future`` (a pool's ``submit_render``), so a process pool renders in
-    parallel.
-    """
-    from swarmatlas.sessions.renders import render_key
-
-    renders_dir.mkdir(parents=True, exist_ok=True)
-    settings = config.render_settings()
-    pending: dict[str, tuple[Any, Path, Path]] = {}
-    for member in taxonomy["representatives"]:
-        key = render_key(member["genome"], member["seed"], config.n_agents, config.steps, settings)
-        gif, png = renders_dir / f"{key}.gif", renders_dir / f"{key}.png"
-        if key in pending or (gif.is_file() and png.is_file()):
-            continue
-        tmp_gif, tmp_png = renders_dir / f".{key}.tmp.gif", renders_dir / f".{key}.tmp.png"
-        fut = submit_render(
-            np.asarray(member["genome"]),
-            int(member["seed"]),
-            gif_path=str(tmp_gif),
-            png_path=str(tmp_png),
-            **settings,
-        )
-        pending[key] = (fut, tmp_gif, tmp_png)
-    for key, (fut, tmp_gif, tmp_png) in pending.items():
-        fut.result()
-        os.replace(tmp_png, renders_dir / f"{key}.png")
-        os.replace(tmp_gif, renders_dir / f"{key}.gif")  # the GIF last: exists() tests both
-    return len(pending)
-
-
-def run_sweep(
-    root: str | os.PathLike[str],
-    config: SweepConfig,
-    evaluate: Evaluate,
-    render: Render | None,
-    *,
-    renders_dir: str | os.PathLike[str] | None = None,
-    progress: Progress | None = None,
-) -> tuple[list[dict[str, Any]], SweepTimes]:
-    """Run the whole sweep (resuming); returns every taxonomy's JSON and the timings.
-
-    Args:
-        evaluate: ``(genomes (P, 9), seeds (P,), representation) -> (P, D)``, e.g. a pool's.
-        render: a pool's ``submit_render``, or None to skip renders.
-        renders_dir: where renders go (default ``<root>/renders``); pass the server's
-            ``<data-dir>/renders`` so sessions find them.
-        progress: called with (run slug, total simulations finished in the sweep).
-    """
-    out = prepare(root, config)
-    rdir = Path(renders_dir) if renders_dir is not None else out / "renders"
-    times = SweepTimes()
-    taxonomies: list[dict[str, Any]] = []
-    finished = 0
-    for spec in config.runs():
-        size = config.run_size(spec.source)
-        base = finished
-        start = time.perf_counter()
-        on_block = None if progress is None else _forward_progress(progress, spec.slug, base)
-        archive = run_archive(spec, config, out, evaluate, on_block=on_block)
-        times.runs[spec.slug] = round(time.perf_counter() - start, 3)
-        finished = base + size
-        if progress is not None:
-            progress(spec.slug, finished)
-        for method in config.methods:
-            start = time.perf_counter()
-            taxonomies.append(cluster_run(spec, config, out, archive, method))
-            times.clustering[spec.key(method)] = round(time.perf_counter() - start, 3)
-    if render is not None:
-        start = time.perf_counter()
-        for tax in taxonomies:
-            times.rendered += render_representatives(tax, config, rdir, render)
-        times.renders = round(time.perf_counter() - start, 3)
-    return taxonomies, times
-
-
-def _forward_progress(progress: Progress, slug: str, base: int) -> Callable[[int], None]:
-    return lambda n: progress(slug, base + n)
+def cluster_run(
+    spec: RunSpec, config: SweepConfig, root: Path, archive: Archive, method: str
+) -> dict[str, Any]:
+    """Cluster one archive with one method here (or read the saved result); returns its JSON."""
+    data = saved_taxonomy(spec, root, method)
+    if data is None:
+        data = taxonomy_json(spec, config, archive, method)
+        write_json(spec.taxonomy_path(root, method), data)
+    return data
 
 
 def total_simulations(config: SweepConfig) -> int:

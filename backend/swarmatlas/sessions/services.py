@@ -1,8 +1,9 @@
 """The services a server's sessions share, in one container built once per app.
 
 ``build_services(settings)`` makes the database engine (tables created, the default taxonomy
-seeded), the worker pool and its async face, the render store, the event hub and the turns of
-background searches. Nothing is built at import time; tests build as many as they like.
+seeded), the worker pool (:func:`make_server_pool`) and its async face, the render store, the
+event hub and the turns of background searches. Nothing is built at import time; tests build as
+many as they like.
 """
 
 from __future__ import annotations
@@ -22,7 +23,9 @@ from swarmatlas.store import renders as render_rows
 from swarmatlas.store import taxonomies
 from swarmatlas.store.db import init_db, make_engine
 from swarmatlas.store.renders import RenderSpecFields
-from swarmatlas.workers.pool import make_pool
+from swarmatlas.workers.base import EvaluationPool
+from swarmatlas.workers.pool import dask_pool, make_pool
+from swarmatlas.workers.split import SplitPool
 
 
 @dataclass
@@ -55,6 +58,21 @@ def spec_writer(engine: Engine) -> Callable[[list[RenderSpecFields]], int]:
     return save
 
 
+def make_server_pool(settings: Settings) -> EvaluationPool:
+    """The local worker pool; with ``dask_scheduler`` set, a :class:`SplitPool` that sends
+    searches running ahead (``SOON``/``BACKGROUND`` evaluations) to the Dask cluster and keeps
+    renders and interactive simulations in the local workers."""
+    local = make_pool(settings.workers)
+    if settings.dask_scheduler is None:
+        return local
+    try:
+        remote = dask_pool(settings.dask_scheduler, environ=settings.weights_environ())
+    except BaseException:
+        local.close()
+        raise
+    return SplitPool(local, remote)
+
+
 def build_services(settings: Settings, *, render_url_prefix: str) -> Services:
     """Everything one server's sessions need; ``render_url_prefix`` is where renders are served."""
     settings.data_dir.mkdir(parents=True, exist_ok=True)
@@ -62,7 +80,7 @@ def build_services(settings: Settings, *, render_url_prefix: str) -> Services:
     init_db(engine)
     with Session(engine) as db:
         taxonomies.ensure_default_taxonomy(db)
-    compute = Compute(make_pool(settings.workers))
+    compute = Compute(make_server_pool(settings))
     renders = RenderStore(
         settings.renders_dir,
         compute,

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Hashable
+from collections.abc import Callable, Hashable
 from concurrent.futures import Future
 from typing import Any, Protocol
 
@@ -19,7 +19,8 @@ class EvaluationPool(Protocol):
 
     ``priority`` and ``group`` say where a call's work queues (interactive first, background
     round-robin by group); a pool without a queue (``SerialPool``) ignores them. Pools retry
-    work lost to a dead worker themselves: callers never retry.
+    work lost to a dead worker themselves: callers never retry. ``submit_task`` runs one pure,
+    importable function in a worker (a sweep's clusterings), queued like an evaluation.
     """
 
     n_agents: int
@@ -72,6 +73,15 @@ class EvaluationPool(Protocol):
         group: Hashable = None,
         **kwargs: Any,
     ) -> Future[dict[str, Any]]: ...
+
+    def submit_task(
+        self,
+        fn: Callable[..., Any],
+        *args: Any,
+        priority: Priority = Priority.BACKGROUND,
+        group: Hashable = None,
+        **kwargs: Any,
+    ) -> Future[Any]: ...
 
     def close(self) -> None: ...
 

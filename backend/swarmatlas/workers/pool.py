@@ -18,7 +18,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 import time
-from collections.abc import Hashable
+from collections.abc import Callable, Hashable
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, ThreadPoolExecutor
 from typing import Any
 
@@ -156,6 +156,18 @@ class _DispatchingPool:
         ).result()
         return result
 
+    def submit_task(
+        self,
+        fn: Callable[..., Any],
+        *args: Any,
+        priority: Priority = Priority.BACKGROUND,
+        group: Hashable = None,
+        **kwargs: Any,
+    ) -> Future[Any]:
+        """Run one pure, importable function ``fn(*args, **kwargs)`` in a worker."""
+        call: Call = (fn, args, kwargs)
+        return self._dispatcher.submit([call], combine=_first, priority=priority, group=group)
+
     def promote(self, group: Hashable, to: Priority = Priority.INTERACTIVE) -> int:
         """Run the queued chunks of ``group`` at ``to`` (a person now waits for them)."""
         return self._dispatcher.promote(group, to)
@@ -246,6 +258,15 @@ class ThreadedPool(_DispatchingPool):
 def make_pool(workers: int) -> WorkerPool | ThreadedPool:
     """``workers`` worker processes, or the in-process threaded pool for 0."""
     return ThreadedPool() if workers == 0 else WorkerPool(workers)
+
+
+def dask_pool(scheduler: str, **kwargs: Any) -> EvaluationPool:
+    """A :class:`~swarmatlas.workers.dask_pool.DaskPool` on ``scheduler`` (``tcp://HOST:PORT``
+    or ``local:N``); the ``dask`` extra is imported only now (``DaskMissingError`` without it).
+    """
+    from swarmatlas.workers.dask_pool import DaskPool
+
+    return DaskPool(scheduler, **kwargs)
 
 
 def default_workers() -> int:

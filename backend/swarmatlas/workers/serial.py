@@ -96,6 +96,17 @@ class SerialPool:
             lambda: self.render(genome, seed, n_agents=n_agents, steps=steps, **kwargs)
         )
 
+    def submit_task(
+        self,
+        fn: Callable[..., Any],
+        *args: Any,
+        priority: Priority = Priority.BACKGROUND,
+        group: Hashable = None,
+        **kwargs: Any,
+    ) -> Future[Any]:
+        """``fn(*args, **kwargs)`` here and now, as a resolved Future."""
+        return _resolved(lambda: fn(*args, **kwargs))
+
     def close(self) -> None:
         """Nothing to release."""
 

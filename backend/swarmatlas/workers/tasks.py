@@ -72,23 +72,58 @@ def render(
     Returns:
         ``{"gif": path or None, "png": path or None, "gif_bytes": int, "png_bytes": int}``.
     """
+    data = render_bytes(
+        genome,
+        seed,
+        n_agents,
+        steps,
+        gif=gif_path is not None,
+        png=png_path is not None,
+        size=size,
+        frame_every=frame_every,
+        theme=theme,
+    )
+    return write_render(data, gif_path, png_path)
+
+
+def render_bytes(
+    genome: np.ndarray,
+    seed: int,
+    n_agents: int = DEFAULT_AGENTS,
+    steps: int = DEFAULT_STEPS,
+    *,
+    gif: bool = True,
+    png: bool = True,
+    size: int = 300,
+    frame_every: int = 10,
+    theme: Literal["light", "dark"] = "light",
+) -> dict[str, bytes | None]:
+    """The GIF and/or PNG of one (genome, seed) as bytes, written nowhere: for workers on other
+    machines, whose files the caller would never see. ``{"gif": bytes|None, "png": ...}``."""
     from swarmatlas.render.gif import render_gif, render_png
     from swarmatlas.sim.simulate import simulate
 
     res = simulate(genome, int(seed), n_agents=n_agents, steps=steps, trajectory=True)
+    out: dict[str, bytes | None] = {"gif": None, "png": None}
+    if gif:
+        out["gif"] = render_gif(res.trajectory, size=size, frame_every=frame_every, theme=theme)
+    if png:
+        out["png"] = render_png(res.trajectory, size=size, theme=theme)
+    return out
+
+
+def write_render(
+    data: dict[str, bytes | None], gif_path: str | None, png_path: str | None
+) -> dict[str, Any]:
+    """Write :func:`render_bytes`' pictures to the paths; the summary :func:`render` returns."""
     out: dict[str, Any] = {"gif": None, "png": None, "gif_bytes": 0, "png_bytes": 0}
-    if gif_path is not None:
-        data = render_gif(
-            res.trajectory,
-            gif_path,
-            size=size,
-            frame_every=frame_every,
-            theme=theme,
-        )
-        out["gif"], out["gif_bytes"] = str(gif_path), len(data)
-    if png_path is not None:
-        data = render_png(res.trajectory, png_path, size=size, theme=theme)
-        out["png"], out["png_bytes"] = str(png_path), len(data)
+    for kind, path in (("gif", gif_path), ("png", png_path)):
+        blob = data.get(kind)
+        if path is None or blob is None:
+            continue
+        with open(path, "wb") as fh:
+            fh.write(blob)
+        out[kind], out[f"{kind}_bytes"] = str(path), len(blob)
     return out
 
 
