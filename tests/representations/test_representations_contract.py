@@ -108,3 +108,34 @@ def test_factories_build_lazily_once() -> None:
         assert get_representation("test-lazy") is rep and calls == [1]
     finally:
         unregister("test-lazy")
+
+
+def test_a_factory_runs_once_when_threads_ask_for_it_first_at_once() -> None:
+    import dataclasses
+    import threading
+    import time
+
+    from swarmatlas.representations import registry
+    from swarmatlas.representations.handcrafted import HANDCRAFTED, HandcraftedRepresentation
+
+    built: list[int] = []
+
+    def slow_factory() -> HandcraftedRepresentation:
+        built.append(1)
+        time.sleep(0.2)  # every thread arrives while the first one builds
+        return dataclasses.replace(HANDCRAFTED, name="test-slow")
+
+    registry.register_factory("test-slow", slow_factory)
+    try:
+        got: list[object] = []
+        threads = [
+            threading.Thread(target=lambda: got.append(registry.get_representation("test-slow")))
+            for _ in range(4)
+        ]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        assert len(got) == 4 and len({id(r) for r in got}) == 1 and built == [1]
+    finally:
+        registry.unregister("test-slow")

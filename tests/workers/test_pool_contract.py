@@ -1,4 +1,6 @@
-"""One contract, every EvaluationPool: SerialPool, ThreadedPool and the process WorkerPool."""
+"""One contract, every EvaluationPool: SerialPool, ThreadedPool, the process WorkerPool, the
+DaskPool (on a LocalCluster and on real `dask scheduler` + `dask worker` processes) and the
+server's SplitPool (interactive work local, the rest on Dask)."""
 
 from __future__ import annotations
 
@@ -19,12 +21,27 @@ GENOMES = random_genomes(np.random.default_rng(11), 2 * MAX_CHUNK + 5)  # severa
 SEEDS = np.arange(len(GENOMES), dtype=np.int64) + 7
 
 
-@pytest.fixture(scope="module", params=["serial", "threaded", "processes"])
+def _dask(scheduler: str) -> Any:
+    from swarmatlas.workers.dask_pool import DaskPool
+
+    return DaskPool(scheduler, steps=STEPS)
+
+
+@pytest.fixture(
+    scope="module", params=["serial", "threaded", "processes", "dask-local", "dask-tcp", "split"]
+)
 def pool(request: Any) -> Iterator[EvaluationPool]:
+    from swarmatlas.workers.split import SplitPool
+
     made: Any = {
         "serial": lambda: SerialPool(steps=STEPS),
         "threaded": lambda: ThreadedPool(steps=STEPS),
         "processes": lambda: WorkerPool(2, steps=STEPS),
+        "dask-local": lambda: _dask("local:2"),
+        "dask-tcp": lambda: _dask(request.getfixturevalue("dask_cluster").address),
+        "split": lambda: SplitPool(
+            ThreadedPool(steps=STEPS), _dask(request.getfixturevalue("dask_cluster").address)
+        ),
     }[request.param]()
     made.warm()
     yield made
@@ -64,6 +81,14 @@ def test_renders_are_the_same_bytes_everywhere(pool: EvaluationPool, tmp_path: A
     ref = tasks.render(GENOMES[0], 3, 10, 40, gif_path=str(tmp_path / "b.gif"), size=48)
     assert ref["gif_bytes"] == out["gif_bytes"]
     assert (tmp_path / "a.gif").read_bytes() == (tmp_path / "b.gif").read_bytes()
+
+
+def test_a_pure_task_runs_in_a_worker_with_its_arguments(pool: EvaluationPool) -> None:
+    fut = pool.submit_task(np.linspace, 0.0, 1.0, num=5, group="t")
+    assert np.array_equal(fut.result(timeout=60), np.linspace(0.0, 1.0, num=5))
+    failing = pool.submit_task(tasks.evaluate, GENOMES[:2], SEEDS[:2], "nope")
+    with pytest.raises(RepresentationError, match="registered"):
+        failing.result(timeout=60)
 
 
 def test_make_pool_picks_processes_or_the_thread() -> None:

@@ -7,6 +7,7 @@ names are listed without importing torch until one is actually requested.
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable
 
 from swarmatlas.representations.base import REQUIREMENTS, Representation, RepresentationError
@@ -16,6 +17,9 @@ DEFAULT_REPRESENTATION = "handcrafted-aware"
 
 _instances: dict[str, Representation] = {}
 _factories: dict[str, Callable[[], Representation]] = {}
+# A factory runs once even when several threads ask for its representation first at once (the
+# sweep's runs, a multi-threaded Dask worker); re-entrant, as a factory may ask for another.
+_building = threading.RLock()
 
 
 def _check(rep: Representation) -> None:
@@ -75,18 +79,24 @@ def get_representation(name: str) -> Representation:
     rep = _instances.get(name)
     if rep is not None:
         return rep
-    factory = _factories.get(name)
-    if factory is None:
-        raise RepresentationError(
-            f"unknown representation {name!r}; registered: {', '.join(representation_names())}"
-        )
-    rep = factory()
-    if rep.name != name:
-        raise RepresentationError(f"factory for {name!r} built a representation named {rep.name!r}")
-    _check(rep)
-    _instances[name] = rep
-    del _factories[name]
-    return rep
+    with _building:
+        rep = _instances.get(name)
+        if rep is not None:
+            return rep  # another thread built it meanwhile
+        factory = _factories.get(name)
+        if factory is None:
+            raise RepresentationError(
+                f"unknown representation {name!r}; registered: {', '.join(representation_names())}"
+            )
+        rep = factory()
+        if rep.name != name:
+            raise RepresentationError(
+                f"factory for {name!r} built a representation named {rep.name!r}"
+            )
+        _check(rep)
+        _instances[name] = rep
+        del _factories[name]
+        return rep
 
 
 register(HANDCRAFTED)

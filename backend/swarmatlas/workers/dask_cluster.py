@@ -91,6 +91,9 @@ def local_cluster(n_workers: int) -> Any:
             processes=True,
             host="127.0.0.1",
             dashboard_address=None,
+            # no dashboard, and the scheduler's small HTTP server (health, metrics) on any free
+            # port instead of 8787, which another cluster may hold
+            scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
             silence_logs=logging.ERROR,
         )
 
@@ -113,6 +116,7 @@ class DaskLink:
         self.closed = False
         self._environ = dict(environ or {})
         self._timeout = connect_timeout
+        self._scheduler_id: str | None = None
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self._cluster: Any = None
@@ -145,9 +149,12 @@ class DaskLink:
         return client
 
     def _setup(self, client: Any) -> None:
+        """Plugins and topics live on the scheduler: set up again whenever it is a new one."""
         client.register_plugin(WarmWorkers(self._environ), name="swarmatlas-warm")
         client.subscribe_topic("all", self._on_event)
-        self.threads = max(1, int(client.scheduler_info(n_workers=0).get("total_threads", 1)))
+        info = client.scheduler_info(n_workers=0)
+        self._scheduler_id = info.get("id")
+        self.threads = max(1, int(info.get("total_threads", 1)))
 
     def _on_event(self, event: tuple[float, Any]) -> None:
         msg = event[1]
@@ -156,18 +163,14 @@ class DaskLink:
             self.restarts += 1
 
     def _watch_loop(self) -> None:
-        needs_setup = False
         while not self._stop.wait(REFRESH_SECONDS):
             client = self._client
             try:
                 if client.status == "running":
-                    if needs_setup:  # the scheduler may be a new one: plugins, topics again
-                        self._setup(client)
-                        needs_setup = False
                     info = client.scheduler_info(n_workers=0)
+                    if info.get("id") != self._scheduler_id:  # reconnected to a new scheduler
+                        self._setup(client)
                     self.threads = max(1, int(info.get("total_threads", 1)))
-                elif client.status == "connecting":
-                    needs_setup = True
                 elif client.status == "closed" and self._cluster is None:
                     fresh = self._connect(min(self._timeout, 5.0))  # the client gave up
                     with self._lock:
@@ -175,7 +178,7 @@ class DaskLink:
                     if closed:
                         fresh.close()
             except Exception:  # noqa: BLE001 - not there yet: the next round tries again
-                needs_setup = True
+                continue
 
     def client(self) -> Any:
         """The connected client; :class:`SchedulerError` at once when it is not connected."""

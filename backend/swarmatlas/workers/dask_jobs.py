@@ -121,7 +121,7 @@ class DaskJobs:
             dfut = client.submit(
                 fn,
                 *args,
-                key=f"swarmatlas-{job.kind}-{uuid.uuid4().hex}",
+                key=f"swarmatlas_{job.kind}-{uuid.uuid4().hex}",  # Dask groups by the prefix
                 pure=False,
                 priority=user_priority(job.level, index),
             )
