@@ -23,8 +23,6 @@ from concurrent.futures import FIRST_EXCEPTION, Future, ThreadPoolExecutor, wait
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from swarmatlas.experiments.plan import RunSpec, SweepConfig
 from swarmatlas.experiments.sweep import (
     SweepTimes,
@@ -36,6 +34,7 @@ from swarmatlas.experiments.sweep import (
 )
 from swarmatlas.search.archive import Archive
 from swarmatlas.sessions.renders import render_key
+from swarmatlas.workers import tasks
 from swarmatlas.workers.base import EvaluationPool
 from swarmatlas.workers.scheduler import Priority
 
@@ -46,9 +45,14 @@ class _StoppedError(Exception):
     """Another run failed: this one stops after its last finished generation."""
 
 
+#: Renders per task: about 0.3 s of work at the paper's size, so per-task costs stay small.
+RENDERS_PER_TASK = 5
+
+
 class Renders:
-    """The representatives' renders of one sweep: each key rendered once, written atomically
-    (temporary files renamed, the GIF last: a key is done when both files exist)."""
+    """The representatives' renders of one sweep: each key rendered once (a few per task, on
+    the pool's workers, the bytes written here), written atomically (a temporary file renamed,
+    the GIF last: a key is done when both files exist)."""
 
     def __init__(self, pool: EvaluationPool, config: SweepConfig, renders_dir: Path) -> None:
         self.pool, self.config, self.dir = pool, config, renders_dir
@@ -56,57 +60,56 @@ class Renders:
         self.first: float | None = None
         self.last: float | None = None
         self._lock = threading.Lock()
-        self._pending: dict[str, Future[dict[str, Any]]] = {}
+        self._pending: dict[str, tuple[Future[list[dict[str, Any]]], int]] = {}
         self._done: set[str] = set()
         renders_dir.mkdir(parents=True, exist_ok=True)
-
-    def _paths(self, key: str, *, tmp: bool) -> tuple[Path, Path]:
-        if tmp:
-            return self.dir / f".{key}.tmp.gif", self.dir / f".{key}.tmp.png"
-        return self.dir / f"{key}.gif", self.dir / f"{key}.png"
 
     def submit(self, taxonomy: dict[str, Any], group: str) -> list[str]:
         """Queue the renders a taxonomy's representatives still need; their keys."""
         settings = self.config.render_settings()
         keys: list[str] = []
-        for member in taxonomy["representatives"]:
-            key = render_key(
-                member["genome"], member["seed"], self.config.n_agents, self.config.steps, settings
-            )
-            gif, png = self._paths(key, tmp=False)
-            with self._lock:
-                if key not in self._pending:
-                    if gif.is_file() and png.is_file():
-                        continue
-                    tmp_gif, tmp_png = self._paths(key, tmp=True)
-                    self._pending[key] = self.pool.submit_render(
-                        np.asarray(member["genome"]),
-                        int(member["seed"]),
-                        n_agents=self.config.n_agents,
-                        steps=self.config.steps,
-                        gif_path=str(tmp_gif),
-                        png_path=str(tmp_png),
-                        priority=Priority.BACKGROUND,
-                        group=group,
-                        **settings,
-                    )
-                    self.first = self.first or time.perf_counter()
-            keys.append(key)
+        todo: dict[str, tuple[list[float], int]] = {}
+        with self._lock:
+            for member in taxonomy["representatives"]:
+                genome, seed = [float(x) for x in member["genome"]], int(member["seed"])
+                key = render_key(genome, seed, self.config.n_agents, self.config.steps, settings)
+                if key in self._pending or key in todo:
+                    keys.append(key)
+                elif (
+                    not (self.dir / f"{key}.gif").is_file()
+                    or not (self.dir / f"{key}.png").is_file()
+                ):
+                    todo[key] = (genome, seed)
+                    keys.append(key)
+            names = list(todo)
+            for a in range(0, len(names), RENDERS_PER_TASK):
+                batch = names[a : a + RENDERS_PER_TASK]
+                fut = self.pool.submit_task(
+                    tasks.render_many,
+                    [todo[k] for k in batch],
+                    self.config.n_agents,
+                    self.config.steps,
+                    priority=Priority.BACKGROUND,
+                    group=group,
+                    **settings,
+                )
+                for i, key in enumerate(batch):
+                    self._pending[key] = (fut, i)
+                self.first = self.first or time.perf_counter()
         return keys
 
     def wait(self, keys: list[str]) -> None:
-        """Wait for these renders and move each into place (once, whoever waits first)."""
+        """Wait for these renders and put each in place (once, whoever waits first)."""
         for key in keys:
-            self._pending[key].result()
+            fut, i = self._pending[key]
+            data = fut.result()[i]
             with self._lock:
                 if key in self._done:
                     continue
-                (tmp_gif, tmp_png), (gif, png) = (
-                    self._paths(key, tmp=True),
-                    self._paths(key, tmp=False),
-                )
-                os.replace(tmp_png, png)
-                os.replace(tmp_gif, gif)
+                tmp_gif, tmp_png = self.dir / f".{key}.tmp.gif", self.dir / f".{key}.tmp.png"
+                tasks.write_render(data, str(tmp_gif), str(tmp_png))
+                os.replace(tmp_png, self.dir / f"{key}.png")
+                os.replace(tmp_gif, self.dir / f"{key}.gif")
                 self._done.add(key)
                 self.rendered += 1
                 self.last = time.perf_counter()

@@ -112,6 +112,17 @@ class DaskPool:
         return self._link.threads
 
     @property
+    def client(self) -> Any:
+        """The connected ``distributed.Client`` (the dashboard, task streams, benchmarks)."""
+        return self._link.client()
+
+    def costs(self) -> dict[tuple[str, int, int], float]:
+        """Measured seconds per simulation on one worker core, by (representation, agents,
+        ticks): what the chunk sizes are chosen from."""
+        with self._costs_lock:
+            return dict(self._costs)
+
+    @property
     def restarts(self) -> int:
         """Workers that died while in the cluster (the scheduler re-ran their tasks)."""
         return self._link.restarts

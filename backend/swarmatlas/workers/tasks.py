@@ -112,6 +112,17 @@ def render_bytes(
     return out
 
 
+def render_many(
+    runs: list[tuple[list[float], int]],
+    n_agents: int = DEFAULT_AGENTS,
+    steps: int = DEFAULT_STEPS,
+    **kwargs: Any,
+) -> list[dict[str, bytes | None]]:
+    """:func:`render_bytes` of several ``(genome, seed)`` runs in one task (a sweep's renders:
+    one task per few renders keeps a cluster's per-task cost small)."""
+    return [render_bytes(np.asarray(g), int(s), n_agents, steps, **kwargs) for g, s in runs]
+
+
 def write_render(
     data: dict[str, bytes | None], gif_path: str | None, png_path: str | None
 ) -> dict[str, Any]:
