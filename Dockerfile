@@ -1,4 +1,5 @@
-# SwarmAtlas in one image: the built frontend served by `swarmatlas serve`.
+# SwarmAtlas in one image: the built frontend served by `swarmatlas serve`, and the `dask`
+# commands (the dask extra) that docker-compose.yml runs as the scheduler and worker services.
 # Not built on the development machines (no Docker engine there); written for a host that has one:
 #   docker compose up --build      ->  http://127.0.0.1:8000
 
@@ -21,7 +22,7 @@ WORKDIR /app
 COPY pyproject.toml README.md ./
 COPY backend ./backend
 COPY --from=frontend /src/backend/swarmatlas/static ./backend/swarmatlas/static
-RUN pip install --no-cache-dir . \
+RUN pip install --no-cache-dir ".[dask]" \
     && mkdir -p /data "$NUMBA_CACHE_DIR" \
     && useradd --create-home --uid 1000 swarm \
     && chown -R swarm /data "$NUMBA_CACHE_DIR"

@@ -14,7 +14,8 @@ if [ ! -x .venv/bin/python ]; then
   echo "==> creating .venv"
   "$PYTHON" -m venv .venv
 fi
-# extras: "dev" by default; the test command adds "torch" (the CPU build of PyTorch 2.13.0)
+# extras: "dev" by default; the test command adds "torch" (the CPU build of PyTorch 2.13.0) and
+# "dask" (dask + distributed 2026.11.0: the Dask tests start real scheduler and worker processes)
 extras=${SWARMATLAS_EXTRAS:-dev}
 stamp=.venv/.swarmatlas-installed
 want="$extras $(sha256sum pyproject.toml | cut -d' ' -f1)"

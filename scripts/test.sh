@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Quickstart 2: set up (first run only) and run every test: lint, type checks, the Python suite
-# (unit, slow, real server processes, end-to-end in Chromium), a JIT-off run of the kernels and the
-# frontend unit tests.
+# (unit, slow, real server, Dask scheduler and worker processes, end-to-end in Chromium), a JIT-off
+# run of the kernels and the frontend unit tests.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-SWARMATLAS_EXTRAS=dev,torch bash scripts/setup.sh
+SWARMATLAS_EXTRAS=dev,torch,dask bash scripts/setup.sh
 
 if ! command -v chromium >/dev/null 2>&1; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then

@@ -141,9 +141,10 @@ def test_the_scheduler_going_away_fails_the_job_clearly_and_the_pool_reconnects(
     try:
         with DaskPool(cluster.address, chunk=2, connect_timeout=3.0) as p:
             p.warm()
-            fut = p.submit_evaluate(GENOMES[:40], SEEDS[:40], "handcrafted", steps=20000)
+            fut = p.submit_evaluate(GENOMES[:40], SEEDS[:40], "handcrafted", steps=20000, group="g")
             time.sleep(0.5)
             cluster.kill_scheduler()
+            assert p.promote("g", Priority.SOON) >= 0  # a person's action never raises here
             with pytest.raises(SchedulerError, match="lost the connection to the Dask scheduler"):
                 fut.result(timeout=60)
             with pytest.raises(SchedulerError, match="not connected|lost the connection"):

@@ -93,7 +93,10 @@ class DaskJobs:
                 job.level = to
         if not jobs:
             return 0
-        client = self.link.client()
+        try:
+            client = self.link.client()
+        except WorkerError:
+            return 0  # not connected: these jobs fail on their own, a person's action must not
         return sum(self._launch(client, job, i) for job in jobs for i in list(job.attempts))
 
     def queued(self) -> dict[str, int]:
