@@ -101,8 +101,10 @@ def main() -> None:
             people.stop.set()
             people.join(timeout=30)
         load = os.getloadavg()
-        print(f"{args.sessions} HIL-NS sessions of population {args.population} running ahead, "
-              f"{args.workers} workers; load average {load[0]:.1f} {load[1]:.1f}")
+        print(
+            f"{args.sessions} HIL-NS sessions of population {args.population} running ahead, "
+            f"{args.workers} workers; load average {load[0]:.1f} {load[1]:.1f}"
+        )
         print(f"background chunks queued when measuring: {health['background_queued']}")
         print(f"HIL-NS phases seen while measuring: {dict(people.phases)}")
         gens = sum(p["generations_done"] for p in done)

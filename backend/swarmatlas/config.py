@@ -83,7 +83,6 @@ def check_scheduler(text: str) -> str:
     return value
 
 
-
 class Settings(BaseSettings):
     """Server settings; each field can be set as ``SWARMATLAS_<FIELD>``, e.g. SWARMATLAS_PORT."""
 

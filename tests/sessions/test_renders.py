@@ -99,7 +99,11 @@ def test_register_saves_each_new_spec_once_and_links_use_the_prefix(tmp_path: Pa
     store.register([b])
     assert [[s["key"] for s in batch] for batch in log.saved] == [[a.key, b.key]]
     assert log.saved[0][0] == {
-        "key": a.key, "genome": GENOME, "seed": 1, "n_agents": 24, "steps": 100,
+        "key": a.key,
+        "genome": GENOME,
+        "seed": 1,
+        "n_agents": 24,
+        "steps": 100,
         "settings": {"size": 64},
     }
     links = store.links(a.key)

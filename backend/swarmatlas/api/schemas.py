@@ -42,6 +42,7 @@ from swarmatlas.store.exchange import EXPORT_FORMAT, EXPORT_VERSION
 
 __all__ = ["MAX_INT", "Genome", "Strict"]
 
+
 class HealthPublic(BaseModel):
     status: Literal["ok"]
     version: str
@@ -227,9 +228,6 @@ class GalleryItem(RenderLinks):
 def _range(name: str) -> Any:
     lo, hi = getattr(LIMITS, name)
     return Field(ge=lo, le=hi)
-
-
-
 
 
 SuggestionOption = Literal["prior", "own", "off"]

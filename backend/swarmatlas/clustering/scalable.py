@@ -26,7 +26,6 @@ LANCZOS_TOL = 1e-4
 DENSE_COMPONENT = 500
 
 
-
 def clara_sample_size(n_samples: int, k: int) -> int:
     """Vectors per CLARA sample: 4,000 (or 10 k if larger), at most n."""
     return min(n_samples, max(CLARA_SAMPLE_SIZE, 10 * k))

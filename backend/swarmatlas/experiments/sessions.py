@@ -107,9 +107,7 @@ def create_sessions(
     results: Path,
 ) -> dict[str, int]:
     """One ready Automated session per taxonomy (existing ones are kept); key -> session id."""
-    renders = RenderStore(
-        results, None, config.render_settings(), save_specs=spec_writer(engine)
-    )
+    renders = RenderStore(results, None, config.render_settings(), save_specs=spec_writer(engine))
     with Session(engine) as db:
         tax_id = sweep_taxonomy_id(db)
         known = existing_sessions(db)

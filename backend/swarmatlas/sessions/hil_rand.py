@@ -62,9 +62,7 @@ class HilRandSession(BaseSession):
 
     def tile(self, generation: int, tile: int) -> StoredTile:
         if not 0 <= generation < self.pages:
-            raise NotFoundError(
-                f"page {generation} does not exist: pages are 0..{self.pages - 1}"
-            )
+            raise NotFoundError(f"page {generation} does not exist: pages are 0..{self.pages - 1}")
         tiles = self.page_tiles(generation)
         if not 0 <= tile < len(tiles):
             raise NotFoundError(f"tile {tile} does not exist: tiles are 0..{len(tiles) - 1}")

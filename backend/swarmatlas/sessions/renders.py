@@ -31,6 +31,7 @@ def render_group(key: str) -> str:
     """The dispatch group of one render (so a GET for it can promote just that render)."""
     return f"render:{key}"
 
+
 KEY_LENGTH = 32
 KEY_PATTERN = re.compile(rf"^[0-9a-f]{{{KEY_LENGTH}}}$")
 RENDER_KINDS = ("gif", "png")

@@ -29,6 +29,7 @@ DecisionKind = Literal[
 ]
 EVENT_KINDS: tuple[str, ...] = get_args(DecisionKind)
 
+
 def last_shown(
     db: Session, *, session_id: int, generation: int | None, tile: int | None
 ) -> DecisionEvent | None:
@@ -96,4 +97,3 @@ def list_events(db: Session, *, session_id: int) -> list[DecisionEvent]:
             .order_by(col(DecisionEvent.id))
         ).all()
     )
-
