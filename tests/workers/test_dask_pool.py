@@ -73,16 +73,18 @@ def test_background_jobs_take_turns_chunk_by_chunk(pool: DaskPool) -> None:
 
 
 def test_promote_runs_a_groups_queued_chunks_at_the_new_level(pool: DaskPool) -> None:
-    first = pool.submit_evaluate(GENOMES[:160], SEEDS[:160], "handcrafted", steps=2000, group="x")
+    # enough work that "x" keeps chunks queued behind the two running ones (~1 s a group)
+    STEPS = 6000  # noqa: N806
+    first = pool.submit_evaluate(GENOMES[:160], SEEDS[:160], "handcrafted", steps=STEPS, group="x")
     time.sleep(0.2)  # a later graph: ties between the two go to "x"
     later = pool.submit_evaluate(
-        GENOMES[160:320], SEEDS[160:320], "handcrafted", steps=2000, group="y"
+        GENOMES[160:320], SEEDS[160:320], "handcrafted", steps=STEPS, group="y"
     )
     time.sleep(0.1)
     assert pool.queued()["background"] > 0
     assert pool.promote("y", Priority.SOON) > 0
     assert _finish_order(first, later) == [1, 0]  # without the promotion "x" ends first
-    ref = tasks.evaluate(GENOMES[160:320], SEEDS[160:320], "handcrafted", 24, 2000)
+    ref = tasks.evaluate(GENOMES[160:320], SEEDS[160:320], "handcrafted", 24, STEPS)
     assert np.array_equal(later.result(), ref)  # the copies that lost changed nothing
     assert pool.queued() == {"interactive": 0, "soon": 0, "background": 0, "running": 0}
 
