@@ -23,7 +23,7 @@ LAYERS: list[set[str]] = [
     {"search", "training"},
     {"clustering", "workers"},
     {"sessions"},
-    {"experiments"},
+    {"experiments", "studies"},
     {"api"},
     {"cli"},
 ]

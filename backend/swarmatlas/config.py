@@ -6,12 +6,16 @@ Nothing here builds an engine or a pool: :func:`swarmatlas.api.app.create_app` d
 
 from __future__ import annotations
 
+import ipaddress
+import os
+import stat
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import Annotated
 
-from pydantic import Field, field_validator
-from pydantic_settings import BaseSettings, SettingsConfigDict
+from pydantic import Field, SecretStr, field_validator
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 from swarmatlas.genome import MAX_AGENTS, MAX_STEPS
 
@@ -67,6 +71,63 @@ PAPER_LABELS: tuple[str, ...] = (
     "Random",
 )
 
+#: The shortest admin token accepted (a guessable word is not a token).
+MIN_ADMIN_TOKEN = 16
+#: Host names every server answers to: the loopback ones.
+LOOPBACK_NAMES: tuple[str, ...] = ("localhost", "127.0.0.1", "::1")
+
+
+class AdminTokenError(ValueError):
+    """The admin token setting cannot be used (the message says why and what to do)."""
+
+
+def is_loopback(host: str) -> bool:
+    """Whether binding ``host`` keeps the server on this machine (127.0.0.0/8, ::1, localhost)."""
+    name = host.strip().strip("[]").lower()
+    if name == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(name).is_loopback
+    except ValueError:
+        return False  # a host name may resolve to any address
+
+
+def read_token_file(path: Path) -> str:
+    """The token in ``path``, which must be a regular file only its owner can read.
+
+    Raises:
+        AdminTokenError: missing, not a file, not owned by this user, readable or writable by
+            others, or holding too short a token.
+    """
+    try:
+        info = path.stat()
+    except OSError as exc:
+        raise AdminTokenError(f"admin token file {path}: {exc.strerror or exc}") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise AdminTokenError(f"admin token file {path} is not a regular file")
+    if hasattr(os, "getuid") and info.st_uid != os.getuid():
+        raise AdminTokenError(f"admin token file {path} is not owned by the user running this")
+    if info.st_mode & 0o077:
+        raise AdminTokenError(
+            f"admin token file {path} can be read or changed by others "
+            f"(mode {stat.S_IMODE(info.st_mode):o}); make it owner-only: chmod 600 {path}"
+        )
+    return path.read_text(encoding="utf-8").strip()
+
+
+def check_token(token: str, *, where: str) -> str:
+    if len(token) < MIN_ADMIN_TOKEN:
+        raise AdminTokenError(
+            f"{where} must be at least {MIN_ADMIN_TOKEN} characters; make one with "
+            "python -c 'import secrets; print(secrets.token_urlsafe(32))'"
+        )
+    return token
+
+
+def _comma_list(value: object) -> object:
+    if isinstance(value, str):
+        return [part.strip() for part in value.split(",") if part.strip()]
+    return value
 
 
 class Settings(BaseSettings):
@@ -107,10 +168,90 @@ class Settings(BaseSettings):
         default=None, description="learned-embedding weights (.npz); default the shipped file"
     )
 
-    @field_validator("resnet_weights", "learned_weights", mode="before")
+    admin_token: SecretStr | None = Field(
+        default=None,
+        description="the researcher's token (SWARMATLAS_ADMIN_TOKEN); with one, every route but "
+        "a participant's own needs it, and studies can be run",
+    )
+    admin_token_file: Path | None = Field(
+        default=None, description="a file holding the admin token, readable by its owner only"
+    )
+    allowed_hosts: Annotated[list[str], NoDecode] = Field(
+        default_factory=list,
+        description="host names (comma-separated) the server answers to besides the loopback "
+        "names, the bound address and public_url's host; * answers any (no DNS-rebinding check)",
+    )
+    cors_origins: Annotated[list[str], NoDecode] = Field(
+        default_factory=list,
+        description="origins (comma-separated) other sites' pages may call the API from; "
+        "default none (CORS off)",
+    )
+    public_url: str | None = Field(
+        default=None,
+        description="the address participants open (e.g. http://lab-pc.local:8000); their links "
+        "start with it; default the address a request came to",
+    )
+    published_on_loopback: bool = Field(
+        default=False,
+        description="the one opt-out of the no-token rule: the server binds a non-loopback "
+        "address only inside a container whose port is published on 127.0.0.1 (docker-compose)",
+    )
+    max_request_bytes: int = Field(
+        default=16 * 2**20, ge=1024, le=2**30, description="largest request body accepted"
+    )
+
+    @field_validator("resnet_weights", "learned_weights", "admin_token_file", mode="before")
     @classmethod
     def _empty_is_unset(cls, value: object) -> object:
         return None if value == "" else value
+
+    @field_validator("admin_token", mode="before")
+    @classmethod
+    def _empty_token_is_unset(cls, value: object) -> object:
+        return None if value == "" else value
+
+    @field_validator("allowed_hosts", "cors_origins", mode="before")
+    @classmethod
+    def _split(cls, value: object) -> object:
+        return _comma_list(value)
+
+    def admin_secret(self) -> str | None:
+        """The admin token, from ``admin_token`` or ``admin_token_file`` (None: single-user).
+
+        Raises:
+            AdminTokenError: both are set, the file is not owner-only, or the token is short.
+        """
+        if self.admin_token is not None and self.admin_token_file is not None:
+            raise AdminTokenError(
+                "set SWARMATLAS_ADMIN_TOKEN or an admin token file, not both"
+            )
+        if self.admin_token is not None:
+            return check_token(self.admin_token.get_secret_value().strip(), where="the admin token")
+        if self.admin_token_file is not None:
+            token = read_token_file(self.admin_token_file)
+            return check_token(token, where=f"the token in {self.admin_token_file}")
+        return None
+
+    def served_hosts(self) -> set[str] | None:
+        """The host names requests may name (Host header, without port); None: any."""
+        if "*" in self.allowed_hosts:
+            return None
+        names = {*LOOPBACK_NAMES, *(h.lower().strip("[]") for h in self.allowed_hosts)}
+        bound = self.host.strip("[]").lower()
+        if bound not in {"0.0.0.0", "::", ""}:
+            names.add(bound)
+        else:  # every interface: the machine's own name is one a lab would use
+            import socket
+
+            machine = socket.gethostname().lower()
+            names.update({machine, f"{machine}.local"})
+        if self.public_url:
+            from urllib.parse import urlsplit
+
+            public = urlsplit(self.public_url).hostname
+            if public:
+                names.add(public.lower())
+        return names
 
     @property
     def db_url(self) -> str:

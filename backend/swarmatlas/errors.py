@@ -2,7 +2,8 @@
 
 Every layer below the API raises one of these (or a subclass named for its module); the API maps
 each kind to one HTTP status in :mod:`swarmatlas.api.errors`, and the command line prints the
-message and exits with code 2. The message is a sentence a person can act on: what was wrong,
+message and exits with code 2. (:class:`NotAuthenticatedError`, 401, is raised by the API's
+access layer only.) The message is a sentence a person can act on: what was wrong,
 and what is allowed.
 """
 
@@ -31,3 +32,8 @@ class NotFoundError(SwarmAtlasError, LookupError):
 class ConflictError(SwarmAtlasError):
     """A request the current state does not allow: an action this mode does not have, a name
     already taken, a session that failed (HTTP 409)."""
+
+
+class NotAuthenticatedError(SwarmAtlasError):
+    """A request without a valid token where one is needed (HTTP 401): no token, a wrong one,
+    or a revoked participant link."""

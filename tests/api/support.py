@@ -23,6 +23,7 @@ def make_settings(data_dir: Path, **overrides: Any) -> Settings:
         "render_size": 64,
         "render_frame_every": 20,
         "static_dir": data_dir / "no-frontend",
+        "allowed_hosts": ["testserver"],  # the TestClient's host name
     }
     base.update(overrides)
     return Settings(**base)

@@ -13,12 +13,15 @@ from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
 from fastapi.routing import APIRoute
 
 from swarmatlas import __version__
+from swarmatlas.api.auth import Authenticator
 from swarmatlas.api.deps import AppState
 from swarmatlas.api.errors import install_error_handlers
 from swarmatlas.api.frontend import mount_frontend
+from swarmatlas.api.guard import RequestGuard, guard_options
 from swarmatlas.api.openapi import install_openapi
 from swarmatlas.api.router import API_PREFIX, api_router
 from swarmatlas.api.routes.gallery import gallery_jobs
@@ -26,6 +29,7 @@ from swarmatlas.config import Settings, get_settings
 from swarmatlas.sessions.discoveries import Discoveries
 from swarmatlas.sessions.manager import SessionManager
 from swarmatlas.sessions.services import build_services
+from swarmatlas.studies.service import Studies
 
 log = logging.getLogger(__name__)
 
@@ -35,25 +39,39 @@ def _operation_id(route: APIRoute) -> str:
     return route.name
 
 
-def build_state(settings: Settings) -> AppState:
-    """Services, session manager and decisions for one app; the gallery's renders registered."""
+def build_state(settings: Settings, admin_secret: str | None = None) -> AppState:
+    """Services, session manager, decisions and studies for one app; the gallery's renders
+    registered."""
     services = build_services(settings, render_url_prefix=f"{API_PREFIX}/renders")
-    services.renders.register(gallery_jobs(services.renders))
+    gallery = gallery_jobs(services.renders)
+    services.renders.register(gallery)
     sessions = SessionManager(services)
-    discoveries = Discoveries(services, sessions)
-    return AppState(services=services, sessions=sessions, discoveries=discoveries)
+    return AppState(
+        services=services,
+        sessions=sessions,
+        discoveries=Discoveries(services, sessions),
+        studies=Studies(services, sessions),
+        admin_secret=admin_secret,
+        gallery_keys=frozenset(job.key for job in gallery),
+    )
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
-    """The SwarmAtlas server: all routes under ``/api``, the frontend at ``/``."""
+    """The SwarmAtlas server: all routes under ``/api``, the frontend at ``/``.
+
+    Raises:
+        AdminTokenError: the admin token setting cannot be used (e.g. a token file others
+            can read).
+    """
     settings = settings or get_settings()
+    admin_secret = settings.admin_secret()
     # The representation modules and the spawned workers (which inherit the environment) read
     # the weights files from these variables, so they are set before the lifespan builds the pool.
     os.environ.update(settings.weights_environ())
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        state = build_state(settings)
+        state = build_state(settings, admin_secret)
         app.state.swarmatlas = state
         # spawn + numba cache load off the critical path; early jobs simply queue behind it
         warming = asyncio.create_task(state.services.compute.warm())
@@ -75,7 +93,19 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         generate_unique_id_function=_operation_id,
     )
     install_error_handlers(app)
-    install_openapi(app)
+    install_openapi(app, token_required=admin_secret is not None)
     app.include_router(api_router)
     mount_frontend(app, settings.frontend_dir)
+    # outermost last: the guard (host, origin, size) sees every request first, then CORS
+    # (off unless configured; it answers preflights before any token is asked for), then
+    # the token check
+    app.add_middleware(Authenticator)
+    if settings.cors_origins:
+        app.add_middleware(
+            CORSMiddleware,
+            allow_origins=list(settings.cors_origins),
+            allow_methods=["*"],
+            allow_headers=["authorization", "content-type"],
+        )
+    app.add_middleware(RequestGuard, **guard_options(settings))
     return app

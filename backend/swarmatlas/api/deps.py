@@ -17,6 +17,7 @@ from sqlmodel import Session
 from swarmatlas.sessions.discoveries import Discoveries
 from swarmatlas.sessions.manager import SessionManager
 from swarmatlas.sessions.services import Services
+from swarmatlas.studies.service import Studies
 
 #: The largest id a path may name: JSON and JavaScript numbers carry it exactly (2**53 - 1,
 #: well inside SQLite's 64-bit integers).
@@ -25,11 +26,15 @@ MAX_ID = 2**53 - 1
 
 @dataclass
 class AppState:
-    """What the app's lifespan builds: the services, the session manager, the decisions."""
+    """What the app's lifespan builds: the services, the session manager, the decisions, the
+    studies; the admin token (None: single-user mode) and the gallery's render keys."""
 
     services: Services
     sessions: SessionManager
     discoveries: Discoveries
+    studies: Studies
+    admin_secret: str | None = None
+    gallery_keys: frozenset[str] = frozenset()
 
 
 def _state(request: Request) -> AppState:
@@ -54,11 +59,23 @@ def get_discoveries(request: Request) -> Discoveries:
     return _state(request).discoveries
 
 
+def get_studies(request: Request) -> Studies:
+    return _state(request).studies
+
+
+def get_state(request: Request) -> AppState:
+    return _state(request)
+
+
 DbDep = Annotated[Session, Depends(get_db)]
 ServicesDep = Annotated[Services, Depends(get_services)]
 SessionsDep = Annotated[SessionManager, Depends(get_sessions)]
 DiscoveriesDep = Annotated[Discoveries, Depends(get_discoveries)]
+StudiesDep = Annotated[Studies, Depends(get_studies)]
+StateDep = Annotated[AppState, Depends(get_state)]
 
 SessionId = Annotated[int, Path(ge=1, le=MAX_ID, description="a session id")]
 TaxonomyId = Annotated[int, Path(ge=1, le=MAX_ID, description="a taxonomy id")]
 DiscoveryId = Annotated[int, Path(ge=1, le=MAX_ID, description="a discovery id")]
+StudyId = Annotated[int, Path(ge=1, le=MAX_ID, description="a study id")]
+ParticipantId = Annotated[int, Path(ge=1, le=MAX_ID, description="a participant id")]

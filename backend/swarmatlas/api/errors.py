@@ -3,7 +3,12 @@
 - :class:`~swarmatlas.errors.InvalidInputError` (and a request the schema refuses) -> 422,
 - :class:`~swarmatlas.errors.NotFoundError` -> 404,
 - :class:`~swarmatlas.errors.ConflictError` -> 409,
+- :class:`~swarmatlas.errors.NotAuthenticatedError` -> 401 with ``WWW-Authenticate: Bearer``,
 - a method a path does not have -> 405 with an ``Allow`` header listing every method it has.
+
+What the guard and the token check answer before any route runs (400 for a host the server does
+not serve, 401, 403 for a request from another site's page, 413 for a body too large) is
+documented on every operation by :mod:`swarmatlas.api.openapi`.
 
 Every error body is ``{"detail": "<a sentence naming the field and what is allowed>"}``; a 422
 adds ``field`` when one field is to blame and, for schema errors, ``errors`` (each ``loc`` and
@@ -21,7 +26,12 @@ from pydantic import BaseModel, Field
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 
-from swarmatlas.errors import ConflictError, InvalidInputError, NotFoundError
+from swarmatlas.errors import (
+    ConflictError,
+    InvalidInputError,
+    NotAuthenticatedError,
+    NotFoundError,
+)
 from swarmatlas.sessions.vocabulary import MODES
 
 
@@ -44,6 +54,10 @@ class ValidationErrorPublic(ErrorPublic):
 
 
 _DESCRIPTIONS = {
+    400: "the Host header names a host this server does not serve",
+    401: "a token is needed (an admin token is configured), or the token is not valid or revoked",
+    403: "the request came from another site's page (Origin), which may not change things here",
+    413: "the request body is larger than the server's limit",
     404: "an id or a name in the request does not exist",
     409: "the request is not possible in the current state (see detail)",
     422: "a value is not allowed (detail names the field and what is allowed)",
@@ -64,7 +78,7 @@ def responses(*codes: int, **described: str) -> dict[int | str, dict[str, Any]]:
 
 
 _SKIP_LOC = {"body", "query", "path"}
-_UNION_TAGS = {*MODES, "tile", "run"}
+_UNION_TAGS = {*MODES, "tile", "run", "likert", "free-text"}
 
 
 def _field(loc: tuple[Any, ...] | list[Any]) -> str:
@@ -76,6 +90,11 @@ def _field(loc: tuple[Any, ...] | list[Any]) -> str:
     for p in parts[1:]:
         out += f"[{p}]" if p.isdigit() else f".{p}"
     return out
+
+
+def sentence(err: dict[str, Any]) -> str:
+    """One schema error as a sentence naming the field."""
+    return _sentence(err)
 
 
 def _sentence(err: dict[str, Any]) -> str:
@@ -130,6 +149,12 @@ async def _conflict(_: Request, exc: Exception) -> JSONResponse:
     return JSONResponse(status_code=409, content={"detail": str(exc)})
 
 
+async def _unauthenticated(_: Request, exc: Exception) -> JSONResponse:
+    return JSONResponse(
+        status_code=401, content={"detail": str(exc)}, headers={"WWW-Authenticate": "Bearer"}
+    )
+
+
 _METHODS = ("GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS", "TRACE")
 
 
@@ -168,4 +193,5 @@ def install_error_handlers(app: FastAPI) -> None:
     app.add_exception_handler(InvalidInputError, _invalid)
     app.add_exception_handler(NotFoundError, _not_found)
     app.add_exception_handler(ConflictError, _conflict)
+    app.add_exception_handler(NotAuthenticatedError, _unauthenticated)
     app.add_exception_handler(StarletteHTTPException, _http)

@@ -2,7 +2,10 @@
 
 On connect the client gets a ``hello`` (where the session is), then every event the session
 publishes: the models of :mod:`swarmatlas.sessions.vocabulary` (``SessionEvent`` in the
-OpenAPI schema), as JSON objects with a ``type`` field. Connecting starts nothing.
+OpenAPI schema), as JSON objects with a ``type`` field. Connecting starts nothing. The
+handshake passes the guard (a page of another site is refused) and the token check first; a
+participant's socket on a session that is not theirs is closed exactly as for one that does
+not exist (4404).
 """
 
 from __future__ import annotations
@@ -12,6 +15,8 @@ from typing import Any
 
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
+from swarmatlas.api.access import participant_may_read_session
+from swarmatlas.api.auth import optional_caller
 from swarmatlas.api.deps import MAX_ID, AppState
 from swarmatlas.errors import NotFoundError
 from swarmatlas.sessions.vocabulary import HelloEvent
@@ -24,6 +29,8 @@ async def session_events(websocket: WebSocket, session_id: int) -> None:
     state: AppState = websocket.app.state.swarmatlas
     try:
         if not 1 <= session_id <= MAX_ID:
+            raise NotFoundError(session_id)
+        if not participant_may_read_session(state, optional_caller(websocket), session_id):
             raise NotFoundError(session_id)
         runner = await state.sessions.get(session_id)
     except NotFoundError:

@@ -1,20 +1,26 @@
-"""Every ``/api`` route, gathered in one router."""
+"""Every ``/api`` route, gathered in one router; each HTTP route checks first what a
+participant may reach (:func:`swarmatlas.api.access.authorize`; the event WebSocket checks it
+in its handler)."""
 
 from __future__ import annotations
 
-from fastapi import APIRouter
+from fastapi import APIRouter, Depends
 
 from swarmatlas.api import events
+from swarmatlas.api.access import authorize
 from swarmatlas.api.routes import (
+    auth,
     discoveries,
     experiments,
     gallery,
     health,
+    me,
     options,
     renders,
     session_data,
     sessions,
     simulations,
+    studies,
     taxonomies,
 )
 
@@ -22,6 +28,7 @@ API_PREFIX = "/api"
 api_router = APIRouter(prefix=API_PREFIX)
 for module in (
     health,
+    auth,
     options,
     gallery,
     simulations,
@@ -31,6 +38,8 @@ for module in (
     sessions,
     session_data,
     experiments,
-    events,
+    studies,
+    me,
 ):
-    api_router.include_router(module.router)
+    api_router.include_router(module.router, dependencies=[Depends(authorize)])
+api_router.include_router(events.router)

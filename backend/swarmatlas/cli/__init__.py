@@ -1,4 +1,5 @@
-"""The ``swarmatlas`` command line: simulate, gallery, search, cluster, serve, train, experiment."""
+"""The ``swarmatlas`` command line: simulate, gallery, search, cluster, serve, train,
+experiment, study."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ def build_parser() -> argparse.ArgumentParser:
     from swarmatlas.cli import search as search_cmd
     from swarmatlas.cli import serve as serve_cmd
     from swarmatlas.cli import simulate as simulate_cmd
+    from swarmatlas.cli import study as study_cmd
     from swarmatlas.cli import train as train_cmd
 
     parser = argparse.ArgumentParser(
@@ -30,6 +32,7 @@ def build_parser() -> argparse.ArgumentParser:
     serve_cmd.add_serve_parser(sub)
     train_cmd.add_train_parser(sub)
     experiment_cmd.add_experiment_parser(sub)
+    study_cmd.add_study_parser(sub)
     return parser
 
 

@@ -1,6 +1,10 @@
 """``swarmatlas serve``: run the web server with uvicorn.
 
 Options override the ``SWARMATLAS_*`` environment variables, which override the defaults.
+Listening on an address outside the loopback range needs an admin token (anyone who can reach
+the address could otherwise read and delete everything); the one opt-out,
+``SWARMATLAS_PUBLISHED_ON_LOOPBACK=1``, is for a container whose port is published on
+127.0.0.1 only (``docker-compose.yml`` sets it).
 """
 
 from __future__ import annotations
@@ -42,10 +46,43 @@ def add_serve_parser(subparsers: Any) -> argparse.ArgumentParser:
         "(SWARMATLAS_RESNET_WEIGHTS)",
     )
     p.add_argument(
+        "--admin-token-file",
+        type=Path,
+        default=None,
+        metavar="PATH",
+        help="a file (readable by its owner only) holding the admin token; or set "
+        "SWARMATLAS_ADMIN_TOKEN. With a token every route but a participant's own needs it",
+    )
+    p.add_argument(
+        "--allowed-hosts",
+        default=None,
+        metavar="A,B",
+        help="host names the server answers to besides loopback, the bound address and the "
+        "public URL's (SWARMATLAS_ALLOWED_HOSTS)",
+    )
+    p.add_argument(
+        "--public-url",
+        default=None,
+        metavar="URL",
+        help="the address participants open, e.g. http://lab-pc.local:8000; their links start "
+        "with it (SWARMATLAS_PUBLIC_URL)",
+    )
+    p.add_argument(
         "--log-level", default="info", choices=["critical", "error", "warning", "info", "debug"]
     )
     p.set_defaults(func=run_serve)
     return p
+
+
+#: WebSocket messages from a browser are ignored (the sockets push events); keep them small.
+WS_MAX_BYTES = 64 * 1024
+
+NEEDS_TOKEN = (
+    "swarmatlas serve: refusing to listen on {host} without an admin token: anyone who can "
+    "reach that address could read and delete everything. Set SWARMATLAS_ADMIN_TOKEN or pass "
+    "--admin-token-file PATH (owner-only), or listen on 127.0.0.1. (Inside a container whose "
+    "port is published on 127.0.0.1 only, SWARMATLAS_PUBLISHED_ON_LOOPBACK=1 says so.)"
+)
 
 
 def run_serve(args: argparse.Namespace) -> int:
@@ -53,7 +90,7 @@ def run_serve(args: argparse.Namespace) -> int:
     from pydantic import ValidationError
 
     from swarmatlas.api.app import create_app
-    from swarmatlas.config import Settings
+    from swarmatlas.config import AdminTokenError, Settings, is_loopback
 
     overrides = {
         k: v
@@ -63,6 +100,9 @@ def run_serve(args: argparse.Namespace) -> int:
             "data_dir": args.data_dir,
             "workers": args.workers,
             "resnet_weights": args.resnet_weights,
+            "admin_token_file": args.admin_token_file,
+            "allowed_hosts": args.allowed_hosts,
+            "public_url": args.public_url,
         }.items()
         if v is not None
     }
@@ -75,6 +115,27 @@ def run_serve(args: argparse.Namespace) -> int:
     if settings.resnet_weights is not None and not settings.resnet_weights.is_file():
         print(f"swarmatlas serve: resnet_weights: no file at {settings.resnet_weights}")
         return 2
+    try:
+        secret = settings.admin_secret()
+    except AdminTokenError as exc:
+        print(f"swarmatlas serve: {exc}")
+        return 2
+    if secret is None and not is_loopback(settings.host) and not settings.published_on_loopback:
+        print(NEEDS_TOKEN.format(host=settings.host))
+        return 2
+    mode = "admin token configured" if secret else "single-user mode (no token)"
+    print(f"swarmatlas serve: {mode}; answering for hosts: {_hosts(settings)}", flush=True)
     app = create_app(settings)
-    uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level)
+    uvicorn.run(
+        app,
+        host=settings.host,
+        port=settings.port,
+        log_level=args.log_level,
+        ws_max_size=WS_MAX_BYTES,
+    )
     return 0
+
+
+def _hosts(settings: object) -> str:
+    hosts = settings.served_hosts()  # type: ignore[attr-defined]
+    return "any" if hosts is None else ", ".join(sorted(hosts))

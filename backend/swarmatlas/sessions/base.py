@@ -40,6 +40,7 @@ from swarmatlas.sessions.vocabulary import (
     TreeNode,
 )
 from swarmatlas.store import decisions
+from swarmatlas.store import renders as render_rows
 from swarmatlas.store import sessions as session_rows
 from swarmatlas.store.decisions import DecisionKind
 from swarmatlas.store.models import DiscoverySession
@@ -127,10 +128,15 @@ class BaseSession:
 
     # --- tiles, events, decisions ------------------------------------------------------------
     def register(self, stored: Sequence[StoredTile]) -> list[RenderJob]:
-        """Register the renders of tiles this session has just made; returns their jobs."""
-        return register_tiles(
+        """Register the renders of tiles this session has just made, and note that this
+        session shows them (a participant may fetch exactly the renders of their sessions);
+        returns their jobs."""
+        jobs = register_tiles(
             self.services.renders, stored, n_agents=self.n_agents, steps=self.steps
         )
+        with self.db() as db:
+            render_rows.record_render_uses(db, session_id=self.id, keys=[j.key for j in jobs])
+        return jobs
 
     def tiles(self, stored: Sequence[StoredTile]) -> list[Tile]:
         """The tiles a person sees of stored tiles (reads and writes nothing)."""

@@ -5,9 +5,11 @@ Keyword-only access; errors from :mod:`swarmatlas.store.errors`.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from datetime import datetime
 from typing import Any, Literal, get_args
 
-from sqlmodel import Session, col, or_, select
+from sqlmodel import Session, col, func, or_, select
 
 from swarmatlas.store.errors import StoreError
 from swarmatlas.store.models import DecisionEvent, utcnow
@@ -96,3 +98,24 @@ def list_events(db: Session, *, session_id: int) -> list[DecisionEvent]:
         ).all()
     )
 
+
+def first_shown(db: Session, *, session_id: int) -> datetime | None:
+    """When the session first put something on screen (its earliest "shown" event)."""
+    return db.exec(
+        select(func.min(DecisionEvent.created_at)).where(
+            DecisionEvent.session_id == session_id, DecisionEvent.kind == "shown"
+        )
+    ).one()
+
+
+def events_of(db: Session, *, session_ids: Sequence[int]) -> list[DecisionEvent]:
+    """The decisions of several sessions, in the order they were made."""
+    if not session_ids:
+        return []
+    return list(
+        db.exec(
+            select(DecisionEvent)
+            .where(col(DecisionEvent.session_id).in_(list(session_ids)))
+            .order_by(col(DecisionEvent.id))
+        ).all()
+    )

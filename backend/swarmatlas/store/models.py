@@ -1,4 +1,5 @@
-"""SQLModel tables: taxonomies, discoveries, sessions, generations, decision events, renders.
+"""SQLModel tables: taxonomies, discoveries, sessions, generations, decision events, renders,
+and the studies (studies, participants, their participations, which session used which render).
 
 Only the API process writes these tables; worker processes never open the database.
 Timestamps are UTC ``datetime`` values; genomes are stored as JSON lists of 9 floats.
@@ -105,3 +106,71 @@ class RenderSpec(SQLModel, table=True):
     steps: int
     settings: dict[str, Any] = Field(default_factory=dict, sa_column=Column(JSON, nullable=False))
     created_at: datetime = Field(default_factory=utcnow)
+
+
+class RenderUse(SQLModel, table=True):
+    """Which session showed which render: a participant may fetch exactly these renders."""
+
+    __tablename__ = "render_use"
+
+    key: str = Field(primary_key=True)
+    session_id: int = Field(primary_key=True, index=True)
+
+
+class Study(SQLModel, table=True):
+    """A user study: instructions, conditions (mode, options, budget, questionnaire), order.
+
+    The definition never changes once created: every participant sees the same study.
+    ``conditions`` holds the checked definition of each condition (JSON objects).
+    """
+
+    id: int | None = Field(default=None, primary_key=True)
+    name: str = Field(index=True)
+    instructions: str = ""
+    order: str = "fixed"
+    conditions: list[dict[str, Any]] = Field(
+        default_factory=list, sa_column=Column(JSON, nullable=False)
+    )
+    labels: list[str] = Field(default_factory=list, sa_column=Column(JSON, nullable=False))
+    show_gallery: bool = False
+    own_suggestions: bool = False
+    created_at: datetime = Field(default_factory=utcnow)
+
+
+class Participant(SQLModel, table=True):
+    """One participant of a study: a code (a pseudonym), a hashed token, an order of conditions
+    and their own taxonomy. ``revoked_at`` set: the token no longer works."""
+
+    __table_args__ = (
+        UniqueConstraint("study_id", "code"),
+        UniqueConstraint("study_id", "number"),
+    )
+
+    id: int | None = Field(default=None, primary_key=True)
+    study_id: int = Field(foreign_key="study.id", index=True)
+    number: int = Field(description="0-based, in order of creation; picks the Latin-square row")
+    code: str
+    token_hash: str = Field(unique=True, index=True)
+    order: list[int] = Field(default_factory=list, sa_column=Column(JSON, nullable=False))
+    taxonomy_id: int = Field(foreign_key="taxonomy.id")
+    created_at: datetime = Field(default_factory=utcnow)
+    joined_at: datetime | None = None
+    revoked_at: datetime | None = None
+
+
+class Participation(SQLModel, table=True):
+    """A participant's work on one condition: its session, when it ended, the answers."""
+
+    __tablename__ = "participation"
+    __table_args__ = (UniqueConstraint("participant_id", "position"),)
+
+    id: int | None = Field(default=None, primary_key=True)
+    participant_id: int = Field(foreign_key="participant.id", index=True)
+    position: int = Field(description="0-based place in the participant's order")
+    condition: int = Field(description="0-based index into the study's conditions")
+    session_id: int = Field(foreign_key="discovery_session.id", unique=True, index=True)
+    created_at: datetime = Field(default_factory=utcnow)
+    finished_at: datetime | None = None
+    end_reason: str | None = None
+    answers: dict[str, Any] = Field(default_factory=dict, sa_column=Column(JSON, nullable=False))
+    answered_at: datetime | None = None

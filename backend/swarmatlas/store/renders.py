@@ -10,7 +10,7 @@ from typing import Any, TypedDict
 from sqlmodel import Session, col, select
 
 from swarmatlas.store.errors import NotFoundError
-from swarmatlas.store.models import RenderSpec
+from swarmatlas.store.models import RenderSpec, RenderUse
 
 
 class RenderSpecFields(TypedDict):
@@ -60,3 +60,37 @@ def get_render_spec(db: Session, *, key: str) -> RenderSpec:
     if spec is None:
         raise NotFoundError(f"render {key} does not exist")
     return spec
+
+
+def record_render_uses(db: Session, *, session_id: int, keys: Sequence[str]) -> int:
+    """Note that a session shows these renders (the ones not noted yet); returns how many."""
+    wanted = list(dict.fromkeys(keys))
+    if not wanted:
+        return 0
+    known = set(
+        db.exec(
+            select(RenderUse.key).where(
+                RenderUse.session_id == session_id, col(RenderUse.key).in_(wanted)
+            )
+        ).all()
+    )
+    new = [k for k in wanted if k not in known]
+    for key in new:
+        db.add(RenderUse(key=key, session_id=session_id))
+    if new:
+        db.commit()
+    return len(new)
+
+
+def render_used_by(db: Session, *, key: str, session_ids: Sequence[int]) -> bool:
+    """Whether one of these sessions shows the render ``key``."""
+    if not session_ids:
+        return False
+    return (
+        db.exec(
+            select(RenderUse.key).where(
+                RenderUse.key == key, col(RenderUse.session_id).in_(list(session_ids))
+            )
+        ).first()
+        is not None
+    )

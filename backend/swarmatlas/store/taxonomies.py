@@ -74,11 +74,19 @@ def _unique_labels(labels: Sequence[str], *, adding: bool = False) -> list[str]:
 # --- taxonomies ------------------------------------------------------------------------------
 
 
-def create_taxonomy(db: Session, *, name: str, labels: Sequence[str] | None = None) -> Taxonomy:
-    """A new taxonomy; ``labels=None`` seeds it with the paper's 23 behaviours plus "Random"."""
+def create_taxonomy(
+    db: Session, *, name: str, labels: Sequence[str] | None = None, commit: bool = True
+) -> Taxonomy:
+    """A new taxonomy; ``labels=None`` seeds it with the paper's 23 behaviours plus "Random".
+
+    ``commit=False`` only flushes (the id is set): the caller commits a batch at once.
+    """
     name = clean_text(name, field="name", max_length=LIMITS.name_length)
     tax = Taxonomy(name=name, labels=_unique_labels(PAPER_LABELS if labels is None else labels))
     db.add(tax)
+    if not commit:
+        db.flush()
+        return tax
     db.commit()
     db.refresh(tax)
     return tax

@@ -8,6 +8,8 @@ from typing import Any, Literal
 from fastapi import APIRouter, Path, Response
 from sqlmodel import Session
 
+from swarmatlas.api.access import check_tile_source
+from swarmatlas.api.auth import CallerDep
 from swarmatlas.api.deps import DbDep, DiscoveriesDep, ServicesDep, TaxonomyId
 from swarmatlas.api.errors import responses
 from swarmatlas.api.schemas import (
@@ -155,9 +157,12 @@ async def create_taxonomy_discovery(
     services: ServicesDep,
     discoveries: DiscoveriesDep,
     db: DbDep,
+    caller: CallerDep,
 ) -> DiscoveryPublic:
-    """Save a behaviour: a session's tile (copied, and logged as "saved"), or a genome + seed."""
+    """Save a behaviour: a session's tile (copied, and logged as "saved"), or a genome + seed.
+    A participant saves tiles of the session in progress only."""
     source: TileSource | RunSource
+    check_tile_source(db, caller, getattr(body, "session_id", None))
     if isinstance(body, TileDiscoveryCreate):
         source = TileSource(session_id=body.session_id, generation=body.generation, tile=body.tile)
     else:
