@@ -18,7 +18,12 @@ from swarmatlas.config import Settings
 def openapi_text() -> str:
     """The schema as stable, pretty-printed JSON (keys in the app's order, newline at the end)."""
     with tempfile.TemporaryDirectory() as tmp:
-        app = create_app(Settings(data_dir=Path(tmp) / "data", workers=0))
+        # the committed schema is the single-user server's (an admin token in the environment
+        # would add the bearer security scheme, which the frontend's types do not depend on)
+        settings = Settings(
+            data_dir=Path(tmp) / "data", workers=0, admin_token=None, admin_token_file=None
+        )
+        app = create_app(settings)
         return json.dumps(app.openapi(), indent=2, ensure_ascii=False) + "\n"
 
 

@@ -27,9 +27,19 @@ def free_port() -> int:
 class Server:
     """One server process; ``start()`` waits for /api/health, ``kill()`` sends SIGKILL."""
 
-    def __init__(self, data_dir: Path, *, workers: int = 1, env: dict[str, str] | None = None):
+    def __init__(
+        self,
+        data_dir: Path,
+        *,
+        workers: int = 1,
+        env: dict[str, str] | None = None,
+        args: list[str] | None = None,
+        token: str | None = None,
+    ):
         self.data_dir = data_dir
         self.workers = workers
+        self.args = list(args or [])
+        self.token = token  # sent as Authorization: Bearer by get() and post()
         self.port = free_port()
         self.env = {
             **os.environ,
@@ -62,6 +72,7 @@ class Server:
                     str(self.workers),
                     "--log-level",
                     "warning",
+                    *self.args,
                 ],
                 stdout=log,
                 stderr=subprocess.STDOUT,
@@ -127,15 +138,32 @@ class Server:
                 pids.append(pid)
         return pids
 
+    @property
+    def headers(self) -> dict[str, str]:
+        return {} if self.token is None else {"Authorization": f"Bearer {self.token}"}
+
     def get(self, path: str) -> Any:
-        r = httpx.get(self.url + path, timeout=60)
+        r = httpx.get(self.url + path, timeout=60, headers=self.headers)
         assert r.status_code == 200, r.text
         return r.json()
 
     def post(self, path: str, body: Any = None, status: int | None = None) -> Any:
-        r = httpx.post(self.url + path, json=body, timeout=60)
+        r = httpx.post(self.url + path, json=body, timeout=60, headers=self.headers)
         assert r.status_code == (status or r.status_code) and r.status_code < 400, r.text
         return r.json()
+
+
+def serve_refuses(data_dir: Path, *args: str, env: dict[str, str] | None = None) -> str:
+    """Run ``swarmatlas serve ARGS`` expecting it to refuse to start (exit code 2); its output."""
+    run = subprocess.run(
+        [*SERVE, "--data-dir", str(data_dir), "--port", str(free_port()), *args],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env={**os.environ, **(env or {})},
+    )
+    assert run.returncode == 2, (run.returncode, run.stdout, run.stderr)
+    return run.stdout + run.stderr
 
 
 def wait_until(fn: Any, timeout: float = 120.0) -> Any:

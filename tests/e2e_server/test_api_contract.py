@@ -32,33 +32,89 @@ def _schemathesis() -> str:
     return exe
 
 
-def test_every_operation_keeps_its_documented_contract(tmp_path: Path) -> None:
-    server = Server(tmp_path / "data", workers=2).start()
-    try:
-        run = subprocess.run(
-            [
-                _schemathesis(),
-                "--config-file",
-                str(CONFIG),
-                "run",
-                f"{server.url}/openapi.json",  # every check is on (schemathesis.toml)
-                "--seed",
-                SEED,
-                "--max-examples",
-                EXAMPLES,
-                "--workers",
-                "1",
-                "--request-timeout",
-                "120",
-                "--no-color",
-            ],
-            cwd=tmp_path,
-            capture_output=True,
-            text=True,
-            timeout=840,
-        )
-    finally:
-        server.stop()
+def _run(server: Server, tmp_path: Path, *extra: str, timeout: int = 840) -> str:
+    run = subprocess.run(
+        [
+            _schemathesis(),
+            "--config-file",
+            str(CONFIG),
+            "run",
+            f"{server.url}/openapi.json",  # every check is on (schemathesis.toml)
+            "--seed",
+            SEED,
+            "--max-examples",
+            EXAMPLES,
+            "--workers",
+            "1",
+            "--request-timeout",
+            "120",
+            "--no-color",
+            *extra,
+        ],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
     report = run.stdout[-20000:] + run.stderr[-4000:]
     assert run.returncode == 0, report
     assert "Tested: " in report and "generated" in report, report  # it did run the cases
+    return report
+
+
+def test_every_operation_keeps_its_documented_contract(tmp_path: Path) -> None:
+    """The single-user server (no token): every operation."""
+    server = Server(tmp_path / "data", workers=2).start()
+    try:
+        _run(server, tmp_path)
+    finally:
+        server.stop()
+
+
+ADMIN = "contract-admin-token-0123456789"
+PARTICIPANT_STUDY = {
+    "name": "Contract",
+    "conditions": [
+        {
+            "mode": mode,
+            "options": {"steps": 40},
+            "questionnaire": {"items": [{"kind": "likert", "id": "ease", "text": "Easy?"}]},
+        }
+        for mode in ("hil-rand", "swarm-chemistry")
+    ],
+}
+
+
+def test_the_study_and_login_routes_keep_their_contract_with_an_admin_token(
+    tmp_path: Path,
+) -> None:
+    """With an admin token: the study, participant and login routes, the token sent as a
+    bearer (schemathesis's ignored_auth check then also asks each of them without it, and
+    with a wrong one, expecting a 401); then a participant's own routes with their token."""
+    server = Server(
+        tmp_path / "data", workers=1, env={"SWARMATLAS_ADMIN_TOKEN": ADMIN}, token=ADMIN
+    ).start()
+    try:
+        _run(
+            server,
+            tmp_path,
+            "--header",
+            f"Authorization: Bearer {ADMIN}",
+            "--include-path-regex",
+            "^/api/(studies|me|auth|login|logout)",
+            timeout=600,
+        )
+        # and a participant's own routes, with a participant's token
+        study = server.post("/api/studies", PARTICIPANT_STUDY)
+        link = server.post(f"/api/studies/{study['id']}/participants", {"count": 1})[0]
+        _run(
+            server,
+            tmp_path,
+            "--header",
+            f"Authorization: Bearer {link['token']}",
+            "--include-path-regex",
+            "^/api/me",
+            timeout=300,
+        )
+    finally:
+        server.stop()

@@ -5,7 +5,7 @@ publishes: the models of :mod:`swarmatlas.sessions.vocabulary` (``SessionEvent``
 OpenAPI schema), as JSON objects with a ``type`` field. Connecting starts nothing. The
 handshake passes the guard (a page of another site is refused) and the token check first; a
 participant's socket on a session that is not theirs is closed exactly as for one that does
-not exist (4404).
+not exist (accepted, then closed with code 4404).
 """
 
 from __future__ import annotations
@@ -34,6 +34,9 @@ async def session_events(websocket: WebSocket, session_id: int) -> None:
             raise NotFoundError(session_id)
         runner = await state.sessions.get(session_id)
     except NotFoundError:
+        # accepted, then closed with 4404 (the WebSocket's "not found"): a close before the
+        # accept reaches a browser as an HTTP 403 and code 1006, which it would retry forever
+        await websocket.accept()
         await websocket.close(code=4404, reason=f"session {session_id} does not exist")
         return
     await websocket.accept()

@@ -34,6 +34,19 @@ export type LimitsPublic = Schemas["LimitsPublic"];
 export type DiscoveryUpdate = Schemas["DiscoveryUpdate"];
 export type SweepTablePublic = Schemas["SweepTablePublic"];
 export type SweepCellPublic = Schemas["SweepCellPublic"];
+export type AuthPublic = Schemas["AuthPublic"];
+export type StudyCreate = Schemas["StudyCreate"];
+export type StudyPublic = Schemas["StudyPublic"];
+export type ConditionPublic = Schemas["ConditionPublic"];
+export type ParticipantPublic = Schemas["ParticipantPublic"];
+export type ParticipantLink = Schemas["ParticipantLink"];
+export type ParticipantState = Schemas["ParticipantState"];
+export type ConditionState = Schemas["ConditionState"];
+export type BudgetUse = Schemas["BudgetUse"];
+export type QuestionnairePublic = Schemas["QuestionnairePublic"];
+export type StudyResults = Schemas["StudyResults"];
+export type ConditionResults = Schemas["ConditionResults"];
+export type Stat = Schemas["Stat"];
 
 type Method = "get" | "post" | "patch" | "delete";
 type Json<R> = R extends { content: { "application/json": infer T } } ? T : void;
@@ -200,6 +213,58 @@ export class Api {
   /** HIL-NS / automated: the archive behind the behaviour map (at most ``max`` entries). */
   archive(id: number, max?: number) {
     return this.call("/api/sessions/{session_id}/archive", "get", { session_id: id }, undefined, max === undefined ? undefined : { max: String(max) });
+  }
+  // --- who am I; logging in keeps the token in an HttpOnly cookie ---------------------------
+  auth() {
+    return this.call("/api/auth", "get");
+  }
+  login(token: string) {
+    return this.call("/api/login", "post", {}, { token });
+  }
+  logout() {
+    return this.call("/api/logout", "post");
+  }
+  // --- a participant's own study ------------------------------------------------------------
+  me() {
+    return this.call("/api/me", "get");
+  }
+  begin() {
+    return this.call("/api/me/begin", "post");
+  }
+  finish() {
+    return this.call("/api/me/finish", "post");
+  }
+  answer(answers: Record<string, number | string>) {
+    return this.call("/api/me/answers", "post", {}, { answers });
+  }
+  // --- studies (the researcher) -------------------------------------------------------------
+  studies() {
+    return this.call("/api/studies", "get");
+  }
+  study(id: number) {
+    return this.call("/api/studies/{study_id}", "get", { study_id: id });
+  }
+  createStudy(body: StudyCreate) {
+    return this.call("/api/studies", "post", {}, body);
+  }
+  participants(studyId: number) {
+    return this.call("/api/studies/{study_id}/participants", "get", { study_id: studyId });
+  }
+  addParticipants(studyId: number, count: number) {
+    return this.call("/api/studies/{study_id}/participants", "post", { study_id: studyId }, { count });
+  }
+  revoke(studyId: number, participantId: number) {
+    return this.call("/api/studies/{study_id}/participants/{participant_id}/revoke", "post", { study_id: studyId, participant_id: participantId });
+  }
+  newLink(studyId: number, participantId: number) {
+    return this.call("/api/studies/{study_id}/participants/{participant_id}/link", "post", { study_id: studyId, participant_id: participantId });
+  }
+  results(studyId: number) {
+    return this.call("/api/studies/{study_id}/results", "get", { study_id: studyId });
+  }
+  /** The URL of a study export (the browser downloads it; the cookie carries the token). */
+  studyExportUrl(studyId: number, format: "json" | "csv" | "answers-csv"): string {
+    return `${fillPath("/api/studies/{study_id}/export", { study_id: studyId })}?format=${format}`;
   }
   /** The URL of a taxonomy export (the browser downloads it). */
   exportUrl(taxonomyId: number, format: "json" | "csv"): string {

@@ -24,6 +24,67 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/auth": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Auth
+         * @description Whether a token is needed and whose this request's token is (reads only).
+         */
+        get: operations["read_auth"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/login": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Login
+         * @description Keep a token in the browser: an HttpOnly, SameSite=Strict cookie (no script and no other
+         *     site's page can use it). A participant's first login marks them joined.
+         */
+        post: operations["login"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/logout": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Logout
+         * @description Forget the browser's token (its cookie).
+         */
+        post: operations["logout"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/options": {
         parameters: {
             query?: never;
@@ -78,7 +139,8 @@ export interface paths {
         /**
          * Create Simulation
          * @description Simulate one run (interactive: before any background search); its GIF/PNG start
-         *     rendering at once (GET waits for them).
+         *     rendering at once (GET waits for them). A participant's run (the behaviour map's) counts
+         *     as shown by the session in progress, so its render is theirs to fetch.
          */
         post: operations["create_simulation"];
         delete?: never;
@@ -241,6 +303,7 @@ export interface paths {
         /**
          * Create Taxonomy Discovery
          * @description Save a behaviour: a session's tile (copied, and logged as "saved"), or a genome + seed.
+         *     A participant saves tiles of the session in progress only.
          */
         post: operations["create_taxonomy_discovery"];
         delete?: never;
@@ -561,6 +624,237 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/studies": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** List Studies */
+        get: operations["list_studies"];
+        put?: never;
+        /**
+         * Create Study
+         * @description Define a study: instructions, conditions (mode, session options, budget,
+         *     questionnaire), order, the labels participants start with.
+         */
+        post: operations["create_study"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/studies/{study_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Read Study */
+        get: operations["read_study"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/studies/{study_id}/participants": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * List Study Participants
+         * @description Every participant with their progress (never their token).
+         */
+        get: operations["list_study_participants"];
+        put?: never;
+        /**
+         * Add Study Participants
+         * @description New participants and their links (shown once: only the tokens' hashes are kept).
+         */
+        post: operations["add_study_participants"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/studies/{study_id}/participants/{participant_id}/revoke": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Revoke Study Participant
+         * @description Stop a participant's link from working at once (their work is kept).
+         */
+        post: operations["revoke_study_participant"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/studies/{study_id}/participants/{participant_id}/link": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Renew Study Participant Link
+         * @description A new link for a participant (lost, or revoked): the old one stops working, their work
+         *     continues where it was.
+         */
+        post: operations["renew_study_participant_link"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/studies/{study_id}/results": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Study Results
+         * @description Per condition: distinct behaviours, time on task, decisions per minute (mean, standard
+         *     error over the participants who finished it) and agreement (labels, pairwise overlap).
+         */
+        get: operations["read_study_results"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/studies/{study_id}/export": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Export Study
+         * @description Everything an analysis needs: ``json`` (the study, participants, every decision,
+         *     answers, results), ``csv`` (one row per decision: participant, condition, order position,
+         *     times, time since shown, genome, seed, label, that condition's answers) or
+         *     ``answers-csv`` (one row per questionnaire answer).
+         */
+        get: operations["export_study"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/me": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Me
+         * @description The participant's study: the stage, the conditions in their order, the one in
+         *     progress with its session and budget used (reads only: nothing is created here).
+         */
+        get: operations["read_me"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/me/begin": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Begin Condition
+         * @description Begin the condition whose instructions are shown: its session is created now. Asking
+         *     again while it is in progress changes nothing.
+         */
+        post: operations["begin_condition"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/me/finish": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Finish Condition
+         * @description End the condition in progress (its ``end_reason`` says whether the budget or the time
+         *     was used up, or the participant chose to move on); next: its questionnaire, if any.
+         */
+        post: operations["finish_condition"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/me/answers": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Answer Questionnaire
+         * @description Answer the questionnaire of the condition just finished; then the next condition.
+         */
+        post: operations["answer_questionnaire"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -572,6 +866,17 @@ export interface components {
              * @description 1 or 2 distinct tile indices of the shown generation
              */
             selected: number[];
+        };
+        /**
+         * AnswersCreate
+         * @description The answers to the questionnaire of the condition just finished: item id -> an integer
+         *     (Likert, 1..scale) or a text.
+         */
+        AnswersCreate: {
+            /** Answers */
+            answers: {
+                [key: string]: number | string;
+            };
         };
         /** ArchiveEntryPublic */
         ArchiveEntryPublic: {
@@ -632,6 +937,35 @@ export interface components {
             sampled: boolean;
             /** Entries */
             entries: components["schemas"]["ArchiveEntryPublic"][];
+        };
+        /**
+         * AuthPublic
+         * @description Who the request is from, as far as the server can tell.
+         */
+        AuthPublic: {
+            /**
+             * Role
+             * @description owner: single-user mode (no token needed); anonymous: a token is needed
+             * @enum {string}
+             */
+            role: "owner" | "admin" | "participant" | "anonymous";
+            /**
+             * Token Required
+             * @description an admin token is configured
+             */
+            token_required: boolean;
+            /**
+             * Code
+             * @description a participant's code
+             */
+            code?: string | null;
+            /** Study Id */
+            study_id?: number | null;
+            /**
+             * Detail
+             * @description anonymous: why (e.g. a revoked link)
+             */
+            detail?: string | null;
         };
         /** AutomatedCreate */
         AutomatedCreate: {
@@ -701,6 +1035,93 @@ export interface components {
             /** Novelty K */
             novelty_k?: number | null;
         };
+        /**
+         * BudgetPublic
+         * @description How much of a condition a participant gets; unset parts do not limit.
+         */
+        BudgetPublic: {
+            /**
+             * Generations
+             * @description HIL-NS, Swarm Chemistry
+             */
+            generations?: number | null;
+            /**
+             * Pages
+             * @description HIL-Rand
+             */
+            pages?: number | null;
+            /**
+             * Minutes
+             * @description from the first shown generation
+             */
+            minutes?: number | null;
+        };
+        /**
+         * BudgetUse
+         * @description How much of the condition in progress is used.
+         */
+        BudgetUse: {
+            /**
+             * Generations Used
+             * @description generations seen (HIL-NS) or made
+             */
+            generations_used: number | null;
+            /** Generations Limit */
+            generations_limit: number | null;
+            /** Pages Used */
+            pages_used: number | null;
+            /** Pages Limit */
+            pages_limit: number | null;
+            /**
+             * Started At
+             * @description when the first generation was shown
+             */
+            started_at: string | null;
+            /**
+             * Deadline
+             * @description started_at + the budget's minutes
+             */
+            deadline: string | null;
+            /**
+             * Remaining S
+             * @description seconds left before the deadline
+             */
+            remaining_s: number | null;
+            /**
+             * Reached
+             * @description the budget (or the session's last generation) is used
+             */
+            reached: boolean;
+            /** Time Up */
+            time_up: boolean;
+            /**
+             * Why
+             * @description a sentence saying what was used up
+             */
+            why: string | null;
+        };
+        /** ChemistryCondition */
+        ChemistryCondition: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "swarm-chemistry";
+            /**
+             * Title
+             * @description default: the mode's name
+             */
+            title?: string | null;
+            options?: components["schemas"]["ChemistryOptions"];
+            budget?: components["schemas"]["GenerationsBudget"];
+            questionnaire?: components["schemas"]["QuestionnaireCreate"] | null;
+            /**
+             * Vary Seed
+             * @description participant k's session seed is the options' seed + k (default: the same)
+             * @default false
+             */
+            vary_seed?: boolean;
+        };
         /** ChemistryCreate */
         ChemistryCreate: {
             /**
@@ -731,6 +1152,116 @@ export interface components {
              * @enum {string}
              */
             mode: "swarm-chemistry";
+        };
+        /**
+         * ChemistryOptions
+         * @description The session options of a swarm-chemistry condition (as POST /api/sessions takes).
+         */
+        ChemistryOptions: {
+            /**
+             * Seed
+             * @description random seed
+             * @default 0
+             */
+            seed?: number;
+            /**
+             * N Agents
+             * @description swarm size
+             * @default 24
+             */
+            n_agents?: number;
+            /**
+             * Steps
+             * @description ticks per run
+             * @default 1200
+             */
+            steps?: number;
+        };
+        /**
+         * ConditionPublic
+         * @description One condition of a study as stored: the session options have every default filled in.
+         */
+        ConditionPublic: {
+            /** Index */
+            index: number;
+            /** Title */
+            title: string;
+            mode: components["schemas"]["Mode"];
+            /**
+             * Options
+             * @description the session options (seed, run size, mode's)
+             */
+            options: {
+                [key: string]: unknown;
+            };
+            budget: components["schemas"]["BudgetPublic"];
+            questionnaire: components["schemas"]["QuestionnairePublic"] | null;
+            /**
+             * Vary Seed
+             * @description participant k's session seed is the options' seed + k
+             */
+            vary_seed: boolean;
+        };
+        /**
+         * ConditionResults
+         * @description A condition's results; the statistics are over the participants who finished it.
+         */
+        ConditionResults: {
+            /** Condition */
+            condition: number;
+            /** Title */
+            title: string;
+            mode: components["schemas"]["Mode"];
+            /** Started */
+            started: number;
+            /** Finished */
+            finished: number;
+            /** Participants */
+            participants: components["schemas"]["ParticipantResult"][];
+            distinct_behaviours: components["schemas"]["Stat"];
+            time_on_task_s: components["schemas"]["Stat"];
+            decisions_per_minute: components["schemas"]["Stat"];
+            /**
+             * Labels
+             * @description most often found first
+             */
+            labels: components["schemas"]["LabelAgreement"][];
+            /**
+             * Overlap
+             * @description every pair of finished participants
+             */
+            overlap: components["schemas"]["PairOverlap"][];
+            /** Mean Jaccard */
+            mean_jaccard: number | null;
+        };
+        /**
+         * ConditionState
+         * @description One condition in a participant's order.
+         */
+        ConditionState: {
+            /** Position */
+            position: number;
+            /** Condition */
+            condition: number;
+            /** Title */
+            title: string;
+            mode: components["schemas"]["Mode"];
+            budget: components["schemas"]["BudgetPublic"];
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "pending" | "current" | "done";
+            /** Session Id */
+            session_id: number | null;
+            /** Finished At */
+            finished_at: string | null;
+            /** End Reason */
+            end_reason: ("participant" | "budget" | "time") | null;
+            /** Answered */
+            answered: boolean;
+            /** Has Questionnaire */
+            has_questionnaire: boolean;
         };
         /**
          * DiscoveryImport
@@ -919,6 +1450,44 @@ export interface components {
              */
             created_at: string;
         };
+        /** FreeTextItem */
+        FreeTextItem: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "free-text";
+            /** Id */
+            id?: string | null;
+            /** Text */
+            text: string;
+            /**
+             * Required
+             * @default false
+             */
+            required?: boolean;
+            /**
+             * Max Length
+             * @default 2000
+             */
+            max_length?: number;
+        };
+        /** FreeTextItemPublic */
+        FreeTextItemPublic: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "free-text";
+            /** Id */
+            id: string;
+            /** Text */
+            text: string;
+            /** Required */
+            required: boolean;
+            /** Max Length */
+            max_length: number;
+        };
         /** GalleryItem */
         GalleryItem: {
             /**
@@ -952,6 +1521,17 @@ export interface components {
             /** Tiles */
             tiles: components["schemas"]["Tile"][];
         };
+        /**
+         * GenerationsBudget
+         * @description HIL-NS: generations seen (at most the session's ``generations``); Swarm Chemistry:
+         *     generations made (the first one included).
+         */
+        GenerationsBudget: {
+            /** Generations */
+            generations?: number | null;
+            /** Minutes */
+            minutes?: number | null;
+        };
         /** GotoRequest */
         GotoRequest: {
             /**
@@ -983,6 +1563,28 @@ export interface components {
              * @description chunks of background searches waiting
              */
             background_queued: number;
+        };
+        /** HilNsCondition */
+        HilNsCondition: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "hil-ns";
+            /**
+             * Title
+             * @description default: the mode's name
+             */
+            title?: string | null;
+            options?: components["schemas"]["HilNsOptions"];
+            budget?: components["schemas"]["GenerationsBudget"];
+            questionnaire?: components["schemas"]["QuestionnaireCreate"] | null;
+            /**
+             * Vary Seed
+             * @description participant k's session seed is the options' seed + k (default: the same)
+             * @default false
+             */
+            vary_seed?: boolean;
         };
         /** HilNsCreate */
         HilNsCreate: {
@@ -1039,6 +1641,76 @@ export interface components {
              */
             top?: number;
         };
+        /**
+         * HilNsOptions
+         * @description The session options of a hil-ns condition (as POST /api/sessions takes).
+         */
+        HilNsOptions: {
+            /**
+             * Seed
+             * @description random seed
+             * @default 0
+             */
+            seed?: number;
+            /**
+             * N Agents
+             * @description swarm size
+             * @default 24
+             */
+            n_agents?: number;
+            /**
+             * Steps
+             * @description ticks per run
+             * @default 1200
+             */
+            steps?: number;
+            /**
+             * Representation
+             * @description a registered representation (GET /api/options)
+             * @default handcrafted-aware
+             * @enum {string}
+             */
+            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware";
+            /**
+             * Population
+             * @default 100
+             */
+            population?: number;
+            /**
+             * Generations
+             * @default 50
+             */
+            generations?: number;
+            /** Novelty K */
+            novelty_k?: number | null;
+            /**
+             * Top
+             * @default 3
+             */
+            top?: number;
+        };
+        /** HilRandCondition */
+        HilRandCondition: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "hil-rand";
+            /**
+             * Title
+             * @description default: the mode's name
+             */
+            title?: string | null;
+            options?: components["schemas"]["HilRandOptions"];
+            budget?: components["schemas"]["PagesBudget"];
+            questionnaire?: components["schemas"]["QuestionnaireCreate"] | null;
+            /**
+             * Vary Seed
+             * @description participant k's session seed is the options' seed + k (default: the same)
+             * @default false
+             */
+            vary_seed?: boolean;
+        };
         /** HilRandCreate */
         HilRandCreate: {
             /**
@@ -1080,6 +1752,58 @@ export interface components {
              */
             page_size?: number;
         };
+        /**
+         * HilRandOptions
+         * @description The session options of a hil-rand condition (as POST /api/sessions takes).
+         */
+        HilRandOptions: {
+            /**
+             * Seed
+             * @description random seed
+             * @default 0
+             */
+            seed?: number;
+            /**
+             * N Agents
+             * @description swarm size
+             * @default 24
+             */
+            n_agents?: number;
+            /**
+             * Steps
+             * @description ticks per run
+             * @default 1200
+             */
+            steps?: number;
+            /**
+             * Samples
+             * @default 150
+             */
+            samples?: number;
+            /**
+             * Page Size
+             * @default 8
+             */
+            page_size?: number;
+        };
+        /**
+         * LabelAgreement
+         * @description One behaviour (label, compared case-insensitively) and who found it.
+         */
+        LabelAgreement: {
+            /** Label */
+            label: string;
+            /**
+             * Participants
+             * @description codes of the participants who saved it
+             */
+            participants: string[];
+            /**
+             * Share
+             * @description of the condition's finished participants
+             */
+            share: number;
+        };
         /** LabelCreate */
         LabelCreate: {
             /** Label */
@@ -1096,6 +1820,70 @@ export interface components {
         LabelRename: {
             /** Name */
             name: string;
+        };
+        /** LikertItem */
+        LikertItem: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "likert";
+            /** Id */
+            id?: string | null;
+            /** Text */
+            text: string;
+            /**
+             * Scale
+             * @description answers are 1..scale
+             * @default 5
+             */
+            scale?: number;
+            /**
+             * Low
+             * @description what 1 means, e.g. 'not at all'
+             * @default
+             */
+            low?: string;
+            /**
+             * High
+             * @description what scale means, e.g. 'very much'
+             * @default
+             */
+            high?: string;
+            /**
+             * Required
+             * @default true
+             */
+            required?: boolean;
+        };
+        /** LikertItemPublic */
+        LikertItemPublic: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "likert";
+            /** Id */
+            id: string;
+            /** Text */
+            text: string;
+            /**
+             * Scale
+             * @description answers are the integers 1..scale
+             */
+            scale: number;
+            /**
+             * Low
+             * @description what 1 means
+             */
+            low: string;
+            /**
+             * High
+             * @description what scale means
+             */
+            high: string;
+            /** Required */
+            required: boolean;
         };
         /**
          * LimitsPublic
@@ -1166,6 +1954,14 @@ export interface components {
             /** Labels Per Taxonomy */
             labels_per_taxonomy: number;
         };
+        /** LoginRequest */
+        LoginRequest: {
+            /**
+             * Token
+             * @description the admin token or a participant's token
+             */
+            token: string;
+        };
         /**
          * Mode
          * @description The discovery modes.
@@ -1202,6 +1998,199 @@ export interface components {
                 };
             };
         };
+        /**
+         * PagesBudget
+         * @description HIL-Rand: pages seen (at most the session's pages).
+         */
+        PagesBudget: {
+            /** Pages */
+            pages?: number | null;
+            /** Minutes */
+            minutes?: number | null;
+        };
+        /** PairOverlap */
+        PairOverlap: {
+            /** A */
+            a: string;
+            /** B */
+            b: string;
+            /**
+             * Shared
+             * @description behaviours (labels) both found
+             */
+            shared: number;
+            /** Union */
+            union: number;
+            /**
+             * Jaccard
+             * @description shared / union; null when neither found any
+             */
+            jaccard: number | null;
+        };
+        /**
+         * ParticipantLink
+         * @description A new participant link; the token is shown once and only its hash is kept.
+         */
+        ParticipantLink: {
+            /** Participant Id */
+            participant_id: number;
+            /** Code */
+            code: string;
+            /**
+             * Token
+             * @description the participant's secret (256 random bits, URL-safe)
+             */
+            token: string;
+            /**
+             * Url
+             * @description the link to hand out: <base>/join/<code>#<token>
+             */
+            url: string;
+        };
+        /**
+         * ParticipantPublic
+         * @description A participant as the researcher sees them (never their token).
+         */
+        ParticipantPublic: {
+            /** Id */
+            id: number;
+            /** Study Id */
+            study_id: number;
+            /**
+             * Code
+             * @description the participant's pseudonym in results and exports
+             */
+            code: string;
+            /**
+             * Number
+             * @description 0-based, in order of creation
+             */
+            number: number;
+            /**
+             * Order
+             * @description the conditions in the order this participant does them
+             */
+            order: number[];
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Joined At */
+            joined_at: string | null;
+            /** Revoked */
+            revoked: boolean;
+            /** Revoked At */
+            revoked_at: string | null;
+            /**
+             * Stage
+             * @enum {string}
+             */
+            stage: "instructions" | "working" | "questionnaire" | "done";
+            /**
+             * Position
+             * @description the place in the order now (= total when done)
+             */
+            position: number;
+            /**
+             * Done
+             * @description conditions finished (questionnaire answered)
+             */
+            done: number;
+            /** Total */
+            total: number;
+            /**
+             * Session Id
+             * @description the session of the condition in progress
+             */
+            session_id: number | null;
+        };
+        /** ParticipantResult */
+        ParticipantResult: {
+            /** Participant Id */
+            participant_id: number;
+            /** Code */
+            code: string;
+            /**
+             * Position
+             * @description where in this participant's order the condition came
+             */
+            position: number;
+            /** Session Id */
+            session_id: number;
+            /** Finished */
+            finished: boolean;
+            /**
+             * Distinct Behaviours
+             * @description distinct labels saved, except "Random"
+             */
+            distinct_behaviours: number;
+            /** Labels */
+            labels: string[];
+            /**
+             * Time On Task S
+             * @description first shown generation to the end
+             */
+            time_on_task_s: number | null;
+            /**
+             * Decisions
+             * @description decisions made: logged events except "shown" (a save with its label: one)
+             */
+            decisions: number;
+            /** Decisions Per Minute */
+            decisions_per_minute: number | null;
+        };
+        /**
+         * ParticipantState
+         * @description ``GET /api/me``: where the participant is in their study.
+         */
+        ParticipantState: {
+            /** Study Id */
+            study_id: number;
+            /** Study Name */
+            study_name: string;
+            /** Instructions */
+            instructions: string;
+            /** Code */
+            code: string;
+            /**
+             * Stage
+             * @enum {string}
+             */
+            stage: "instructions" | "working" | "questionnaire" | "done";
+            /** Position */
+            position: number;
+            /** Total */
+            total: number;
+            /**
+             * Conditions
+             * @description in this participant's order
+             */
+            conditions: components["schemas"]["ConditionState"][];
+            /** @description the condition at position (not done) */
+            current: components["schemas"]["ConditionState"] | null;
+            /** @description stage working: the budget used so far */
+            use: components["schemas"]["BudgetUse"] | null;
+            /** @description stage questionnaire: its items */
+            questionnaire: components["schemas"]["QuestionnairePublic"] | null;
+            /**
+             * Taxonomy Id
+             * @description the participant's own taxonomy for this study
+             */
+            taxonomy_id: number;
+            /** Show Gallery */
+            show_gallery: boolean;
+            /** Own Suggestions */
+            own_suggestions: boolean;
+        };
+        /** ParticipantsCreate */
+        ParticipantsCreate: {
+            /**
+             * Count
+             * @description participants to add (each gets a link)
+             */
+            count: number;
+        };
         /** Progress */
         Progress: {
             /** Generations Done */
@@ -1220,6 +2209,19 @@ export interface components {
              * @description phase queued: how many background searches wait before this one (0 = next)
              */
             queue_position?: number | null;
+        };
+        /**
+         * QuestionnaireCreate
+         * @description Asked after the condition; each item's answer becomes a column of the export.
+         */
+        QuestionnaireCreate: {
+            /** Items */
+            items: (components["schemas"]["LikertItem"] | components["schemas"]["FreeTextItem"])[];
+        };
+        /** QuestionnairePublic */
+        QuestionnairePublic: {
+            /** Items */
+            items: (components["schemas"]["LikertItemPublic"] | components["schemas"]["FreeTextItemPublic"])[];
         };
         /** RepresentationOption */
         RepresentationOption: {
@@ -1453,6 +2455,117 @@ export interface components {
              * @description [A(5), B(5), all(5)]
              */
             aware: number[];
+        };
+        /**
+         * Stat
+         * @description Mean and standard error (sample std / sqrt(n); 0 for n = 1; null for n = 0).
+         */
+        Stat: {
+            /** N */
+            n: number;
+            /** Mean */
+            mean: number | null;
+            /** Se */
+            se: number | null;
+        };
+        /**
+         * StudyCreate
+         * @description A study: what participants read, the conditions they do, in which order.
+         */
+        StudyCreate: {
+            /** Name */
+            name: string;
+            /**
+             * Instructions
+             * @description markdown, shown before each condition
+             * @default
+             */
+            instructions?: string;
+            /**
+             * Order
+             * @description counterbalanced: rows of a balanced Latin square
+             * @default fixed
+             * @enum {string}
+             */
+            order?: "fixed" | "counterbalanced";
+            /** Conditions */
+            conditions: (components["schemas"]["HilNsCondition"] | components["schemas"]["ChemistryCondition"] | components["schemas"]["HilRandCondition"])[];
+            /**
+             * Labels
+             * @description the labels each participant's taxonomy starts with; none by default (the paper's labels only if listed here)
+             */
+            labels?: string[] | null;
+            /**
+             * Show Gallery
+             * @description participants may look at the paper's gallery
+             * @default false
+             */
+            show_gallery?: boolean;
+            /**
+             * Own Suggestions
+             * @description label suggestions drawn from the participant's own labels (never from the paper's gallery)
+             * @default false
+             */
+            own_suggestions?: boolean;
+        };
+        /** StudyPublic */
+        StudyPublic: {
+            /** Id */
+            id: number;
+            /** Name */
+            name: string;
+            /**
+             * Instructions
+             * @description markdown, shown before each condition
+             */
+            instructions: string;
+            /**
+             * Order
+             * @enum {string}
+             */
+            order: "fixed" | "counterbalanced";
+            /** Conditions */
+            conditions: components["schemas"]["ConditionPublic"][];
+            /**
+             * Labels
+             * @description the labels each participant's taxonomy starts with
+             */
+            labels: string[];
+            /**
+             * Show Gallery
+             * @description participants may look at the paper's gallery
+             */
+            show_gallery: boolean;
+            /**
+             * Own Suggestions
+             * @description label suggestions drawn from the participant's own labels are on
+             */
+            own_suggestions: boolean;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Participants */
+            participants: number;
+            /**
+             * Finished
+             * @description participants who finished every condition
+             */
+            finished: number;
+        };
+        /** StudyResults */
+        StudyResults: {
+            /** Study Id */
+            study_id: number;
+            /** Name */
+            name: string;
+            /** Participants */
+            participants: number;
+            /** Finished */
+            finished: number;
+            /** Conditions */
+            conditions: components["schemas"]["ConditionResults"][];
         };
         /**
          * SweepCellPublic
@@ -1920,6 +3033,149 @@ export interface operations {
                     "application/json": components["schemas"]["HealthPublic"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    read_auth: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AuthPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    login: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["LoginRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AuthPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the token is neither the admin token nor a valid link's */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    logout: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
         };
     };
     read_options: {
@@ -1940,6 +3196,24 @@ export interface operations {
                     "application/json": components["schemas"]["OptionsPublic"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
         };
     };
     list_gallery: {
@@ -1958,6 +3232,24 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["GalleryItem"][];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
         };
@@ -1982,6 +3274,51 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["SimulationPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a participant with no condition in progress */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description a value is not allowed (detail names the field and what is allowed) */
@@ -2016,6 +3353,24 @@ export interface operations {
                 content: {
                     "image/gif": unknown;
                     "image/png": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description no render has this key */
@@ -2056,6 +3411,24 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"][];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
         };
     };
     create_taxonomy: {
@@ -2078,6 +3451,42 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["TaxonomyPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description a value is not allowed (detail names the field and what is allowed) */
@@ -2113,6 +3522,42 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
@@ -2143,6 +3588,24 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["TaxonomyDetail"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description an id or a name in the request does not exist */
@@ -2190,6 +3653,33 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description an id or a name in the request does not exist */
             404: {
                 headers: {
@@ -2201,6 +3691,15 @@ export interface operations {
             };
             /** @description the taxonomy holds as many labels as it may */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -2240,6 +3739,33 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["TaxonomyPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description an id or a name in the request does not exist */
@@ -2298,6 +3824,33 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description an id or a name in the request does not exist */
             404: {
                 headers: {
@@ -2309,6 +3862,15 @@ export interface operations {
             };
             /** @description the new name is a label already (merge instead) */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -2352,6 +3914,33 @@ export interface operations {
                     "application/json": components["schemas"]["TaxonomyPublic"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description the taxonomy, or a source label, does not exist */
             404: {
                 headers: {
@@ -2363,6 +3952,15 @@ export interface operations {
             };
             /** @description the request is not possible in the current state (see detail) */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -2406,6 +4004,33 @@ export interface operations {
                     "application/json": components["schemas"]["DiscoveryPublic"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description the taxonomy, session, generation or tile does not exist */
             404: {
                 headers: {
@@ -2417,6 +4042,15 @@ export interface operations {
             };
             /** @description a new label, but the taxonomy holds as many labels as it may */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -2457,6 +4091,24 @@ export interface operations {
                 content: {
                     "application/json": unknown;
                     "text/csv": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description an id or a name in the request does not exist */
@@ -2500,6 +4152,24 @@ export interface operations {
                     "application/json": components["schemas"]["DiscoveryPublic"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description an id or a name in the request does not exist */
             404: {
                 headers: {
@@ -2538,6 +4208,33 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content?: never;
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
             };
             /** @description an id or a name in the request does not exist */
             404: {
@@ -2584,6 +4281,33 @@ export interface operations {
                     "application/json": components["schemas"]["DiscoveryPublic"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description an id or a name in the request does not exist */
             404: {
                 headers: {
@@ -2595,6 +4319,15 @@ export interface operations {
             };
             /** @description a new label, but the taxonomy holds as many labels as it may */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -2631,6 +4364,24 @@ export interface operations {
                     "application/json": components["schemas"]["SessionState"][];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
         };
     };
     create_session: {
@@ -2655,6 +4406,33 @@ export interface operations {
                     "application/json": components["schemas"]["SessionState"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description the taxonomy does not exist */
             404: {
                 headers: {
@@ -2666,6 +4444,15 @@ export interface operations {
             };
             /** @description the representation cannot run on this server (see detail: what to install) */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -2703,6 +4490,24 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["SessionState"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description an id or a name in the request does not exist */
@@ -2750,6 +4555,33 @@ export interface operations {
                     "application/json": components["schemas"]["SessionState"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description an id or a name in the request does not exist */
             404: {
                 headers: {
@@ -2761,6 +4593,15 @@ export interface operations {
             };
             /** @description not an action of this mode, not possible now, or the session failed */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -2798,6 +4639,33 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["SessionState"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description an id or a name in the request does not exist */
@@ -2854,6 +4722,33 @@ export interface operations {
                     "application/json": components["schemas"]["SessionState"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description an id or a name in the request does not exist */
             404: {
                 headers: {
@@ -2865,6 +4760,15 @@ export interface operations {
             };
             /** @description not an action of this mode, not possible now, or the session failed */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -2902,6 +4806,33 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["SessionState"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description an id or a name in the request does not exist */
@@ -2954,6 +4885,33 @@ export interface operations {
                     "application/json": components["schemas"]["SessionState"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description an id or a name in the request does not exist */
             404: {
                 headers: {
@@ -3002,6 +4960,33 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["SessionState"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description an id or a name in the request does not exist */
@@ -3058,8 +5043,44 @@ export interface operations {
                     "application/json": components["schemas"]["EventPublic"];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description an id or a name in the request does not exist */
             404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3100,6 +5121,24 @@ export interface operations {
                 content: {
                     "application/json": unknown;
                     "text/csv": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description an id or a name in the request does not exist */
@@ -3144,6 +5183,24 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ArchivePublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
             /** @description an id or a name in the request does not exist */
@@ -3196,6 +5253,24 @@ export interface operations {
                     "application/json": components["schemas"]["TreeNode"][];
                 };
             };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description an id or a name in the request does not exist */
             404: {
                 headers: {
@@ -3241,6 +5316,882 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["SweepTablePublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    list_studies: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["StudyPublic"][];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    create_study: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["StudyCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["StudyPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the server has no admin token (see detail) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed, or two questionnaire items share an id */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    read_study: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a study id */
+                study_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["StudyPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    list_study_participants: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a study id */
+                study_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ParticipantPublic"][];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    add_study_participants: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a study id */
+                study_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ParticipantsCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ParticipantLink"][];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the server has no admin token (see detail) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    revoke_study_participant: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a study id */
+                study_id: number;
+                /** @description a participant id */
+                participant_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ParticipantPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    renew_study_participant_link: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a study id */
+                study_id: number;
+                /** @description a participant id */
+                participant_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ParticipantLink"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the server has no admin token (see detail) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    read_study_results: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a study id */
+                study_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["StudyResults"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    export_study: {
+        parameters: {
+            query?: {
+                format?: "json" | "csv" | "answers-csv";
+            };
+            header?: never;
+            path: {
+                /** @description a study id */
+                study_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                    "text/csv": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    read_me: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ParticipantState"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request carries no participant's token */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    begin_condition: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ParticipantState"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request carries no participant's token */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description no condition waits to begin, or its representation cannot run here */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    finish_condition: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ParticipantState"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request carries no participant's token */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description no condition is in progress */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    answer_questionnaire: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["AnswersCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ParticipantState"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request carries no participant's token */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description no questionnaire is waiting for answers */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an unknown item, a required one missing, or a value the item does not allow */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
                 };
             };
         };

@@ -16,6 +16,8 @@ from swarmatlas.api.deps import DbDep, ParticipantId, StateDep, StudiesDep, Stud
 from swarmatlas.api.errors import responses
 from swarmatlas.api.study_schemas import ParticipantsCreate, StudyCreate, study_fields
 from swarmatlas.errors import ConflictError
+from swarmatlas.sessions.manager import check_params
+from swarmatlas.sessions.vocabulary import Mode
 from swarmatlas.store import studies as study_rows
 from swarmatlas.studies import definition, participants
 from swarmatlas.studies.export import answers_csv, decisions_csv
@@ -53,15 +55,19 @@ def _base_url(request: Request, state: StateDep) -> str:
     response_model=StudyPublic,
     status_code=201,
     responses=responses(
-        409, 422, e409="the server has no admin token (see detail)",
+        409, 422,
+        e409="the server has no admin token, or a condition's representation cannot run here",
         e422="a value is not allowed, or two questionnaire items share an id",
     ),
 )
-def create_study(body: StudyCreate, state: StateDep, db: DbDep) -> StudyPublic:
+async def create_study(body: StudyCreate, state: StateDep, db: DbDep) -> StudyPublic:
     """Define a study: instructions, conditions (mode, session options, budget,
     questionnaire), order, the labels participants start with."""
     _require_token(state)
-    study = definition.create_study(db, **study_fields(body))
+    fields = study_fields(body)
+    for cond in fields["conditions"]:  # what would stop a participant's session, said now
+        await check_params(Mode(cond["mode"]), cond["options"])
+    study = definition.create_study(db, **fields)
     return participants.study_public(db, study)
 
 
