@@ -1,45 +1,38 @@
-// Bootstrap: the navigation bar, the current taxonomy, client-side routing between screens.
+// Bootstrap: who is this (GET /api/auth)? A participant gets their study view only; without a
+// needed token, the login page; otherwise the app: the navigation bar, the current taxonomy,
+// client-side routing between screens.
 
 import "./styles.css";
+import { api, type AuthPublic } from "./api/client";
 import { parseRoute, routePath, SCREENS, type Route } from "./lib/router";
-import { createContext, type View } from "./ui/context";
+import { createContext, type AppContext, type View } from "./ui/context";
 import { h, replace } from "./ui/dom";
 import { automatedView } from "./views/automated";
 import { chemistryView } from "./views/chemistry";
 import { galleryView } from "./views/gallery";
 import { hilNsView } from "./views/hilns";
 import { hilRandView } from "./views/hilrand";
+import { joinFailedPage, joinWithLink, loginPage } from "./views/login";
 import { playgroundView } from "./views/playground";
+import { studiesView } from "./views/studies";
+import { StudyScreen } from "./views/study";
 import { taxonomyView } from "./views/taxonomy";
-
-const ctx = createContext((path, replaceState = false) => {
-  if (replaceState) history.replaceState(null, "", path);
-  else history.pushState(null, "", path);
-  show();
-});
-
-const main = h("main", { id: "main", class: "main" });
-const navLinks = SCREENS.map((s) => h("a", { href: s.path, class: "nav-link", "data-view": s.view }, s.title));
-const taxLabel = h("a", { class: "nav-taxonomy", href: "/taxonomy", title: "The taxonomy discoveries are saved into" });
-const health = h("span", { class: "health", title: "server" });
-const header = h(
-  "header",
-  { class: "topbar" },
-  h("a", { class: "brand", href: "/", "aria-label": "SwarmAtlas home" }, h("span", { class: "brand-mark", "aria-hidden": "true" }), "SwarmAtlas"),
-  h("nav", { "aria-label": "Screens" }, navLinks),
-  h("span", { class: "spacer" }),
-  taxLabel,
-  health,
-);
 
 // What older builds kept client-side (seen tiles, the Chemistry tree) now comes from the server.
 for (const key of Object.keys(localStorage)) {
   if (/^swarmatlas\.(hil-ns|automated)\.\d+\.seen$|^swarmatlas\.chemistry\.\d+\.tree$/.test(key)) localStorage.removeItem(key);
 }
 
-let view: View | null = null;
+/** A handle for the end-to-end tests and the browser console. */
+function expose(ctx: AppContext, currentView: () => View | null): void {
+  (window as unknown as { swarmatlas: unknown }).swarmatlas = { ctx, currentView };
+}
 
-function mount(route: Route): View {
+function logoutButton(): HTMLElement {
+  return h("button", { type: "button", class: "subtle logout", onclick: () => void api.logout().finally(() => location.assign("/")) }, "Log out");
+}
+
+function mount(ctx: AppContext, route: Route): View {
   switch (route.view) {
     case "hil-ns":
       return hilNsView(ctx, route);
@@ -55,52 +48,71 @@ function mount(route: Route): View {
       return galleryView(ctx);
     case "playground":
       return playgroundView(ctx, route.query);
+    case "studies":
+      return studiesView(ctx, route);
     default:
       return { el: h("div", { class: "screen panel" }, h("h2", {}, "Not found"), h("p", {}, `There is no screen at ${route.path}. `, h("a", { href: routePath("gallery") }, "Go to the gallery"), ".")) };
   }
 }
 
-function show(): void {
-  const route = parseRoute(location.pathname, location.search);
-  view?.destroy?.();
-  view = mount(route);
-  replace(main, view.el);
-  for (const a of navLinks) {
-    if (a.dataset.view === route.view) a.setAttribute("aria-current", "page");
-    else a.removeAttribute("aria-current");
-  }
-  const title = SCREENS.find((s) => s.view === route.view)?.title ?? "Not found";
-  document.title = `${title} · SwarmAtlas`;
-  main.focus({ preventScroll: true });
-  window.scrollTo(0, 0);
-}
-
-function renderTaxonomy(): void {
-  const t = ctx.taxonomies.current;
-  taxLabel.textContent = t ? `Taxonomy: ${t.name} (${t.discovery_count})` : "No taxonomy";
-}
-
-// Same-origin links navigate without a page load.
-document.addEventListener("click", (e) => {
-  const a = (e.target as HTMLElement).closest("a");
-  if (!a || e.defaultPrevented || e.button !== 0 || e.metaKey || e.ctrlKey || e.shiftKey || a.hasAttribute("download") || a.target) return;
-  const url = new URL(a.href, location.href);
-  if (url.origin !== location.origin || url.pathname.startsWith("/api") || url.pathname.startsWith("/docs")) return;
-  e.preventDefault();
-  ctx.navigate(url.pathname + url.search);
-});
-window.addEventListener("popstate", show);
-
-async function boot(): Promise<void> {
-  const app = document.querySelector<HTMLDivElement>("#app")!;
+/** The app of the researcher (or of the single user). */
+async function appShell(root: HTMLElement, who: AuthPublic | null): Promise<void> {
+  const ctx = createContext((path, replaceState = false) => {
+    if (replaceState) history.replaceState(null, "", path);
+    else history.pushState(null, "", path);
+    show();
+  });
+  const main = h("main", { id: "main", class: "main" });
+  const navLinks = SCREENS.map((s) => h("a", { href: s.path, class: "nav-link", "data-view": s.view }, s.title));
+  const taxLabel = h("a", { class: "nav-taxonomy", href: "/taxonomy", title: "The taxonomy discoveries are saved into" });
+  const health = h("span", { class: "health", title: "server" });
+  const header = h(
+    "header",
+    { class: "topbar" },
+    h("a", { class: "brand", href: "/", "aria-label": "SwarmAtlas home" }, h("span", { class: "brand-mark", "aria-hidden": "true" }), "SwarmAtlas"),
+    h("nav", { "aria-label": "Screens" }, navLinks),
+    h("span", { class: "spacer" }),
+    taxLabel,
+    who?.role === "admin" ? logoutButton() : null,
+    health,
+  );
+  let view: View | null = null;
+  const show = (): void => {
+    const route = parseRoute(location.pathname, location.search);
+    view?.destroy?.();
+    view = mount(ctx, route);
+    replace(main, view.el);
+    for (const a of navLinks) {
+      if (a.dataset.view === route.view) a.setAttribute("aria-current", "page");
+      else a.removeAttribute("aria-current");
+    }
+    const title = SCREENS.find((s) => s.view === route.view)?.title ?? "Not found";
+    document.title = `${title} · SwarmAtlas`;
+    main.focus({ preventScroll: true });
+    window.scrollTo(0, 0);
+  };
+  const renderTaxonomy = (): void => {
+    const t = ctx.taxonomies.current;
+    taxLabel.textContent = t ? `Taxonomy: ${t.name} (${t.discovery_count})` : "No taxonomy";
+  };
+  // Same-origin links navigate without a page load.
+  document.addEventListener("click", (e) => {
+    const a = (e.target as HTMLElement).closest("a");
+    if (!a || e.defaultPrevented || e.button !== 0 || e.metaKey || e.ctrlKey || e.shiftKey || a.hasAttribute("download") || a.target) return;
+    const url = new URL(a.href, location.href);
+    if (url.origin !== location.origin || url.pathname.startsWith("/api") || url.pathname.startsWith("/docs")) return;
+    e.preventDefault();
+    ctx.navigate(url.pathname + url.search);
+  });
+  window.addEventListener("popstate", show);
   main.tabIndex = -1;
-  replace(app, header, main);
+  replace(root, header, main);
   document.body.append(ctx.notify.el);
   ctx.taxonomies.onChange(renderTaxonomy);
+  expose(ctx, () => view);
   try {
     await ctx.taxonomies.refresh();
     const hl = await ctx.api.health();
-    health.textContent = "";
     health.title = `server ${hl.version}, ${hl.workers} workers`;
     health.className = "health ok";
   } catch (e) {
@@ -110,6 +122,43 @@ async function boot(): Promise<void> {
   show();
 }
 
-// A handle for the end-to-end tests and the browser console.
-(window as unknown as { swarmatlas: unknown }).swarmatlas = { ctx, currentView: () => view };
+/** A participant's study, and nothing else. */
+async function participantShell(root: HTMLElement): Promise<void> {
+  if (location.pathname !== "/study") history.replaceState(null, "", "/study");
+  const me = await api.me();
+  const ctx = createContext(() => undefined, api, { taxonomy: me.taxonomy_id, embedded: true });
+  await ctx.taxonomies.refresh().catch((e: unknown) => ctx.notify.error(e, "Loading your labels"));
+  const header = h("header", { class: "topbar" }, h("span", { class: "brand" }, h("span", { class: "brand-mark", "aria-hidden": "true" }), "SwarmAtlas"), h("span", { class: "spacer" }), h("span", { class: "nav-taxonomy" }, me.study_name));
+  const screen = new StudyScreen(ctx);
+  const main = h("main", { id: "main", class: "main" }, screen.el);
+  replace(root, header, main);
+  document.body.append(ctx.notify.el);
+  document.title = `${me.study_name} · SwarmAtlas`;
+  expose(ctx, () => screen);
+}
+
+async function boot(): Promise<void> {
+  const root = document.querySelector<HTMLDivElement>("#app")!;
+  if (location.pathname.startsWith("/join/")) {
+    const failed = await joinWithLink(api, location.hash);
+    if (failed) {
+      replace(root, joinFailedPage(failed));
+      return;
+    }
+  }
+  let who: AuthPublic | null = null;
+  try {
+    who = await api.auth();
+  } catch {
+    who = null; // the server is down: the app says so
+  }
+  if (who?.role === "participant") return participantShell(root);
+  if (who?.role === "anonymous") {
+    replace(root, loginPage(api, who.detail ?? null, () => location.reload()));
+    document.title = "Log in · SwarmAtlas";
+    return;
+  }
+  return appShell(root, who);
+}
+
 void boot();

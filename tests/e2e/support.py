@@ -66,8 +66,11 @@ def get_json(url: str, timeout: float = 10.0) -> Any:
 
 
 @contextmanager
-def running_server(data_dir: Path, *, workers: int = 1, log: Path | None = None) -> Iterator[str]:
-    """Start ``swarmatlas serve`` on a free port; yields its base URL; stops it afterwards."""
+def running_server(
+    data_dir: Path, *, workers: int = 1, log: Path | None = None, env: dict[str, str] | None = None
+) -> Iterator[str]:
+    """Start ``swarmatlas serve`` on a free port (``env`` added to its environment); yields its
+    base URL; stops it afterwards."""
     port = free_port()
     cmd = [
         sys.executable,
@@ -91,7 +94,7 @@ def running_server(data_dir: Path, *, workers: int = 1, log: Path | None = None)
         cwd=ROOT,
         stdout=out,
         stderr=subprocess.STDOUT,
-        env={**os.environ, "PYTHONUNBUFFERED": "1"},
+        env={**os.environ, "PYTHONUNBUFFERED": "1", **(env or {})},
         start_new_session=True,
     )
     base = f"http://127.0.0.1:{port}"

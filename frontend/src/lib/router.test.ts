@@ -9,6 +9,8 @@ describe("parseRoute", () => {
   it("reads session ids on session screens and taxonomy ids", () => {
     expect(parseRoute("/swarm-chemistry/12")).toMatchObject({ view: "swarm-chemistry", id: 12 });
     expect(parseRoute("/taxonomy/3/")).toMatchObject({ view: "taxonomy", id: 3 });
+    expect(parseRoute("/studies/4")).toMatchObject({ view: "studies", id: 4 });
+    expect(parseRoute("/studies")).toMatchObject({ view: "studies", id: null });
   });
   it("refuses ids where they mean nothing and unknown paths", () => {
     expect(parseRoute("/gallery/3").view).toBe("not-found");

@@ -16,6 +16,7 @@ const OTHER_SCREENS = [
   { view: "taxonomy", title: "Taxonomy" },
   { view: "gallery", title: "Gallery" },
   { view: "playground", title: "Playground" },
+  { view: "studies", title: "Studies" },
 ] as const;
 
 export type ViewName = SessionMode | (typeof OTHER_SCREENS)[number]["view"];
@@ -31,7 +32,7 @@ function isSessionModeKey(key: string): key is SessionMode {
 
 export interface Route {
   view: ViewName | "not-found";
-  /** A session id (session screens) or a taxonomy id (Taxonomy screen). */
+  /** A session id (session screens), a taxonomy id (Taxonomy) or a study id (Studies). */
   id: number | null;
   query: Record<string, string>;
   path: string;
@@ -52,7 +53,7 @@ export function parseRoute(pathname: string, search = ""): Route {
   if (!screen || parts.length > 2) return { view: "not-found", id: null, query, path: clean };
   let id: number | null = null;
   if (parts.length === 2) {
-    if (!/^\d+$/.test(parts[1]) || !(isSessionMode(screen.view) || screen.view === "taxonomy")) {
+    if (!/^\d+$/.test(parts[1]) || !(isSessionMode(screen.view) || screen.view === "taxonomy" || screen.view === "studies")) {
       return { view: "not-found", id: null, query, path: clean };
     }
     id = Number(parts[1]);

@@ -16,12 +16,16 @@ export interface View {
 
 const TAXONOMY_KEY = "swarmatlas.taxonomy";
 
-/** The taxonomies and which one is current (remembered in localStorage). */
+/** The taxonomies and which one is current (remembered in localStorage). A participant's
+ *  store holds their own taxonomy only (``only``): they may not list the others. */
 export class TaxonomyStore {
   list: TaxonomyPublic[] = [];
   private listeners = new Set<() => void>();
 
-  constructor(private readonly api: Api) {}
+  constructor(
+    private readonly api: Api,
+    private readonly only: number | null = null,
+  ) {}
 
   get currentId(): number | null {
     const stored = Number(localStorage.getItem(TAXONOMY_KEY));
@@ -44,7 +48,7 @@ export class TaxonomyStore {
   }
 
   async refresh(): Promise<TaxonomyPublic[]> {
-    this.list = await this.api.taxonomies();
+    this.list = this.only === null ? await this.api.taxonomies() : [await this.api.taxonomy(this.only)];
     this.emit();
     return this.list;
   }
@@ -114,10 +118,25 @@ export interface AppContext {
   taxonomies: TaxonomyStore;
   keys: KeyRegistry;
   navigate: (path: string, replace?: boolean) => void;
+  /** A participant's study view: session screens show no way to other screens or sessions. */
+  embedded: boolean;
 }
 
-export function createContext(navigate: AppContext["navigate"], api: Api = defaultApi): AppContext {
-  return { api, notify: new Notifier(), taxonomies: new TaxonomyStore(api), keys: new KeyRegistry(), navigate };
+export interface ContextOptions {
+  /** Only this taxonomy (a participant's own). */
+  taxonomy?: number;
+  embedded?: boolean;
+}
+
+export function createContext(navigate: AppContext["navigate"], api: Api = defaultApi, options: ContextOptions = {}): AppContext {
+  return {
+    api,
+    notify: new Notifier(),
+    taxonomies: new TaxonomyStore(api, options.taxonomy ?? null),
+    keys: new KeyRegistry(),
+    navigate,
+    embedded: options.embedded ?? false,
+  };
 }
 
 /** The on-screen list of a screen's shortcuts (one entry per hint). */

@@ -18,6 +18,7 @@ export class SessionLink {
   readonly status: HTMLElement;
   private socket: SessionSocket | null = null;
   private closed = false;
+  private readonly listeners = new Set<(s: SessionState) => void>();
 
   constructor(
     private readonly ctx: AppContext,
@@ -61,6 +62,13 @@ export class SessionLink {
   apply(s: SessionState): void {
     this.session = s;
     this.hooks.onSession(s);
+    this.listeners.forEach((fn) => fn(s));
+  }
+
+  /** Be told of every session state the screen adopts (a study follows its budget so). */
+  subscribe(fn: (s: SessionState) => void): () => void {
+    this.listeners.add(fn);
+    return () => this.listeners.delete(fn);
   }
 
   private event(e: SessionEvent): void {
@@ -108,8 +116,12 @@ export class SessionLink {
   }
 }
 
-/** "HIL-NS session 3 · seed 0 · into Paper behaviours" and the live indicator. */
+/** "HIL-NS session 3 · seed 0 · into Paper behaviours" and the live indicator (in a
+ *  participant's study view: the mode only, and no way to other sessions). */
 export function sessionHeader(ctx: AppContext, s: SessionState, link: SessionLink, count: HTMLElement): HTMLElement {
+  if (ctx.embedded) {
+    return h("div", { class: "session-head" }, h("h2", {}, screenTitle(s.mode)), h("span", { class: "spacer" }), count, link.status);
+  }
   const tax = ctx.taxonomies.byId(s.taxonomy_id);
   return h(
     "div",
