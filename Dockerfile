@@ -1,6 +1,9 @@
 # SwarmAtlas in one image: the built frontend served by `swarmatlas serve`.
 # Not built on the development machines (no Docker engine there); written for a host that has one:
 #   docker compose up --build      ->  http://127.0.0.1:8000
+# The server binds 0.0.0.0 in the container, which it refuses without an admin token unless
+# SWARMATLAS_PUBLISHED_ON_LOOPBACK=1 says the port is published on 127.0.0.1 only: the compose
+# file sets it. A bare `docker run` needs one of the two (-e SWARMATLAS_ADMIN_TOKEN=...).
 
 FROM node:20-bookworm-slim AS frontend
 WORKDIR /src

@@ -27,8 +27,14 @@ pytestmark = pytest.mark.e2e
 ADMIN = "browser-test-admin-token-0123456789"
 QUESTIONS = {
     "items": [
-        {"kind": "likert", "id": "ease", "text": "How easy was it?", "scale": 5,
-         "low": "hard", "high": "easy"},
+        {
+            "kind": "likert",
+            "id": "ease",
+            "text": "How easy was it?",
+            "scale": 5,
+            "low": "hard",
+            "high": "easy",
+        },
         {"kind": "free-text", "id": "notes", "text": "Anything else?"},
     ]
 }
@@ -37,10 +43,20 @@ STUDY = {
     "instructions": "# Welcome\n\nSave every **interesting** swarm.\n\n- one name per behaviour",
     "order": "counterbalanced",
     "conditions": [
-        {"mode": "swarm-chemistry", "title": "Breeding", "options": {"steps": 300},
-         "budget": {"generations": 2}, "questionnaire": QUESTIONS},
-        {"mode": "hil-rand", "title": "Random", "options": {"steps": 300},
-         "budget": {"pages": 2}, "questionnaire": QUESTIONS},
+        {
+            "mode": "swarm-chemistry",
+            "title": "Breeding",
+            "options": {"steps": 300},
+            "budget": {"generations": 2},
+            "questionnaire": QUESTIONS,
+        },
+        {
+            "mode": "hil-rand",
+            "title": "Random",
+            "options": {"steps": 300},
+            "budget": {"pages": 2},
+            "questionnaire": QUESTIONS,
+        },
     ],
 }
 CHEM, RAND = "[data-testid=chem-grid]", "[data-testid=rand-grid]"
@@ -142,8 +158,10 @@ def test_two_participants_run_a_counterbalanced_study_and_the_researcher_exports
         assert panel.locator("strong").inner_text() == "interesting"
         progress = page.get_by_test_id("study-progress").inner_text()
         orders.append(progress)
-        modes = [c["mode"] for c in page.evaluate(
-            "() => window.swarmatlas.currentView().current.conditions")]
+        modes = [
+            c["mode"]
+            for c in page.evaluate("() => window.swarmatlas.currentView().current.conditions")
+        ]
         if n == 0:
             screenshot(page, "study-instructions")
         for position, mode in enumerate(modes):
@@ -164,7 +182,9 @@ def test_two_participants_run_a_counterbalanced_study_and_the_researcher_exports
                 wait_stage(page, "working", 0)
                 grid = CHEM if mode == "swarm-chemistry" else RAND
                 page.wait_for_function(GIFS_SHOWN, arg=[grid, 8], timeout=90_000)
-                again = page.eval_on_selector_all(f"{grid} .tile", "els => els.map(e => e.dataset.key)")
+                again = page.eval_on_selector_all(
+                    f"{grid} .tile", "els => els.map(e => e.dataset.key)"
+                )
                 assert again == keys
                 screenshot(page, "study-working")
             used = "Generation 2 of 2" if mode == "swarm-chemistry" else "Page 2 of 2"

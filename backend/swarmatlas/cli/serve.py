@@ -124,7 +124,9 @@ def run_serve(args: argparse.Namespace) -> int:
         print(NEEDS_TOKEN.format(host=settings.host))
         return 2
     mode = "admin token configured" if secret else "single-user mode (no token)"
-    print(f"swarmatlas serve: {mode}; answering for hosts: {_hosts(settings)}", flush=True)
+    hosts = settings.served_hosts()
+    served = "any" if hosts is None else ", ".join(sorted(hosts))
+    print(f"swarmatlas serve: {mode}; answering for hosts: {served}", flush=True)
     app = create_app(settings)
     uvicorn.run(
         app,
@@ -135,7 +137,3 @@ def run_serve(args: argparse.Namespace) -> int:
     )
     return 0
 
-
-def _hosts(settings: object) -> str:
-    hosts = settings.served_hosts()  # type: ignore[attr-defined]
-    return "any" if hosts is None else ", ".join(sorted(hosts))
