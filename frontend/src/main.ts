@@ -152,7 +152,11 @@ async function boot(): Promise<void> {
   } catch {
     who = null; // the server is down: the app says so
   }
-  if (who?.role === "participant") return participantShell(root);
+  if (who?.role === "participant") {
+    return participantShell(root).catch((e: unknown) => {
+      replace(root, joinFailedPage(e instanceof Error ? e.message : String(e)));
+    });
+  }
   if (who?.role === "anonymous") {
     replace(root, loginPage(api, who.detail ?? null, () => location.reload()));
     document.title = "Log in · SwarmAtlas";

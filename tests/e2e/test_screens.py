@@ -11,7 +11,10 @@ from tests.e2e.support import screenshot
 
 pytestmark = pytest.mark.e2e
 
-NAV = ["HIL-NS", "Swarm Chemistry", "HIL-Rand", "Automated", "Taxonomy", "Gallery", "Playground"]
+NAV = [
+    "HIL-NS", "Swarm Chemistry", "HIL-Rand", "Automated", "Taxonomy", "Gallery", "Playground",
+    "Studies",
+]
 
 
 def test_navigation_bar_names_every_screen_and_each_opens(page: Any) -> None:

@@ -197,6 +197,16 @@ def test_two_participants_run_a_counterbalanced_study_and_the_researcher_exports
         assert "Thank you" in done and person["code"] in done
         if n == 1:
             screenshot(page, "study-done")
+            # revoked, the link opens nothing any more, and the page says so
+            api(
+                lab,
+                "POST",
+                f"/api/studies/{study['id']}/participants/{person['participant_id']}/revoke",
+            )
+            page.reload()
+            page.get_by_role("alert").filter(has_text="revoked").wait_for()
+            page.goto(person["url"])
+            page.get_by_text("This link does not open a study").wait_for()
         assert not page.errors, page.errors
         page.context.close()
     assert orders[0] != orders[1]  # counterbalanced: the second does the other order
@@ -210,7 +220,7 @@ def test_two_participants_run_a_counterbalanced_study_and_the_researcher_exports
     for person in people:
         row = table.locator(f"tr[data-code='{person['code']}']")
         row.get_by_test_id("progress").filter(has_text="2 / 2").wait_for()
-        assert "finished" in row.inner_text()
+        assert ("revoked" if person is people[1] else "finished") in row.inner_text()
     for index in (0, 1):
         results = page.get_by_test_id(f"results-{index}")
         results.get_by_test_id("distinct-stat").filter(has_text="1.00 ± 0.00 (n = 2)").wait_for()

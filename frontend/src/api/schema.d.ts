@@ -5425,7 +5425,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
-            /** @description the server has no admin token (see detail) */
+            /** @description the server has no admin token, or a condition's representation cannot run here */
             409: {
                 headers: {
                     [name: string]: unknown;

@@ -3,7 +3,7 @@
 // questionnaire after it, and a closing page. Everything comes from GET /api/me, so closing the
 // browser and opening the link again resumes exactly where the participant was.
 
-import type { ConditionState, GalleryItem, ParticipantState, QuestionnairePublic } from "../api/client";
+import { ApiError, type ConditionState, type GalleryItem, type ParticipantState, type QuestionnairePublic } from "../api/client";
 import type { Route } from "../lib/router";
 import { budgetText, collectAnswers, remaining, sentence, useText } from "../lib/study";
 import type { AppContext, View } from "../ui/context";
@@ -39,6 +39,7 @@ export class StudyScreen implements View {
   private timer: number | null = null;
   private poll: number | null = null;
   private finishing = false;
+  private stopped = false;
 
   constructor(private readonly ctx: AppContext) {
     replace(this.el, this.head, this.body);
@@ -57,9 +58,17 @@ export class StudyScreen implements View {
   }
 
   async refresh(): Promise<void> {
+    if (this.stopped) return;
     try {
       this.show(await this.ctx.api.me());
     } catch (e) {
+      if (e instanceof ApiError && e.status === 401) {
+        // the link was revoked (or the login ended): say so once, and stop asking
+        this.stopped = true;
+        this.destroy();
+        replace(this.body, h("section", { class: "panel study-done", role: "alert" }, h("h2", {}, "This link no longer opens the study"), h("p", {}, e.message), h("p", { class: "muted" }, "Ask the researcher for a new link.")));
+        return;
+      }
       this.ctx.notify.error(e, "Loading your study");
     }
   }
