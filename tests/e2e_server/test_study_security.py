@@ -270,3 +270,26 @@ def test_the_container_opt_out_lets_serve_listen_on_every_interface(tmp_path: Pa
         assert httpx.get(f"{server.url}/api/sessions", timeout=30).status_code == 200
     finally:
         server.stop()
+
+
+def test_participants_added_at_once_get_distinct_numbers_and_links(lab: Any) -> None:
+    server, (a, _) = lab
+
+    def add(_: int) -> list[dict[str, Any]]:
+        r = httpx.post(
+            f"{server.url}/api/studies/{a['study']}/participants",
+            json={"count": 5},
+            headers=auth(ADMIN),
+            timeout=60,
+        )
+        assert r.status_code == 201, r.text
+        return list(r.json())
+
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=4) as ex:
+        links = [link for batch in ex.map(add, range(4)) for link in batch]
+    assert len({link["code"] for link in links}) == len({link["token"] for link in links}) == 20
+    people = server.get(f"/api/studies/{a['study']}/participants")
+    numbers = [p["number"] for p in people]
+    assert sorted(numbers) == list(range(len(people)))

@@ -146,6 +146,7 @@ def base_url(settings: Any, given: str | None) -> str:
 
 
 def run_participants(args: argparse.Namespace) -> int:
+    from sqlalchemy.exc import IntegrityError
     from sqlmodel import Session
 
     from swarmatlas.errors import SwarmAtlasError
@@ -173,6 +174,8 @@ def run_participants(args: argparse.Namespace) -> int:
                 for p in participants.list_participants_public(db, study=study):
                     state = "revoked" if p.revoked else p.stage
                     print(f"{p.code}\t{p.done}/{p.total} done\t{state}")
+    except IntegrityError:  # the server (or another command) added participants just then
+        return fail("participants were added by another process at the same moment; run it again")
     except (SwarmAtlasError, OSError) as exc:
         return fail(str(exc))
     return 0

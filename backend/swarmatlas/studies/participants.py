@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import secrets
+import threading
 from collections.abc import Sequence
 
 from sqlmodel import Session
@@ -32,6 +33,8 @@ CODE_ALPHABET = "ABCDEFGHJKMNPQRSTVWXYZ23456789"  # no 0/O, 1/I/L, U/V pairs to 
 CODE_LENGTH = 8
 #: At most this many participants are added by one request.
 MAX_ADD = 200
+#: Adding participants numbers them in turn: two requests at once must not take one number.
+_ADDING = threading.Lock()
 
 
 def new_token() -> str:
@@ -70,6 +73,11 @@ def add_participants(
     the study's order and their own taxonomy starting with the study's labels."""
     if not 1 <= count <= MAX_ADD:
         raise ValueError(f"count must be in [1, {MAX_ADD}], got {count}")
+    with _ADDING:
+        return _add(db, study=study, count=count, base_url=base_url)
+
+
+def _add(db: Session, *, study: Study, count: int, base_url: str) -> list[ParticipantLink]:
     assert study.id is not None
     start = rows.count_participants(db, study_id=study.id)
     taken = rows.study_codes(db, study_id=study.id)
