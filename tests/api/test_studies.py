@@ -395,3 +395,36 @@ def test_without_an_admin_token_no_links_are_made_but_revoking_works(tmp_path: P
         assert client.post(f"/api/studies/{study['id']}/participants/{pid}/revoke").json()[
             "revoked"
         ]
+
+
+def test_reading_a_study_writes_nothing(tmp_path: Path) -> None:
+    import sqlite3
+
+    data = tmp_path / "data"
+    with admin_client(data) as client:
+        study = make_study(client)
+        person = add_people(client, study["id"], 1)[0]
+        begin(client, person["token"])
+
+        def dump() -> list[str]:
+            with sqlite3.connect(data / "swarmatlas.db") as db:
+                return list(db.iterdump())
+
+        before = dump()
+        sid = study["id"]
+        for path in (
+            "/api/studies",
+            f"/api/studies/{sid}",
+            f"/api/studies/{sid}/participants",
+            f"/api/studies/{sid}/results",
+            f"/api/studies/{sid}/export?format=json",
+            f"/api/studies/{sid}/export?format=csv",
+            f"/api/studies/{sid}/export?format=answers-csv",
+            "/api/auth",
+        ):
+            assert client.get(path, headers=ADMIN_H).status_code == 200, path
+        for _ in range(3):
+            me = client.get("/api/me", headers=bearer(person["token"])).json()
+            assert me["stage"] == "working"
+            client.get("/api/auth", headers=bearer(person["token"]))
+        assert dump() == before
