@@ -81,6 +81,7 @@ class Person:
         self.headers = {"Authorization": f"Bearer {token}"}
         self.times: dict[str, list[float]] = {"swarm-chemistry": [], "hil-ns": []}
         self.failures: list[str] = []
+        self.step = ""  # what the person was doing (named in a failure)
 
     def shown(self, c: httpx.Client, sid: int, generation: int) -> None:
         body = {"kind": "shown", "generation": generation, "tile": None, "detail": {}}
@@ -102,6 +103,7 @@ class Person:
                     return list(msg["tiles"])
 
     def condition(self, c: httpx.Client, rounds: int) -> None:
+        self.step = "begin"
         me = c.post("/api/me/begin").raise_for_status().json()
         mode, sid = me["current"]["mode"], me["current"]["session_id"]
         state = c.get(f"/api/sessions/{sid}").raise_for_status().json()
@@ -110,6 +112,7 @@ class Person:
         self.shown(c, sid, state["generation"])
         for _ in range(rounds):
             time.sleep(self.rng.uniform(*self.think))
+            self.step = f"{mode} action"
             t0 = time.perf_counter()
             if mode == "swarm-chemistry":
                 pick = [self.rng.randrange(8)]
@@ -117,6 +120,7 @@ class Person:
             else:
                 state = c.post(f"/api/sessions/{sid}/next")
             state = state.raise_for_status().json()
+            self.step = f"{mode} tiles"
             tiles = self.wait_tiles(c, sid, state)
             fetch_all(c, [t["gif_url"] for t in tiles])
             self.times[mode].append(time.perf_counter() - t0)
@@ -130,7 +134,7 @@ class Person:
                 try:
                     self.condition(c, rounds)
                 except Exception as exc:  # counted, and the person moves on
-                    self.failures.append(f"{type(exc).__name__}: {exc}"[:200])
+                    self.failures.append(f"{self.step}: {type(exc).__name__}: {exc}"[:200])
                     c.post("/api/me/finish")
 
 

@@ -76,6 +76,10 @@ def add_serve_parser(subparsers: Any) -> argparse.ArgumentParser:
 
 #: WebSocket messages from a browser are ignored (the sockets push events); keep them small.
 WS_MAX_BYTES = 64 * 1024
+#: Seconds an idle keep-alive connection stays open. Longer than clients keep theirs (httpx
+#: and most libraries: 5 s), so a client never sends a request on a connection the server is
+#: closing just then (a "connection reset" under load; uvicorn's default is 5 s too).
+KEEP_ALIVE_S = 75
 
 NEEDS_TOKEN = (
     "swarmatlas serve: refusing to listen on {host} without an admin token: anyone who can "
@@ -134,6 +138,7 @@ def run_serve(args: argparse.Namespace) -> int:
         port=settings.port,
         log_level=args.log_level,
         ws_max_size=WS_MAX_BYTES,
+        timeout_keep_alive=KEEP_ALIVE_S,
     )
     return 0
 
