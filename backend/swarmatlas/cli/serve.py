@@ -1,6 +1,10 @@
 """``swarmatlas serve``: run the web server with uvicorn.
 
 Options override the ``SWARMATLAS_*`` environment variables, which override the defaults.
+Listening on an address outside the loopback range needs an admin token (anyone who can reach
+the address could otherwise read and delete everything); the one opt-out,
+``SWARMATLAS_PUBLISHED_ON_LOOPBACK=1``, is for a container whose port is published on
+127.0.0.1 only (``docker-compose.yml`` sets it).
 """
 
 from __future__ import annotations
@@ -50,6 +54,28 @@ def add_serve_parser(subparsers: Any) -> argparse.ArgumentParser:
         "(SWARMATLAS_RESNET_WEIGHTS)",
     )
     p.add_argument(
+        "--admin-token-file",
+        type=Path,
+        default=None,
+        metavar="PATH",
+        help="a file (readable by its owner only) holding the admin token; or set "
+        "SWARMATLAS_ADMIN_TOKEN. With a token every route but a participant's own needs it",
+    )
+    p.add_argument(
+        "--allowed-hosts",
+        default=None,
+        metavar="A,B",
+        help="host names the server answers to besides loopback, the bound address and the "
+        "public URL's (SWARMATLAS_ALLOWED_HOSTS)",
+    )
+    p.add_argument(
+        "--public-url",
+        default=None,
+        metavar="URL",
+        help="the address participants open, e.g. http://lab-pc.local:8000; their links start "
+        "with it (SWARMATLAS_PUBLIC_URL)",
+    )
+    p.add_argument(
         "--log-level", default="info", choices=["critical", "error", "warning", "info", "debug"]
     )
     p.set_defaults(func=run_serve)
@@ -62,12 +88,27 @@ def _dask_installed() -> bool:
     return all(importlib.util.find_spec(m) is not None for m in ("dask", "distributed"))
 
 
+#: WebSocket messages from a browser are ignored (the sockets push events); keep them small.
+WS_MAX_BYTES = 64 * 1024
+#: Seconds an idle keep-alive connection stays open. Longer than clients keep theirs (httpx
+#: and most libraries: 5 s), so a client never sends a request on a connection the server is
+#: closing just then (a "connection reset" under load; uvicorn's default is 5 s too).
+KEEP_ALIVE_S = 75
+
+NEEDS_TOKEN = (
+    "swarmatlas serve: refusing to listen on {host} without an admin token: anyone who can "
+    "reach that address could read and delete everything. Set SWARMATLAS_ADMIN_TOKEN or pass "
+    "--admin-token-file PATH (owner-only), or listen on 127.0.0.1. (Inside a container whose "
+    "port is published on 127.0.0.1 only, SWARMATLAS_PUBLISHED_ON_LOOPBACK=1 says so.)"
+)
+
+
 def run_serve(args: argparse.Namespace) -> int:
     import uvicorn
     from pydantic import ValidationError
 
     from swarmatlas.api.app import create_app
-    from swarmatlas.config import Settings
+    from swarmatlas.config import AdminTokenError, Settings, is_loopback
 
     overrides = {
         k: v
@@ -78,6 +119,9 @@ def run_serve(args: argparse.Namespace) -> int:
             "workers": args.workers,
             "dask_scheduler": args.scheduler,
             "resnet_weights": args.resnet_weights,
+            "admin_token_file": args.admin_token_file,
+            "allowed_hosts": args.allowed_hosts,
+            "public_url": args.public_url,
         }.items()
         if v is not None
     }
@@ -96,6 +140,25 @@ def run_serve(args: argparse.Namespace) -> int:
             'pip install "swarmatlas[dask]"'
         )
         return 2
+    try:
+        secret = settings.admin_secret()
+    except AdminTokenError as exc:
+        print(f"swarmatlas serve: {exc}")
+        return 2
+    if secret is None and not is_loopback(settings.host) and not settings.published_on_loopback:
+        print(NEEDS_TOKEN.format(host=settings.host))
+        return 2
+    mode = "admin token configured" if secret else "single-user mode (no token)"
+    hosts = settings.served_hosts()
+    served = "any" if hosts is None else ", ".join(sorted(hosts))
+    print(f"swarmatlas serve: {mode}; answering for hosts: {served}", flush=True)
     app = create_app(settings)
-    uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level)
+    uvicorn.run(
+        app,
+        host=settings.host,
+        port=settings.port,
+        log_level=args.log_level,
+        ws_max_size=WS_MAX_BYTES,
+        timeout_keep_alive=KEEP_ALIVE_S,
+    )
     return 0

@@ -5,12 +5,16 @@ from __future__ import annotations
 import numpy as np
 from fastapi import APIRouter
 
-from swarmatlas.api.deps import DbDep, ServicesDep
+from swarmatlas.api.access import current_session
+from swarmatlas.api.auth import CallerDep
+from swarmatlas.api.deps import ServicesDep
 from swarmatlas.api.errors import responses
 from swarmatlas.api.schemas import SimulationCreate, SimulationPublic
 from swarmatlas.defaults import PAPER
+from swarmatlas.errors import NotFoundError
 from swarmatlas.sessions.services import Services
 from swarmatlas.sessions.vocabulary import Suggestion
+from swarmatlas.store import renders as render_rows
 from swarmatlas.store import taxonomies
 
 router = APIRouter(tags=["simulations"])
@@ -20,6 +24,8 @@ async def suggestions_for(
     services: Services, taxonomy_id: int, representation: str, vector: np.ndarray, mode: str
 ) -> list[Suggestion]:
     """Suggestions for one vector, the taxonomy's knowledge loaded first if it is not yet."""
+    if mode == "off":
+        return []
     knowledge = services.knowledge
     if knowledge.examples(taxonomy_id, representation) is None:
         await knowledge.refresh(taxonomy_id, representation)
@@ -29,28 +35,45 @@ async def suggestions_for(
 @router.post(
     "/simulations",
     response_model=SimulationPublic,
-    responses=responses(404, 422, e404="the taxonomy does not exist"),
+    responses=responses(
+        404,
+        409,
+        422,
+        e404="the taxonomy does not exist",
+        e409="a participant with no condition in progress",
+    ),
 )
 async def create_simulation(
-    body: SimulationCreate, services: ServicesDep, db: DbDep
+    body: SimulationCreate, services: ServicesDep, caller: CallerDep
 ) -> SimulationPublic:
     """Simulate one run (interactive: before any background search); its GIF/PNG start
-    rendering at once (GET waits for them). ``suggestions`` come from the taxonomy's labels."""
-    if body.taxonomy_id is None:
-        tax_id = taxonomies.ensure_default_taxonomy(db).id
-    else:
-        tax_id = taxonomies.get_taxonomy(db, taxonomy_id=body.taxonomy_id).id
+    rendering at once (GET waits for them). ``suggestions`` come from the taxonomy's labels (a
+    participant's: their own taxonomy, as their study sets suggestions). A participant's run
+    (the behaviour map's) counts as shown by the session in progress, so its render is theirs
+    to fetch."""
+    with services.db() as db:
+        if caller.is_participant:
+            if body.taxonomy_id not in (None, caller.taxonomy_id):
+                raise NotFoundError(f"taxonomy {body.taxonomy_id} does not exist")
+            tax_id = caller.taxonomy_id
+        elif body.taxonomy_id is None:
+            tax_id = taxonomies.ensure_default_taxonomy(db).id
+        else:
+            tax_id = taxonomies.get_taxonomy(db, taxonomy_id=body.taxonomy_id).id
     assert tax_id is not None
-    db.close()  # hold no connection while the simulation runs
     renders = services.renders
     job = renders.job(body.genome, body.seed, body.n_agents, body.steps)
     renders.register([job])
+    if caller.is_participant:
+        with services.db() as db:
+            sid = current_session(db, caller)
+            render_rows.record_render_uses(db, session_id=sid, keys=[job.key])
     renders.ensure_soon(job)
     summary = await services.compute.simulate(
         body.genome, body.seed, n_agents=body.n_agents, steps=body.steps
     )
     suggestions = await suggestions_for(
-        services, tax_id, PAPER.representation, np.asarray([summary.aware]), "prior"
+        services, tax_id, PAPER.representation, np.asarray([summary.aware]), caller.suggestions
     )
     return SimulationPublic(
         genome=body.genome,
