@@ -31,6 +31,7 @@ try:
     import dask
     import distributed
     from distributed.client import FutureCancelledError
+    from distributed.comm.core import CommClosedError
     from distributed.scheduler import KilledWorker
 except ImportError as _exc:
     raise DaskMissingError(
@@ -40,6 +41,7 @@ except ImportError as _exc:
 
 
 __all__ = [
+    "CommClosedError",
     "DaskLink",
     "DaskMissingError",
     "FutureCancelledError",

@@ -29,12 +29,19 @@ from concurrent.futures import Future, InvalidStateError
 from dataclasses import dataclass, field
 from typing import Any
 
-from swarmatlas.workers.dask_cluster import DaskLink, FutureCancelledError, KilledWorker
+from swarmatlas.workers.dask_cluster import (
+    CommClosedError,
+    DaskLink,
+    FutureCancelledError,
+    KilledWorker,
+)
 from swarmatlas.workers.scheduler import Priority, WorkerError
 
 Chunk = tuple[Callable[..., Any], tuple[Any, ...]]
 BAND = 1_000_000  # priorities per level; chunks past that many share the band's last value
 _CANCELLED = (FutureCancelledError, asyncio.CancelledError, concurrent.futures.CancelledError)
+#: Fetching a result over a connection that closed (the scheduler went away mid-gather).
+_DISCONNECTED = (CommClosedError, ConnectionError)
 
 
 def user_priority(level: Priority, index: int) -> int:
@@ -149,6 +156,14 @@ class DaskJobs:
             value = dfut.result()
         except _CANCELLED:
             self._fail(job, self.link.lost_error())
+            return
+        except _DISCONNECTED:  # a worker or the scheduler went while the result was on its way
+            with self._lock, contextlib.suppress(ValueError):
+                job.attempts[index].remove(dfut)
+            try:  # still connected: fetch it again (run again if it is gone); else say so
+                self._launch(self.link.client(), job, index)
+            except WorkerError:
+                self._fail(job, self.link.lost_error())
             return
         except KilledWorker as exc:
             self._fail(job, WorkerError(f"Dask workers kept dying while running one task: {exc}"))
