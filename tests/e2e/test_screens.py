@@ -26,6 +26,7 @@ NAV = [
 def test_navigation_bar_names_every_screen_and_each_opens(page: Any) -> None:
     page.goto("/")
     nav = page.get_by_role("navigation", name="Screens")
+    nav.get_by_role("link").first.wait_for()  # the app asks /api/auth before it draws the nav
     names = [a.inner_text().strip() for a in nav.get_by_role("link").all()]
     assert names == NAV
     for name in NAV:

@@ -10,7 +10,7 @@ import pytest
 
 from swarmatlas.errors import InvalidInputError
 from swarmatlas.store.models import DecisionEvent, Participant, Study
-from swarmatlas.studies.definition import condition_record
+from swarmatlas.studies.definition import condition_record, suggestion_mode
 from swarmatlas.studies.progress import check_answers
 from swarmatlas.studies.results import behaviours, is_decision, jaccard, stat
 from swarmatlas.studies.service import session_options
@@ -85,10 +85,16 @@ def test_session_options_apply_the_budgets_the_session_can_keep() -> None:
     assert _session("hil-rand", {**rand, "seed": 2**32 - 1}, {}, vary=True, number=1)[0] == 0
 
 
-def test_no_suggestions_option_is_passed_until_sessions_have_one() -> None:
-    """Issue 10 adds it at the ISSUE 10 HOOK of studies/service.py (then: "own" / "off")."""
-    _, params = _session("hil-ns", HIL_NS, {})
-    assert "suggestions" not in params
+@pytest.mark.parametrize(
+    ("own", "gallery", "mode"),
+    [(False, False, "off"), (False, True, "off"), (True, False, "own"), (True, True, "prior")],
+)
+def test_the_study_sets_every_sessions_suggestions(own: bool, gallery: bool, mode: str) -> None:
+    cond = condition_record(0, {"mode": "hil-ns", "options": HIL_NS, "budget": {}})
+    study = Study(name="s", conditions=[cond], own_suggestions=own, show_gallery=gallery)
+    person = Participant(study_id=1, number=0, code="X", token_hash="h", taxonomy_id=1)
+    assert suggestion_mode(study) == mode
+    assert session_options(study, cond, person)[1]["suggestions"] == mode
 
 
 ITEMS = [

@@ -73,18 +73,21 @@ def test_background_jobs_take_turns_chunk_by_chunk(pool: DaskPool) -> None:
 
 
 def test_promote_runs_a_groups_queued_chunks_at_the_new_level(pool: DaskPool) -> None:
-    # enough work that "x" keeps chunks queued behind the two running ones (~1 s a group)
-    STEPS = 6000  # noqa: N806
-    first = pool.submit_evaluate(GENOMES[:160], SEEDS[:160], "handcrafted", steps=STEPS, group="x")
-    time.sleep(0.2)  # a later graph: ties between the two go to "x"
-    later = pool.submit_evaluate(
-        GENOMES[160:320], SEEDS[160:320], "handcrafted", steps=STEPS, group="y"
+    # both workers busy first (12 urgent chunks of ~80 ms), so every chunk of "x" and "y" is
+    # still queued when "y" is promoted: no race with how fast the machine runs them
+    busy = pool.submit_evaluate(
+        GENOMES[:48], SEEDS[:48], "handcrafted", steps=20_000, priority=Priority.INTERACTIVE
     )
-    time.sleep(0.1)
-    assert pool.queued()["background"] > 0
+    first = pool.submit_evaluate(GENOMES[:160], SEEDS[:160], "handcrafted", steps=2000, group="x")
+    later = pool.submit_evaluate(
+        GENOMES[160:320], SEEDS[160:320], "handcrafted", steps=2000, group="y"
+    )
+    assert pool.queued()["background"] > 60
     assert pool.promote("y", Priority.SOON) > 0
-    assert _finish_order(first, later) == [1, 0]  # without the promotion "x" ends first
-    ref = tasks.evaluate(GENOMES[160:320], SEEDS[160:320], "handcrafted", 24, STEPS)
+    # without the promotion "x" ends first (chunk i of x goes before chunk i of y)
+    assert _finish_order(first, later) == [1, 0]
+    busy.result(timeout=300)
+    ref = tasks.evaluate(GENOMES[160:320], SEEDS[160:320], "handcrafted", 24, 2000)
     assert np.array_equal(later.result(), ref)  # the copies that lost changed nothing
     assert pool.queued() == {"interactive": 0, "soon": 0, "background": 0, "running": 0}
 

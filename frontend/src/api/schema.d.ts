@@ -1242,13 +1242,6 @@ export interface components {
              * @default 1200
              */
             steps?: number;
-            /**
-             * Suggestions
-             * @description label suggestions on tiles: "prior" (the taxonomy's discoveries, the paper's gallery for labels that have none yet), "own" (the taxonomy only), "off"
-             * @default prior
-             * @enum {string}
-             */
-            suggestions?: "prior" | "own" | "off";
         };
         /**
          * ConditionPublic
@@ -1758,13 +1751,6 @@ export interface components {
              */
             steps?: number;
             /**
-             * Suggestions
-             * @description label suggestions on tiles: "prior" (the taxonomy's discoveries, the paper's gallery for labels that have none yet), "own" (the taxonomy only), "off"
-             * @default prior
-             * @enum {string}
-             */
-            suggestions?: "prior" | "own" | "off";
-            /**
              * Representation
              * @description a registered representation (GET /api/options)
              * @default handcrafted-aware
@@ -1895,13 +1881,6 @@ export interface components {
              * @default 1200
              */
             steps?: number;
-            /**
-             * Suggestions
-             * @description label suggestions on tiles: "prior" (the taxonomy's discoveries, the paper's gallery for labels that have none yet), "own" (the taxonomy only), "off"
-             * @default prior
-             * @enum {string}
-             */
-            suggestions?: "prior" | "own" | "off";
             /**
              * Samples
              * @default 150
