@@ -8,8 +8,9 @@ whenever its next generation is ready, so every search keeps computing), and mea
 2. Swarm Chemistry ``advance`` until all 8 new GIFs are fetchable: p50 / p90 (goal p50 < 1.5 s).
 
 Run: ``python benchmarks/bench_interactive.py [--workers 2] [--sessions 10] [--population 1000]
-[--rounds 20]``. ``--before`` measures the same against a checkout without priorities (any
-folder with a ``backend/``), for the before/after figures.
+[--rounds 20]``. For the before/after figures, run it with ``PYTHONPATH=CHECKOUT/backend`` of a
+checkout from before the session layer (the server it starts inherits the environment; the
+script reads the older state shape too).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ import threading
 import time
 from collections import Counter
 from pathlib import Path
+from typing import Any
 
 import httpx
 
@@ -47,10 +49,21 @@ class People(threading.Thread):
             while not self.stop.is_set():
                 for sid in self.sids:
                     s = c.get(f"/api/sessions/{sid}").json()
-                    self.phases[s["progress"]["phase"]] += 1
-                    if s["progress"]["generations_done"] > s["generation"] + 1:
+                    progress = _progress(s)
+                    self.phases[progress["phase"]] += 1
+                    if progress["generations_done"] > s["generation"] + 1:
                         c.post(f"/api/sessions/{sid}/next")
                 self.stop.wait(1.0)
+
+
+def _progress(state: dict[str, Any]) -> dict[str, Any]:
+    """A HIL-NS state's progress (older servers kept its fields at the top level)."""
+    if isinstance(state.get("progress"), dict):
+        return dict(state["progress"])
+    return {
+        "phase": state.get("phase", "unknown"),
+        "generations_done": state.get("generations_done", 0),
+    }
 
 
 def main() -> None:
@@ -97,7 +110,7 @@ def main() -> None:
                 s = c.post(url, json={"selected": [i % 8]}).json()
                 fetch_all(c, [t["gif_url"] for t in s["current"]["tiles"]])
                 advances.append(time.perf_counter() - t0)
-            done = [c.get(f"/api/sessions/{sid}").json()["progress"] for sid in sids]
+            done = [_progress(c.get(f"/api/sessions/{sid}").json()) for sid in sids]
             people.stop.set()
             people.join(timeout=30)
         load = os.getloadavg()
@@ -105,7 +118,8 @@ def main() -> None:
             f"{args.sessions} HIL-NS sessions of population {args.population} running ahead, "
             f"{args.workers} workers; load average {load[0]:.1f} {load[1]:.1f}"
         )
-        print(f"background chunks queued when measuring: {health['background_queued']}")
+        queued = health.get("background_queued", "not reported (an older server)")
+        print(f"background chunks queued when measuring: {queued}")
         print(f"HIL-NS phases seen while measuring: {dict(people.phases)}")
         gens = sum(p["generations_done"] for p in done)
         print(f"generations finished by the sessions during the run: {gens}")
