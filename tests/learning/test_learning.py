@@ -118,7 +118,13 @@ def test_new_to_you_avoids_what_was_seen_and_spreads_its_picks() -> None:
     picks = new_to_you(points, nov, np.zeros((0, 2)), 3)
     assert picks[0] == 0 and 1 not in picks[:2]  # the second pick is not the first's twin
     seen = np.array([[0.0, 0.0]])
-    assert new_to_you(points, nov, seen, 1)[0] == 2  # far from what was seen wins
+    assert new_to_you(points, nov, seen, 1)[0] in (2, 3)  # far from what was seen wins
+    # a tight generation that moved on: every member is many spacings from what was seen, yet
+    # being the nearest to it still costs (most-novel would show member 0)
+    line = np.array([[0.0, 0.0], [0.0, 0.1], [0.0, 0.2], [0.0, 0.3]])
+    nov4 = np.array([1.0, 0.8, 0.8, 0.8])
+    assert most_novel(nov4, 1)[0] == 0
+    assert new_to_you(line, nov4, np.array([[0.0, -0.5]]), 1)[0] == 3
     allowed = np.array([False, False, False, False, True])
     assert new_to_you(points, nov, seen, 2, allowed=allowed).tolist() == [4]
 

@@ -130,15 +130,28 @@ def test_learning_from_labels_switches_to_a_learned_metric_and_replays_after_res
         assert again[: len(before)] == before
 
 
-def test_new_to_you_is_an_option_of_hil_ns(client: TestClient) -> None:
-    a = client.post("/api/sessions", json={**HIL_NS, "show": "new-to-you"}).json()
-    assert a["params"]["show"] == "new-to-you" and a["learning"] is None
-    for _ in range(2):
-        client.post(f"/api/sessions/{a['id']}/next")
-    body = _finished(client, a["id"], 3)
-    assert body["status"] != "failed"
-    shown = wait_for(session_ready(client, a["id"]))["current"]["tiles"]
-    assert len(shown) == 3 and len({(tuple(t["genome"]), t["seed"]) for t in shown}) == 3
+def _shown_sequence(client: TestClient, show: str, generations: int) -> list[Any]:
+    sid = client.post("/api/sessions", json={**HIL_NS, "show": show}).json()["id"]
+    seq = []
+    for g in range(generations):
+        body = wait_for(lambda: (b := client.get(f"/api/sessions/{sid}").json())["current"] and b)
+        assert body["status"] != "failed", body["error"]
+        assert body["generation"] == g and body["params"]["show"] == show
+        tiles = body["current"]["tiles"]
+        assert len(tiles) == 3 and len({(tuple(t["genome"]), t["seed"]) for t in tiles}) == 3
+        seq.append([(tuple(t["genome"]), t["seed"]) for t in tiles])
+        client.post(f"/api/sessions/{sid}/next")
+    return seq
+
+
+def test_new_to_you_shows_other_swarms_than_most_novel_from_the_same_search(
+    client: TestClient,
+) -> None:
+    novel = _shown_sequence(client, "most-novel", 5)
+    new = _shown_sequence(client, "new-to-you", 5)
+    assert novel[0][0] == new[0][0]  # nothing seen yet: the same search, the same first pick
+    assert novel != new  # then what was already shown pushes the picks elsewhere
+    assert new == _shown_sequence(client, "new-to-you", 5)  # deterministic for the seed
 
 
 def test_automated_reclusters_in_the_learned_metric_on_request(client: TestClient) -> None:

@@ -38,8 +38,9 @@ def new_to_you(
         allowed: ``(P,)`` which members may be shown (default all).
 
     Each pick maximises ``novelty / median(novelty) * (1 - exp(-d / d0))``, ``d`` the distance
-    to the nearest seen point or earlier pick and ``d0`` the typical nearest-neighbour distance
-    of the generation; the picks join ``seen``. Ties go to the lower position.
+    to the nearest seen point or earlier pick and ``d0`` the larger of the generation's typical
+    nearest-neighbour distance and its members' median distance to what was seen; the picks
+    join ``seen``. Ties go to the lower position.
     """
     p = np.asarray(points, dtype=np.float64)
     nov = np.asarray(novelty, dtype=np.float64)
@@ -48,12 +49,18 @@ def new_to_you(
         ok = np.zeros(len(nov), dtype=bool)
         ok[int(np.argmax(nov))] = True
     scale = float(np.median(nov[nov > 0])) if (nov > 0).any() else 1.0
-    d0 = typical_distance(p)
     nearest = (
         pairwise(p, np.asarray(seen, dtype=np.float64)).min(axis=1)
         if len(seen)
         else np.full(len(nov), np.inf)
     )
+    # the distance scale: the generation's own spacing, or (larger, once something was seen) how
+    # far its members typically are from what was seen, so that being nearer than most to what
+    # the person saw costs something even when the whole generation has moved on
+    d0 = typical_distance(p)
+    near_seen = nearest[ok & np.isfinite(nearest)]
+    if near_seen.size:
+        d0 = max(d0, float(np.median(near_seen)))
     picks: list[int] = []
     for _ in range(min(top, int(ok.sum()))):
         gain = (nov / scale) * (1.0 - np.exp(-nearest / d0))

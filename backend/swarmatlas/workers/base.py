@@ -86,6 +86,45 @@ class EvaluationPool(Protocol):
     def close(self) -> None: ...
 
 
+class WaitsForSubmitted:
+    """``evaluate`` and ``render`` of a pool whose work is submitted: its ``submit_*`` waited for
+    (the queued pools, Dask's and the split one share this)."""
+
+    def evaluate(
+        self: EvaluationPool,
+        genomes: np.ndarray,
+        seeds: np.ndarray,
+        representation: str,
+        *,
+        n_agents: int | None = None,
+        steps: int | None = None,
+        priority: Priority = Priority.BACKGROUND,
+        group: Hashable = None,
+    ) -> np.ndarray:
+        """:meth:`submit_evaluate`, waiting for the result."""
+        return self.submit_evaluate(
+            genomes,
+            seeds,
+            representation,
+            n_agents=n_agents,
+            steps=steps,
+            priority=priority,
+            group=group,
+        ).result()
+
+    def render(
+        self: EvaluationPool,
+        genome: np.ndarray,
+        seed: int,
+        *,
+        n_agents: int | None = None,
+        steps: int | None = None,
+        **kwargs: Any,
+    ) -> dict[str, Any]:
+        """:meth:`submit_render`, waiting for the result."""
+        return self.submit_render(genome, seed, n_agents=n_agents, steps=steps, **kwargs).result()
+
+
 def call_size(pool: Any, n_agents: int | None, steps: int | None) -> tuple[int, int]:
     """Per-call swarm size and run length, defaulting to the pool's; validated."""
     n = pool.n_agents if n_agents is None else n_agents

@@ -36,7 +36,7 @@ from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.registry import get_representation
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
-from swarmatlas.workers.base import call_size, check_batch
+from swarmatlas.workers.base import WaitsForSubmitted, call_size, check_batch
 from swarmatlas.workers.dask_cluster import (
     DaskLink,
     DaskMissingError,
@@ -63,7 +63,7 @@ def evaluate_timed(*args: Any, **kwargs: Any) -> tuple[np.ndarray, float]:
     return vectors, time.perf_counter() - start
 
 
-class DaskPool:
+class DaskPool(WaitsForSubmitted):
     """Evaluations, renders and pure tasks on a Dask cluster.
 
     Args:
@@ -213,29 +213,6 @@ class DaskPool:
 
         return self._jobs.submit("evaluate", calls, combine, priority=priority, group=group)
 
-    def evaluate(
-        self,
-        genomes: np.ndarray,
-        seeds: np.ndarray,
-        representation: str,
-        *,
-        n_agents: int | None = None,
-        steps: int | None = None,
-        priority: Priority = Priority.BACKGROUND,
-        group: Hashable = None,
-    ) -> np.ndarray:
-        """:meth:`submit_evaluate`, waiting for the result."""
-        fut = self.submit_evaluate(
-            genomes,
-            seeds,
-            representation,
-            n_agents=n_agents,
-            steps=steps,
-            priority=priority,
-            group=group,
-        )
-        return fut.result()
-
     def submit_render(
         self,
         genome: np.ndarray,
@@ -261,20 +238,6 @@ class DaskPool:
             return tasks.write_render(results[0], gif_path, png_path)
 
         return self._jobs.submit("render", [call], write, priority=priority, group=group)
-
-    def render(
-        self,
-        genome: np.ndarray,
-        seed: int,
-        *,
-        n_agents: int | None = None,
-        steps: int | None = None,
-        **kwargs: Any,
-    ) -> dict[str, Any]:
-        result: dict[str, Any] = self.submit_render(
-            genome, seed, n_agents=n_agents, steps=steps, **kwargs
-        ).result()
-        return result
 
     def submit_task(
         self,

@@ -28,7 +28,7 @@ from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.registry import get_representation
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
-from swarmatlas.workers.base import EvaluationPool, call_size, check_batch
+from swarmatlas.workers.base import EvaluationPool, WaitsForSubmitted, call_size, check_batch
 from swarmatlas.workers.scheduler import Call, Dispatcher, Priority, WorkerError
 from swarmatlas.workers.serial import SerialPool
 
@@ -55,7 +55,7 @@ def _first(results: list[Any]) -> Any:
     return results[0]
 
 
-class _DispatchingPool:
+class _DispatchingPool(WaitsForSubmitted):
     """What both pools share: chunking, priorities, the dispatcher. Subclasses set it up."""
 
     n_workers: int
@@ -103,29 +103,6 @@ class _DispatchingPool:
         ]
         return self._dispatcher.submit(calls, combine=_concat, priority=priority, group=group)
 
-    def evaluate(
-        self,
-        genomes: np.ndarray,
-        seeds: np.ndarray,
-        representation: str,
-        *,
-        n_agents: int | None = None,
-        steps: int | None = None,
-        priority: Priority = Priority.BACKGROUND,
-        group: Hashable = None,
-    ) -> np.ndarray:
-        """:meth:`submit_evaluate`, waiting for the result."""
-        fut = self.submit_evaluate(
-            genomes,
-            seeds,
-            representation,
-            n_agents=n_agents,
-            steps=steps,
-            priority=priority,
-            group=group,
-        )
-        return fut.result()
-
     def submit_render(
         self,
         genome: np.ndarray,
@@ -141,20 +118,6 @@ class _DispatchingPool:
         n, t = call_size(self, n_agents, steps)
         call: Call = (tasks.render, (np.asarray(genome, dtype=np.float64), int(seed), n, t), kwargs)
         return self._dispatcher.submit([call], combine=_first, priority=priority, group=group)
-
-    def render(
-        self,
-        genome: np.ndarray,
-        seed: int,
-        *,
-        n_agents: int | None = None,
-        steps: int | None = None,
-        **kwargs: Any,
-    ) -> dict[str, Any]:
-        result: dict[str, Any] = self.submit_render(
-            genome, seed, n_agents=n_agents, steps=steps, **kwargs
-        ).result()
-        return result
 
     def submit_task(
         self,

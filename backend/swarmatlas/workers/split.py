@@ -16,11 +16,11 @@ from typing import Any
 
 import numpy as np
 
-from swarmatlas.workers.base import EvaluationPool
+from swarmatlas.workers.base import EvaluationPool, WaitsForSubmitted
 from swarmatlas.workers.scheduler import Priority
 
 
-class SplitPool:
+class SplitPool(WaitsForSubmitted):
     """Interactive evaluations and renders on ``local``, everything else on ``remote``."""
 
     def __init__(self, local: EvaluationPool, remote: EvaluationPool) -> None:
@@ -58,28 +58,6 @@ class SplitPool:
             group=group,
         )
 
-    def evaluate(
-        self,
-        genomes: np.ndarray,
-        seeds: np.ndarray,
-        representation: str,
-        *,
-        n_agents: int | None = None,
-        steps: int | None = None,
-        priority: Priority = Priority.BACKGROUND,
-        group: Hashable = None,
-    ) -> np.ndarray:
-        fut = self.submit_evaluate(
-            genomes,
-            seeds,
-            representation,
-            n_agents=n_agents,
-            steps=steps,
-            priority=priority,
-            group=group,
-        )
-        return fut.result()
-
     def submit_render(
         self,
         genome: np.ndarray,
@@ -94,17 +72,6 @@ class SplitPool:
         return self.local.submit_render(
             genome, seed, n_agents=n_agents, steps=steps, priority=priority, group=group, **kwargs
         )
-
-    def render(
-        self,
-        genome: np.ndarray,
-        seed: int,
-        *,
-        n_agents: int | None = None,
-        steps: int | None = None,
-        **kwargs: Any,
-    ) -> dict[str, Any]:
-        return self.local.render(genome, seed, n_agents=n_agents, steps=steps, **kwargs)
 
     def submit_task(
         self,
