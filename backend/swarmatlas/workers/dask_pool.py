@@ -49,7 +49,7 @@ from swarmatlas.workers.scheduler import Priority, WorkerError
 __all__ = ["DaskMissingError", "DaskPool", "SchedulerError", "WorkerError"]
 
 #: Bounds of one chunk's work in seconds on one core (see the module docstring).
-MIN_TASK_SECONDS = 0.1
+MIN_TASK_SECONDS = 0.05
 MAX_TASK_SECONDS = 0.5
 #: The cost of one simulation before any was measured: 24 agents x 1200 ticks with both feature
 #: vectors took about 2.5 ms on one core; the pairwise scans grow as agents^2 x ticks.
