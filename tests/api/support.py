@@ -57,3 +57,14 @@ def session_ready(client: TestClient, session_id: int) -> Callable[[], dict[str,
 
 
 GOOD_GENOME = [-0.7, 0.3, 1.0, 1.0, -0.7, 0.3, 1.0, 1.0, 0.5]
+
+
+def without_suggestions(shown: Any) -> Any:
+    """A generation (or its tiles) without the tiles' label suggestions: those are what the
+    taxonomy knows at the time of the read (the gallery prior loads in the background), while
+    everything else of a generation must come back exactly."""
+    if isinstance(shown, list):
+        return [{k: v for k, v in t.items() if k != "suggestions"} for t in shown]
+    if isinstance(shown, dict) and "tiles" in shown:
+        return {**shown, "tiles": without_suggestions(shown["tiles"])}
+    return shown

@@ -27,7 +27,7 @@ from tests.api.study_support import (
     make_study,
     two_conditions,
 )
-from tests.api.support import running_client, wait_for
+from tests.api.support import running_client, wait_for, without_suggestions
 
 
 @pytest.fixture
@@ -230,7 +230,9 @@ def test_the_study_resumes_exactly_after_the_browser_and_the_server_stop(tmp_pat
         assert (again["stage"], again["current"]["session_id"]) == ("working", sid)
         after = client.get(f"/api/sessions/{sid}", headers=bearer(token)).json()
         assert after["generation"] == before["generation"]
-        assert after["current"]["tiles"] == before["current"]["tiles"]
+        assert without_suggestions(after["current"]["tiles"]) == without_suggestions(
+            before["current"]["tiles"]
+        )
         assert (
             client.post("/api/me/begin", headers=bearer(token)).json()["current"]["session_id"]
             == sid

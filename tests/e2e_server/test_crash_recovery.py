@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from swarmatlas.search.chemistry import ChemistryTree
+from tests.api.support import without_suggestions
 from tests.e2e_server.support import Server, wait_until
 
 pytestmark = pytest.mark.slow
@@ -68,7 +69,7 @@ def test_sigkill_then_restart_loses_nothing(tmp_path: Path, servers: list[Server
     assert len(saved_before) == 3
     ns_after = second.get(f"/api/sessions/{ns}")
     assert ns_after["generation"] == 1
-    assert ns_after["current"] == ns_before["current"]
+    assert without_suggestions(ns_after["current"]) == without_suggestions(ns_before["current"])
     assert ns_after["progress"]["generations_done"] >= max(2, done_before)
     assert ns_after["discovery_count"] == 2
     for g in range(2, HIL_NS["generations"]):
@@ -79,7 +80,7 @@ def test_sigkill_then_restart_loses_nothing(tmp_path: Path, servers: list[Server
 
     chem_after = second.get(f"/api/sessions/{chem}")
     assert chem_after["generation"] == chem_before["generation"] == 2
-    assert chem_after["current"] == chem_before["current"]
+    assert without_suggestions(chem_after["current"]) == without_suggestions(chem_before["current"])
     nxt = second.post(f"/api/sessions/{chem}/advance", {"selected": [2]})
     tree = ChemistryTree(CHEM["seed"])
     tree.advance(0, [0, 1])
@@ -87,7 +88,7 @@ def test_sigkill_then_restart_loses_nothing(tmp_path: Path, servers: list[Server
     expected = tree.advance(2, [2])
     np.testing.assert_array_equal([t["genome"] for t in nxt["current"]["tiles"]], expected.genomes)
     back = second.post(f"/api/sessions/{chem}/back")
-    assert back["current"] == chem_before["current"]
+    assert without_suggestions(back["current"]) == without_suggestions(chem_before["current"])
     for t in nxt["current"]["tiles"]:
         assert second.get(f"/api/sessions/{chem}")  # server still answers
         assert second.url and t["gif_url"].endswith(".gif")

@@ -8,7 +8,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 from swarmatlas.search.chemistry import ChemistryTree
-from tests.api.support import running_client
+from tests.api.support import running_client, without_suggestions
 
 BODY = {"mode": "swarm-chemistry", "seed": 4, "steps": 100}
 
@@ -43,7 +43,9 @@ def test_advance_keeps_parents_and_back_is_exact(client: TestClient) -> None:
     assert (tiles[5]["genome"], tiles[5]["seed"]) == (parents[2]["genome"], parents[2]["seed"])
     assert (tiles[6]["genome"], tiles[6]["seed"]) == (parents[5]["genome"], parents[5]["seed"])
     back = client.post(f"/api/sessions/{sid}/back").json()
-    assert back["current"] == first["current"]
+    # exactly the same generation; its suggestions are what the taxonomy knows now (the gallery
+    # prior may have finished loading in between)
+    assert without_suggestions(back["current"]) == without_suggestions(first["current"])
     r = client.post(f"/api/sessions/{sid}/back")
     assert r.status_code == 409 and "initial generation" in r.json()["detail"]
 
@@ -74,7 +76,7 @@ def test_restart_continues_from_the_shown_generation(tmp_path: Path) -> None:
     with running_client(data) as client:
         again = client.get(f"/api/sessions/{sid}").json()
         assert again["generation"] == shown["generation"] == 2
-        assert again["current"] == shown["current"]
+        assert without_suggestions(again["current"]) == without_suggestions(shown["current"])
         nxt = client.post(f"/api/sessions/{sid}/advance", json={"selected": [3]}).json()
     with running_client(tmp_path / "other") as client:
         sid2 = client.post("/api/sessions", json=BODY).json()["id"]

@@ -9,7 +9,7 @@ from fastapi.testclient import TestClient
 
 from swarmatlas.search.novelty import NoveltySearch
 from swarmatlas.sessions.hil_ns import novelty_config
-from tests.api.support import running_client, session_ready, wait_for
+from tests.api.support import running_client, session_ready, wait_for, without_suggestions
 
 SMALL = {"mode": "hil-ns", "seed": 3, "steps": 120, "population": 12, "generations": 6}
 
@@ -107,7 +107,9 @@ def test_restart_continues_the_same_search(tmp_path: Path) -> None:
     with running_client(data) as client:
         after = client.get(f"/api/sessions/{sid}").json()
         assert after["generation"] == 1
-        assert after["current"]["tiles"] == before["current"]["tiles"]
+        assert without_suggestions(after["current"]["tiles"]) == without_suggestions(
+            before["current"]["tiles"]
+        )
         for _ in range(4):
             wait_for(lambda: client.get(f"/api/sessions/{sid}").json()["current"])
             client.post(f"/api/sessions/{sid}/next")
