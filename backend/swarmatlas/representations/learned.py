@@ -13,13 +13,10 @@ imported here.
 
 from __future__ import annotations
 
-import json
 import os
 from dataclasses import dataclass, field
 from functools import cache
-from importlib import resources
-from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -31,6 +28,7 @@ from swarmatlas.representations._cnn import (
     load_weights,
 )
 from swarmatlas.representations.base import RepresentationError, check_vectors
+from swarmatlas.representations.shipped import ShippedWeights
 
 if TYPE_CHECKING:
     from swarmatlas.sim.simulate import SimulationBatch
@@ -42,24 +40,10 @@ SHIPPED_CARD = "data/learned_embedding.json"
 AWARE_THRESHOLD = 100
 
 
-def shipped_weights_path() -> Path:
-    """Path of the weights shipped inside the package."""
-    return Path(str(resources.files("swarmatlas").joinpath(SHIPPED_WEIGHTS)))
-
-
-def shipped_card() -> dict[str, Any]:
-    """The training card of the shipped weights (command, seed, data size, epochs, loss, time)."""
-    text = resources.files("swarmatlas").joinpath(SHIPPED_CARD).read_text("utf-8")
-    card: dict[str, Any] = json.loads(text)
-    return card
-
-
-def resolve_weights_path(weights: str | os.PathLike[str] | None = None) -> Path:
-    """The weights file to use: the argument, else ``$SWARMATLAS_LEARNED_WEIGHTS``, else shipped."""
-    if weights is not None:
-        return Path(weights)
-    env = os.environ.get(WEIGHTS_ENV)
-    return Path(env) if env else shipped_weights_path()
+FILES = ShippedWeights(WEIGHTS_ENV, SHIPPED_WEIGHTS, SHIPPED_CARD)
+shipped_weights_path = FILES.shipped_path
+shipped_card = FILES.shipped_card
+resolve_weights_path = FILES.resolve
 
 
 @cache

@@ -14,18 +14,16 @@ passing ``weights=`` or setting ``SWARMATLAS_SSL_WEIGHTS``. PyTorch is never imp
 
 from __future__ import annotations
 
-import json
 import os
 from dataclasses import dataclass, field
 from functools import cache
-from importlib import resources
-from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from swarmatlas.representations._convnet import ConvNet, ConvNetError, check_net, forward
 from swarmatlas.representations.base import RepresentationError, check_vectors
+from swarmatlas.representations.shipped import ShippedWeights
 
 if TYPE_CHECKING:
     from swarmatlas.sim.simulate import SimulationBatch
@@ -37,24 +35,10 @@ SHIPPED_CARD = "data/ssl_embedding.json"
 PREFIX = {False: "agnostic.", True: "aware."}
 
 
-def shipped_weights_path() -> Path:
-    """Path of the weights shipped inside the package."""
-    return Path(str(resources.files("swarmatlas").joinpath(SHIPPED_WEIGHTS)))
-
-
-def shipped_card() -> dict[str, Any]:
-    """The training card of the shipped weights (commands, seed, data, steps, time, figures)."""
-    text = resources.files("swarmatlas").joinpath(SHIPPED_CARD).read_text("utf-8")
-    card: dict[str, Any] = json.loads(text)
-    return card
-
-
-def resolve_weights_path(weights: str | os.PathLike[str] | None = None) -> Path:
-    """The weights file to use: the argument, else ``$SWARMATLAS_SSL_WEIGHTS``, else shipped."""
-    if weights is not None:
-        return Path(weights)
-    env = os.environ.get(WEIGHTS_ENV)
-    return Path(env) if env else shipped_weights_path()
+FILES = ShippedWeights(WEIGHTS_ENV, SHIPPED_WEIGHTS, SHIPPED_CARD)
+shipped_weights_path = FILES.shipped_path
+shipped_card = FILES.shipped_card
+resolve_weights_path = FILES.resolve
 
 
 @cache
