@@ -105,3 +105,14 @@ def test_a_long_genome_file_prints_every_run_in_order_with_the_numbers_of_one_ba
     direct = simulate_batch([g for g, _ in pairs], [s for _, s in pairs], steps=60)
     assert [r["features"]["aware"] for r in rows] == direct.aware.tolist()
     assert [r["final"]["positions"] for r in rows] == direct.final_positions.tolist()
+
+
+@pytest.mark.parametrize("total", [0, 1, 15, 16, 17, 50, 255, 256, 257, 513, 1000, 5000])
+def test_the_printing_chunks_cover_every_row_once_and_end_small(total):
+    from swarmatlas.cli.simulate import CHUNK, LAST_CHUNK, chunk_bounds
+
+    bounds = chunk_bounds(total)
+    assert [i for a, b in bounds for i in range(a, b)] == list(range(total))
+    assert all(0 < b - a <= CHUNK for a, b in bounds)
+    if bounds:
+        assert bounds[-1][1] - bounds[-1][0] <= LAST_CHUNK

@@ -190,27 +190,52 @@ def run_simulate(args: argparse.Namespace) -> int:
     return 0
 
 
-#: Simulations per chunk of the plain output path (small enough to print while the next runs).
-CHUNK = 64
+#: Simulations per chunk of the plain output path: large enough that each call keeps both
+#: threads busy to its end, small enough to print while the next one runs.
+CHUNK = 256
+#: The last chunks halve down to this size, so little printing is left when the work is done.
+LAST_CHUNK = 16
+
+
+def chunk_bounds(total: int) -> list[tuple[int, int]]:
+    """``[(start, end), ...]`` covering ``range(total)`` in order: chunks of ``CHUNK``, then
+    halving ones, so the last chunk's printing (which nothing overlaps) is short."""
+    bounds, start = [], 0
+    while start < total:
+        left = total - start
+        size = CHUNK if left >= 2 * CHUNK else max(LAST_CHUNK, -(-left // 2))
+        end = min(total, start + size)
+        bounds.append((start, end))
+        start = end
+    return bounds
 
 
 def _chunked(genomes: np.ndarray, seeds: np.ndarray, n_agents: int, steps: int):
-    """The batches of ``CHUNK`` simulations, in order; chunk k + 1 runs while k is consumed."""
+    """The batches of :func:`chunk_bounds`, in order; chunk k + 1 runs while k is consumed."""
     from concurrent.futures import ThreadPoolExecutor
 
     from swarmatlas.sim.simulate import simulate_batch
 
-    def run(start: int):
-        end = start + CHUNK
+    def run(bound: tuple[int, int]):
+        start, end = bound
         return simulate_batch(genomes[start:end], seeds[start:end], n_agents=n_agents, steps=steps)
 
-    with ThreadPoolExecutor(max_workers=1) as ex:
-        pending = ex.submit(run, 0)
-        for start in range(0, genomes.shape[0], CHUNK):
-            batch = pending.result()
-            if start + CHUNK < genomes.shape[0]:
-                pending = ex.submit(run, start + CHUNK)
-            yield batch
+    bounds = chunk_bounds(genomes.shape[0])
+    switch = sys.getswitchinterval()
+    # The printing thread holds the GIL most of the time; the simulating one needs it briefly
+    # around each chunk and should not wait the default 5 ms for every handover.
+    sys.setswitchinterval(1e-4)
+    try:
+        with ThreadPoolExecutor(max_workers=1) as ex:
+            pending = ex.submit(run, bounds[0]) if bounds else None
+            for k in range(len(bounds)):
+                assert pending is not None
+                batch = pending.result()
+                if k + 1 < len(bounds):
+                    pending = ex.submit(run, bounds[k + 1])
+                yield batch
+    finally:
+        sys.setswitchinterval(switch)
 
 
 def _write_batch(batch, extra: dict, as_json: bool) -> None:

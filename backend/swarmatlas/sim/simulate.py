@@ -237,9 +237,9 @@ def simulate_batch(
     aware = np.zeros((batch, kernels.N_AWARE_FEATURES))
     sensors = np.zeros((batch, n_agents), dtype=np.int64)
     if batch:
-        # chunks of 4 simulations handed out as threads free up: collision-heavy genomes take
-        # twice as long, and a static split leaves one core idle at the end
-        with _threads(threads), numba.parallel_chunksize(4):
+        # one simulation at a time handed out as threads free up: collision-heavy genomes take
+        # twice as long, and a static split (or chunks of several) leaves a core idle at the end
+        with _threads(threads), numba.parallel_chunksize(1):
             kernels.run_batch(
                 controllers,
                 types,
