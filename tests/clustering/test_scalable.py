@@ -184,3 +184,17 @@ def test_compiled_ward_refuses_a_disconnected_graph() -> None:
     x, _ = blobs()
     with pytest.raises(ValueError, match="connected"):
         ward_labels(x, knn_graph(x, 3, include_self=False), 5)
+
+
+def test_spectral_lanczos_limits_its_k_means_starts_only_where_the_work_is_large() -> None:
+    from swarmatlas.clustering.scalable import KMEANS_STARTS, kmeans_starts
+
+    assert kmeans_starts(100_000, 20) == KMEANS_STARTS == 10  # the measured k = 20 runs
+    assert kmeans_starts(20_000, 44) == KMEANS_STARTS
+    assert kmeans_starts(100_000, 30) == 4
+    assert kmeans_starts(100_000, 100) == 1
+    assert all(
+        kmeans_starts(n, k) >= kmeans_starts(n, k + 1) >= 1
+        for n in (10_001, 50_000, 100_000)
+        for k in range(2, 100)
+    )

@@ -22,6 +22,11 @@ CLARA_SAMPLE_SIZE = 4000
 WARD_NEIGHBOURS = 10
 SPECTRAL_NEIGHBOURS = 10
 LANCZOS_TOL = 1e-4
+#: k-means on the spectral embedding (n x k) costs about n k^2 per iteration and start; the
+#: starts (scikit-learn's 10, at least 1) are limited to this much n k^2 in all, so that k = 100
+#: on 100,000 entries stays under 2 minutes (10 starts there take about 80 s, one 8 s).
+KMEANS_WORK = 4.0e8
+KMEANS_STARTS = 10
 #: Components up to this size get a dense eigendecomposition instead of Lanczos.
 DENSE_COMPONENT = 500
 
@@ -207,7 +212,8 @@ def spectral_lanczos_cluster(
 ) -> Clustering:
     """Spectral clustering as scikit-learn's (10-NN connectivity with self, ``(A + A^T) / 2``,
     normalised Laplacian, k eigenvectors divided by ``sqrt(degree)``, sign-fixed, k-means with
-    10 starts) but the eigenvectors come from Lanczos on the sparse matrix, not a sparse LU."""
+    10 starts) but the eigenvectors come from Lanczos on the sparse matrix, not a sparse LU, and
+    large n k^2 gets fewer k-means starts (:func:`kmeans_starts`)."""
     from sklearn.cluster import k_means
     from threadpoolctl import threadpool_limits
 
@@ -221,5 +227,13 @@ def spectral_lanczos_cluster(
     embedding *= np.sign(embedding[top, np.arange(embedding.shape[1])])
     with threadpool_limits(1), warnings.catch_warnings():
         warnings.filterwarnings("ignore", message="Number of distinct clusters")
-        _, labels, _ = k_means(embedding, int(k), random_state=seed, n_init=10)
+        starts = kmeans_starts(x.shape[0], int(k))
+        _, labels, _ = k_means(embedding, int(k), random_state=seed, n_init=starts)
     return Clustering("spectral", int(k), seed, canonical_labels(labels)[0], None, "lanczos")
+
+
+def kmeans_starts(n: int, k: int) -> int:
+    """k-means starts on an ``n x k`` spectral embedding: ``KMEANS_WORK / (n k^2)``, clamped to
+    [1, 10]. At 100,000 entries: 10 up to k = 20 (so k = 20 gives the bytes it always gave),
+    4 at k = 30, 1 from k = 64."""
+    return max(1, min(KMEANS_STARTS, int(KMEANS_WORK // max(1, n * k * k))))
