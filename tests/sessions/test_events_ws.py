@@ -1,9 +1,11 @@
-"""The WebSocket pushes generation-ready (HIL-NS) and render-ready (Swarm Chemistry)."""
+"""The WebSocket pushes generation-ready (HIL-NS), render-ready and suggestions-ready (Swarm
+Chemistry)."""
 
 from __future__ import annotations
 
 from typing import Any
 
+import pytest
 from fastapi.testclient import TestClient
 
 
@@ -45,8 +47,54 @@ def test_chemistry_pushes_a_render_ready_per_tile(client: TestClient) -> None:
         assert tiles == set(range(8))
 
 
+@pytest.mark.timeout(60)  # a missing event would block the socket read
+def test_chemistry_answers_an_advance_first_and_pushes_its_suggestions_after(
+    client: TestClient,
+) -> None:
+    from tests.api.support import wait_for
+
+    sid = client.post(
+        "/api/sessions", json={"mode": "swarm-chemistry", "seed": 2, "steps": 50}
+    ).json()["id"]
+    # the gallery prior is computed once, in the background: wait until the first tiles have it
+    wait_for(
+        lambda: all(
+            t["suggestions"] for t in client.get(f"/api/sessions/{sid}").json()["current"]["tiles"]
+        )
+    )
+    with client.websocket_connect(f"/api/sessions/{sid}/events") as ws:
+        ws.receive_json()
+        answer = client.post(f"/api/sessions/{sid}/advance", json={"selected": [1]}).json()
+        keys = [t["key"] for t in answer["current"]["tiles"]]
+        msg = _until(ws, "suggestions-ready")
+        assert msg["generation"] == 1 and [t["key"] for t in msg["tiles"]] == keys
+        assert all(1 <= len(t["suggestions"]) <= 3 for t in msg["tiles"])
+    # kept with the generation: a read sees them
+    state = client.get(f"/api/sessions/{sid}").json()
+    assert [t["suggestions"] for t in state["current"]["tiles"]] == [
+        t["suggestions"] for t in msg["tiles"]
+    ]
+
+
+@pytest.mark.timeout(60)
+def test_chemistry_with_suggestions_off_pushes_none(client: TestClient) -> None:
+    sid = client.post(
+        "/api/sessions",
+        json={"mode": "swarm-chemistry", "seed": 2, "steps": 50, "suggestions": "off"},
+    ).json()["id"]
+    with client.websocket_connect(f"/api/sessions/{sid}/events") as ws:
+        ws.receive_json()
+        client.post(f"/api/sessions/{sid}/advance", json={"selected": [1]})
+        seen = set()
+        while len(seen) < 8:  # every render of the new generation, and no suggestions event
+            msg = ws.receive_json()
+            assert msg["type"] != "suggestions-ready"
+            if msg["type"] == "render-ready" and msg["generation"] == 1:
+                seen.add(msg["tile"]["tile"])
+                assert msg["tile"]["suggestions"] == []
+
+
 def test_unknown_session_socket_is_closed(client: TestClient) -> None:
-    import pytest
     from starlette.websockets import WebSocketDisconnect
 
     with (

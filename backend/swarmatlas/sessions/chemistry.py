@@ -4,7 +4,9 @@ and goto (any node of the tree, exactly as it was).
 State: ``{"shown": node id, "tree": ChemistryTree.to_json()}``; every node is also a
 ``generation_record`` (index = node id) with its tiles. ``advance`` returns as soon as the new
 generation's genomes exist and its 8 renders are queued (the GIF URLs wait for their render;
-a ``render-ready`` event is pushed per tile), which shows the first tiles soonest. Node ids
+a ``render-ready`` event is pushed per tile), which shows the first tiles soonest. The tiles'
+behaviour vectors (for their label suggestions) are computed after the answer, behind the
+renders, then stored with the generation and pushed as a ``suggestions-ready`` event. Node ids
 count creations, not generations: a person's "generation N" is the node's depth + 1.
 """
 
@@ -25,7 +27,7 @@ from swarmatlas.sessions.vocabulary import (
     Progress,
     RenderReadyEvent,
     StoredTile,
-    Tile,
+    SuggestionsReadyEvent,
     TreeNode,
 )
 
@@ -60,10 +62,12 @@ class ChemistrySession(BaseSession):
                 self._vectors[shown.id] = vectors
         self._queue_renders(shown)
 
-    async def _record(self, node: ChemistryNode) -> None:
+    async def _record(self, node: ChemistryNode, *, with_vectors: bool = True) -> None:
+        """Store a node as its generation record (with its tiles' vectors unless told not to:
+        then :meth:`_suggest_later` adds them)."""
         tiles = node_tiles(node)
         self.register(tiles)
-        vectors = await self.vectors_of(tiles)
+        vectors = await self.vectors_of(tiles) if with_vectors else None
         self.save_generation(
             node.id,
             {
@@ -76,16 +80,38 @@ class ChemistrySession(BaseSession):
             },
         )
 
+    def _suggest_later(self, node: ChemistryNode) -> None:
+        """Compute a new generation's tile vectors off the response path (at ``SOON``, behind
+        the renders the person waits for), store them with its record, and push its tiles with
+        their suggestions. A restart before they land computes them again (:meth:`start`)."""
+        if self.suggestion_mode == "off":
+            return
+
+        async def work() -> None:
+            stored = node_tiles(node)
+            vectors = await self.vectors_of(stored, priority=Priority.SOON)
+            payload = self.load_generation(node.id)
+            if vectors is None or payload is None:
+                return
+            self.save_generation(node.id, {**payload, "tile_vectors": vectors.tolist()})
+            tiles = self.tiles(stored, vectors)
+            self.publish(SuggestionsReadyEvent(session_id=self.id, generation=node.id, tiles=tiles))
+
+        self.spawn(work())
+
     def _queue_renders(self, node: ChemistryNode) -> None:
         stored = node_tiles(node)
         jobs = tile_jobs(self.services.renders, stored, n_agents=self.n_agents, steps=self.steps)
-        for job, tile in zip(jobs, self.tiles(stored, self.tile_vectors(node.id)), strict=True):
+        for i, job in enumerate(jobs):
             task = self.services.renders.ensure_soon(job)
-            task.add_done_callback(functools.partial(self._render_done, node.id, tile))
+            task.add_done_callback(functools.partial(self._render_done, node.id, i))
 
-    def _render_done(self, generation: int, tile: Tile, task: asyncio.Task[str]) -> None:
-        if not task.cancelled() and task.exception() is None:
-            self.publish(RenderReadyEvent(session_id=self.id, generation=generation, tile=tile))
+    def _render_done(self, generation: int, index: int, task: asyncio.Task[str]) -> None:
+        if task.cancelled() or task.exception() is not None:
+            return
+        node = self.tree.nodes[generation]  # the tile as it is now: with suggestions once known
+        tile = self.tiles(node_tiles(node), self._vectors.get(generation))[index]
+        self.publish(RenderReadyEvent(session_id=self.id, generation=generation, tile=tile))
 
     def _show(self, node: ChemistryNode) -> None:
         self.state["shown"] = node.id
@@ -147,16 +173,18 @@ class ChemistrySession(BaseSession):
             node = self.tree.advance(current, selected)
         except ChemistryError as exc:
             raise InvalidInputError(f"selected: {exc}", field="selected") from None
-        await self._record(node)
+        await self._record(node, with_vectors=False)
         self.log("advanced", generation=current, detail={"selected": node.selected, "to": node.id})
         self._show(node)
+        self._suggest_later(node)
 
     async def skip(self) -> None:
         current = self.shown_index()
         node = self.tree.skip(current)
-        await self._record(node)
+        await self._record(node, with_vectors=False)
         self.log("skipped", generation=current, detail={"to": node.id})
         self._show(node)
+        self._suggest_later(node)
 
     async def back(self) -> None:
         current = self.shown_index()

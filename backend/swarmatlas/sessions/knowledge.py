@@ -70,6 +70,8 @@ class Knowledge:
         self.compute = compute
         self._prior: dict[str, tuple[Scale, Examples]] = {}
         self._examples: dict[tuple[int, str], Examples] = {}
+        #: every (taxonomy, representation) asked for, its first refresh maybe still running
+        self._followed: set[tuple[int, str]] = set()
         self._models: dict[tuple[int, str, str, object], LabelModel | None] = {}
         self._metrics: dict[tuple[int, str, int, object], Metric | None] = {}
         self._locks: dict[object, asyncio.Lock] = {}
@@ -143,6 +145,7 @@ class Knowledge:
     # --- a taxonomy's labelled discoveries ------------------------------------------------------
     async def refresh(self, taxonomy_id: int, representation: str) -> Examples:
         """Re-read the taxonomy's labelled discoveries and their vectors in ``representation``."""
+        self._followed.add((taxonomy_id, representation))  # later changes refresh it again
         await self.prior(representation)
         async with self._lock(("taxonomy", taxonomy_id, representation)):
             rows = await asyncio.to_thread(self._labelled, taxonomy_id)
@@ -166,8 +169,10 @@ class Knowledge:
 
     def refresh_soon(self, taxonomy_id: int) -> None:
         """After the taxonomy changed: refresh every representation known for it, off the
-        request (a failure is logged; the old knowledge stays)."""
-        for tax, rep in list(self._examples):
+        request (a failure is logged; the old knowledge stays). That includes representations
+        whose first refresh is still running: it may have read the discoveries before this
+        change, and refreshes of one pair run one after another, each reading them anew."""
+        for tax, rep in sorted(self._followed | set(self._examples)):
             if tax == taxonomy_id:
                 self.refresh_later(tax, rep)
 

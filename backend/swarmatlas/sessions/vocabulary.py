@@ -190,6 +190,16 @@ class RenderReadyEvent(BaseModel):
     tile: Tile
 
 
+class SuggestionsReadyEvent(BaseModel):
+    """The label suggestions of a generation's tiles are known (Swarm Chemistry computes its
+    tiles' behaviour vectors after it answers an advance or skip); ``tiles`` carry them."""
+
+    type: Literal["suggestions-ready"] = "suggestions-ready"
+    session_id: int
+    generation: int
+    tiles: list[Tile]
+
+
 class ProgressEvent(Progress):
     """The session's progress changed (the fields of :class:`Progress`)."""
 
@@ -226,6 +236,7 @@ SessionEvent = Annotated[
     HelloEvent
     | GenerationReadyEvent
     | RenderReadyEvent
+    | SuggestionsReadyEvent
     | ProgressEvent
     | DiscoveriesEvent
     | StatusEvent
@@ -237,6 +248,7 @@ EVENT_MODELS: tuple[type[BaseModel], ...] = (
     HelloEvent,
     GenerationReadyEvent,
     RenderReadyEvent,
+    SuggestionsReadyEvent,
     ProgressEvent,
     DiscoveriesEvent,
     StatusEvent,

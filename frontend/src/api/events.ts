@@ -11,6 +11,7 @@ const EVENT_TYPES: ReadonlySet<string> = new Set<SessionEvent["type"]>([
   "hello",
   "generation-ready",
   "render-ready",
+  "suggestions-ready",
   "progress",
   "discoveries",
   "status",

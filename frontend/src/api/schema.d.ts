@@ -3274,7 +3274,25 @@ export interface components {
             /** Error */
             error: string | null;
         };
-        SessionEvent: components["schemas"]["HelloEvent"] | components["schemas"]["GenerationReadyEvent"] | components["schemas"]["RenderReadyEvent"] | components["schemas"]["ProgressEvent"] | components["schemas"]["DiscoveriesEvent"] | components["schemas"]["StatusEvent"] | components["schemas"]["ErrorEvent"];
+        /**
+         * SuggestionsReadyEvent
+         * @description The label suggestions of a generation's tiles are known (Swarm Chemistry computes its
+         *     tiles' behaviour vectors after it answers an advance or skip); ``tiles`` carry them.
+         */
+        SuggestionsReadyEvent: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "suggestions-ready";
+            /** Session Id */
+            session_id: number;
+            /** Generation */
+            generation: number;
+            /** Tiles */
+            tiles: components["schemas"]["Tile"][];
+        };
+        SessionEvent: components["schemas"]["HelloEvent"] | components["schemas"]["GenerationReadyEvent"] | components["schemas"]["RenderReadyEvent"] | components["schemas"]["SuggestionsReadyEvent"] | components["schemas"]["ProgressEvent"] | components["schemas"]["DiscoveriesEvent"] | components["schemas"]["StatusEvent"] | components["schemas"]["ErrorEvent"];
     };
     responses: never;
     parameters: never;

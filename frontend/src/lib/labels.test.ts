@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { filterLabels, labelError, labelOptions, moveHighlight, suggestionText } from "./labels";
+import type { Tile } from "../api/client";
+import { filterLabels, labelError, labelOptions, moveHighlight, suggestionText, withSuggestions } from "./labels";
 
 const LABELS = ["Nested Cycles", "Eye", "Cyclic Pursuit", "Milling", "Mill-Followers", "Milling + Disp.", "Dispersal"];
 
@@ -62,5 +63,17 @@ describe("suggested labels", () => {
   it("give way to what is typed", () => {
     const opts = labelOptions(["Milling", "Dispersal"], "mil", [{ label: "Dispersal", confidence: 0.8, source: "taxonomy" }]);
     expect(opts.map((o) => o.label)).toEqual(["Milling", "mil"]);
+  });
+});
+
+describe("withSuggestions", () => {
+  const tile = (key: string, tileNo: number): Tile => ({ key, gif_url: `/g/${key}`, png_url: `/p/${key}`, tile: tileNo, genome: [0.1], seed: tileNo, n_agents: 24, steps: 1200, score: null, suggestions: [] });
+  it("gives each shown tile the suggestions of the same render and leaves the others alone", () => {
+    const shown = [tile("a", 0), tile("b", 1), tile("c", 2)];
+    const fresh = [{ ...tile("b", 1), suggestions: [{ label: "Milling", confidence: 0.8, source: "gallery" as const }] }, tile("z", 7)];
+    const out = withSuggestions(shown, fresh);
+    expect(out.map((t) => (t.suggestions ?? []).map((s) => s.label))).toEqual([[], ["Milling"], []]);
+    expect(out[0]).toBe(shown[0]);
+    expect(shown[1].suggestions).toEqual([]); // a new array: the shown one is not changed
   });
 });

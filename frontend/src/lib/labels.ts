@@ -1,4 +1,5 @@
 // The label picker's logic: filter a taxonomy's labels by what was typed, offer a new label.
+import type { Tile } from "../api/client";
 
 export interface LabelOption {
   label: string;
@@ -73,4 +74,14 @@ export function moveHighlight(index: number, delta: number, n: number): number {
   if (n <= 0) return -1;
   if (index < 0) return delta > 0 ? 0 : n - 1;
   return (((index + delta) % n) + n) % n;
+}
+
+/** ``tiles`` with the suggestions that ``fresh`` carries for the same tiles (the same render key),
+ * the others unchanged: how suggestions that arrive after a generation is shown join it. */
+export function withSuggestions(tiles: readonly Tile[], fresh: readonly Tile[]): Tile[] {
+  const byKey = new Map(fresh.map((t) => [t.key, t.suggestions]));
+  return tiles.map((t) => {
+    const s = byKey.get(t.key);
+    return s === undefined ? t : { ...t, suggestions: s };
+  });
 }

@@ -4,6 +4,7 @@
 import type { SessionState, Tile } from "../api/client";
 import type { SessionEvent } from "../api/events";
 import { describeNode, HistoryTree } from "../lib/history";
+import { withSuggestions } from "../lib/labels";
 import { digitShortcuts, parseAction, type Shortcut } from "../lib/keys";
 import type { Route } from "../lib/router";
 import { canAdvance, toggleTile } from "../lib/selection";
@@ -218,6 +219,8 @@ class ChemistryScreen extends SessionScreen {
 
   protected onEvent(e: SessionEvent): void {
     if (e.type === "discoveries") this.renderStatic();
+    // The shown tiles' label suggestions arrive after the advance: keep them for Save.
+    if (e.type === "suggestions-ready" && e.generation === this.shown) this.tiles = withSuggestions(this.tiles, e.tiles);
     // Another tab moved the session: catch up.
     const moved = e.type === "generation-ready" && e.generation !== this.shown && this.link.session?.generation === this.shown;
     if (moved && !this.loading) void this.link.reload();
