@@ -90,13 +90,14 @@ class Server:
             time.sleep(0.1)
         raise AssertionError("server did not come up")
 
-    def kill(self) -> None:
+    def kill(self) -> list[int]:
+        """SIGKILL the server; returns the pids of its pool workers, which must exit by
+        themselves (``workers.tasks.init_pool_worker``); see :func:`wait_gone`."""
         assert self.proc is not None
+        workers = self.worker_pids()
         self.proc.send_signal(signal.SIGKILL)
         self.proc.wait(timeout=30)
-        for pid in self.children():  # orphaned pool workers of the killed server
-            with contextlib.suppress(ProcessLookupError):
-                os.kill(pid, signal.SIGKILL)
+        return workers
 
     def stop(self) -> None:
         if self.proc is not None and self.proc.poll() is None:
@@ -164,6 +165,28 @@ def serve_refuses(data_dir: Path, *args: str, env: dict[str, str] | None = None)
     )
     assert run.returncode == 2, (run.returncode, run.stdout, run.stderr)
     return run.stdout + run.stderr
+
+
+def alive(pid: int) -> bool:
+    """Whether process ``pid`` exists and is not a zombie."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat.rsplit(")", 1)[1].split()[0] != "Z"
+
+
+def wait_gone(pids: list[int], timeout: float = 20.0) -> list[int]:
+    """Wait until none of ``pids`` runs; SIGKILL and return those still running at ``timeout``
+    (so a failing test leaves no process behind)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and any(alive(p) for p in pids):
+        time.sleep(0.1)
+    left = [p for p in pids if alive(p)]
+    for pid in left:
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(pid, signal.SIGKILL)
+    return left
 
 
 def wait_until(fn: Any, timeout: float = 120.0) -> Any:

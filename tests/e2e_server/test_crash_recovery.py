@@ -12,7 +12,7 @@ import pytest
 
 from swarmatlas.search.chemistry import ChemistryTree
 from tests.api.support import without_suggestions
-from tests.e2e_server.support import Server, wait_until
+from tests.e2e_server.support import Server, wait_gone, wait_until
 
 pytestmark = pytest.mark.slow
 
@@ -61,7 +61,9 @@ def test_sigkill_then_restart_loses_nothing(tmp_path: Path, servers: list[Server
     chem_before = first.get(f"/api/sessions/{chem}")
     saved_before = first.get("/api/taxonomies/1/export?format=json")["discoveries"]
     done_before = first.get(f"/api/sessions/{ns}")["progress"]["generations_done"]
-    first.kill()  # the HIL-NS search is still running ahead when it dies
+    workers = first.kill()  # the HIL-NS search is still running ahead when it dies
+    assert workers  # its pool workers notice and exit by themselves: no orphans
+    assert wait_gone(workers) == []
 
     second = Server(data, workers=1).start()
     servers.append(second)

@@ -102,3 +102,31 @@ def test_make_pool_picks_processes_or_the_thread() -> None:
         assert isinstance(processes, WorkerPool) and processes.n_workers == 1
     finally:
         processes.close()
+
+
+def test_a_process_exits_when_its_parent_is_gone(tmp_path) -> None:
+    # a parent that starts a child watching it, then dies without a word (like a SIGKILL)
+    import subprocess
+    import sys
+    import time
+
+    script = (
+        "import os, sys, time\n"
+        "parent = os.getpid()\n"
+        "pid = os.fork()\n"
+        "if pid == 0:\n"
+        "    from swarmatlas.workers.tasks import exit_with_parent\n"
+        "    exit_with_parent(parent, every=0.05)\n"
+        "    time.sleep(60)\n"
+        "    os._exit(3)\n"
+        "print(pid, flush=True)\n"
+        "os._exit(0)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
+    child = int(out.stdout.split()[0])
+    from tests.e2e_server.support import alive
+
+    deadline = time.monotonic() + 20
+    while alive(child) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not alive(child)

@@ -176,7 +176,10 @@ class WorkerPool(_DispatchingPool):
 
     def _new_executor(self) -> Executor:
         return ProcessPoolExecutor(
-            max_workers=self.n_workers, mp_context=self._ctx, initializer=tasks.init_worker
+            max_workers=self.n_workers,
+            mp_context=self._ctx,
+            initializer=tasks.init_pool_worker,  # exits with this process, even a SIGKILLed one
+            initargs=(os.getpid(),),
         )
 
     def worker_pids(self) -> list[int]:

@@ -7,6 +7,7 @@ representation travels by *name* and is looked up in the worker's own registry.
 from __future__ import annotations
 
 import os
+import threading
 import time
 from typing import Any, Literal
 
@@ -160,6 +161,33 @@ def init_worker() -> None:
     numba.set_num_threads(1)
     os.environ["SWARMATLAS_TORCH_THREADS"] = "1"  # read when a representation first needs torch
     warm_up()
+
+
+#: How often a local pool worker checks that the process that started it is still there.
+PARENT_CHECK_SECONDS = 1.0
+
+
+def init_pool_worker(parent: int) -> None:
+    """Initializer of the local pool's processes: :func:`init_worker`, and exit once the server
+    (or CLI), process ``parent``, that started the process is gone. A SIGKILLed parent cannot
+    tell its workers, and they would otherwise wait on their task queue forever (they hold its
+    write end too)."""
+    exit_with_parent(parent)
+    init_worker()
+
+
+def exit_with_parent(parent: int, every: float = PARENT_CHECK_SECONDS) -> threading.Thread:
+    """Start a daemon thread that ends this process (``os._exit``) when its parent is no
+    longer ``parent`` (an orphan is re-parented, so ``getppid`` changes)."""
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(every)
+        os._exit(0)
+
+    thread = threading.Thread(target=watch, name="swarmatlas-parent-watch", daemon=True)
+    thread.start()
+    return thread
 
 
 def worker_pid() -> int:
