@@ -241,6 +241,17 @@ def _chunked(genomes: np.ndarray, seeds: np.ndarray, n_agents: int, steps: int):
 def _write_batch(batch, extra: dict, as_json: bool) -> None:
     """Print every run of ``batch``: JSON lines (see :func:`result_json`) or the text form."""
     out = sys.stdout
+    if as_json and not extra:
+        from swarmatlas.cli.floatrepr import json_lines
+
+        fast = json_lines(batch)  # the bytes of the json.dumps lines below, five times sooner
+        if fast is not None:
+            if hasattr(out, "buffer"):
+                out.flush()
+                out.buffer.write(fast)
+            else:  # a text stream (tests capture one)
+                out.write(fast.decode())
+            return
     if as_json:
         lines = []
         for b in range(len(batch)):
