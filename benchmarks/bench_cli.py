@@ -7,7 +7,9 @@ one warm-up run each), and prints the medians, the marginal cost (T_large - T_sm
 (large - small) per simulation, that figure times the number of cores (the CLI simulates on all
 of them), and, for comparison, the in-process `simulate_batch` figure per simulation per core on
 the same genomes (what benchmarks/bench_sim.py measures). Issue 11's goal: the CLI figure at most
-10% above the in-process one.
+10% above the in-process one. The machine's speed drifts on a shared host, so every repeat also
+times simulate_batch on the marginal rows right after its two CLI runs, and the ratio of each
+repeat's pair is reported too (its median is the figure least moved by the drift).
 """
 
 from __future__ import annotations
@@ -99,9 +101,15 @@ def main() -> None:
         for n in files:  # warm-up: imports, numba's cache
             _run([*base, str(files[n])])
         runs: dict[int, list[tuple[float, float]]] = {n: [] for n in files}
+        paired: list[float] = []  # per repeat: CLI marginal / in-process, measured together
+        marginal_rows = genomes[args.small : args.large]
+        _in_process(marginal_rows[:8], 1)  # compile (or load numba's cache) here too
         for _ in range(args.repeats):
             for n in files:
                 runs[n].append(_run([*base, str(files[n])]))
+            here, _ = _in_process(marginal_rows, 1)
+            cli = (runs[args.large][-1][0] - runs[args.small][-1][0]) / marginal_rows.shape[0]
+            paired.append(cli * cores / here)
     wall = {n: statistics.median(w for w, _ in r) for n, r in runs.items()}
     cpu = {n: statistics.median(c for _, c in r) for n, r in runs.items()}
     for n, r in runs.items():
@@ -119,7 +127,9 @@ def main() -> None:
         f"in-process simulate_batch on the same genomes: {per_core * 1e3:.3f} ms per simulation "
         f"per core (CPU {per_sim_cpu * 1e3:.3f} ms)\n"
         f"CLI / in-process: {marginal * cores / per_core:.2f} wall, "
-        f"{marginal_cpu / per_sim_cpu:.2f} CPU (goal <= 1.10)"
+        f"{marginal_cpu / per_sim_cpu:.2f} CPU (goal <= 1.10)\n"
+        f"paired per repeat (CLI marginal / in-process on the marginal rows, timed together): "
+        f"median {statistics.median(paired):.2f} (min {min(paired):.2f}, max {max(paired):.2f})"
     )
     load = os.getloadavg()
     print(f"load average after: {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
