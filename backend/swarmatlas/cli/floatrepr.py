@@ -25,6 +25,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from swarmatlas.sim.placement import mul_hi64
+
 K_MIN, K_MAX = -324, 292
 _M63 = (1 << 63) - 1
 
@@ -55,7 +57,6 @@ def _table() -> np.ndarray:
 
 
 G = _table()
-_U32 = np.uint64(0xFFFFFFFF)
 _U63 = np.uint64(_M63)
 _C_MIN = np.int64(1 << 52)
 _POW10 = np.array([10**i for i in range(19)], dtype=np.int64)
@@ -63,26 +64,11 @@ _DIGITS_MAX = 25  # "-d.dddddddddddddddde-XXX" is 24 characters
 
 
 @njit(cache=True, inline="always")
-def _mulhi(a, b):
-    """The high 64 bits of the 128-bit product of uint64 ``a`` and ``b``."""
-    a_lo = a & _U32
-    a_hi = a >> np.uint64(32)
-    b_lo = b & _U32
-    b_hi = b >> np.uint64(32)
-    p0 = a_lo * b_lo
-    p1 = a_lo * b_hi
-    p2 = a_hi * b_lo
-    p3 = a_hi * b_hi
-    mid = (p0 >> np.uint64(32)) + (p1 & _U32) + (p2 & _U32)
-    return p3 + (p1 >> np.uint64(32)) + (p2 >> np.uint64(32)) + (mid >> np.uint64(32))
-
-
-@njit(cache=True, inline="always")
 def _rop(g1, g0, cp):
     """g cp / 2^127 rounded to odd, g = g1 2^63 + g0 (all uint64)."""
-    x1 = _mulhi(g0, cp)
+    x1 = mul_hi64(g0, cp)
     y0 = g1 * cp  # the low 64 bits
-    y1 = _mulhi(g1, cp)
+    y1 = mul_hi64(g1, cp)
     z = (y0 >> np.uint64(1)) + x1
     vbp = y1 + (z >> np.uint64(63))
     return np.int64(vbp | (((z & _U63) + _U63) >> np.uint64(63)))

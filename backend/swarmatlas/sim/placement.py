@@ -63,7 +63,7 @@ def _pool(seed):
 
 
 @njit(cache=True)
-def _mul_hi64(a, b):
+def mul_hi64(a, b):
     """High 64 bits of the 128-bit product of two uint64."""
     a_lo = a & _M32
     a_hi = a >> np.uint64(32)
@@ -79,7 +79,7 @@ def _mul_hi64(a, b):
 def _step(s_hi, s_lo, i_hi, i_lo):
     """One PCG64 LCG step, state * multiplier + increment mod 2^128, as (hi, lo) words."""
     lo = s_lo * _MUL_LO
-    hi = _mul_hi64(s_lo, _MUL_LO) + s_lo * _MUL_HI + s_hi * _MUL_LO
+    hi = mul_hi64(s_lo, _MUL_LO) + s_lo * _MUL_HI + s_hi * _MUL_LO
     new_lo = lo + i_lo
     carry = np.uint64(1) if new_lo < lo else np.uint64(0)
     return hi + i_hi + carry, new_lo
