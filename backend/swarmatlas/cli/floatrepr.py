@@ -239,9 +239,7 @@ def _floats(buf, pos, values, sep):
     for i in range(values.shape[0]):
         if i:
             pos = _text(buf, pos, sep)
-        pos = write_float(bits[i], buf, pos)
-        if pos < 0:
-            return -1
+        pos = write_float(bits[i], buf, pos)  # every value writable: see json_lines
     buf[pos] = 93
     return pos + 1
 
@@ -288,8 +286,6 @@ def _lines(genomes, seeds, steps, n_agents, counts, aware, positions, headings, 
     for r in range(b):
         pos = _text(buf, pos, p_gen)
         pos = _floats(buf, pos, genomes[r], sep)
-        if pos < 0:
-            return None
         pos = _text(buf, pos, p_seed)
         pos = write_int(seeds[r], buf, pos)
         pos = _text(buf, pos, p_steps)
@@ -300,33 +296,36 @@ def _lines(genomes, seeds, steps, n_agents, counts, aware, positions, headings, 
         pos = _ints(buf, pos, counts[r], sep)
         pos = _text(buf, pos, p_agn)
         pos = _floats(buf, pos, aware[r, 10:15], sep)
-        if pos < 0:
-            return None
         pos = _text(buf, pos, p_aware)
         pos = _floats(buf, pos, aware[r], sep)
-        if pos < 0:
-            return None
         pos = _text(buf, pos, p_pos)
         for i in range(n):
             if i:
                 pos = _text(buf, pos, sep)
             pos = _floats(buf, pos, positions[r, i], sep)
-            if pos < 0:
-                return None
         pos = _text(buf, pos, p_head)
         pos = _floats(buf, pos, headings[r], sep)
-        if pos < 0:
-            return None
         pos = _text(buf, pos, p_types)
         pos = _ints(buf, pos, types[r], sep)
         pos = _text(buf, pos, p_end)
     return buf[:pos]
 
 
+def _writable(values: np.ndarray) -> bool:
+    """Whether :func:`write_float` writes every one of ``values``: finite, and zero or normal."""
+    magnitude = np.abs(values)
+    return bool(
+        np.all(np.isfinite(values) & ((magnitude >= np.finfo(np.float64).tiny) | (values == 0)))
+    )
+
+
 def json_lines(batch) -> bytes | None:
     """The JSON lines of ``swarmatlas simulate --json`` for a ``SimulationBatch``, the bytes of
     ``json.dumps`` of each run's object (``cli.simulate.result_json``) plus a newline; None when
     a number is not written here (NaN, an infinity, a subnormal number)."""
+    floats = (batch.genomes, batch.aware, batch.final_positions, batch.final_headings)
+    if not all(_writable(np.asarray(a, dtype=np.float64)) for a in floats):
+        return None
     out = _lines(
         np.ascontiguousarray(batch.genomes, dtype=np.float64),
         np.ascontiguousarray(batch.seeds, dtype=np.int64),
@@ -339,4 +338,4 @@ def json_lines(batch) -> bytes | None:
         np.ascontiguousarray(batch.types, dtype=np.int64),
         _PIECES,
     )
-    return None if out is None else out.tobytes()
+    return out.tobytes()
