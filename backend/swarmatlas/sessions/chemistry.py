@@ -83,7 +83,7 @@ class ChemistrySession(BaseSession):
     def _suggest_later(self, node: ChemistryNode) -> None:
         """Compute a new generation's tile vectors off the response path (at ``SOON``, behind
         the renders the person waits for), store them with its record, and push its tiles with
-        their suggestions. A restart before they land computes them again (:meth:`start`)."""
+        their suggestions. Showing the node again computes any that never landed."""
         if self.suggestion_mode == "off":
             return
 
@@ -117,9 +117,12 @@ class ChemistrySession(BaseSession):
         self.state["shown"] = node.id
         self.state["tree"] = self.tree.to_json()
         self.persist()
-        tiles = self.tiles(node_tiles(node), self.tile_vectors(node.id))
+        vectors = self.tile_vectors(node.id)
+        tiles = self.tiles(node_tiles(node), vectors)
         self.publish(GenerationReadyEvent(session_id=self.id, generation=node.id, tiles=tiles))
         self._queue_renders(node)
+        if vectors is None:  # new (advance, skip), or a restart came before they landed
+            self._suggest_later(node)
 
     def current_tiles(self) -> list[StoredTile] | None:
         return node_tiles(self.tree.node(self.shown_index()))
@@ -176,7 +179,6 @@ class ChemistrySession(BaseSession):
         await self._record(node, with_vectors=False)
         self.log("advanced", generation=current, detail={"selected": node.selected, "to": node.id})
         self._show(node)
-        self._suggest_later(node)
 
     async def skip(self) -> None:
         current = self.shown_index()
@@ -184,7 +186,6 @@ class ChemistrySession(BaseSession):
         await self._record(node, with_vectors=False)
         self.log("skipped", generation=current, detail={"to": node.id})
         self._show(node)
-        self._suggest_later(node)
 
     async def back(self) -> None:
         current = self.shown_index()
