@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 
 import numpy as np
@@ -25,6 +26,7 @@ def _written(values: np.ndarray) -> list[str | None]:
     return out
 
 
+@functools.cache
 def _cases() -> dict[str, np.ndarray]:
     rng = np.random.default_rng(0)
     powers2 = np.array([2.0**k for k in range(-1022, 1024)])

@@ -60,7 +60,7 @@ G = _table()
 _U63 = np.uint64(_M63)
 _C_MIN = np.int64(1 << 52)
 _POW10 = np.array([10**i for i in range(19)], dtype=np.int64)
-_DIGITS_MAX = 25  # "-d.dddddddddddddddde-XXX" is 24 characters
+_DIGITS_MAX = 25  # bytes a repr may take: the longest, "-d.dddddddddddddddde-XXX", has 24
 
 
 @njit(cache=True, inline="always")

@@ -109,8 +109,11 @@ class ChemistrySession(BaseSession):
     def _render_done(self, generation: int, index: int, task: asyncio.Task[str]) -> None:
         if task.cancelled() or task.exception() is not None:
             return
-        node = self.tree.nodes[generation]  # the tile as it is now: with suggestions once known
-        tile = self.tiles(node_tiles(node), self._vectors.get(generation))[index]
+        # the tile as it is now: with its suggestion once the vectors are known (just this one)
+        stored = node_tiles(self.tree.nodes[generation])[index : index + 1]
+        vectors = self._vectors.get(generation)
+        one = self.tiles(stored, None if vectors is None else vectors[index : index + 1])[0]
+        tile = one.model_copy(update={"tile": index})
         self.publish(RenderReadyEvent(session_id=self.id, generation=generation, tile=tile))
 
     def _show(self, node: ChemistryNode) -> None:

@@ -172,7 +172,7 @@ class Knowledge:
         request (a failure is logged; the old knowledge stays). That includes representations
         whose first refresh is still running: it may have read the discoveries before this
         change, and refreshes of one pair run one after another, each reading them anew."""
-        for tax, rep in sorted(self._followed | set(self._examples)):
+        for tax, rep in sorted(self._followed):  # every key of _examples is followed
             if tax == taxonomy_id:
                 self.refresh_later(tax, rep)
 
