@@ -11,6 +11,7 @@ from tests.api.support import running_client
 from swarmatlas.search.novelty import NoveltySearch
 from swarmatlas.sessions.base import tile_dicts
 from swarmatlas.sessions.hil_ns import novelty_config
+from swarmatlas.store import records as record_rows
 from swarmatlas.store import sessions as session_rows
 from swarmatlas.store import taxonomies
 from swarmatlas.store.db import init_db, make_engine
@@ -42,10 +43,11 @@ with tempfile.TemporaryDirectory() as d:
             vectors = rng.random((100, 15))
             rep = search.tell(vectors)
             top = [int(i) for i in rep.top]
-            session_rows.save_generation(
+            record_rows.save_record(
                 db,
                 session_id=row.id,
-                index=g,
+                kind="generation",
+                number=g,
                 payload={
                     "genomes": genomes.tolist(),
                     "seeds": seeds.tolist(),

@@ -116,15 +116,17 @@ def test_automated_archive_labels_an_old_session_clustered_before_labels_were_ke
         before = client.get(f"/api/sessions/{sid}/archive").json()
     from sqlmodel import Session
 
-    from swarmatlas.store import sessions as session_rows
+    from swarmatlas.store import records as record_rows
     from swarmatlas.store.db import make_engine
 
     engine = make_engine(f"sqlite:///{(tmp_path / 'data' / 'swarmatlas.db').resolve()}")
     with Session(engine) as db:  # what an older server wrote: no labels, no novelty
-        rec = session_rows.get_generation(db, session_id=sid, index=0)
+        rec = record_rows.get_record(db, session_id=sid, kind="representatives", number=0)
         assert rec is not None
         payload = {k: v for k, v in rec.payload.items() if k != "labels"}
-        session_rows.save_generation(db, session_id=sid, index=0, payload=payload)
+        record_rows.save_record(
+            db, session_id=sid, kind="representatives", number=0, payload=payload
+        )
     engine.dispose()
     with running_client(tmp_path / "data") as client:
         after = client.get(f"/api/sessions/{sid}/archive").json()

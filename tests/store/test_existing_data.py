@@ -1,6 +1,6 @@
 """A data folder made before study mode keeps working: its tables gain nothing that
-``create_all`` cannot add (study mode only adds tables), every row is served as before, and
-studies run in it."""
+``create_all`` cannot add (study mode only adds tables; a replaced table's rows are moved by
+``init_db``), every row is served as before, and studies run in it."""
 
 from __future__ import annotations
 
@@ -45,7 +45,6 @@ EXISTING = {
         "created_at",
         "updated_at",
     ],
-    "generation_record": ["id", "session_id", "index", "payload", "created_at"],
     "decision_event": [
         "id",
         "session_id",
@@ -61,6 +60,36 @@ EXISTING = {
     ],
     "render_spec": ["key", "genome", "seed", "n_agents", "steps", "settings", "created_at"],
 }
+#: Tables of older folders that are replaced: ``init_db`` moves their rows (and drops them).
+#: ``generation_record`` numbered every record of a session in one ``index``; its rows are now
+#: ``session_record`` rows, each with a kind and its number in that kind (test_migrations.py).
+REPLACED: dict[str, tuple[str, ...]] = {
+    "generation_record": (
+        """CREATE TABLE generation_record (
+        id INTEGER NOT NULL,
+        session_id INTEGER NOT NULL,
+        "index" INTEGER NOT NULL,
+        payload JSON NOT NULL,
+        created_at DATETIME NOT NULL,
+        PRIMARY KEY (id),
+        UNIQUE (session_id, "index"),
+        FOREIGN KEY(session_id) REFERENCES discovery_session (id)
+    )""",
+        "CREATE INDEX ix_generation_record_session_id ON generation_record (session_id)",
+    ),
+}
+
+
+def make_old_folder(path: Path) -> None:
+    """The database file of a data folder as an older version left it (no rows)."""
+    engine = make_engine(f"sqlite:///{path}")
+    old = [SQLModel.metadata.tables[name] for name in EXISTING]
+    SQLModel.metadata.create_all(engine, tables=old)
+    engine.dispose()
+    with sqlite3.connect(path) as conn:
+        for statements in REPLACED.values():
+            for ddl in statements:
+                conn.execute(ddl)
 
 
 def test_the_tables_of_older_data_folders_keep_their_columns() -> None:
@@ -69,14 +98,14 @@ def test_the_tables_of_older_data_folders_keep_their_columns() -> None:
         assert [c.name for c in tables[name].columns] == columns, (
             f"{name} changed: add a migration for data folders made before"
         )
+    assert not set(REPLACED) & set(tables), "a replaced table is back: its rows were moved"
 
 
 def test_a_data_folder_made_before_study_mode_is_served_and_runs_studies(tmp_path: Path) -> None:
     data = tmp_path / "data"
     data.mkdir()
+    make_old_folder(data / "swarmatlas.db")  # the folder as an older version left it
     engine = make_engine(f"sqlite:///{data / 'swarmatlas.db'}")
-    old = [SQLModel.metadata.tables[name] for name in EXISTING]
-    SQLModel.metadata.create_all(engine, tables=old)  # the folder as an older version left it
     with Session(engine) as db:
         tax = models.Taxonomy(name="Mine", labels=["Snake"])
         db.add(tax)
@@ -103,4 +132,5 @@ def test_a_data_folder_made_before_study_mode_is_served_and_runs_studies(tmp_pat
             "SELECT name FROM sqlite_master WHERE type = 'table'"
         )
     }
-    assert {"study", "participant", "participation", "render_use"} <= names
+    assert {"study", "participant", "participation", "render_use", "session_record"} <= names
+    assert "generation_record" not in names

@@ -1,4 +1,4 @@
-"""Store: generation payloads read in one query, and the "goto" decision."""
+"""Store: record payloads read in one query, one numbering per kind, and the "goto" decision."""
 
 from __future__ import annotations
 
@@ -6,6 +6,7 @@ import pytest
 from sqlmodel import Session
 
 from swarmatlas.store import decisions, taxonomies
+from swarmatlas.store import records as record_rows
 from swarmatlas.store import renders as render_rows
 from swarmatlas.store import sessions as session_rows
 from swarmatlas.store.errors import StoreError
@@ -19,18 +20,50 @@ def _session(db: Session) -> int:
     return row.id
 
 
-def test_generation_payloads_come_in_index_order_from_since(db: Session) -> None:
+def test_record_payloads_come_in_number_order_from_since(db: Session) -> None:
     sid, other = _session(db), _session(db)
-    for index in (2, 0, 1):
-        session_rows.save_generation(db, session_id=sid, index=index, payload={"i": index})
-    session_rows.save_generation(db, session_id=other, index=0, payload={"i": 99})
-    assert session_rows.generation_payloads(db, session_id=sid) == [
+    for number in (2, 0, 1):
+        record_rows.save_record(
+            db, session_id=sid, kind="generation", number=number, payload={"i": number}
+        )
+    record_rows.save_record(db, session_id=other, kind="generation", number=0, payload={"i": 99})
+    assert record_rows.record_payloads(db, session_id=sid, kind="generation") == [
         (0, {"i": 0}),
         (1, {"i": 1}),
         (2, {"i": 2}),
     ]
-    assert session_rows.generation_payloads(db, session_id=sid, since=2) == [(2, {"i": 2})]
-    assert session_rows.generation_payloads(db, session_id=sid, since=3) == []
+    assert record_rows.record_payloads(db, session_id=sid, kind="generation", since=2) == [
+        (2, {"i": 2})
+    ]
+    assert record_rows.record_payloads(db, session_id=sid, kind="generation", since=3) == []
+
+
+def test_each_kind_has_its_own_numbering_and_a_read_never_returns_another(db: Session) -> None:
+    sid = _session(db)
+    for number in range(3):
+        record_rows.save_record(
+            db, session_id=sid, kind="block", number=number, payload={"block": number}
+        )
+    record_rows.save_record(
+        db, session_id=sid, kind="representatives", number=0, payload={"page": 0}
+    )
+    record_rows.save_record(
+        db, session_id=sid, kind="representatives", number=1, payload={"page": 1}
+    )
+    assert [p for _, p in record_rows.record_payloads(db, session_id=sid, kind="block")] == [
+        {"block": 0},
+        {"block": 1},
+        {"block": 2},
+    ]
+    pages = record_rows.record_payloads(db, session_id=sid, kind="representatives")
+    assert pages == [(0, {"page": 0}), (1, {"page": 1})]
+    assert record_rows.count_records(db, session_id=sid, kind="block", since=1) == 2
+    assert record_rows.last_number(db, session_id=sid, kind="representatives") == 1
+    assert record_rows.last_number(db, session_id=sid, kind="node") is None
+    rec = record_rows.get_record(db, session_id=sid, kind="block", number=1)
+    assert rec is not None and rec.payload == {"block": 1}
+    with pytest.raises(StoreError, match="record kind must be one of .*representatives"):
+        record_rows.count_records(db, session_id=sid, kind="page")  # type: ignore[arg-type]
 
 
 def test_goto_is_a_decision_kind(db: Session) -> None:

@@ -29,6 +29,7 @@ from swarmatlas.sessions.renders import RenderStore
 from swarmatlas.sessions.services import spec_writer
 from swarmatlas.sessions.tiles import register_tiles, stored_tiles
 from swarmatlas.sessions.vocabulary import Mode, StoredTile
+from swarmatlas.store import records as record_rows
 from swarmatlas.store import sessions as session_rows
 from swarmatlas.store import taxonomies
 
@@ -127,10 +128,11 @@ def create_sessions(
             assert row.id is not None
             tiles = tiles_of(tax)
             register_tiles(renders, tiles, n_agents=config.n_agents, steps=config.steps)
-            session_rows.save_generation(
+            record_rows.save_record(
                 db,
                 session_id=row.id,
-                index=0,
+                kind="representatives",
+                number=0,
                 payload={
                     "tiles": tiles,
                     "archive_index": [int(m["index"]) for m in tax["representatives"]],

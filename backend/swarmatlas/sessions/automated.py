@@ -1,11 +1,13 @@
 """Automated discovery: a novelty or random archive, clustered, its k representatives labelled.
 
-Records: one ``generation_record`` per finished archive block (index b + 1 for block b: genomes,
-seeds, vectors and, for a novelty archive, each member's novelty), so a restart resumes the
-archive where it stopped (:func:`~swarmatlas.search.base.replay`); when it is complete the
-clustering runs (off the event loop) and the representatives become the session's only
-"generation" (index 0, which also keeps every archive member's cluster label), kept in
-``state["representatives"]``. The discovery count is the number of distinct labels given to
+Records of two kinds, each numbered on its own: a ``block`` record per finished archive block
+(number b: genomes, seeds, vectors and, for a novelty archive, each member's novelty), so a
+restart resumes the archive where it stopped (:func:`~swarmatlas.search.base.replay`); when it is
+complete the clustering runs (off the event loop) and its representatives become the
+``representatives`` page 0 (which also keeps every archive member's cluster label), shown and
+kept in ``state["representatives"]``; each re-cluster adds a page, one past the highest (a
+session made before the kinds had its first re-cluster page numbered after the blocks: it
+keeps that number). The discovery count is the number of distinct labels given to
 them, the paper's Table I figure. Building the archive is background work: one turn per block.
 """
 
@@ -39,9 +41,13 @@ from swarmatlas.sessions.vocabulary import (
 
 class AutomatedSession(BaseSession):
     mode = Mode.AUTOMATED
+    record_kinds = ("block", "representatives")
+    shown_kind = "representatives"
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
+        self.blocks = self.records("block")
+        self.pages = self.records("representatives")
         self.search: Search = self._new_search()
         self._blocks = 0
         self._clustering = False
@@ -70,7 +76,7 @@ class AutomatedSession(BaseSession):
 
     # --- lifecycle -----------------------------------------------------------------------
     async def load(self) -> None:
-        self._blocks = self.search.total if self.clustered else self.count_generations(since=1)
+        self._blocks = self.search.total if self.clustered else self.blocks.count()
 
     async def start(self) -> None:
         await super().start()
@@ -84,7 +90,7 @@ class AutomatedSession(BaseSession):
                 if vectors is not None:
                     self._vectors[self.shown_index()] = vectors
             return
-        stored = [StoredGeneration.from_json(p) for _, p in self.load_payloads(since=1)]
+        stored = [StoredGeneration.from_json(p) for _, p in self.blocks.payloads()]
         await asyncio.to_thread(replay, self.search, stored)
         self._blocks = self.search.generation
         self.spawn(self._run())
@@ -105,14 +111,14 @@ class AutomatedSession(BaseSession):
                     group=self.id,
                 )
             report = await asyncio.to_thread(search.tell, vectors)
-            payload: dict[str, Any] = {  # index 0 is the representatives' page
+            payload: dict[str, Any] = {
                 "genomes": genomes.tolist(),
                 "seeds": seeds.tolist(),
                 "vectors": np.asarray(vectors).tolist(),
             }
             if report.novelty is not None:
                 payload["novelty"] = report.novelty.tolist()
-            await asyncio.to_thread(self.save_generation, block + 1, payload)
+            await asyncio.to_thread(self.blocks.save, block, payload)
             self._blocks = block + 1
             self.publish_progress()
         await self._cluster()
@@ -136,7 +142,7 @@ class AutomatedSession(BaseSession):
         renders = self.services.renders
         await asyncio.gather(*(renders.ensure(job, priority=Priority.SOON) for job in jobs))
         index = [m.representative.index for m in members]
-        self.save_generation(
+        self.pages.save(
             0,
             {
                 "tiles": tiles,
@@ -183,13 +189,13 @@ class AutomatedSession(BaseSession):
     def _extend_archive(self) -> None:
         """Add the blocks finished since the last call; label them once clustered (a thread)."""
         buf = self._archive
-        for index, payload in self.load_payloads(since=buf.records + 1):
-            if index != buf.records + 1:
+        for block, payload in self.blocks.payloads(since=buf.records):
+            if block != buf.records:  # blocks finish in order; no gaps
                 break
-            buf.add(payload_entries(payload, generation=index - 1))
+            buf.add(payload_entries(payload, generation=block))
         if not self.clustered or self._labels_of == self.shown_index():
             return
-        reps = self.load_generation(self.shown_index()) or {}
+        reps = self.pages.load(self.shown_index()) or {}
         labels = reps.get("labels")
         if labels is None:  # clustered elsewhere (the sweep): the clustering is repeatable
             if not buf.entries:
@@ -204,6 +210,8 @@ class AutomatedSession(BaseSession):
         tiles = self.state["representatives"]
         shown = [int(i) for i in reps.get("archive_index", [])]
         jobs = tile_jobs(self.services.renders, tiles, n_agents=self.n_agents, steps=self.steps)
+        for i in buf.keep:  # the page shown before a re-cluster: no longer the tiles
+            buf.entries[i].pop("gif_url", None)
         for i, job in zip(shown, jobs, strict=True):
             buf.entries[i]["gif_url"] = self.services.renders.links(job.key).gif_url
         buf.keep = shown
@@ -224,13 +232,13 @@ class AutomatedSession(BaseSession):
     def learning(self) -> Learning | None:
         if not self.params.get("learn_from_labels"):
             return None
-        page = self.load_generation(self.shown_index()) if self.clustered else None
+        page = self.pages.load(self.shown_index()) if self.clustered else None
         return learning_state(Space.from_json((page or {}).get("space")), 0)
 
     def metric_space(self) -> Space | None:
         if not self.clustered:
             return None
-        space = Space.from_json((self.load_generation(self.shown_index()) or {}).get("space"))
+        space = Space.from_json((self.pages.load(self.shown_index()) or {}).get("space"))
         return space if space.metric is not None else None
 
     async def recluster(self) -> None:
@@ -244,7 +252,7 @@ class AutomatedSession(BaseSession):
         if not self.clustered:
             raise ConflictError(f"session {self.id} has not clustered its archive yet")
         if len(self.search.archive) == 0:
-            stored = [StoredGeneration.from_json(p) for _, p in self.load_payloads(since=1)]
+            stored = [StoredGeneration.from_json(p) for _, p in self.blocks.payloads()]
             stored = [g for g in stored if g.genomes.size]
             if not stored:
                 raise ConflictError(
@@ -279,8 +287,8 @@ class AutomatedSession(BaseSession):
         for job in self.register(tiles):
             self.services.renders.ensure_soon(job)
         done = int(self.state.get("reclusterings", 0))
-        page = self.search.total + 1 + done  # after the archive's blocks
-        self.save_generation(
+        page = self.pages.next_number()
+        self.pages.save(
             page,
             {
                 "tiles": tiles,

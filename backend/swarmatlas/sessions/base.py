@@ -1,7 +1,8 @@
 """What every session shares: persistence, tiles, events, the lifecycle and the default actions.
 
 A session is a state machine the API drives. Its durable state is the ``discovery_session`` row
-(``params``, ``state``, ``status``) plus one ``generation_record`` per finished generation; the
+(``params``, ``state``, ``status``) plus its records, each of one kind numbered within its kind
+(:mod:`swarmatlas.sessions.records`: a mode names the kinds it writes in ``record_kinds``); the
 in-memory engine is always rebuilt from those, so a restart continues from the last finished
 generation. Only the API process (whose event loop these objects live in) writes them.
 
@@ -29,6 +30,7 @@ from swarmatlas.defaults import PAPER
 from swarmatlas.errors import ConflictError, NotFoundError
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.knowledge import Run, SuggestionMode
+from swarmatlas.sessions.records import Records
 from swarmatlas.sessions.renders import RenderJob
 from swarmatlas.sessions.services import Services
 from swarmatlas.sessions.tiles import make_tiles, register_tiles
@@ -49,6 +51,7 @@ from swarmatlas.store import renders as render_rows
 from swarmatlas.store import sessions as session_rows
 from swarmatlas.store.decisions import DecisionKind
 from swarmatlas.store.models import DiscoverySession
+from swarmatlas.store.records import RecordKind
 
 log = logging.getLogger(__name__)
 
@@ -57,6 +60,10 @@ class BaseSession:
     """Shared machinery; subclasses implement the engine and the actions they support."""
 
     mode: ClassVar[Mode]
+    #: the kinds of record this mode writes, and the kind whose numbers the person is shown
+    #: (``generation`` in the API; None when the shown pages are not records, as in HIL-Rand)
+    record_kinds: ClassVar[tuple[RecordKind, ...]] = ()
+    shown_kind: ClassVar[RecordKind | None] = None
 
     def __init__(self, services: Services, row: DiscoverySession) -> None:
         assert row.id is not None
@@ -71,8 +78,9 @@ class BaseSession:
         self.lock = asyncio.Lock()
         self.started = False
         self._tasks: set[asyncio.Task[Any]] = set()
-        self._tiles: dict[int, list[StoredTile]] = {}  # generation -> tiles (records are final)
-        self._vectors: dict[int, np.ndarray] = {}  # generation -> its tiles' behaviour vectors
+        # shown record number -> its tiles, their behaviour vectors (records are final)
+        self._tiles: dict[int, list[StoredTile]] = {}
+        self._vectors: dict[int, np.ndarray] = {}
 
     # --- shape of the runs -------------------------------------------------------------------
     @property
@@ -102,33 +110,29 @@ class BaseSession:
                 clear_error=status is not None and status != "failed",
             )
 
-    def save_generation(self, index: int, payload: dict[str, Any]) -> None:
-        with self.db() as db:
-            session_rows.save_generation(db, session_id=self.id, index=index, payload=payload)
+    def records(self, kind: RecordKind) -> Records:
+        """This session's records of ``kind``; those of :attr:`shown_kind` keep the tile caches."""
+        if kind not in self.record_kinds:
+            raise ValueError(f"a {self.mode} session keeps no {kind!r} records")
+        saved = self._saved_shown if kind == self.shown_kind else None
+        return Records(self.db, self.id, kind, saved)
+
+    def _saved_shown(self, number: int, payload: dict[str, Any]) -> None:
         if "tiles" in payload:
-            self._tiles[index] = list(payload["tiles"])
+            self._tiles[number] = list(payload["tiles"])
         if payload.get("tile_vectors") is not None:
-            self._vectors[index] = np.asarray(payload["tile_vectors"], dtype=np.float64)
+            self._vectors[number] = np.asarray(payload["tile_vectors"], dtype=np.float64)
 
-    def load_generation(self, index: int) -> dict[str, Any] | None:
-        with self.db() as db:
-            rec = session_rows.get_generation(db, session_id=self.id, index=index)
-            return None if rec is None else dict(rec.payload)
-
-    def load_payloads(self, since: int = 0) -> list[tuple[int, dict[str, Any]]]:
-        """``(index, payload)`` of the records with ``index >= since`` (one query)."""
-        with self.db() as db:
-            return session_rows.generation_payloads(db, session_id=self.id, since=since)
-
-    def count_generations(self, since: int = 0) -> int:
-        with self.db() as db:
-            return session_rows.count_generations(db, session_id=self.id, since=since)
+    def load_shown(self, number: int) -> dict[str, Any] | None:
+        """The record ``number`` of the kind a person is shown (None: not stored, or a mode
+        whose pages are not records)."""
+        return None if self.shown_kind is None else self.records(self.shown_kind).load(number)
 
     def generation_tiles(self, index: int) -> list[StoredTile] | None:
         """Tiles of a stored generation (cached: records never change once written)."""
         tiles = self._tiles.get(index)
         if tiles is None:
-            payload = self.load_generation(index)
+            payload = self.load_shown(index)
             if payload is None or "tiles" not in payload:
                 return None
             tiles = self._tiles[index] = list(payload["tiles"])
@@ -139,7 +143,7 @@ class BaseSession:
         representation (None when they were not kept)."""
         cached = self._vectors.get(index)
         if cached is None:
-            payload = self.load_generation(index)
+            payload = self.load_shown(index)
             if payload is None or payload.get("tile_vectors") is None:
                 return None
             cached = self._vectors[index] = np.asarray(payload["tile_vectors"], dtype=np.float64)

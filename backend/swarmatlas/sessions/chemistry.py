@@ -2,7 +2,7 @@
 and goto (any node of the tree, exactly as it was).
 
 State: ``{"shown": node id, "tree": ChemistryTree.to_json()}``; every node is also a
-``generation_record`` (index = node id) with its tiles. ``advance`` returns as soon as the new
+``node`` record (number = node id) with its tiles. ``advance`` returns as soon as the new
 generation's genomes exist and its 8 renders are queued (the GIF URLs wait for their render;
 a ``render-ready`` event is pushed per tile), which shows the first tiles soonest. The tiles'
 behaviour vectors (for their label suggestions) are computed after the answer, behind the
@@ -38,9 +38,12 @@ def node_tiles(node: ChemistryNode) -> list[StoredTile]:
 
 class ChemistrySession(BaseSession):
     mode = Mode.SWARM_CHEMISTRY
+    record_kinds = ("node",)
+    shown_kind = "node"
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
+        self.nodes = self.records("node")
         if "tree" in self.state:
             self.tree = ChemistryTree.from_json(self.state["tree"])
         else:
@@ -51,7 +54,7 @@ class ChemistrySession(BaseSession):
     async def start(self) -> None:
         await super().start()
         for node in self.tree.nodes.values():  # a crash can leave the newest node unrecorded
-            if self.load_generation(node.id) is None:
+            if self.nodes.load(node.id) is None:
                 await self._record(node)
         if self.status != "ready":
             self.persist(status="ready")
@@ -68,7 +71,7 @@ class ChemistrySession(BaseSession):
         tiles = node_tiles(node)
         self.register(tiles)
         vectors = await self.vectors_of(tiles) if with_vectors else None
-        self.save_generation(
+        self.nodes.save(
             node.id,
             {
                 "tiles": tiles,
@@ -90,10 +93,10 @@ class ChemistrySession(BaseSession):
         async def work() -> None:
             stored = node_tiles(node)
             vectors = await self.vectors_of(stored, priority=Priority.SOON)
-            payload = self.load_generation(node.id)
+            payload = self.nodes.load(node.id)
             if vectors is None or payload is None:
                 return
-            self.save_generation(node.id, {**payload, "tile_vectors": vectors.tolist()})
+            self.nodes.save(node.id, {**payload, "tile_vectors": vectors.tolist()})
             tiles = self.tiles(stored, vectors)
             self.publish(SuggestionsReadyEvent(session_id=self.id, generation=node.id, tiles=tiles))
 

@@ -1,8 +1,8 @@
 """HIL-NS: novelty search running ahead of the person, the top-3 of each generation shown.
 
 State: ``{"shown": g}`` (the generation the person looks at). Each finished generation is a
-``generation_record`` holding the full population (genomes, seeds, behaviour vectors, novelty)
-and its top tiles; the search is rebuilt exactly from those records on start
+``generation`` record (number g) holding the full population (genomes, seeds, behaviour
+vectors, novelty) and its top tiles; the search is rebuilt exactly from those records on start
 (:func:`~swarmatlas.search.base.replay`), so it continues from the last finished generation.
 
 The search runs at most ``hil_ns_lookahead`` generations ahead of the person, one background
@@ -48,9 +48,12 @@ def novelty_config(params: dict[str, Any]) -> NoveltyConfig:
 
 class HilNsSession(BaseSession):
     mode = Mode.HIL_NS
+    record_kinds = ("generation",)
+    shown_kind = "generation"
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
+        self.finished = self.records("generation")  # one per finished generation, in order
         self.config = novelty_config(self.params)
         self.search: NoveltySearch | None = None  # built by start()
         self._wake = asyncio.Event()
@@ -69,16 +72,16 @@ class HilNsSession(BaseSession):
 
     # --- lifecycle -----------------------------------------------------------------------
     async def load(self) -> None:
-        self._done = self.count_generations()
+        self._done = self.finished.count()
         if self._done and (self.learn or self.show != "most-novel"):
-            last = self.load_generation(self._done - 1) or {}
+            last = self.finished.load(self._done - 1) or {}
             self._space = Space.from_json(last.get("space"))
             self._hidden = int(last.get("hidden_total", 0))
 
     async def start(self) -> None:
         await super().start()
         search = NoveltySearch(self.config, self.seed)
-        payloads = [p for _, p in self.load_payloads()]
+        payloads = [p for _, p in self.finished.payloads()]
         stored = [stored_generation(p) for p in payloads]
         await asyncio.to_thread(replay, search, stored)  # rescoring is CPU work: off the loop
         self.search, self._done = search, search.generation
@@ -157,7 +160,7 @@ class HilNsSession(BaseSession):
                 payload["space"] = space.to_json()
                 payload["hidden"] = hidden
                 payload["hidden_total"] = self._hidden + hidden
-            await asyncio.to_thread(self.save_generation, g, payload)
+            await asyncio.to_thread(self.finished.save, g, payload)
             self._seen.append(np.asarray(vectors)[top])
             self._space, self._hidden = space, self._hidden + hidden
             self._done = g + 1
@@ -195,7 +198,7 @@ class HilNsSession(BaseSession):
     def tile_vectors(self, index: int) -> np.ndarray | None:
         cached = super().tile_vectors(index)
         if cached is None:  # a record written before tile vectors were kept
-            payload = self.load_generation(index)
+            payload = self.finished.load(index)
             if payload is None:
                 return None
             cached = np.asarray(payload["vectors"], dtype=np.float64)[payload["top"]]
@@ -211,7 +214,7 @@ class HilNsSession(BaseSession):
     def _extend_archive(self) -> None:
         """Add the generations finished since the last call (runs in a thread)."""
         buf = self._archive
-        for index, payload in self.load_payloads(since=buf.records):
+        for index, payload in self.finished.payloads(since=buf.records):
             if index != buf.records:  # generations finish in order; no gaps
                 break
             top = [int(i) for i in payload["top"]]

@@ -14,7 +14,7 @@ from sqlalchemy import event
 from sqlalchemy.engine import Engine
 from sqlmodel import Session, SQLModel, create_engine
 
-from swarmatlas.store import models  # noqa: F401  (registers the tables)
+from swarmatlas.store import migrations, models  # noqa: F401  (models registers the tables)
 
 
 def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
@@ -48,8 +48,10 @@ def make_engine(url: str) -> Engine:
 
 
 def init_db(engine: Engine) -> None:
-    """Create every table that does not exist yet."""
+    """Create every table that does not exist yet, then bring an older folder's rows up to
+    date (:mod:`swarmatlas.store.migrations`)."""
     SQLModel.metadata.create_all(engine)
+    migrations.move_generation_records(engine)
 
 
 def session_scope(engine: Engine) -> Iterator[Session]:

@@ -1,4 +1,4 @@
-"""SQLModel tables: taxonomies, discoveries, sessions, generations, decision events, renders,
+"""SQLModel tables: taxonomies, discoveries, sessions, their records, decision events, renders,
 and the studies (studies, participants, their participations, which session used which render).
 
 Only the API process writes these tables; worker processes never open the database.
@@ -63,15 +63,24 @@ class DiscoverySession(SQLModel, table=True):
     updated_at: datetime = Field(default_factory=utcnow)
 
 
-class GenerationRecord(SQLModel, table=True):
-    """A finished generation of a session (genomes, seeds, scores and what was shown)."""
+class SessionRecord(SQLModel, table=True):
+    """One stored record of a session: its ``kind`` and its ``number`` within that kind.
 
-    __tablename__ = "generation_record"
-    __table_args__ = (UniqueConstraint("session_id", "index"),)
+    Each kind has its own numbering (0-based) and its own payload (see
+    :mod:`swarmatlas.store.records`): ``generation`` (an HIL-NS generation), ``node`` (a Swarm
+    Chemistry tree node, number = node id), ``block`` (an Automated archive block) and
+    ``representatives`` (an Automated page of representatives: 0 is the first clustering,
+    each re-cluster adds one). Replaces ``generation_record``, whose one ``index`` meant all
+    four (``init_db`` moves such rows here).
+    """
+
+    __tablename__ = "session_record"
+    __table_args__ = (UniqueConstraint("session_id", "kind", "number"),)
 
     id: int | None = Field(default=None, primary_key=True)
     session_id: int = Field(foreign_key="discovery_session.id", index=True)
-    index: int
+    kind: str
+    number: int
     payload: dict[str, Any] = Field(default_factory=dict, sa_column=Column(JSON, nullable=False))
     created_at: datetime = Field(default_factory=utcnow)
 

@@ -1,4 +1,5 @@
-"""Discovery sessions (one row each: params, state, status) and their finished generations.
+"""Discovery sessions (one row each: params, state, status); their records are in
+:mod:`swarmatlas.store.records`.
 
 Keyword-only access; errors from :mod:`swarmatlas.store.errors`.
 """
@@ -7,10 +8,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from sqlmodel import Session, col, func, select
+from sqlmodel import Session, col, select
 
 from swarmatlas.store.errors import NotFoundError
-from swarmatlas.store.models import DiscoverySession, GenerationRecord, utcnow
+from swarmatlas.store.models import DiscoverySession, utcnow
 from swarmatlas.store.taxonomies import get_taxonomy
 
 
@@ -63,66 +64,3 @@ def save_session_state(
     db.commit()
     db.refresh(row)
     return row
-
-
-def save_generation(
-    db: Session, *, session_id: int, index: int, payload: dict[str, Any]
-) -> GenerationRecord:
-    """Insert or replace a session's generation ``index``."""
-    row = db.exec(
-        select(GenerationRecord).where(
-            GenerationRecord.session_id == session_id, GenerationRecord.index == index
-        )
-    ).first()
-    if row is None:
-        row = GenerationRecord(session_id=session_id, index=index, payload=payload)
-    else:
-        row.payload = dict(payload)
-    db.add(row)
-    db.commit()
-    db.refresh(row)
-    return row
-
-
-def get_generation(db: Session, *, session_id: int, index: int) -> GenerationRecord | None:
-    return db.exec(
-        select(GenerationRecord).where(
-            GenerationRecord.session_id == session_id, GenerationRecord.index == index
-        )
-    ).first()
-
-
-def generation_payloads(
-    db: Session, *, session_id: int, since: int = 0
-) -> list[tuple[int, dict[str, Any]]]:
-    """``(index, payload)`` of a session's generations with ``index >= since``, in index order.
-
-    One query on two columns (no ORM objects): the behaviour map reads thousands of entries.
-    """
-    rows = db.exec(
-        select(GenerationRecord.index, GenerationRecord.payload)
-        .where(GenerationRecord.session_id == session_id, GenerationRecord.index >= since)
-        .order_by(col(GenerationRecord.index))
-    ).all()
-    return [(int(index), dict(payload)) for index, payload in rows]
-
-
-def count_generations(db: Session, *, session_id: int, since: int = 0) -> int:
-    """How many generations a session has stored with ``index >= since``."""
-    return int(
-        db.exec(
-            select(func.count())
-            .select_from(GenerationRecord)
-            .where(GenerationRecord.session_id == session_id, GenerationRecord.index >= since)
-        ).one()
-    )
-
-
-def list_generations(db: Session, *, session_id: int) -> list[GenerationRecord]:
-    return list(
-        db.exec(
-            select(GenerationRecord)
-            .where(GenerationRecord.session_id == session_id)
-            .order_by(col(GenerationRecord.index))
-        ).all()
-    )

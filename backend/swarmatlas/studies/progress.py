@@ -24,6 +24,7 @@ from sqlmodel import Session
 
 from swarmatlas.errors import ConflictError, InvalidInputError
 from swarmatlas.store import decisions
+from swarmatlas.store import records as record_rows
 from swarmatlas.store import sessions as session_rows
 from swarmatlas.store import studies as rows
 from swarmatlas.store.models import Participant, Participation, Study
@@ -118,7 +119,7 @@ def budget_use(
         if gens >= gen_limit:
             why = f"you have seen all {gen_limit} generations of this part"
     elif mode == "swarm-chemistry":
-        gens = session_rows.count_generations(db, session_id=part.session_id)
+        gens = record_rows.count_records(db, session_id=part.session_id, kind="node")
         gen_limit = budget.get("generations")
         if gen_limit is not None and gens >= gen_limit:
             why = f"you have made the {gen_limit} generations of this part"
