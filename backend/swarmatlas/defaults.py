@@ -36,6 +36,7 @@ class PaperDefaults:
     #: the random archive of the automated baseline, and its clustering
     random_samples: int = 5000
     clusters: int = 20
+    clustering: str = "kmedoids"
     #: the behaviour representation every search uses unless told otherwise
     representation: str = "handcrafted-aware"
 

@@ -71,7 +71,8 @@ def _session(
     )
     study = Study(name="s", conditions=[cond], own_suggestions=True)
     person = Participant(study_id=1, number=number, code="X", token_hash="h", taxonomy_id=1)
-    return session_options(study, cond, person)
+    seed, typed = session_options(study, cond, person)
+    return seed, typed.model_dump()  # the params the session row stores
 
 
 def test_session_options_apply_the_budgets_the_session_can_keep() -> None:
@@ -94,7 +95,7 @@ def test_the_study_sets_every_sessions_suggestions(own: bool, gallery: bool, mod
     study = Study(name="s", conditions=[cond], own_suggestions=own, show_gallery=gallery)
     person = Participant(study_id=1, number=0, code="X", token_hash="h", taxonomy_id=1)
     assert suggestion_mode(study) == mode
-    assert session_options(study, cond, person)[1]["suggestions"] == mode
+    assert session_options(study, cond, person)[1].suggestions == mode
 
 
 ITEMS = [

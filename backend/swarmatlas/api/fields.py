@@ -1,5 +1,8 @@
 """The field types of request bodies: every constraint a value must meet, in its schema.
 
+A session option's types (seed, agents, steps, representation, ...) are the session layer's
+(:mod:`swarmatlas.sessions.fields`); the others are here.
+
 A schema-valid value is accepted; the rules the schema states are exactly the ones checked
 (bounds from :data:`swarmatlas.config.LIMITS`, the genome's per-gene domains, labels that are
 not blank, JSON numbers that are numbers). Validators run after the schema's own constraints
@@ -9,22 +12,40 @@ are attached (``Field(...)`` first in each ``Annotated``), so the OpenAPI schema
 from __future__ import annotations
 
 from datetime import datetime
-from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias
+from typing import TYPE_CHECKING, Annotated, Any, TypeAlias
 
 from pydantic import (
     AfterValidator,
-    BaseModel,
     BeforeValidator,
-    ConfigDict,
     Field,
     PlainSerializer,
 )
 
-from swarmatlas.clustering import ALL_METHODS
 from swarmatlas.config import LIMITS
 from swarmatlas.genome import GENE_NAMES, validate_genome
-from swarmatlas.representations import representation_names
-from swarmatlas.sessions.options import SOURCES
+from swarmatlas.sessions.fields import (
+    Agents,
+    Clustering,
+    Flag,
+    JsonNumber,
+    Representation,
+    Seed,
+    Source,
+    Steps,
+    Strict,
+)
+
+__all__ = [
+    "Agents",
+    "Clustering",
+    "Flag",
+    "JsonNumber",
+    "Representation",
+    "Seed",
+    "Source",
+    "Steps",
+    "Strict",
+]
 
 #: The largest integer an id or index may be: JSON numbers carry it exactly in every language
 #: (a double's 53 bits; SQLite's own limit, 2**63 - 1, is beyond what a browser can send).
@@ -41,16 +62,6 @@ def _check_genome(value: Any) -> Any:
     ):
         return [float(x) for x in validate_genome(list(value))]
     return value
-
-
-def _a_number(value: Any) -> Any:
-    """A JSON number: true, false and "5" are not (pydantic would take them as 1, 0 and 5)."""
-    if isinstance(value, bool | str):
-        raise ValueError(f"must be a number, got {value!r}")
-    return value
-
-
-JsonNumber = BeforeValidator(_a_number)
 
 
 def _a_string(value: Any) -> Any:
@@ -70,11 +81,8 @@ def _valid_text(value: str) -> str:
 
 Velocity = Annotated[float, Field(ge=-1.0, le=1.0), JsonNumber]
 Eta = Annotated[float, Field(gt=0.0, lt=1.0), JsonNumber]
-if TYPE_CHECKING:  # what the validators give the code; the schemas below are what they check
+if TYPE_CHECKING:  # what the validators give the code; the schema below is what they check
     Genome: TypeAlias = list[float]
-    Representation: TypeAlias = str
-    Clustering: TypeAlias = str
-    Source: TypeAlias = str
 else:
     Genome = Annotated[
         tuple[Velocity, Velocity, Velocity, Velocity, Velocity, Velocity, Velocity, Velocity, Eta],
@@ -87,30 +95,7 @@ else:
         AfterValidator(list),
         PlainSerializer(list, return_type=list[float]),
     ]
-    # checked against the registry when a session is made (a representation may be registered
-    # after this module is imported); the schema lists the names registered when it is built
-    Representation = Annotated[
-        str,
-        Field(
-            description="a registered representation (GET /api/options)",
-            json_schema_extra=lambda schema: schema.update(enum=list(representation_names())),
-        ),
-    ]
-    Clustering = Literal[tuple(ALL_METHODS)]
-    Source = Literal[tuple(SOURCES)]
-# Field first, then the validator: the other way round the schema would lose the bounds
-Seed = Annotated[
-    int, Field(ge=LIMITS.seed[0], le=LIMITS.seed[1], description="random seed"), JsonNumber
-]
-Agents = Annotated[
-    int, Field(ge=LIMITS.agents[0], le=LIMITS.agents[1], description="swarm size"), JsonNumber
-]
-Steps = Annotated[
-    int, Field(ge=LIMITS.steps[0], le=LIMITS.steps[1], description="ticks per run"), JsonNumber
-]
 Index = Annotated[int, Field(ge=0, le=MAX_INT), JsonNumber]
-#: A JSON true or false (not 0, 1 or "yes", which pydantic would otherwise take).
-Flag = Annotated[bool, Field(strict=True)]
 RowId = Annotated[int, Field(ge=1, le=MAX_INT), JsonNumber]
 Label = Annotated[
     str,
@@ -128,12 +113,6 @@ Name = Annotated[
     Field(min_length=1, max_length=LIMITS.name_length, pattern=NOT_BLANK),
     AfterValidator(_valid_text),
 ]
-
-
-class Strict(BaseModel):
-    """Request bodies reject unknown fields, so a typo is an error, not a silent default."""
-
-    model_config = ConfigDict(extra="forbid")
 
 
 IsoTime = Annotated[datetime | None, BeforeValidator(_a_string)]

@@ -2,10 +2,12 @@
 
 Naming: ``XCreate`` a request body, ``XUpdate`` a partial change, ``XPublic`` a response. The
 session layer's own models (tile, generation, progress, session state, tree node, events) live
-in :mod:`swarmatlas.sessions.vocabulary` and are returned as they are. Bounds come from
-:data:`swarmatlas.config.LIMITS` and defaults from :data:`swarmatlas.defaults.PAPER`; every
-constraint a request must meet is in its schema, so a schema-valid request is accepted unless
-something it names does not exist (404) or the state forbids it (409).
+in :mod:`swarmatlas.sessions.vocabulary` and are returned as they are; a session create request
+is its mode's options model (:mod:`swarmatlas.sessions.mode_options`) plus mode, seed and
+taxonomy. Bounds come from :data:`swarmatlas.config.LIMITS` and defaults from
+:data:`swarmatlas.defaults.PAPER`; every constraint a request must meet is in its schema, so a
+schema-valid request is accepted unless something it names does not exist (404) or the state
+forbids it (409).
 """
 
 from __future__ import annotations
@@ -18,8 +20,6 @@ from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag
 from swarmatlas.api.fields import (
     MAX_INT,
     Agents,
-    Clustering,
-    Flag,
     Genome,
     Index,
     IsoTime,
@@ -31,16 +31,25 @@ from swarmatlas.api.fields import (
     Representation,
     RowId,
     Seed,
-    Source,
     Steps,
     Strict,
 )
 from swarmatlas.config import LIMITS
 from swarmatlas.defaults import PAPER
+from swarmatlas.sessions.mode_options import (
+    MODE_OPTIONS,
+    AutomatedOptions,
+    ChemistryOptions,
+    HilNsOptions,
+    HilRandOptions,
+    SessionOptions,
+    ShowOption,
+    SuggestionOption,
+)
 from swarmatlas.sessions.vocabulary import Mode, RenderLinks, Suggestion
 from swarmatlas.store.exchange import EXPORT_FORMAT, EXPORT_VERSION
 
-__all__ = ["MAX_INT", "Genome", "Strict"]
+__all__ = ["MAX_INT", "Genome", "ShowOption", "Strict", "SuggestionOption"]
 
 
 class HealthPublic(BaseModel):
@@ -225,71 +234,29 @@ class GalleryItem(RenderLinks):
 # --- sessions --------------------------------------------------------------------------------
 
 
-def _range(name: str) -> Any:
-    lo, hi = getattr(LIMITS, name)
-    return Field(ge=lo, le=hi)
-
-
-SuggestionOption = Literal["prior", "own", "off"]
-ShowOption = Literal["most-novel", "new-to-you"]
-
-
 class SessionBase(Strict):
+    """What every create request adds to its mode's options (``sessions.mode_options``)."""
+
     seed: Seed = 0
     taxonomy_id: RowId | None = Field(default=None, description="default: the first taxonomy")
-    n_agents: Agents = PAPER.n_agents
-    steps: Steps = PAPER.steps
-    suggestions: SuggestionOption = Field(
-        default="prior",
-        description='label suggestions on tiles: "prior" (the taxonomy\'s discoveries, the '
-        'paper\'s gallery for labels that have none yet), "own" (the taxonomy only), "off"',
-    )
 
 
-class HilNsCreate(SessionBase):
+# A mode's create request is its options (every bound and default once, in the session layer)
+# plus the mode and the fields above; their names are the OpenAPI components the browser uses.
+class HilNsCreate(HilNsOptions, SessionBase):
     mode: Literal[Mode.HIL_NS]
-    representation: Representation = PAPER.representation
-    population: Annotated[int, _range("population"), JsonNumber] = PAPER.population
-    generations: Annotated[int, _range("generations"), JsonNumber] = PAPER.generations
-    novelty_k: Annotated[int, _range("novelty_k"), JsonNumber] | None = None
-    top: Annotated[int, _range("top"), JsonNumber] = PAPER.top
-    show: ShowOption = Field(
-        default="most-novel",
-        description='"most-novel": the paper\'s; "new-to-you": novel and far from everything '
-        "shown so far",
-    )
-    learn_from_labels: Flag = Field(
-        default=False,
-        description="measure novelty in a metric learned from the taxonomy's labels (once it "
-        'has 2 labels with 2 discoveries each) and hide what looks like "Random" discoveries',
-    )
 
 
-class ChemistryCreate(SessionBase):
+class ChemistryCreate(ChemistryOptions, SessionBase):
     mode: Literal[Mode.SWARM_CHEMISTRY]
 
 
-class HilRandCreate(SessionBase):
+class HilRandCreate(HilRandOptions, SessionBase):
     mode: Literal[Mode.HIL_RAND]
-    samples: Annotated[int, _range("samples"), JsonNumber] = PAPER.hil_rand_samples
-    page_size: Annotated[int, _range("page_size"), JsonNumber] = PAPER.page_size
 
 
-class AutomatedCreate(SessionBase):
+class AutomatedCreate(AutomatedOptions, SessionBase):
     mode: Literal[Mode.AUTOMATED]
-    source: Source = "novelty"
-    representation: Representation = PAPER.representation
-    clustering: Clustering = "kmedoids"
-    k: Annotated[int, _range("k"), JsonNumber] = Field(
-        default=PAPER.clusters, description="clusters; at most samples"
-    )
-    samples: Annotated[int, _range("samples"), JsonNumber] = PAPER.random_samples
-    population: Annotated[int, _range("population"), JsonNumber] = PAPER.population
-    novelty_k: Annotated[int, _range("novelty_k"), JsonNumber] | None = None
-    learn_from_labels: Flag = Field(
-        default=False,
-        description="allow re-clustering the archive in a metric learned from the labels",
-    )
 
 
 SessionCreate = Annotated[
@@ -301,6 +268,14 @@ CREATE_MODELS: dict[Mode, type[SessionBase]] = {
     Mode.HIL_RAND: HilRandCreate,
     Mode.AUTOMATED: AutomatedCreate,
 }
+
+
+def create_options(body: SessionBase) -> SessionOptions:
+    """The mode's options of a create request (its fields without mode, seed and taxonomy)."""
+    mode = Mode(body.mode)  # type: ignore[attr-defined]
+    return MODE_OPTIONS[mode].model_validate(
+        body.model_dump(exclude={"mode", "seed", "taxonomy_id"})
+    )
 
 
 class AdvanceRequest(Strict):

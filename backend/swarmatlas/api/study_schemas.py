@@ -14,8 +14,9 @@ from typing import Annotated, Any, Literal
 from pydantic import AfterValidator, Field, StrictBool, create_model
 
 from swarmatlas.api.fields import NOT_BLANK, JsonNumber, Label, Name, Strict, _valid_text
-from swarmatlas.api.schemas import CREATE_MODELS
+from swarmatlas.api.schemas import SessionBase
 from swarmatlas.config import LIMITS
+from swarmatlas.sessions.mode_options import MODE_OPTIONS
 from swarmatlas.sessions.vocabulary import Mode
 
 #: At most this many conditions a study, items a questionnaire.
@@ -25,15 +26,15 @@ MAX_ANSWER = 5000
 
 
 def _options_model(mode: Mode, name: str) -> Any:
-    """The session options of ``mode``: its create schema without ``mode``, ``taxonomy_id`` (a
-    participant's sessions save into the participant's own taxonomy) and ``suggestions`` (the
-    study's ``own_suggestions`` and ``show_gallery`` decide it for every condition)."""
-    source = CREATE_MODELS[mode]
-    fields: dict[str, Any] = {
-        key: (info.annotation, info)
-        for key, info in source.model_fields.items()
-        if key not in {"mode", "taxonomy_id", "suggestions"}
-    }
+    """The session options of ``mode`` (its options model) without ``suggestions`` (the study's
+    ``own_suggestions`` and ``show_gallery`` decide it for every condition), with the ``seed``
+    a create request has; ``taxonomy_id`` is not one (a participant's sessions save into the
+    participant's own taxonomy)."""
+    seed = SessionBase.model_fields["seed"]
+    fields: dict[str, Any] = {"seed": (seed.annotation, seed)}
+    for key, info in MODE_OPTIONS[mode].model_fields.items():
+        if key != "suggestions":
+            fields[key] = (info.annotation, info)
     model = create_model(name, __base__=Strict, **fields)
     model.__doc__ = f"The session options of a {mode} condition (as POST /api/sessions takes)."
     return model

@@ -25,6 +25,7 @@ from sqlalchemy.engine import Engine
 from sqlmodel import Session
 
 from swarmatlas.experiments.plan import SweepConfig, family, is_aware
+from swarmatlas.sessions.mode_options import AutomatedOptions
 from swarmatlas.sessions.renders import RenderStore
 from swarmatlas.sessions.services import spec_writer
 from swarmatlas.sessions.tiles import register_tiles, stored_tiles
@@ -58,18 +59,22 @@ def sweep_taxonomy_id(db: Session) -> int:
 
 
 def session_params(config: SweepConfig, taxonomy: dict[str, Any], results: Path) -> dict[str, Any]:
-    """The session's params: the ``AutomatedCreate`` fields plus the sweep identity."""
+    """The session's params: its ``AutomatedOptions`` (checked as a request's are) plus the
+    sweep identity (a key the options do not read)."""
     rep = taxonomy["representation"]
+    options = AutomatedOptions(
+        n_agents=config.n_agents,
+        steps=config.steps,
+        source=taxonomy["source"],
+        representation=rep,
+        clustering=taxonomy["method"],
+        k=config.k,
+        samples=config.run_size(taxonomy["source"]),
+        population=config.population,
+        novelty_k=None,
+    )
     return {
-        "n_agents": config.n_agents,
-        "steps": config.steps,
-        "source": taxonomy["source"],
-        "representation": rep,
-        "clustering": taxonomy["method"],
-        "k": config.k,
-        "samples": config.run_size(taxonomy["source"]),
-        "population": config.population,
-        "novelty_k": None,
+        **options.model_dump(),
         "sweep": {
             "key": taxonomy["key"],
             "results": str(results.resolve()),

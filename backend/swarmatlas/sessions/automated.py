@@ -26,8 +26,9 @@ from swarmatlas.search.random_archive import RANDOM_BLOCK, RandomSearch
 from swarmatlas.sessions.archive import ArchiveBuffer, payload_entries
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
-from swarmatlas.sessions.hil_ns import novelty_config
+from swarmatlas.sessions.hil_ns import search_config
 from swarmatlas.sessions.learned import Space, current_space, learning_state
+from swarmatlas.sessions.mode_options import AutomatedOptions
 from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
 from swarmatlas.sessions.vocabulary import (
     GenerationReadyEvent,
@@ -44,6 +45,8 @@ class AutomatedSession(BaseSession):
     record_kinds = ("block", "representatives")
     shown_kind = "representatives"
 
+    options: AutomatedOptions
+
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.blocks = self.records("block")
@@ -57,17 +60,16 @@ class AutomatedSession(BaseSession):
         self._labels_of: int | None = None  # the representatives' page the labels belong to
 
     def _new_search(self) -> Search:
-        if self.params["source"] == "novelty":
-            p = dict(self.params)
-            p["generations"] = -(-int(p["samples"]) // int(p["population"]))
-            p["top"] = 1
-            return NoveltySearch(novelty_config(p), self.seed)
-        return RandomSearch(self.seed, int(self.params["samples"]))
+        opts = self.options
+        if opts.source == "novelty":
+            generations = -(-opts.samples // opts.population)
+            return NoveltySearch(search_config(opts, generations=generations, top=1), self.seed)
+        return RandomSearch(self.seed, opts.samples)
 
     @property
     def _block_size(self) -> int:
-        if self.params["source"] == "novelty":
-            return int(self.params["population"])
+        if self.options.source == "novelty":
+            return self.options.population
         return RANDOM_BLOCK
 
     @property
@@ -107,7 +109,7 @@ class AutomatedSession(BaseSession):
                     seeds,
                     n_agents=self.n_agents,
                     steps=self.steps,
-                    representation=self.params["representation"],
+                    representation=self.options.representation,
                     group=self.id,
                 )
             report = await asyncio.to_thread(search.tell, vectors)
@@ -129,8 +131,8 @@ class AutomatedSession(BaseSession):
         clustering, members = await asyncio.to_thread(
             taxonomy,
             self.search.archive,
-            self.params["clustering"],
-            k=int(self.params["k"]),
+            self.options.clustering,
+            k=self.options.k,
             seed=self.seed,
         )
         tiles = stored_tiles(
@@ -180,7 +182,7 @@ class AutomatedSession(BaseSession):
         return Progress(
             generations_done=self._blocks,
             generations_total=self.search.total,
-            simulations_done=min(self._blocks * self._block_size, int(self.params["samples"])),
+            simulations_done=min(self._blocks * self._block_size, self.options.samples),
             phase=phase,
             queue_position=self.services.slots.position(self.id) if phase == "queued" else None,
         )
@@ -202,8 +204,8 @@ class AutomatedSession(BaseSession):
                 return
             result = cluster(
                 np.asarray([e["vector"] for e in buf.entries], dtype=np.float64),
-                self.params["clustering"],
-                k=int(self.params["k"]),
+                self.options.clustering,
+                k=self.options.k,
                 seed=self.seed,
             )
             labels = result.labels.tolist()
@@ -223,14 +225,14 @@ class AutomatedSession(BaseSession):
         async with self._archive_lock:
             await asyncio.to_thread(self._extend_archive)
         return {
-            "representation": self.params["representation"],
+            "representation": self.options.representation,
             "total": len(self._archive.entries),
             "entries": self._archive.view(max_entries, clusters=self._labels),
         }
 
     # --- learning from the labels ----------------------------------------------------------
     def learning(self) -> Learning | None:
-        if not self.params.get("learn_from_labels"):
+        if not self.options.learn_from_labels:
             return None
         page = self.pages.load(self.shown_index()) if self.clustered else None
         return learning_state(Space.from_json((page or {}).get("space")), 0)
@@ -244,7 +246,7 @@ class AutomatedSession(BaseSession):
     async def recluster(self) -> None:
         """Cluster the archive again in the metric learned from the labels given so far; the
         new representatives are shown (the earlier pages stay, with their discoveries)."""
-        if not self.params.get("learn_from_labels"):
+        if not self.options.learn_from_labels:
             raise ConflictError(
                 f"session {self.id} was started without learn_from_labels; only such sessions "
                 "re-cluster in a learned metric"
@@ -277,7 +279,7 @@ class AutomatedSession(BaseSession):
             )
         archive = self.search.archive
         points = space.points(archive.vectors)
-        method, k = self.params["clustering"], int(self.params["k"])
+        method, k = self.options.clustering, self.options.k
         result = await asyncio.to_thread(cluster, points, method, k=k, seed=self.seed)
         reps = representatives(points, result)
         index = [r.index for r in reps]

@@ -26,10 +26,10 @@ from typing import Any, ClassVar
 import numpy as np
 from sqlmodel import Session
 
-from swarmatlas.defaults import PAPER
 from swarmatlas.errors import ConflictError, NotFoundError
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.knowledge import Run, SuggestionMode
+from swarmatlas.sessions.mode_options import SessionOptions, stored_options
 from swarmatlas.sessions.records import Records
 from swarmatlas.sessions.renders import RenderJob
 from swarmatlas.sessions.services import Services
@@ -56,6 +56,11 @@ from swarmatlas.store.records import RecordKind
 log = logging.getLogger(__name__)
 
 
+def shown_number(state: dict[str, Any]) -> int:
+    """The number of the record (or page) a session's stored ``state`` shows (0 at first)."""
+    return int(state.get("shown", 0))
+
+
 class BaseSession:
     """Shared machinery; subclasses implement the engine and the actions they support."""
 
@@ -64,6 +69,7 @@ class BaseSession:
     #: (``generation`` in the API; None when the shown pages are not records, as in HIL-Rand)
     record_kinds: ClassVar[tuple[RecordKind, ...]] = ()
     shown_kind: ClassVar[RecordKind | None] = None
+    options: SessionOptions  # the mode's own model (``mode_options.MODE_OPTIONS``)
 
     def __init__(self, services: Services, row: DiscoverySession) -> None:
         assert row.id is not None
@@ -71,7 +77,8 @@ class BaseSession:
         self.id: int = row.id
         self.seed: int = row.seed
         self.taxonomy_id: int = row.taxonomy_id
-        self.params: dict[str, Any] = dict(row.params)
+        self.params: dict[str, Any] = dict(row.params)  # as stored (the API shows them)
+        self.options = stored_options(self.mode, self.params)  # what the session reads
         self.state: dict[str, Any] = dict(row.state)
         self.status: Status = row.status  # type: ignore[assignment]
         self.error: str | None = row.error
@@ -85,11 +92,11 @@ class BaseSession:
     # --- shape of the runs -------------------------------------------------------------------
     @property
     def n_agents(self) -> int:
-        return int(self.params["n_agents"])
+        return self.options.n_agents
 
     @property
     def steps(self) -> int:
-        return int(self.params["steps"])
+        return self.options.steps
 
     # --- persistence -------------------------------------------------------------------------
     def db(self) -> Session:
@@ -164,12 +171,11 @@ class BaseSession:
     @property
     def representation(self) -> str:
         """The representation its behaviour vectors (and suggestions) are in."""
-        return str(self.params.get("representation") or PAPER.representation)
+        return self.options.space
 
     @property
     def suggestion_mode(self) -> SuggestionMode:
-        mode = self.params.get("suggestions", "prior")
-        return "own" if mode == "own" else ("off" if mode == "off" else "prior")
+        return self.options.suggestions
 
     def tiles(self, stored: Sequence[StoredTile], vectors: np.ndarray | None = None) -> list[Tile]:
         """The tiles a person sees of stored tiles, with label suggestions when their
@@ -268,7 +274,7 @@ class BaseSession:
 
     # --- the view ----------------------------------------------------------------------------
     def shown_index(self) -> int:
-        return int(self.state.get("shown", 0))
+        return shown_number(self.state)
 
     def current_tiles(self) -> list[StoredTile] | None:
         """Tiles of the shown generation, or None while it is being computed."""

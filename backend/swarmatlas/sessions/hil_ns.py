@@ -27,22 +27,35 @@ from swarmatlas.sessions.archive import ArchiveBuffer, payload_entries
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.learned import Space, choose, current_space, learning_state
+from swarmatlas.sessions.mode_options import AutomatedOptions, HilNsOptions, stored_options
 from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
 from swarmatlas.sessions.vocabulary import GenerationReadyEvent, Learning, Mode, Phase, Progress
 
 
-def novelty_config(params: dict[str, Any]) -> NoveltyConfig:
-    """The search settings of a session's params (unset novelty k = the paper's default)."""
+def novelty_config(options: HilNsOptions | dict[str, Any]) -> NoveltyConfig:
+    """The search settings of a HIL-NS session's options (a dict is read as stored params are,
+    :func:`~swarmatlas.sessions.mode_options.stored_options`)."""
+    if not isinstance(options, HilNsOptions):
+        parsed = stored_options(Mode.HIL_NS, options)
+        assert isinstance(parsed, HilNsOptions)
+        options = parsed
+    return search_config(options, generations=options.generations, top=options.top)
+
+
+def search_config(
+    options: HilNsOptions | AutomatedOptions, *, generations: int, top: int
+) -> NoveltyConfig:
+    """The novelty search of a session's options (unset novelty k = the paper's default)."""
     kw: dict[str, Any] = {
-        "population": params["population"],
-        "generations": params["generations"],
-        "representation": params["representation"],
-        "n_agents": params["n_agents"],
-        "steps": params["steps"],
-        "top": min(params.get("top", 3), params["population"]),
+        "population": options.population,
+        "generations": generations,
+        "representation": options.representation,
+        "n_agents": options.n_agents,
+        "steps": options.steps,
+        "top": min(top, options.population),
     }
-    if params.get("novelty_k") is not None:
-        kw["k"] = params["novelty_k"]
+    if options.novelty_k is not None:
+        kw["k"] = options.novelty_k
     return NoveltyConfig(**kw)
 
 
@@ -51,17 +64,19 @@ class HilNsSession(BaseSession):
     record_kinds = ("generation",)
     shown_kind = "generation"
 
+    options: HilNsOptions
+
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.finished = self.records("generation")  # one per finished generation, in order
-        self.config = novelty_config(self.params)
+        self.config = novelty_config(self.options)
         self.search: NoveltySearch | None = None  # built by start()
         self._wake = asyncio.Event()
         self._done = 0  # finished generations
         self._archive = ArchiveBuffer()
         self._archive_lock = asyncio.Lock()
-        self.learn = bool(self.params.get("learn_from_labels", False))
-        self.show = str(self.params.get("show", "most-novel"))
+        self.learn = self.options.learn_from_labels
+        self.show = self.options.show
         self._space = Space()  # the space of the last finished generation
         self._hidden = 0  # behaviours hidden for looking "Random", all generations
         self._seen: list[np.ndarray] = []  # the shown tiles' vectors, generation by generation

@@ -15,6 +15,7 @@ from swarmatlas.errors import ConflictError, NotFoundError
 from swarmatlas.search.random_archive import hil_rand_sequence
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
+from swarmatlas.sessions.mode_options import HilRandOptions
 from swarmatlas.sessions.tiles import stored_tiles
 from swarmatlas.sessions.vocabulary import GenerationReadyEvent, Mode, Progress, StoredTile
 
@@ -22,11 +23,13 @@ from swarmatlas.sessions.vocabulary import GenerationReadyEvent, Mode, Progress,
 class HilRandSession(BaseSession):
     mode = Mode.HIL_RAND
 
+    options: HilRandOptions
+
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
-        self.genomes, self.seeds = hil_rand_sequence(self.seed, int(self.params["samples"]))
-        self.page_size = int(self.params["page_size"])
-        self.pages = -(-len(self.genomes) // self.page_size)
+        self.genomes, self.seeds = hil_rand_sequence(self.seed, self.options.samples)
+        self.page_size = self.options.page_size
+        self.pages = self.options.pages
 
     def page_tiles(self, page: int) -> list[StoredTile]:
         sl = slice(page * self.page_size, (page + 1) * self.page_size)

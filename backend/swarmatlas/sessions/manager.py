@@ -11,10 +11,8 @@ from __future__ import annotations
 import asyncio
 import logging
 from collections import OrderedDict
-from typing import Any
 
 from swarmatlas.clustering import (
-    ALL_METHODS,
     DEFAULT_MEMORY_BUDGET,
     ClusteringBudgetError,
     check_budget,
@@ -26,7 +24,9 @@ from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.chemistry import ChemistrySession
 from swarmatlas.sessions.hil_ns import HilNsSession
 from swarmatlas.sessions.hil_rand import HilRandSession
-from swarmatlas.sessions.options import check_representation, representation_info
+from swarmatlas.sessions.mode_options import MODE_OPTIONS, AutomatedOptions, SessionOptions
+from swarmatlas.sessions.options import check_representation as check_representation_here
+from swarmatlas.sessions.options import representation_info
 from swarmatlas.sessions.services import Services
 from swarmatlas.sessions.vocabulary import Mode, StatusEvent
 from swarmatlas.store import sessions as session_rows
@@ -43,33 +43,30 @@ LOADED_CACHE = 256
 MEMORY_BUDGET = DEFAULT_MEMORY_BUDGET
 
 
-async def check_params(mode: Mode, params: dict[str, Any]) -> None:
-    """Checks the request schema cannot make: engine names registered and runnable here."""
-    rep = params.get("representation")
-    if rep is not None:
-        if rep not in representation_names():
-            raise InvalidInputError(
-                f"representation must be one of {', '.join(representation_names())}, got {rep!r}",
-                field="representation",
-            )
-        try:  # off the loop: building a representation may read a weights file
-            await asyncio.to_thread(check_representation, rep)
-        except RepresentationError as exc:  # registered, but this server lacks what it needs
-            message = f"representation {rep!r} cannot run on this server: {exc}"
-            raise ConflictError(message) from None
-    method = params.get("clustering")
-    if method is not None and method not in ALL_METHODS:
+async def check_representation(rep: str) -> None:
+    """A representation registered and runnable on this server (422 / 409 otherwise)."""
+    if rep not in representation_names():
         raise InvalidInputError(
-            f"clustering must be one of {', '.join(ALL_METHODS)}, got {method!r}",
-            field="clustering",
+            f"representation must be one of {', '.join(representation_names())}, got {rep!r}",
+            field="representation",
         )
-    if mode is Mode.AUTOMATED:
-        k, samples = int(params.get("k", 0)), int(params.get("samples", 0))
+    try:  # off the loop: building a representation may read a weights file
+        await asyncio.to_thread(check_representation_here, rep)
+    except RepresentationError as exc:  # registered, but this server lacks what it needs
+        raise ConflictError(f"representation {rep!r} cannot run on this server: {exc}") from None
+
+
+async def check_options(options: SessionOptions) -> None:
+    """Checks the options model cannot make: engine names registered and runnable here, and
+    (Automated) k within samples and a clustering that fits in memory."""
+    await check_representation(options.space)
+    if isinstance(options, AutomatedOptions):  # its clustering is one of ALL_METHODS (typed)
+        k, samples = options.k, options.samples
         if k > samples:
             raise InvalidInputError(f"k ({k}) must not exceed samples ({samples})", field="k")
-        dim = representation_info(str(rep)).dim if rep is not None else None
+        dim = representation_info(options.representation).dim
         try:  # before anything is simulated: would the clustering fit in memory here?
-            check_budget(str(method), samples, int(dim or 15), k, budget=MEMORY_BUDGET)
+            check_budget(options.clustering, samples, int(dim or 15), k, budget=MEMORY_BUDGET)
         except ClusteringBudgetError as exc:
             raise InvalidInputError(str(exc), field=exc.field) from None
 
@@ -109,10 +106,13 @@ class SessionManager:
 
     # --- access ----------------------------------------------------------------------------
     async def create(
-        self, *, mode: Mode, seed: int, taxonomy_id: int | None, params: dict[str, Any]
+        self, *, mode: Mode, seed: int, taxonomy_id: int | None, options: SessionOptions
     ) -> BaseSession:
-        """A new session, started; ``params`` are the mode's options (already schema-checked)."""
-        await check_params(mode, params)
+        """A new session, started, with its mode's ``options`` (stored as its ``params``)."""
+        if type(options) is not MODE_OPTIONS[mode]:
+            raise TypeError(f"a {mode} session takes {MODE_OPTIONS[mode].__name__}")
+        await check_options(options)
+        params = options.model_dump()
         with self.services.db() as db:
             if taxonomy_id is None:
                 tax_id = taxonomies.ensure_default_taxonomy(db).id

@@ -14,7 +14,6 @@ still look and save what is on screen (except after the time is up), but not mak
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from datetime import datetime, timedelta
@@ -23,6 +22,13 @@ from typing import Any, Literal
 from sqlmodel import Session
 
 from swarmatlas.errors import ConflictError, InvalidInputError
+from swarmatlas.sessions.base import shown_number
+from swarmatlas.sessions.mode_options import (
+    ChemistryOptions,
+    HilNsOptions,
+    HilRandOptions,
+    stored_options,
+)
 from swarmatlas.store import decisions
 from swarmatlas.store import records as record_rows
 from swarmatlas.store import sessions as session_rows
@@ -111,21 +117,21 @@ def budget_use(
 ) -> BudgetUse:
     """How much of the condition in progress ``part`` has used (reads only)."""
     row = session_rows.get_session_row(db, session_id=part.session_id)
-    mode, budget, shown = condition["mode"], condition["budget"], int(row.state.get("shown", 0))
+    options, budget = stored_options(row.mode, row.params), condition["budget"]
+    shown = shown_number(row.state)
     gens = gen_limit = pages = page_limit = None
     why = None
-    if mode == "hil-ns":
-        gens, gen_limit = shown + 1, int(row.params["generations"])
+    if isinstance(options, HilNsOptions):
+        gens, gen_limit = shown + 1, options.generations
         if gens >= gen_limit:
             why = f"you have seen all {gen_limit} generations of this part"
-    elif mode == "swarm-chemistry":
+    elif isinstance(options, ChemistryOptions):
         gens = record_rows.count_records(db, session_id=part.session_id, kind="node")
         gen_limit = budget.get("generations")
         if gen_limit is not None and gens >= gen_limit:
             why = f"you have made the {gen_limit} generations of this part"
-    elif mode == "hil-rand":
-        pages = shown + 1
-        page_limit = math.ceil(int(row.params["samples"]) / int(row.params["page_size"]))
+    elif isinstance(options, HilRandOptions):
+        pages, page_limit = shown + 1, options.pages
         if pages >= page_limit:
             why = f"you have seen all {page_limit} pages of this part"
     started = decisions.first_shown(db, session_id=part.session_id)

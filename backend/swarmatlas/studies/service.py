@@ -17,6 +17,12 @@ from sqlmodel import Session
 from swarmatlas.config import LIMITS
 from swarmatlas.errors import ConflictError, SwarmAtlasError
 from swarmatlas.sessions.manager import SessionManager
+from swarmatlas.sessions.mode_options import (
+    HilNsOptions,
+    HilRandOptions,
+    SessionOptions,
+    stored_options,
+)
 from swarmatlas.sessions.services import Services
 from swarmatlas.sessions.vocabulary import Mode
 from swarmatlas.store import studies as rows
@@ -29,7 +35,7 @@ from swarmatlas.studies.vocabulary import ParticipantState
 
 def session_options(
     study: Study, condition: dict[str, Any], participant: Participant
-) -> tuple[int, dict[str, Any]]:
+) -> tuple[int, SessionOptions]:
     """The seed and options of the session a participant works on in ``condition``.
 
     The condition's options (every default filled in when the study was made), its seed
@@ -37,19 +43,19 @@ def session_options(
     the session itself can keep it: a HIL-NS session has at most the budget's generations, a
     HIL-Rand session at most the budget's pages.
     """
-    options = dict(condition["options"])
-    seed = int(options.pop("seed", 0))
+    raw = dict(condition["options"])
+    seed = int(raw.pop("seed", 0))
     if condition.get("vary_seed"):
         seed = (seed + participant.number) % (LIMITS.seed[1] + 1)
-    budget = condition["budget"]
-    if condition["mode"] == Mode.HIL_NS and budget.get("generations") is not None:
-        options["generations"] = min(int(options["generations"]), int(budget["generations"]))
-    if condition["mode"] == Mode.HIL_RAND and budget.get("pages") is not None:
-        cap = int(budget["pages"]) * int(options["page_size"])
-        options["samples"] = min(int(options["samples"]), cap)
     # Never the session's default: a participant gets no suggestions drawn from the paper's
     # gallery unless the study shows the gallery, and none at all unless the study turns them on.
-    options["suggestions"] = suggestion_mode(study)
+    raw["suggestions"] = suggestion_mode(study)
+    options = stored_options(condition["mode"], raw)
+    budget = condition["budget"]
+    if isinstance(options, HilNsOptions) and budget.get("generations") is not None:
+        options.generations = min(options.generations, int(budget["generations"]))
+    if isinstance(options, HilRandOptions) and budget.get("pages") is not None:
+        options.samples = min(options.samples, int(budget["pages"]) * options.page_size)
     return seed, options
 
 
@@ -81,12 +87,12 @@ class Studies:
             place = self.place(db, participant_id=participant_id)
             if place.stage == "instructions":
                 index, cond = place.condition()
-                seed, params = session_options(place.study, cond, place.participant)
+                seed, options = session_options(place.study, cond, place.participant)
                 runner = await self.sessions.create(
                     mode=Mode(cond["mode"]),
                     seed=seed,
                     taxonomy_id=place.participant.taxonomy_id,
-                    params=params,
+                    options=options,
                 )
                 rows.add_participation(
                     db,

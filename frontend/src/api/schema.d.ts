@@ -1046,11 +1046,6 @@ export interface components {
              */
             suggestions?: "prior" | "own" | "off";
             /**
-             * @description discriminator enum property added by openapi-typescript
-             * @enum {string}
-             */
-            mode: "automated";
-            /**
              * Source
              * @default novelty
              * @enum {string}
@@ -1093,6 +1088,11 @@ export interface components {
              * @default false
              */
             learn_from_labels?: boolean;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "automated";
         };
         /**
          * BudgetPublic
@@ -1685,11 +1685,6 @@ export interface components {
              */
             suggestions?: "prior" | "own" | "off";
             /**
-             * @description discriminator enum property added by openapi-typescript
-             * @enum {string}
-             */
-            mode: "hil-ns";
-            /**
              * Representation
              * @description a registered representation (GET /api/options)
              * @default handcrafted-aware
@@ -1726,6 +1721,11 @@ export interface components {
              * @default false
              */
             learn_from_labels?: boolean;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "hil-ns";
         };
         /**
          * HilNsOptions
@@ -1843,11 +1843,6 @@ export interface components {
              */
             suggestions?: "prior" | "own" | "off";
             /**
-             * @description discriminator enum property added by openapi-typescript
-             * @enum {string}
-             */
-            mode: "hil-rand";
-            /**
              * Samples
              * @default 150
              */
@@ -1857,6 +1852,11 @@ export interface components {
              * @default 8
              */
             page_size?: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "hil-rand";
         };
         /**
          * HilRandOptions

@@ -18,6 +18,7 @@ from swarmatlas.api.schemas import (
     EventPublic,
     GotoRequest,
     SessionCreate,
+    create_options,
 )
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.manager import SessionManager
@@ -61,9 +62,11 @@ ACTION_ERRORS = responses(
 )
 async def create_session(body: SessionCreate, sessions: SessionsDep, db: DbDep) -> SessionState:
     """Start a session; mode options are checked against the documented limits."""
-    params = body.model_dump(exclude={"mode", "seed", "taxonomy_id"})
     runner = await sessions.create(
-        mode=Mode(body.mode), seed=body.seed, taxonomy_id=body.taxonomy_id, params=params
+        mode=Mode(body.mode),
+        seed=body.seed,
+        taxonomy_id=body.taxonomy_id,
+        options=create_options(body),
     )
     return session_state(db, runner)
 

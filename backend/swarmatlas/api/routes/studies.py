@@ -16,8 +16,8 @@ from swarmatlas.api.deps import DbDep, ParticipantId, StateDep, StudiesDep, Stud
 from swarmatlas.api.errors import responses
 from swarmatlas.api.study_schemas import ParticipantsCreate, StudyCreate, study_fields
 from swarmatlas.errors import ConflictError
-from swarmatlas.sessions.manager import check_params
-from swarmatlas.sessions.vocabulary import Mode
+from swarmatlas.sessions.manager import check_options
+from swarmatlas.sessions.mode_options import stored_options
 from swarmatlas.store import studies as study_rows
 from swarmatlas.studies import definition, participants
 from swarmatlas.studies.export import answers_csv, decisions_csv
@@ -67,7 +67,7 @@ async def create_study(body: StudyCreate, state: StateDep, db: DbDep) -> StudyPu
     _require_token(state)
     fields = study_fields(body)
     for cond in fields["conditions"]:  # what would stop a participant's session, said now
-        await check_params(Mode(cond["mode"]), cond["options"])
+        await check_options(stored_options(cond["mode"], cond["options"]))
     study = definition.create_study(db, **fields)
     return participants.study_public(db, study)
 

@@ -30,9 +30,9 @@ from swarmatlas.config import LIMITS
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.discoveries import RunSource, TileSource
 from swarmatlas.sessions.knowledge import Run
-from swarmatlas.sessions.manager import check_params
+from swarmatlas.sessions.manager import check_representation
 from swarmatlas.sessions.renders import RenderStore
-from swarmatlas.sessions.vocabulary import Mode, Suggestion
+from swarmatlas.sessions.vocabulary import Suggestion
 from swarmatlas.store import exchange, taxonomies
 from swarmatlas.store.models import Discovery, Taxonomy
 
@@ -205,7 +205,7 @@ async def suggest_taxonomy_labels(
     without discoveries unless ``suggestions`` is "own")."""
     taxonomies.get_taxonomy(db, taxonomy_id=taxonomy_id)
     db.close()
-    await check_params(Mode.HIL_NS, {"representation": body.representation})
+    await check_representation(body.representation)
     run = Run(tuple(body.genome), body.seed, body.n_agents, body.steps)
     vector = await services.knowledge.vectors(
         [run], body.representation, priority=Priority.INTERACTIVE

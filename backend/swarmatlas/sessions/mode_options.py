@@ -1,0 +1,151 @@
+"""The options of each session mode, typed once: every constraint and default in one model.
+
+One model per mode (:data:`MODE_OPTIONS`) is what a session reads (``BaseSession.options``,
+parsed once from the stored ``params`` when the row is loaded), what the API's create requests
+are made of (``api/schemas.py``: a mode's ``XCreate`` is its options plus ``mode``, ``seed``
+and ``taxonomy_id``), what a study condition's ``options`` are (``api/study_schemas.py``) and
+what the studies read a budget from (``studies/progress.py``). Defaults come from
+:data:`~swarmatlas.defaults.PAPER`, bounds from :data:`~swarmatlas.config.LIMITS`.
+
+A new mode's options: a subclass of :class:`SessionOptions` here, one entry in
+:data:`MODE_OPTIONS`, and its ``XCreate`` in ``api/schemas.py`` (``class XCreate(XOptions,
+SessionBase)`` with its ``mode`` literal).
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import Field, ValidationError
+
+from swarmatlas.defaults import PAPER
+from swarmatlas.errors import ConflictError
+from swarmatlas.sessions.fields import (
+    Agents,
+    Clustering,
+    Flag,
+    JsonNumber,
+    Representation,
+    Source,
+    Steps,
+    Strict,
+    limited,
+)
+from swarmatlas.sessions.vocabulary import Mode
+
+SuggestionOption = Literal["prior", "own", "off"]
+ShowOption = Literal["most-novel", "new-to-you"]
+Population = Annotated[int, limited("population"), JsonNumber]
+Samples = Annotated[int, limited("samples"), JsonNumber]
+NoveltyK = Annotated[int, limited("novelty_k"), JsonNumber]
+
+
+class SessionOptions(Strict):
+    """What every mode takes: the run size and the label suggestions on its tiles."""
+
+    n_agents: Agents = PAPER.n_agents
+    steps: Steps = PAPER.steps
+    suggestions: SuggestionOption = Field(
+        default="prior",
+        description='label suggestions on tiles: "prior" (the taxonomy\'s discoveries, the '
+        'paper\'s gallery for labels that have none yet), "own" (the taxonomy only), "off"',
+    )
+
+    @property
+    def space(self) -> str:
+        """The representation its behaviour vectors (and its tiles' suggestions) are in."""
+        return PAPER.representation
+
+
+class HilNsOptions(SessionOptions):
+    representation: Representation = PAPER.representation
+    population: Population = PAPER.population
+    generations: Annotated[int, limited("generations"), JsonNumber] = PAPER.generations
+    novelty_k: NoveltyK | None = None
+    top: Annotated[int, limited("top"), JsonNumber] = PAPER.top
+    show: ShowOption = Field(
+        default="most-novel",
+        description='"most-novel": the paper\'s; "new-to-you": novel and far from everything '
+        "shown so far",
+    )
+    learn_from_labels: Flag = Field(
+        default=False,
+        description="measure novelty in a metric learned from the taxonomy's labels (once it "
+        'has 2 labels with 2 discoveries each) and hide what looks like "Random" discoveries',
+    )
+
+    @property
+    def space(self) -> str:
+        return self.representation
+
+
+class ChemistryOptions(SessionOptions):
+    pass
+
+
+class HilRandOptions(SessionOptions):
+    samples: Samples = PAPER.hil_rand_samples
+    page_size: Annotated[int, limited("page_size"), JsonNumber] = PAPER.page_size
+
+    @property
+    def pages(self) -> int:
+        """How many pages the samples fill (the last may be shorter)."""
+        return -(-self.samples // self.page_size)
+
+
+class AutomatedOptions(SessionOptions):
+    source: Source = "novelty"
+    representation: Representation = PAPER.representation
+    clustering: Clustering = PAPER.clustering
+    k: Annotated[int, limited("k"), JsonNumber] = Field(
+        default=PAPER.clusters, description="clusters; at most samples"
+    )
+    samples: Samples = PAPER.random_samples
+    population: Population = PAPER.population
+    novelty_k: NoveltyK | None = None
+    learn_from_labels: Flag = Field(
+        default=False,
+        description="allow re-clustering the archive in a metric learned from the labels",
+    )
+
+    @property
+    def space(self) -> str:
+        return self.representation
+
+
+MODE_OPTIONS: dict[Mode, type[SessionOptions]] = {
+    Mode.HIL_NS: HilNsOptions,
+    Mode.SWARM_CHEMISTRY: ChemistryOptions,
+    Mode.HIL_RAND: HilRandOptions,
+    Mode.AUTOMATED: AutomatedOptions,
+}
+
+
+def stored_options(mode: Mode | str, params: dict[str, Any]) -> SessionOptions:
+    """The typed options of a stored session row's ``params``.
+
+    Keys that are not options of the mode are left in the row and not read here (the sweep's
+    ``sweep`` identity); a missing option takes its default (rows written before it existed);
+    a value the model rejects is an error naming the field, never replaced by a default.
+
+    Raises:
+        ConflictError: ``mode`` is not a mode, or a stored value is not allowed (the row is as
+            it is: a 409 names the option, its value and what is allowed).
+    """
+    try:
+        model = MODE_OPTIONS[Mode(mode)]
+    except ValueError:
+        modes = ", ".join(m.value for m in Mode)
+        raise ConflictError(
+            f"a stored session's mode must be one of {modes}, got {mode!r}"
+        ) from None
+    known = {k: v for k, v in params.items() if k in model.model_fields}
+    try:
+        return model.model_validate(known)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        field = ".".join(str(p) for p in err["loc"]) or "params"
+        raise ConflictError(
+            f"stored option {field} of a {Mode(mode).value} session is {err['input']!r}: "
+            f"{err['msg']}"
+        ) from None
