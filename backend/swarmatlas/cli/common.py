@@ -119,3 +119,10 @@ def positive_int(name: str, lo: int, hi: int):
         return value
 
     return parse
+
+
+def render_default(name: str) -> Any:
+    """The server's default of render setting ``name`` (one definition: ``config.Settings``)."""
+    from swarmatlas.config import Settings
+
+    return Settings.model_fields[name].default

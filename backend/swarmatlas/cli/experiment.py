@@ -23,6 +23,7 @@ from swarmatlas.cli.common import (
     make_pool,
     scheduler_choice,
 )
+from swarmatlas.defaults import PAPER
 from swarmatlas.workers.scheduler import WorkerError
 
 
@@ -72,7 +73,7 @@ def add_experiment_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--methods", type=_names, default=None, metavar="kmedoids,hierarchical,spectral"
     )
     auto.add_argument("--seeds", type=_ints, default=None, metavar="0,1,2")
-    auto.add_argument("--k", type=int, default=None, help="clusters (default 20)")
+    auto.add_argument("--k", type=int, default=None, help=f"clusters (default {PAPER.clusters})")
     auto.add_argument("--population", type=int, default=None)
     auto.add_argument("--generations", type=int, default=None)
     auto.add_argument("--samples", type=int, default=None, help="random archive size")

@@ -7,7 +7,7 @@ import html
 import json
 from pathlib import Path
 
-from swarmatlas.cli.common import parse_seeds, positive_int
+from swarmatlas.cli.common import parse_seeds, positive_int, render_default
 from swarmatlas.genome import DEFAULT_STEPS, MAX_STEPS, format_genome
 
 
@@ -29,8 +29,8 @@ def add_gallery_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--size",
         type=positive_int("--size", 50, 1000),
-        default=300,
-        help="picture size in pixels (default 300)",
+        default=render_default("render_size"),
+        help="picture size in pixels (default: %(default)s)",
     )
     p.set_defaults(func=run_gallery)
 

@@ -18,12 +18,11 @@ from swarmatlas.cli.common import (
     compute_failed,
     fail,
     make_pool,
+    render_default,
     scheduler_choice,
 )
-from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
+from swarmatlas.defaults import PAPER
 from swarmatlas.workers.scheduler import WorkerError
-
-DEFAULT_REPRESENTATION = "handcrafted-aware"
 
 
 def _progress(total: int, initial: int, desc: str, enabled: bool) -> Any:
@@ -43,13 +42,17 @@ def _progress(total: int, initial: int, desc: str, enabled: bool) -> Any:
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--representation",
-        default=DEFAULT_REPRESENTATION,
+        default=PAPER.representation,
         help="behaviour representation (default: %(default)s)",
     )
     p.add_argument("--seed", type=int, default=0, help="run seed (default: %(default)s)")
     p.add_argument("--out", required=True, metavar="RUN", help="run folder to write")
-    p.add_argument("--agents", type=int, default=DEFAULT_AGENTS, help="swarm size N")
-    p.add_argument("--steps", type=int, default=DEFAULT_STEPS, help="ticks per simulation")
+    p.add_argument(
+        "--agents", type=int, default=PAPER.n_agents, help="swarm size N (default: %(default)s)"
+    )
+    p.add_argument(
+        "--steps", type=int, default=PAPER.steps, help="ticks per simulation (default: %(default)s)"
+    )
     p.add_argument(
         "--workers",
         type=int,
@@ -72,17 +75,20 @@ def add_search_parser(subparsers: Any) -> argparse.ArgumentParser:
 
     nov = sub.add_parser("novelty", help="novelty search (paper defaults)")
     _common(nov)
-    nov.add_argument("--population", type=int, default=100)
-    nov.add_argument("--generations", type=int, default=50)
-    nov.add_argument("--k", type=int, default=14, help="novelty neighbours (default: 14)")
-    nov.add_argument("--crossover-rate", type=float, default=0.7)
-    nov.add_argument("--mutation-rate", type=float, default=0.15)
-    nov.add_argument("--tournament-size", type=int, default=10)
+    # every default is the paper's (defaults.PAPER), as the sessions' are
+    nov.add_argument("--population", type=int, default=PAPER.population)
+    nov.add_argument("--generations", type=int, default=PAPER.generations)
+    nov.add_argument(
+        "--k", type=int, default=PAPER.novelty_k, help="novelty neighbours (default: %(default)s)"
+    )
+    nov.add_argument("--crossover-rate", type=float, default=PAPER.crossover_rate)
+    nov.add_argument("--mutation-rate", type=float, default=PAPER.mutation_rate)
+    nov.add_argument("--tournament-size", type=int, default=PAPER.tournament_size)
     nov.set_defaults(func=run_novelty_command)
 
     rnd = sub.add_parser("random", help="random archive, uniform over the discrete domain")
     _common(rnd)
-    rnd.add_argument("--samples", type=int, default=5000)
+    rnd.add_argument("--samples", type=int, default=PAPER.random_samples)
     rnd.set_defaults(func=run_random_command)
     return search
 
@@ -200,7 +206,7 @@ def add_cluster_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument(
         "--method",
         choices=ALL_METHODS,
-        default="kmedoids",
+        default=PAPER.clustering,
         metavar="METHOD",
         help=(
             "kmedoids, hierarchical or spectral: exact up to "
@@ -216,7 +222,9 @@ def add_cluster_parser(subparsers: Any) -> argparse.ArgumentParser:
         metavar="GIB",
         help="refuse a clustering estimated to need more (default: %(default)g GiB)",
     )
-    p.add_argument("--k", type=int, default=20, help="number of clusters (default: 20)")
+    p.add_argument(
+        "--k", type=int, default=PAPER.clusters, help="number of clusters (default: %(default)s)"
+    )
     p.add_argument("--seed", type=int, default=0, help="clustering seed (default: 0)")
     p.add_argument(
         "--rule",
@@ -226,8 +234,18 @@ def add_cluster_parser(subparsers: Any) -> argparse.ArgumentParser:
     )
     p.add_argument("--out", required=True, metavar="DIR", help="folder for the taxonomy")
     p.add_argument("--workers", type=int, default=0, help="render processes; 0 = in-process")
-    p.add_argument("--size", type=int, default=300, help="GIF side in pixels")
-    p.add_argument("--frame-every", type=int, default=10, help="ticks between GIF frames")
+    p.add_argument(
+        "--size",
+        type=int,
+        default=render_default("render_size"),
+        help="GIF side in pixels (default: %(default)s)",
+    )
+    p.add_argument(
+        "--frame-every",
+        type=int,
+        default=render_default("render_frame_every"),
+        help="ticks between GIF frames (default: %(default)s)",
+    )
     p.set_defaults(func=run_cluster_command)
     return p
 
@@ -242,8 +260,8 @@ def run_cluster_command(args: argparse.Namespace) -> int:
         meta = read_meta(args.run)
         archive = read_archive(args.run)
         config = meta.get("config", {})
-        n_agents = int(config.get("n_agents", DEFAULT_AGENTS))
-        steps = int(config.get("steps", DEFAULT_STEPS))
+        n_agents = int(config.get("n_agents", PAPER.n_agents))
+        steps = int(config.get("steps", PAPER.steps))
         budget = int(args.memory_budget * GIB)
         if len(archive) > 0:
             dim = int(archive.vectors.shape[1])
