@@ -1,7 +1,7 @@
-"""A session's archive for the behaviour map: entries built from generation records, sampling.
+"""A session's archive for the behaviour map: entries built from session records, sampling.
 
 An entry is the JSON object ``{"generation", "genome" (9,), "seed", "vector" (D,), "novelty",
-"cluster", "gif_url"?}``. Entries are built once per generation record and kept by the session
+"cluster", "gif_url"?}``. Entries are built once per record and kept by the session
 (records never change once written), so a map refresh costs one query for the new records only.
 """
 
@@ -78,7 +78,7 @@ class ArchiveBuffer:
     def __init__(self) -> None:
         self.entries: list[Entry] = []
         self.keep: list[int] = []
-        self.records = 0  # how many generation records are in ``entries``
+        self.records = 0  # how many records (HIL-NS generations, Automated blocks) are in entries
 
     def add(self, entries: list[Entry], *, shown: Sequence[int] = ()) -> None:
         """Append one record's entries; ``shown`` are indices within them that were tiles."""

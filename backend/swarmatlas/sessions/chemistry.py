@@ -66,7 +66,7 @@ class ChemistrySession(BaseSession):
         self._queue_renders(shown)
 
     async def _record(self, node: ChemistryNode, *, with_vectors: bool = True) -> None:
-        """Store a node as its generation record (with its tiles' vectors unless told not to:
+        """Store a node as its `node` record (with its tiles' vectors unless told not to:
         then :meth:`_suggest_later` adds them)."""
         tiles = node_tiles(node)
         self.register(tiles)

@@ -31,9 +31,10 @@ from swarmatlas.sessions.fields import (
     Strict,
     limited,
 )
+from swarmatlas.sessions.knowledge import SuggestionMode
 from swarmatlas.sessions.vocabulary import Mode
 
-SuggestionOption = Literal["prior", "own", "off"]
+SuggestionOption = SuggestionMode  # one vocabulary with the knowledge service
 ShowOption = Literal["most-novel", "new-to-you"]
 Population = Annotated[int, limited("population"), JsonNumber]
 Samples = Annotated[int, limited("samples"), JsonNumber]

@@ -4,7 +4,7 @@ Defined once here; the API returns these models, the WebSocket pushes the events
 through the OpenAPI schema (``api/openapi.py`` adds the events) ``frontend/src/api/schema.d.ts``
 carries the same types, so the browser casts nothing.
 
-- A *stored tile* (:class:`StoredTile`) is what a generation record keeps of a shown behaviour:
+- A *stored tile* (:class:`StoredTile`) is what a session record keeps of a shown behaviour:
   genome, seed, score. A *tile* (:class:`Tile`) is what a person sees: the stored tile with the
   session's run size, its position and its render links; :mod:`swarmatlas.sessions.tiles`
   builds every one of them.
@@ -45,7 +45,7 @@ Phase = Literal["simulating", "queued", "waiting", "clustering", "ready", "done"
 
 
 class StoredTile(TypedDict):
-    """A shown behaviour as a generation record keeps it."""
+    """A shown behaviour as a session record keeps it."""
 
     genome: list[float]
     seed: int
