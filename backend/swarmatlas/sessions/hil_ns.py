@@ -1,8 +1,8 @@
 """HIL-NS: novelty search running ahead of the person, the top-3 of each generation shown.
 
 State: ``{"shown": g}`` (the generation the person looks at). Each finished generation is a
-``generation_record`` holding the full population (genomes, seeds, behaviour vectors, novelty)
-and its top tiles; the search is rebuilt exactly from those records on start
+``generation`` record (number g) holding the full population (genomes, seeds, behaviour
+vectors, novelty) and its top tiles; the search is rebuilt exactly from those records on start
 (:func:`~swarmatlas.search.base.replay`), so it continues from the last finished generation.
 
 The search runs at most ``hil_ns_lookahead`` generations ahead of the person, one background
@@ -27,38 +27,56 @@ from swarmatlas.sessions.archive import ArchiveBuffer, payload_entries
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.learned import Space, choose, current_space, learning_state
+from swarmatlas.sessions.mode_options import AutomatedOptions, HilNsOptions, stored_options
 from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
 from swarmatlas.sessions.vocabulary import GenerationReadyEvent, Learning, Mode, Phase, Progress
 
 
-def novelty_config(params: dict[str, Any]) -> NoveltyConfig:
-    """The search settings of a session's params (unset novelty k = the paper's default)."""
+def novelty_config(options: HilNsOptions | dict[str, Any]) -> NoveltyConfig:
+    """The search settings of a HIL-NS session's options (a dict is read as stored params are,
+    :func:`~swarmatlas.sessions.mode_options.stored_options`)."""
+    if not isinstance(options, HilNsOptions):
+        parsed = stored_options(Mode.HIL_NS, options)
+        assert isinstance(parsed, HilNsOptions)
+        options = parsed
+    return search_config(options, generations=options.generations, top=options.top)
+
+
+def search_config(
+    options: HilNsOptions | AutomatedOptions, *, generations: int, top: int
+) -> NoveltyConfig:
+    """The novelty search of a session's options (unset novelty k = the paper's default)."""
     kw: dict[str, Any] = {
-        "population": params["population"],
-        "generations": params["generations"],
-        "representation": params["representation"],
-        "n_agents": params["n_agents"],
-        "steps": params["steps"],
-        "top": min(params.get("top", 3), params["population"]),
+        "population": options.population,
+        "generations": generations,
+        "representation": options.representation,
+        "n_agents": options.n_agents,
+        "steps": options.steps,
+        "top": min(top, options.population),
     }
-    if params.get("novelty_k") is not None:
-        kw["k"] = params["novelty_k"]
+    if options.novelty_k is not None:
+        kw["k"] = options.novelty_k
     return NoveltyConfig(**kw)
 
 
 class HilNsSession(BaseSession):
     mode = Mode.HIL_NS
+    record_kinds = ("generation",)
+    shown_kind = "generation"
+
+    options: HilNsOptions
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
-        self.config = novelty_config(self.params)
+        self.finished = self.records("generation")  # one per finished generation, in order
+        self.config = novelty_config(self.options)
         self.search: NoveltySearch | None = None  # built by start()
         self._wake = asyncio.Event()
         self._done = 0  # finished generations
         self._archive = ArchiveBuffer()
         self._archive_lock = asyncio.Lock()
-        self.learn = bool(self.params.get("learn_from_labels", False))
-        self.show = str(self.params.get("show", "most-novel"))
+        self.learn = self.options.learn_from_labels
+        self.show = self.options.show
         self._space = Space()  # the space of the last finished generation
         self._hidden = 0  # behaviours hidden for looking "Random", all generations
         self._seen: list[np.ndarray] = []  # the shown tiles' vectors, generation by generation
@@ -69,16 +87,16 @@ class HilNsSession(BaseSession):
 
     # --- lifecycle -----------------------------------------------------------------------
     async def load(self) -> None:
-        self._done = self.count_generations()
+        self._done = self.finished.count()
         if self._done and (self.learn or self.show != "most-novel"):
-            last = self.load_generation(self._done - 1) or {}
+            last = self.finished.load(self._done - 1) or {}
             self._space = Space.from_json(last.get("space"))
             self._hidden = int(last.get("hidden_total", 0))
 
     async def start(self) -> None:
         await super().start()
         search = NoveltySearch(self.config, self.seed)
-        payloads = [p for _, p in self.load_payloads()]
+        payloads = [p for _, p in self.finished.payloads()]
         stored = [stored_generation(p) for p in payloads]
         await asyncio.to_thread(replay, search, stored)  # rescoring is CPU work: off the loop
         self.search, self._done = search, search.generation
@@ -157,7 +175,7 @@ class HilNsSession(BaseSession):
                 payload["space"] = space.to_json()
                 payload["hidden"] = hidden
                 payload["hidden_total"] = self._hidden + hidden
-            await asyncio.to_thread(self.save_generation, g, payload)
+            await asyncio.to_thread(self.finished.save, g, payload)
             self._seen.append(np.asarray(vectors)[top])
             self._space, self._hidden = space, self._hidden + hidden
             self._done = g + 1
@@ -195,7 +213,7 @@ class HilNsSession(BaseSession):
     def tile_vectors(self, index: int) -> np.ndarray | None:
         cached = super().tile_vectors(index)
         if cached is None:  # a record written before tile vectors were kept
-            payload = self.load_generation(index)
+            payload = self.finished.load(index)
             if payload is None:
                 return None
             cached = np.asarray(payload["vectors"], dtype=np.float64)[payload["top"]]
@@ -211,7 +229,7 @@ class HilNsSession(BaseSession):
     def _extend_archive(self) -> None:
         """Add the generations finished since the last call (runs in a thread)."""
         buf = self._archive
-        for index, payload in self.load_payloads(since=buf.records):
+        for index, payload in self.finished.payloads(since=buf.records):
             if index != buf.records:  # generations finish in order; no gaps
                 break
             top = [int(i) for i in payload["top"]]
