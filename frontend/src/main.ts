@@ -51,7 +51,7 @@ function mount(ctx: AppContext, route: Route): View {
     case "studies":
       return studiesView(ctx, route);
     default:
-      return { el: h("div", { class: "screen panel" }, h("h2", {}, "Not found"), h("p", {}, `There is no screen at ${route.path}. `, h("a", { href: routePath("gallery") }, "Go to the gallery"), ".")) };
+      return { el: h("div", { class: "screen panel" }, h("h1", {}, "Not found"), h("p", {}, `There is no screen at ${route.path}. `, h("a", { href: routePath("gallery") }, "Go to the gallery"), ".")) };
   }
 }
 

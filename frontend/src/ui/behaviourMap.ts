@@ -53,7 +53,7 @@ export class BehaviourMap {
     this.el = h(
       "section",
       { class: "panel map", "aria-label": "Behaviour map" },
-      h("h3", {}, "Behaviour map"),
+      h("h2", {}, "Behaviour map"),
       h("div", { class: "map-body" }, this.canvas, h("div", { class: "map-side" }, this.caption, this.preview)),
     );
     this.canvas.addEventListener("click", (e) => this.click(e));

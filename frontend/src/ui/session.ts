@@ -121,13 +121,13 @@ export class SessionLink {
  *  participant's study view: the mode only, and no way to other sessions). */
 export function sessionHeader(ctx: AppContext, s: SessionState, link: SessionLink, count: HTMLElement): HTMLElement {
   if (ctx.embedded) {
-    return h("div", { class: "session-head" }, h("h2", {}, screenTitle(s.mode)), h("span", { class: "spacer" }), count, link.status);
+    return h("div", { class: "session-head" }, h("h1", {}, screenTitle(s.mode)), h("span", { class: "spacer" }), count, link.status);
   }
   const tax = ctx.taxonomies.byId(s.taxonomy_id);
   return h(
     "div",
     { class: "session-head" },
-    h("h2", {}, `${screenTitle(s.mode)} session ${s.id}`),
+    h("h1", {}, `${screenTitle(s.mode)} session ${s.id}`),
     h("span", { class: "muted" }, `seed ${s.seed}`, tax ? ` · saving into ${tax.name}` : ""),
     h("span", { class: "spacer" }),
     count,

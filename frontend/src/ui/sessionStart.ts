@@ -130,7 +130,7 @@ export function sessionStartPanel(ctx: AppContext, mode: SessionMode, intro: str
   return h(
     "div",
     { class: "start" },
-    h("section", { class: "panel" }, h("h2", {}, title), h("p", { class: "intro" }, intro), form),
+    h("section", { class: "panel" }, h("h1", {}, title), h("p", { class: "intro" }, intro), form),
     h("section", { class: "panel" }, h("h2", {}, "Open sessions"), resume),
   );
 }

@@ -38,7 +38,7 @@ export function sweepTablePanel(table: SweepTablePublic): HTMLElement {
     ? h("p", { class: "muted small" }, `Distinct behaviours labelled per session, mean ± standard error over the seeds; labels are saved into “${table.taxonomy}”. A cell links to its sessions.`)
     : h("p", { class: "muted small" }, "No automated sweep in this data folder yet. Run ", h("code", {}, COMMAND), ", then restart the server with the same data folder.");
   const details = h("details", { class: "panel sweep", "data-testid": "sweep-table", open: found },
-    h("summary", {}, h("h3", {}, "Table I: automated discovery")),
+    h("summary", {}, h("h2", {}, "Table I: automated discovery")),
     h("div", { class: "sweep-scroll" }, h("table", { class: "sweep-table", "aria-label": "Table I: automated discovery" }, head, body)),
     note);
   return details;

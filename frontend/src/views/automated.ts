@@ -52,7 +52,7 @@ class AutomatedScreen extends SessionScreen {
     const phase = p.phase === "clustering" ? `Clustering ${samples} behaviours into k = ${s.params.k} with ${s.params.clustering}…` : `Simulating the archive: ${p.simulations_done} of ${samples} swarms`;
     replace(
       this.progress,
-      h("h3", {}, phase),
+      h("h2", { class: "sub" }, phase),
       h("progress", { max: samples || 1, value: p.simulations_done, "aria-label": "Archive progress" }),
       h("p", { class: "muted" }, `Block ${p.generations_done} of ${p.generations_total ?? "?"}. You can leave this screen; the session keeps running.`),
     );
@@ -63,7 +63,7 @@ class AutomatedScreen extends SessionScreen {
     const label = this.labels.get(i);
     const labelBtn = h("button", { type: "button", class: "primary", onclick: () => void this.labelCurrent() }, label ? `Relabel cluster ${i + 1}` : `Label cluster ${i + 1}`);
     return h("div", { class: "auto-info" },
-      h("h3", { "data-testid": "cluster-title" }, `Cluster ${i + 1} of ${this.reps.length}`),
+      h("h2", { class: "sub", "data-testid": "cluster-title" }, `Cluster ${i + 1} of ${this.reps.length}`),
       h("p", { class: "muted" }, `${formatNumber(t.score ?? null, 0)} behaviours in this cluster; this is its representative.`),
       label ? h("p", {}, h("span", { class: "badge" }, `✓ ${label}`)) : h("p", { class: "muted" }, "Not labelled yet."),
       h("div", { class: "action-row" }, labelBtn, kbd("Enter")),
@@ -115,7 +115,7 @@ class AutomatedScreen extends SessionScreen {
 
   protected async adopt(s: SessionState): Promise<void> {
     if (s.status === "failed" && !s.current) {
-      replace(this.holder, h("section", { class: "panel" }, h("h3", {}, "This session stopped"), h("p", { class: "muted" }, "Retry it above to continue building its archive.")));
+      replace(this.holder, h("section", { class: "panel" }, h("h2", { class: "sub" }, "This session stopped"), h("p", { class: "muted" }, "Retry it above to continue building its archive.")));
       return;
     }
     if (!s.current) {

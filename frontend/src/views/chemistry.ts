@@ -37,7 +37,7 @@ class ChemistryScreen extends SessionScreen {
   private loading = false;
   private readonly grid = h("div", { class: "chem-grid", "aria-label": "Swarms of this generation", "data-testid": "chem-grid" });
   private readonly message = h("p", { class: "message", role: "alert", "aria-live": "assertive" });
-  private readonly genTitle = h("h3", { class: "gen-title", "data-testid": "generation" });
+  private readonly genTitle = h("h2", { class: "gen-title", "data-testid": "generation" });
   private readonly selInfo = h("p", { class: "muted" });
   private readonly loadInfo = h("p", { class: "load-info muted", "aria-live": "polite" });
   private readonly history = h("ol", { class: "history", "aria-label": "History of generations" });
@@ -77,7 +77,7 @@ class ChemistryScreen extends SessionScreen {
         h("div", { class: "action-row" }, b.back, kbd("B")),
         h("div", { class: "action-row" }, b.skip, kbd("K"))),
       this.loadInfo,
-      h("h3", {}, "History"),
+      h("h2", { class: "sub" }, "History"),
       this.history,
     );
     return h("div", { class: "chem-layout" }, h("div", { class: "chem-main" }, this.grid, shortcutBar(SHORTCUTS)), side);

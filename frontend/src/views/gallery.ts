@@ -15,7 +15,7 @@ export function galleryView(ctx: AppContext): View {
   const el = h(
     "div",
     { class: "screen gallery" },
-    h("div", { class: "screen-head" }, h("h2", {}, "The paper's 23 behaviours"), summary),
+    h("div", { class: "screen-head" }, h("h1", {}, "The paper's 23 behaviours"), summary),
     grid,
   );
   let items: GalleryItem[] = [];
@@ -39,10 +39,11 @@ export function galleryView(ctx: AppContext): View {
           { class: `card${isFound ? " found" : ""}`, "aria-label": b.name, "data-slug": b.slug },
           img,
           h("div", { class: "card-body" },
-            h("h3", {}, b.name, isFound ? h("span", { class: "badge found-badge", title: "found in the current taxonomy" }, "✓ found") : null),
+            h("h2", {}, b.name, isFound ? h("span", { class: "badge found-badge", title: "found in the current taxonomy" }, "✓ found") : null),
             h("p", {}, b.description),
             h("code", { class: "genome" }, formatGenome(b.genome)),
-            h("a", { class: "button", href: routePath("playground", null, query), "aria-label": `Open ${b.name} in playground` }, "Open in playground"),
+            // The name is in the link's text (hidden), so what is read starts with what is shown.
+            h("a", { class: "button", href: routePath("playground", null, query) }, "Open", h("span", { class: "visually-hidden" }, ` ${b.name}`), " in playground"),
           ),
         );
       }),

@@ -31,7 +31,7 @@ class HilNsScreen extends SessionScreen {
   private saved = new Map<number, string>(); // tile -> label, for the shown generation
   private waitingFor: number | null = null;
   private readonly row = h("div", { class: "ns-row", "data-testid": "ns-tiles" });
-  private readonly genTitle = h("h3", { class: "gen-title", "data-testid": "generation" });
+  private readonly genTitle = h("h2", { class: "gen-title", "data-testid": "generation" });
   private readonly ahead = h("p", { class: "muted", "data-testid": "ahead" });
   private readonly learned = h("p", { class: "muted learning", "data-testid": "learning" });
   private readonly wait = h("p", { class: "load-info", "aria-live": "polite" });

@@ -25,7 +25,7 @@ class HilRandScreen extends SessionScreen {
   private saved = new Map<number, string>();
   private loading = false;
   private readonly grid = h("div", { class: "chem-grid", "data-testid": "rand-grid" });
-  private readonly pageTitle = h("h3", { class: "gen-title", "data-testid": "page" });
+  private readonly pageTitle = h("h2", { class: "gen-title", "data-testid": "page" });
   private readonly progressText = h("p", { class: "muted" });
   private readonly bar = h("progress", { max: 1, value: 0, "aria-label": "Progress through the swarms" });
   private readonly loadInfo = h("p", { class: "load-info muted", "aria-live": "polite" });

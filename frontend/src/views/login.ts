@@ -12,7 +12,7 @@ export function loginPage(api: Api, detail: string | null, onDone: () => void): 
   const form = h(
     "form",
     { class: "panel login", "aria-label": "Log in" },
-    h("h2", {}, "SwarmAtlas: log in"),
+    h("h1", {}, "SwarmAtlas: log in"),
     h("p", { class: "intro" }, "This server asks for a token. Researchers: enter the admin token (SWARMATLAS_ADMIN_TOKEN, or the file given to serve --admin-token-file). Participants: open the link you were given instead."),
     h("div", { class: "field wide" }, h("label", { class: "field-label", for: "admin-token" }, "Admin token"), input),
     message,
@@ -48,5 +48,5 @@ export async function joinWithLink(api: Api, hash: string): Promise<string | nul
 }
 
 export function joinFailedPage(message: string): HTMLElement {
-  return h("main", { class: "main narrow" }, h("section", { class: "panel", role: "alert" }, h("h2", {}, "This link does not open a study"), h("p", {}, message), h("p", { class: "muted" }, "Ask the researcher for a new link.")));
+  return h("main", { class: "main narrow" }, h("section", { class: "panel", role: "alert" }, h("h1", {}, "This link does not open a study"), h("p", {}, message), h("p", { class: "muted" }, "Ask the researcher for a new link.")));
 }

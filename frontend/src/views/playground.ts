@@ -101,9 +101,9 @@ class Playground implements View {
     const genes = h(
       "div",
       { class: "genes" },
-      h("div", { class: "gene-group" }, h("h4", {}, h("span", { class: "dot dot-a" }), "Type A controller"), [0, 1, 2, 3].map((i) => this.gene(i))),
-      h("div", { class: "gene-group" }, h("h4", {}, h("span", { class: "dot dot-b" }), "Type B controller"), [4, 5, 6, 7].map((i) => this.gene(i))),
-      h("div", { class: "gene-group eta-group" }, h("h4", {}, "Population ratio"), this.gene(8), this.counts),
+      h("div", { class: "gene-group" }, h("h2", { class: "sub-small" }, h("span", { class: "dot dot-a" }), "Type A controller"), [0, 1, 2, 3].map((i) => this.gene(i))),
+      h("div", { class: "gene-group" }, h("h2", { class: "sub-small" }, h("span", { class: "dot dot-b" }), "Type B controller"), [4, 5, 6, 7].map((i) => this.gene(i))),
+      h("div", { class: "gene-group eta-group" }, h("h2", { class: "sub-small" }, "Population ratio"), this.gene(8), this.counts),
     );
     const editor = h(
       "section",
@@ -116,7 +116,7 @@ class Playground implements View {
     );
     const title = this.query.name ? `Playground: ${this.query.name}` : "Playground";
     return h("div", { class: "screen playground" },
-      h("div", { class: "screen-head" }, h("h2", {}, title), h("p", { class: "intro" }, INTRO)),
+      h("div", { class: "screen-head" }, h("h1", {}, title), h("p", { class: "intro" }, INTRO)),
       h("div", { class: "pg-layout" }, editor, h("section", { class: "panel" }, this.result)));
   }
 
@@ -189,7 +189,7 @@ class Playground implements View {
       this.result,
       gifImage(res.gif_url, "Animated simulation of this genome", 300),
       h("p", { class: "muted" }, `${res.counts[0]} type A, ${res.counts[1]} type B · seed ${res.seed} · ${res.steps} steps`),
-      h("h3", {}, "Behaviour vectors"),
+      h("h2", { class: "sub" }, "Behaviour vectors"),
       vectorTable(res),
       h("p", { class: "muted small" }, "Type-agnostic vector (5) and type-aware vector (15 = type A, type B, all agents); means of the last 100 ticks."),
     );

@@ -106,7 +106,7 @@ function studiesList(ctx: AppContext): View {
   const el = h(
     "div",
     { class: "screen studies" },
-    h("div", { class: "screen-head" }, h("h2", {}, "Studies"), h("p", { class: "intro" }, "Run a user study: each participant gets a link, works only on their own sessions, and the results and the export are here.")),
+    h("div", { class: "screen-head" }, h("h1", {}, "Studies"), h("p", { class: "intro" }, "Run a user study: each participant gets a link, works only on their own sessions, and the results and the export are here.")),
     h("div", { class: "studies-layout" }, h("section", { class: "panel" }, h("h2", {}, "All studies"), list), form),
   );
   return { el };

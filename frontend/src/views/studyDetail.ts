@@ -97,7 +97,7 @@ class StudyDetail implements View {
 
   private renderHead(s: StudyPublic): void {
     const conditions = s.conditions.map((c) => `${c.title} (${c.mode})`).join(", ");
-    replace(this.head, h("h2", {}, s.name), h("p", { class: "intro" }, `${s.order === "counterbalanced" ? "Counterbalanced" : "Fixed"} order of ${conditions}. ${s.finished} of ${s.participants} participants finished.`));
+    replace(this.head, h("h1", {}, s.name), h("p", { class: "intro" }, `${s.order === "counterbalanced" ? "Counterbalanced" : "Fixed"} order of ${conditions}. ${s.finished} of ${s.participants} participants finished.`));
   }
 
   private renderPeople(study: StudyPublic, people: ParticipantPublic[]): void {

@@ -29,7 +29,7 @@ function comparison(sessions: SessionState[], taxonomyId: number): HTMLElement {
   return h("div", { class: "compare", "data-testid": "compare" },
     groups.map((g) =>
       h("div", { class: "compare-group", "aria-label": `${screenTitle(g.mode)} sessions` },
-        h("h4", {}, screenTitle(g.mode), h("span", { class: "muted" }, g.sessions.length ? ` mean ${g.mean.toFixed(1)}` : "")),
+        h("h3", { class: "sub-small" }, screenTitle(g.mode), h("span", { class: "muted" }, g.sessions.length ? ` mean ${g.mean.toFixed(1)}` : "")),
         g.sessions.length ? h("div", { class: "bars" }, g.sessions.map((s) => bar(g.mode, s))) : h("p", { class: "muted small" }, "no sessions"))));
 }
 
@@ -82,7 +82,7 @@ function labelSection(ctx: AppContext, t: TaxonomyDetail, g: LabelGroup<Discover
     if (picked) await run("Could not merge", () => ctx.api.mergeLabels(t.id, [g.label], picked.label), b);
   })(), !real);
   return h("section", { class: "label-group", "data-label": g.label },
-    h("div", { class: "group-head" }, h("h3", {}, g.label, h("span", { class: "muted" }, ` ${g.discoveries.length}`)), h("span", { class: "spacer" }), rename, merge),
+    h("div", { class: "group-head" }, h("h2", {}, g.label, h("span", { class: "muted" }, ` ${g.discoveries.length}`)), h("span", { class: "spacer" }), rename, merge),
     h("div", { class: "disc-grid" }, g.discoveries.map((x) => discoveryCard(ctx, x, t.labels, run))));
 }
 
@@ -109,7 +109,7 @@ class TaxonomyScreen implements View {
       ctx.taxonomies.currentId = Number(this.picker.value);
       ctx.navigate(routePath("taxonomy", Number(this.picker.value)));
     });
-    replace(this.el, h("div", { class: "screen-head row" }, h("h2", {}, "Taxonomy"), this.picker, create), this.content);
+    replace(this.el, h("div", { class: "screen-head row" }, h("h1", {}, "Taxonomy"), this.picker, create), this.content);
     if (route.id !== null && ctx.taxonomies.byId(route.id)) ctx.taxonomies.currentId = route.id;
     this.fillPicker();
     this.off = ctx.taxonomies.onChange(() => this.fillPicker());
@@ -170,7 +170,7 @@ class TaxonomyScreen implements View {
       const name = (await promptText("New label", "", "Add"))?.trim();
       if (name) await this.run("Could not add the label", () => this.ctx.api.addLabel(t.id, name), b);
     })());
-    const head = h("div", { class: "group-head" }, h("h3", {}, "Discoveries per session"), h("span", { class: "spacer" }), h("span", { class: "muted small" }, "distinct labels saved from each session, by mode"));
+    const head = h("div", { class: "group-head" }, h("h2", {}, "Discoveries per session"), h("span", { class: "spacer" }), h("span", { class: "muted small" }, "distinct labels saved from each session, by mode"));
     const toolbar = h("div", { class: "toolbar" },
       h("span", {}, h("strong", {}, String(t.discoveries.length)), ` ${t.discoveries.length === 1 ? "discovery" : "discoveries"} · ${plural(used, "label")} used of ${t.labels.length}`),
       h("span", { class: "spacer" }),
