@@ -1,22 +1,34 @@
 // A session screen's connection: load the session, follow its live events, catch up after a
 // reconnect, save tiles as discoveries.
 
+import { html, type TemplateResult } from "lit-html";
 import type { SessionState } from "../api/client";
 import { SessionSocket, type ConnectionState, type SessionEvent } from "../api/events";
 import { routePath, screenTitle, type SessionMode } from "../lib/router";
+import { applyEvent } from "../lib/sessionState";
 import type { AppContext } from "./context";
-import { h } from "./dom";
 import type { SuggestedLabel } from "../lib/labels";
 import { pickLabel } from "./labelPicker";
 
 export interface SessionHooks {
   onSession: (s: SessionState) => void;
+  /** After the event was merged into ``link.session`` (applyEvent). */
   onEvent?: (e: SessionEvent) => void;
+  /** The live connection changed (the header's indicator shows it). */
+  onConnection?: (c: Connection) => void;
 }
+
+/** The live connection as the header shows it. */
+export interface Connection {
+  state: ConnectionState;
+  detail: string;
+}
+
+const CONNECTION_TEXT: Record<ConnectionState, string> = { connecting: "connecting…", open: "live", reconnecting: "reconnecting…", closed: "offline" };
 
 export class SessionLink {
   session: SessionState | null = null;
-  readonly status: HTMLElement;
+  connection: Connection = { state: "connecting", detail: "live connection" };
   private socket: SessionSocket | null = null;
   private closed = false;
   private readonly listeners = new Set<(s: SessionState) => void>();
@@ -26,9 +38,7 @@ export class SessionLink {
     readonly id: number,
     readonly mode: SessionMode,
     private readonly hooks: SessionHooks,
-  ) {
-    this.status = h("span", { class: "conn conn-connecting", role: "status", title: "live connection" }, "connecting…");
-  }
+  ) {}
 
   /** Fetch the session (and redirect when the id belongs to another mode); then go live. */
   async start(): Promise<SessionState | null> {
@@ -75,15 +85,13 @@ export class SessionLink {
   private event(e: SessionEvent): void {
     if (this.closed) return;
     if (e.type === "error") this.ctx.notify.show(`Session ${this.id} failed: ${e.detail}`, "error");
-    if (e.type === "discoveries" && this.session) this.session.discovery_count = e.discovery_count;
+    if (this.session) this.session = applyEvent(this.session, e);
     this.hooks.onEvent?.(e);
   }
 
   private connState(st: ConnectionState, detail?: string): void {
-    const text = { connecting: "connecting…", open: "live", reconnecting: "reconnecting…", closed: "offline" }[st];
-    this.status.textContent = text;
-    this.status.className = `conn conn-${st}`;
-    this.status.title = detail ?? "live connection to the server";
+    this.connection = { state: st, detail: detail ?? "live connection to the server" };
+    this.hooks.onConnection?.(this.connection);
     if (st === "closed" && detail) this.ctx.notify.show(detail, "error");
   }
 
@@ -117,25 +125,29 @@ export class SessionLink {
   }
 }
 
-/** "HIL-NS session 3 · seed 0 · into Paper behaviours" and the live indicator (in a
- *  participant's study view: the mode only, and no way to other sessions). */
-export function sessionHeader(ctx: AppContext, s: SessionState, link: SessionLink, count: HTMLElement): HTMLElement {
-  if (ctx.embedded) {
-    return h("div", { class: "session-head" }, h("h1", {}, screenTitle(s.mode)), h("span", { class: "spacer" }), count, link.status);
-  }
-  const tax = ctx.taxonomies.byId(s.taxonomy_id);
-  return h(
-    "div",
-    { class: "session-head" },
-    h("h1", {}, `${screenTitle(s.mode)} session ${s.id}`),
-    h("span", { class: "muted" }, `seed ${s.seed}`, tax ? ` · saving into ${tax.name}` : ""),
-    h("span", { class: "spacer" }),
-    count,
-    link.status,
-    h("a", { href: routePath(s.mode), class: "button subtle" }, "All sessions"),
-  );
+/** The live indicator. */
+export function connectionBadge(c: Connection): TemplateResult {
+  return html`<span class="conn conn-${c.state}" role="status" title=${c.detail}>${CONNECTION_TEXT[c.state]}</span>`;
 }
 
-export function discoveryCount(n: number): HTMLElement {
-  return h("span", { class: "count", "data-testid": "discovery-count" }, h("strong", {}, String(n)), n === 1 ? " distinct behaviour found" : " distinct behaviours found");
+export function discoveryCount(n: number): TemplateResult {
+  return html`<span class="count" data-testid="discovery-count"><strong>${n}</strong>${n === 1 ? " distinct behaviour found" : " distinct behaviours found"}</span>`;
+}
+
+/** "HIL-NS session 3 · seed 0 · into Paper behaviours", the count and the live indicator (in a
+ *  participant's study view, under the study's own heading: the mode only, and no way to
+ *  other sessions). */
+export function sessionHeader(ctx: AppContext, s: SessionState, c: Connection): TemplateResult {
+  const count = discoveryCount(s.discovery_count);
+  if (ctx.embedded) {
+    return html`<div class="session-head"><h2>${screenTitle(s.mode)}</h2><span class="spacer"></span>${count}${connectionBadge(c)}</div>`;
+  }
+  const tax = ctx.taxonomies.byId(s.taxonomy_id);
+  return html`<div class="session-head">
+    <h1>${screenTitle(s.mode)} session ${s.id}</h1>
+    <span class="muted">seed ${s.seed}${tax ? ` · saving into ${tax.name}` : ""}</span>
+    <span class="spacer"></span>
+    ${count}${connectionBadge(c)}
+    <a href=${routePath(s.mode)} class="button subtle">All sessions</a>
+  </div>`;
 }

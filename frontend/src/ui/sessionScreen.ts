@@ -1,23 +1,33 @@
-// What the four session screens share: the header, the live link, shortcuts, preloading the
-// next generation's GIFs (the shown ones keep playing) and polling while the server computes.
+// What the session screens share, and the one pattern each of them follows: a state object
+// (the screen's own ``S`` beside the session the link holds), pure functions that make the
+// next state (lib/*State.ts, unit-tested), and one ``body`` template rendered by lit-html
+// after every change (``update``). The shell draws the header, the failure notice and the
+// live indicator; it preloads the next generation's GIFs (the shown ones keep playing) and
+// polls while the server computes.
 
+import { html, render, nothing, type TemplateResult } from "lit-html";
 import type { SessionState } from "../api/client";
 import type { SessionEvent } from "../api/events";
 import type { Shortcut } from "../lib/keys";
 import type { SessionMode } from "../lib/router";
 import type { AppContext, View } from "./context";
-import { h, replace } from "./dom";
+import { h } from "./dom";
 import { preloadAll } from "./images";
-import { busy } from "./notify";
-import { discoveryCount, SessionLink, sessionHeader } from "./session";
+import { SessionLink, sessionHeader } from "./session";
 
-export abstract class SessionScreen implements View {
+/** What the shell itself shows beside the screen's state. */
+interface Shell {
+  retrying: boolean;
+  /** "Loading animations 3/8…", or why some failed; "" when nothing is loading. */
+  loadText: string;
+}
+
+export abstract class SessionScreen<S> implements View {
   readonly el: HTMLElement;
   readonly link: SessionLink;
-  protected readonly count = discoveryCount(0);
-  private header: HTMLElement | null = null;
+  protected state: S;
+  private shell: Shell = { retrying: false, loadText: "" };
   private lastShown: number | null = null;
-  private readonly failure = h("div", { class: "failure", role: "alert", hidden: true, "data-testid": "session-failed" });
   private token = 0;
   private poll: number | null = null;
   private readonly unbind: () => void;
@@ -27,10 +37,17 @@ export abstract class SessionScreen implements View {
     readonly id: number,
     mode: SessionMode,
     shortcuts: Shortcut[],
+    initial: S,
   ) {
-    this.el = h("div", { class: `screen ${mode}` }, h("p", { class: "muted" }, "Loading session…"));
-    this.link = new SessionLink(ctx, id, mode, { onSession: (s) => void this.receive(s), onEvent: (e) => this.event(e) });
+    this.state = initial;
+    this.el = h("div", { class: `screen ${mode}` });
+    this.link = new SessionLink(ctx, id, mode, {
+      onSession: (s) => void this.receive(s),
+      onEvent: (e) => this.event(e),
+      onConnection: () => this.draw(),
+    });
     this.unbind = ctx.keys.bind(shortcuts, (a) => this.onShortcut(a));
+    this.draw();
   }
 
   /** Connect; called once the subclass is fully built. */
@@ -39,39 +56,70 @@ export abstract class SessionScreen implements View {
     return this;
   }
 
-  /** The screen below the header (built once, on the first session state). */
-  protected abstract body(): HTMLElement;
-  /** Show a session state (from a load, an action or a reconnect). */
+  /** The screen below the header, from the state (called on every change). */
+  protected abstract body(state: S, session: SessionState): TemplateResult;
+  /** Take a session state (from a load, an action or a reconnect) into the screen's state. */
   protected abstract adopt(s: SessionState): Promise<void>;
   protected abstract onShortcut(action: string): void;
+  /** A pushed event, already merged into ``link.session``; the screen is redrawn after it. */
   protected onEvent(_e: SessionEvent): void {}
+
+  /** The next state from a pure function of the current one; redraws. */
+  protected update(next: (s: S) => S): void {
+    this.state = next(this.state);
+    this.draw();
+  }
+
+  /** Render the whole screen from the session, the shell and the state. */
+  protected draw(): void {
+    render(this.template(), this.el);
+  }
+
+  /** The text of the preload in flight ("" when none), for the screen's loading line. */
+  protected get loadText(): string {
+    return this.shell.loadText;
+  }
+
+  private template(): TemplateResult {
+    const s = this.link.session;
+    if (!s) return html`<p class="muted">Loading session…</p>`;
+    return html`${sessionHeader(this.ctx, s, this.link.connection)}${this.failure(s)}${this.body(this.state, s)}`;
+  }
+
+  /** A failed session says why and offers to retry it (it stays failed until then). */
+  private failure(s: SessionState): TemplateResult | typeof nothing {
+    if (s.status !== "failed") return nothing;
+    return html`<div class="failure" role="alert" data-testid="session-failed">
+      <strong>This session stopped: </strong><span>${s.error ?? "unknown error"}</span>
+      <button type="button" class="primary" ?disabled=${this.shell.retrying} @click=${() => void this.retry()}>Retry</button>
+    </div>`;
+  }
 
   private event(e: SessionEvent): void {
     if (e.type === "status") void this.link.reload();
     this.onEvent(e);
+    this.draw();
   }
 
   private async receive(s: SessionState): Promise<void> {
-    if (!this.header) {
-      this.header = sessionHeader(this.ctx, s, this.link, this.count);
-      replace(this.el, this.header, this.failure, this.body());
-    }
-    this.showFailure(s);
-    this.updateCount();
+    this.draw();
     await this.adopt(s);
   }
 
-  /** A failed session says why and offers to retry it (it stays failed until then). */
-  private showFailure(s: SessionState): void {
-    this.failure.hidden = s.status !== "failed";
-    if (s.status !== "failed") return;
-    const retry = h("button", { type: "button", class: "primary", onclick: () => void this.retry(retry) }, "Retry");
-    replace(this.failure, h("strong", {}, "This session stopped: "), h("span", {}, s.error ?? "unknown error"), " ", retry);
+  private async retry(): Promise<void> {
+    this.setShell({ retrying: true });
+    try {
+      this.link.apply(await this.ctx.api.retry(this.id));
+    } catch (e) {
+      this.ctx.notify.error(e, "Could not retry the session");
+    } finally {
+      this.setShell({ retrying: false });
+    }
   }
 
-  private async retry(button: HTMLButtonElement): Promise<void> {
-    const s = await busy([button], this.ctx.notify, "Could not retry the session", () => this.ctx.api.retry(this.id));
-    if (s) this.link.apply(s);
+  private setShell(patch: Partial<Shell>): void {
+    this.shell = { ...this.shell, ...patch };
+    this.draw();
   }
 
   /** Tell the server a generation is on screen now (the decision log's "shown"), once per
@@ -88,14 +136,14 @@ export abstract class SessionScreen implements View {
     this.ctx.api.logEvent(this.id, { kind, generation, tile, detail: {} }).catch((e: unknown) => this.ctx.notify.error(e, "Logging a selection"));
   }
 
-  /** Preload ``urls`` with progress in ``info``; false when a newer state arrived meanwhile. */
-  protected async preload(urls: string[], info: HTMLElement, what: string): Promise<boolean> {
+  /** Preload ``urls``, the progress in ``loadText``; false when a newer state arrived meanwhile. */
+  protected async preload(urls: string[], what: string): Promise<boolean> {
     const mine = ++this.token;
     const report = await preloadAll(urls, 20000, (d, n) => {
-      if (mine === this.token) info.textContent = d < n ? `Loading ${what} ${d}/${n}…` : "";
+      if (mine === this.token) this.setShell({ loadText: d < n ? `Loading ${what} ${d}/${n}…` : "" });
     });
     if (mine !== this.token) return false;
-    info.textContent = report.failed.length ? `${report.failed.length} animation(s) failed to load; they retry by themselves.` : "";
+    this.setShell({ loadText: report.failed.length ? `${report.failed.length} animation(s) failed to load; they retry by themselves.` : "" });
     return true;
   }
 
@@ -113,10 +161,6 @@ export abstract class SessionScreen implements View {
     }
   }
 
-  protected updateCount(): void {
-    replace(this.count, ...discoveryCount(this.link.session?.discovery_count ?? 0).childNodes);
-  }
-
   /** Saved discoveries of this session in one generation: tile -> label. */
   protected async savedLabels(s: SessionState, generation: number): Promise<Map<number, string>> {
     const tax = await this.ctx.api.taxonomy(s.taxonomy_id).catch(() => null);
@@ -127,6 +171,7 @@ export abstract class SessionScreen implements View {
   destroy(): void {
     this.unbind();
     this.polling(false);
+    this.supersede();
     this.link.close();
   }
 }

@@ -1,19 +1,21 @@
 // Swarm Chemistry: 8 animated tiles (4 x 2); select 1 or 2 and Advance, or Back, or Skip; the
 // server's tree of generations, where clicking any node shows that generation again.
 
+import { html, nothing, type TemplateResult } from "lit-html";
+import { repeat } from "lit-html/directives/repeat.js";
 import type { SessionState, Tile } from "../api/client";
 import type { SessionEvent } from "../api/events";
+import { advanceRefused, NO_CHEMISTRY, selectionText, showingNode, toggled, type ChemistryState } from "../lib/chemistryState";
 import { describeNode, HistoryTree } from "../lib/history";
-import { withSuggestions } from "../lib/labels";
+import { canAdvance } from "../lib/selection";
 import { digitShortcuts, parseAction, type Shortcut } from "../lib/keys";
 import type { Route } from "../lib/router";
-import { canAdvance, toggleTile } from "../lib/selection";
+import { leaving, loadingNext, refreshed, staying, suggestionsArrived } from "../lib/shownState";
 import { shortcutBar, type AppContext, type View } from "../ui/context";
-import { h, kbd, replace } from "../ui/dom";
-import { busy } from "../ui/notify";
+import { h } from "../ui/dom";
 import { SessionScreen } from "../ui/sessionScreen";
 import { sessionStartPanel } from "../ui/sessionStart";
-import { gifImage } from "../ui/tile";
+import { gif, key } from "../ui/tile";
 
 const SHORTCUTS: Shortcut[] = [
   ...digitShortcuts(8, "toggle", "select / deselect a swarm"),
@@ -27,28 +29,57 @@ const INTRO =
 
 type Action = "advance" | "back" | "skip";
 
-class ChemistryScreen extends SessionScreen {
-  private tree = new HistoryTree();
+class ChemistryScreen extends SessionScreen<ChemistryState> {
+  private readonly bar = shortcutBar(SHORTCUTS);
   private treeToken = 0;
-  private shown: number | null = null; // the tree node whose tiles are displayed
-  private shownNumber: number | null = null; // its generation number (depth + 1)
-  private tiles: Tile[] = [];
-  private selected: number[] = [];
-  private loading = false;
-  private readonly grid = h("div", { class: "chem-grid", "aria-label": "Swarms of this generation", "data-testid": "chem-grid" });
-  private readonly message = h("p", { class: "message", role: "alert", "aria-live": "assertive" });
-  private readonly genTitle = h("h2", { class: "gen-title", "data-testid": "generation" });
-  private readonly selInfo = h("p", { class: "muted" });
-  private readonly loadInfo = h("p", { class: "load-info muted", "aria-live": "polite" });
-  private readonly history = h("ol", { class: "history", "aria-label": "History of generations" });
-  private readonly buttons: Record<Action, HTMLButtonElement> = {
-    advance: h("button", { type: "button", class: "primary", onclick: () => void this.act("advance") }, "Advance"),
-    back: h("button", { type: "button", onclick: () => void this.act("back") }, "Back"),
-    skip: h("button", { type: "button", onclick: () => void this.act("skip") }, "Skip"),
-  };
 
   constructor(ctx: AppContext, id: number) {
-    super(ctx, id, "swarm-chemistry", SHORTCUTS);
+    super(ctx, id, "swarm-chemistry", SHORTCUTS, NO_CHEMISTRY);
+  }
+
+  protected body(st: ChemistryState, s: SessionState): TemplateResult {
+    const blocked = st.loading || st.acting;
+    const grid = st.shown === null ? [] : repeat(st.tiles, (t) => t.key, (t, i) => this.tile(st, t, i, blocked));
+    return html`<div class="chem-layout">
+      <div class="chem-main">
+        <div class="chem-grid" aria-label="Swarms of this generation" data-testid="chem-grid" data-generation=${st.shown ?? ""} data-ready=${String(st.ready)}>${grid}</div>
+        ${this.bar}
+      </div>
+      <aside class="panel side">
+        <h2 class="gen-title" data-testid="generation">${st.shown === null ? "" : `Generation ${st.shownNumber ?? s.generation_number ?? "…"}`}</h2>
+        <p class="muted">${st.shown === null ? "" : selectionText(st.selected)}</p>
+        <p class="message${st.message ? " visible" : ""}" role="alert" aria-live="assertive">${st.message}</p>
+        <div class="side-actions">
+          <div class="action-row"><button type="button" class="primary" ?disabled=${blocked || !canAdvance(st.selected)} @click=${() => void this.act("advance")}>Advance</button>${key("Enter")}</div>
+          <div class="action-row"><button type="button" ?disabled=${blocked || !s.can_back} @click=${() => void this.act("back")}>Back</button>${key("B")}</div>
+          <div class="action-row"><button type="button" ?disabled=${blocked} @click=${() => void this.act("skip")}>Skip</button>${key("K")}</div>
+        </div>
+        <p class="load-info muted" aria-live="polite">${this.loadText}</p>
+        <h2 class="sub">History</h2>
+        <ol class="history" aria-label="History of generations">${st.shown === null ? [] : this.history(st, blocked)}</ol>
+      </aside>
+    </div>`;
+  }
+
+  private tile(st: ChemistryState, t: Tile, i: number, blocked: boolean): TemplateResult {
+    return html`<div class="tile" data-key=${t.key}>
+      <button type="button" class="tile-select" aria-pressed=${String(st.selected.includes(i))} aria-label="Select swarm ${i + 1}" data-tile=${i} data-shortcut-enter="true" ?disabled=${blocked} @click=${() => this.toggle(i)}>
+        ${gif(t.gif_url, `Swarm ${i + 1}`)}<span class="tile-num" aria-hidden="true">${i + 1}</span>
+      </button>
+      <button type="button" class="tile-save subtle" ?disabled=${blocked} @click=${() => void this.saveTile(i)}>Save swarm ${i + 1}</button>
+    </div>`;
+  }
+
+  private history(st: ChemistryState, blocked: boolean): TemplateResult[] {
+    return st.tree.rows(st.shown).map((row) => {
+      const id = row.node.id;
+      const title = row.current ? "shown now" : `show generation ${row.node.generation_number} again (${describeNode(row.node)})`;
+      return html`<li style="--depth:${row.depth}">
+        <button type="button" class="history-node${row.current ? " current" : ""}${row.onPath ? " on-path" : ""}" ?disabled=${row.current || blocked} aria-current=${row.current ? "step" : nothing} title=${title} data-node=${id} @click=${() => void this.goto(id)}>
+          <span class="history-gen">${st.tree.label(id)}</span><span class="history-desc">${describeNode(row.node)}</span>
+        </button>
+      </li>`;
+    });
   }
 
   /** Fetch the tree from the server (it grows on Advance and Skip); newest answer wins. */
@@ -56,174 +87,79 @@ class ChemistryScreen extends SessionScreen {
     const mine = ++this.treeToken;
     try {
       const nodes = await this.ctx.api.tree(this.id);
-      if (mine !== this.treeToken) return;
-      this.tree = new HistoryTree(nodes);
-      this.renderHistory();
+      if (mine === this.treeToken) this.update((st) => ({ ...st, tree: new HistoryTree(nodes) }));
     } catch (e) {
       if (mine === this.treeToken) this.ctx.notify.error(e, "Loading the history");
     }
   }
 
-  protected body(): HTMLElement {
-    const b = this.buttons;
-    const side = h(
-      "aside",
-      { class: "panel side" },
-      this.genTitle,
-      this.selInfo,
-      this.message,
-      h("div", { class: "side-actions" },
-        h("div", { class: "action-row" }, b.advance, kbd("Enter")),
-        h("div", { class: "action-row" }, b.back, kbd("B")),
-        h("div", { class: "action-row" }, b.skip, kbd("K"))),
-      this.loadInfo,
-      h("h2", { class: "sub" }, "History"),
-      this.history,
-    );
-    return h("div", { class: "chem-layout" }, h("div", { class: "chem-main" }, this.grid, shortcutBar(SHORTCUTS)), side);
-  }
-
   /** Show a session state: preload its 8 GIFs (the old tiles keep playing), then swap. */
   protected async adopt(s: SessionState): Promise<void> {
-    if (!this.tree.nodes.has(s.generation)) void this.refreshTree();
-    if (s.current && s.generation === this.shown) this.tiles = s.current.tiles; // fresher suggestions
-    if (s.generation === this.shown || !s.current) {
+    if (!this.state.tree.nodes.has(s.generation)) void this.refreshTree();
+    if (s.generation === this.state.shown || !s.current) {
       this.supersede();
-      this.loading = false;
-      this.renderStatic();
+      this.update((st) => refreshed(st, s.generation, s.current?.tiles ?? null));
       return;
     }
-    this.loading = true;
-    this.controls();
+    this.update(loadingNext);
     const next = s.current.tiles;
-    if (!(await this.preload(next.map((t) => t.gif_url), this.loadInfo, "animations"))) return;
-    this.shown = s.generation;
-    this.shownNumber = s.generation_number;
-    this.tiles = next;
-    this.selected = [];
-    this.loading = false;
-    this.renderTiles();
-    this.grid.dataset.ready = "true";
+    if (!(await this.preload(next.map((t) => t.gif_url), "animations"))) return;
+    this.update((st) => showingNode(st, s.generation, s.generation_number, next));
     this.reportShown(s.generation);
-    this.renderStatic();
-  }
-
-  private controls(): void {
-    const b = this.buttons;
-    b.advance.disabled = this.loading || !canAdvance(this.selected);
-    b.back.disabled = this.loading || !this.link.session?.can_back;
-    b.skip.disabled = this.loading;
-    this.selInfo.textContent = this.selected.length
-      ? `Selected: swarm${this.selected.length > 1 ? "s" : ""} ${this.selected.map((t) => t + 1).join(" and ")}`
-      : "Select 1 or 2 swarms to advance.";
-    this.grid.querySelectorAll<HTMLButtonElement>("button.tile-select").forEach((btn) => {
-      btn.setAttribute("aria-pressed", String(this.selected.includes(Number(btn.dataset.tile))));
-      btn.disabled = this.loading;
-    });
-    this.grid.querySelectorAll<HTMLButtonElement>("button.tile-save").forEach((btn) => {
-      btn.disabled = this.loading;
-    });
-    this.history.querySelectorAll<HTMLButtonElement>("button.history-node").forEach((btn) => {
-      btn.disabled = this.loading || btn.classList.contains("current");
-    });
-  }
-
-  private renderHistory(): void {
-    const current = this.shown;
-    const rows = this.tree.rows(current).map((row) => {
-      const id = row.node.id;
-      const title = row.current ? "shown now" : `show generation ${row.node.generation_number} again (${describeNode(row.node)})`;
-      const btn = h(
-        "button",
-        { type: "button", class: `history-node${row.current ? " current" : ""}${row.onPath ? " on-path" : ""}`, disabled: row.current || this.loading, "aria-current": row.current ? "step" : undefined, title, dataset: { node: String(id) }, onclick: () => void this.goto(id) },
-        h("span", { class: "history-gen" }, this.tree.label(id)),
-        h("span", { class: "history-desc" }, describeNode(row.node)),
-      );
-      return h("li", { style: `--depth:${row.depth}` }, btn);
-    });
-    replace(this.history, rows);
-  }
-
-  private renderTiles(): void {
-    const tiles = this.tiles.map((t, i) => {
-      const sel = h(
-        "button",
-        { type: "button", class: "tile-select", "aria-pressed": "false", "aria-label": `Select swarm ${i + 1}`, dataset: { tile: String(i), shortcutEnter: "true" }, onclick: () => this.toggle(i) },
-        gifImage(t.gif_url, `Swarm ${i + 1}`),
-        h("span", { class: "tile-num", "aria-hidden": "true" }, String(i + 1)),
-      );
-      const save = h("button", { type: "button", class: "tile-save subtle", onclick: () => void this.saveTile(i) }, `Save swarm ${i + 1}`);
-      return h("div", { class: "tile", "data-key": t.key }, sel, save);
-    });
-    replace(this.grid, tiles);
-    this.grid.dataset.generation = String(this.shown);
-  }
-
-  private renderStatic(): void {
-    if (this.shown === null) return;
-    this.genTitle.textContent = `Generation ${this.shownNumber ?? this.link.session?.generation_number ?? "…"}`;
-    this.updateCount();
-    this.renderHistory();
-    this.controls();
   }
 
   private toggle(i: number): void {
-    if (this.loading) return;
-    const r = toggleTile(this.selected, i, this.tiles.length);
-    const was = this.selected.includes(i);
-    this.selected = r.selected;
-    if (this.shown !== null && was !== this.selected.includes(i)) this.reportSelection(this.shown, i, !was);
-    this.showMessage(r.refused ?? "");
-    this.controls();
-  }
-
-  private showMessage(text: string): void {
-    this.message.textContent = text;
-    this.message.classList.toggle("visible", Boolean(text));
+    const st = this.state;
+    if (st.loading || st.acting) return;
+    const r = toggled(st, i);
+    if (st.shown !== null && r.changed) this.reportSelection(st.shown, i, r.state.selected.includes(i));
+    this.update(() => r.state);
   }
 
   private async act(kind: Action): Promise<void> {
-    if (this.shown === null || this.loading) return;
-    if (kind === "advance" && !canAdvance(this.selected)) {
-      this.showMessage("Select 1 or 2 swarms first, then Advance.");
-      return;
+    const st = this.state;
+    if (st.shown === null || st.loading || st.acting) return;
+    if (kind === "advance") {
+      const refused = advanceRefused(st);
+      if (refused) return this.update(() => refused);
     }
-    this.showMessage("");
-    const sel = [...this.selected];
+    const sel = [...st.selected];
     const api = this.ctx.api;
-    this.grid.dataset.ready = "false";
-    const s = await busy(Object.values(this.buttons), this.ctx.notify, `Could not ${kind}`, () =>
-      kind === "advance" ? api.advance(this.id, sel) : kind === "back" ? api.back(this.id) : api.skip(this.id),
-    );
-    if (!s) {
-      this.grid.dataset.ready = "true";
-      this.controls();
-      return;
-    }
-    this.link.apply(s);
+    await this.move(`Could not ${kind}`, () => (kind === "advance" ? api.advance(this.id, sel) : kind === "back" ? api.back(this.id) : api.skip(this.id)));
   }
 
   /** Show any generation of the tree again (the server restores it exactly). */
   private async goto(target: number): Promise<void> {
-    if (this.shown === null || this.loading || target === this.shown) return;
-    this.grid.dataset.ready = "false";
-    const s = await busy(Object.values(this.buttons), this.ctx.notify, "Could not show that generation", () => this.ctx.api.goto(this.id, target));
-    if (s) this.link.apply(s);
-    else this.grid.dataset.ready = "true";
+    const st = this.state;
+    if (st.shown === null || st.loading || st.acting || target === st.shown) return;
+    await this.move("Could not show that generation", () => this.ctx.api.goto(this.id, target));
+  }
+
+  /** One request that moves the session; its answer is adopted, a failure keeps the tiles. */
+  private async move(doing: string, request: () => Promise<SessionState>): Promise<void> {
+    this.update((st) => ({ ...leaving(st), acting: true, message: "" }));
+    try {
+      const s = await request();
+      this.update((st) => ({ ...st, acting: false }));
+      this.link.apply(s);
+    } catch (e) {
+      this.ctx.notify.error(e, doing);
+      this.update((st) => ({ ...staying(st), acting: false }));
+    }
   }
 
   private async saveTile(i: number): Promise<void> {
-    if (this.shown === null || !this.tiles[i]) return;
-    await this.link.saveTile(this.shown, i, `Save swarm ${i + 1}`, this.tiles[i].gif_url, this.tiles[i].suggestions);
+    const { shown, tiles } = this.state;
+    if (shown === null || !tiles[i]) return;
+    await this.link.saveTile(shown, i, `Save swarm ${i + 1}`, tiles[i].gif_url, tiles[i].suggestions);
   }
 
   protected onEvent(e: SessionEvent): void {
-    if (e.type === "discoveries") this.renderStatic();
     // The shown tiles' label suggestions arrive after the advance: keep them for Save.
-    if (e.type === "suggestions-ready" && e.generation === this.shown) this.tiles = withSuggestions(this.tiles, e.tiles);
+    if (e.type === "suggestions-ready") this.update((st) => suggestionsArrived(st, e.generation, e.tiles));
     // Another tab moved the session: catch up.
-    const moved = e.type === "generation-ready" && e.generation !== this.shown && this.link.session?.generation === this.shown;
-    if (moved && !this.loading) void this.link.reload();
+    const moved = e.type === "generation-ready" && e.generation !== this.state.shown && this.link.session?.generation === this.state.shown;
+    if (moved && !this.state.loading) void this.link.reload();
   }
 
   protected onShortcut(action: string): void {

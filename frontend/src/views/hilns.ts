@@ -1,6 +1,8 @@
 // HIL-NS: novelty search runs ahead; the person sees each generation's 3 most novel behaviours,
 // saves the interesting ones with a label and moves to the next generation.
 
+import { html, type TemplateResult } from "lit-html";
+import { repeat } from "lit-html/directives/repeat.js";
 import { archiveNote, fetchArchive } from "../api/archive";
 import type { SessionState, Tile } from "../api/client";
 import type { SessionEvent } from "../api/events";
@@ -8,13 +10,13 @@ import { aheadText, formatNumber, generationText, learningText } from "../lib/fo
 import { digitShortcuts, parseAction, type Shortcut } from "../lib/keys";
 import { archivePoints } from "../lib/mapPoints";
 import type { Route } from "../lib/router";
+import { leaving, NOTHING_SHOWN, refreshed, savedAs, showing, staying, type ShownState } from "../lib/shownState";
 import { BehaviourMap, simulatedGif } from "../ui/behaviourMap";
 import { shortcutBar, type AppContext, type View } from "../ui/context";
-import { h, kbd, replace } from "../ui/dom";
-import { busy } from "../ui/notify";
+import { h } from "../ui/dom";
 import { SessionScreen } from "../ui/sessionScreen";
 import { sessionStartPanel } from "../ui/sessionStart";
-import { gifImage, placeholder } from "../ui/tile";
+import { gif, key, waiting } from "../ui/tile";
 
 const SHORTCUTS: Shortcut[] = [
   ...digitShortcuts(3, "save", "save that behaviour"),
@@ -25,77 +27,64 @@ const SHORTCUTS: Shortcut[] = [
 const INTRO =
   "Novelty search evolves the swarm controllers; after each generation you see its three most novel behaviours and save the ones worth naming. The search runs ahead of you, so the next generation is usually ready.";
 
-class HilNsScreen extends SessionScreen {
-  private shown: number | null = null;
-  private tiles: Tile[] = [];
-  private saved = new Map<number, string>(); // tile -> label, for the shown generation
-  private waitingFor: number | null = null;
-  private readonly row = h("div", { class: "ns-row", "data-testid": "ns-tiles" });
-  private readonly genTitle = h("h2", { class: "gen-title", "data-testid": "generation" });
-  private readonly ahead = h("p", { class: "muted", "data-testid": "ahead" });
-  private readonly learned = h("p", { class: "muted learning", "data-testid": "learning" });
-  private readonly wait = h("p", { class: "load-info", "aria-live": "polite" });
-  private readonly next = h("button", { type: "button", class: "primary", onclick: () => void this.go("next") }, "Next generation");
-  private readonly prev = h("button", { type: "button", onclick: () => void this.go("back") }, "Previous");
+interface NsState extends ShownState {
+  /** The generation asked for and not shown yet (computed or loading); the controls wait. */
+  waitingFor: number | null;
+  /** The server is still computing ``waitingFor``. */
+  computing: boolean;
+  /** A move (next / back) is in flight. */
+  moving: boolean;
+}
+
+class HilNsScreen extends SessionScreen<NsState> {
+  private readonly bar = shortcutBar(SHORTCUTS);
   readonly map: BehaviourMap;
 
   constructor(ctx: AppContext, id: number) {
-    super(ctx, id, "hil-ns", SHORTCUTS);
+    super(ctx, id, "hil-ns", SHORTCUTS, { ...NOTHING_SHOWN, waitingFor: null, computing: false, moving: false });
     this.map = new BehaviourMap({ colourBy: "generation", resolveGif: (p) => simulatedGif(ctx.api, this.link.session!.params)(p), onError: (e) => ctx.notify.error(e, "Playing that swarm") });
   }
 
-  protected body(): HTMLElement {
-    const side = h(
-      "aside",
-      { class: "panel side" },
-      this.genTitle,
-      this.ahead,
-      this.learned,
-      h("div", { class: "side-actions" }, h("div", { class: "action-row" }, this.next, kbd("N")), h("div", { class: "action-row" }, this.prev, kbd("B"))),
-      this.wait,
-      this.map.el,
-    );
-    return h("div", { class: "ns-layout" }, h("div", { class: "ns-main" }, this.row, shortcutBar(SHORTCUTS)), side);
+  protected body(st: NsState, s: SessionState): TemplateResult {
+    const total = s.progress.generations_total ?? null;
+    const blocked = st.waitingFor !== null || st.moving;
+    const g = st.shown ?? s.generation;
+    const learned = learningText(s);
+    const wait = st.computing ? html`<span class="spinner"></span> Generation ${s.generation + 1} is being computed; the current behaviours keep playing.` : this.loadText;
+    const row = st.shown === null ? (st.computing ? [1, 2, 3].map(() => waiting("computing…")) : []) : repeat(st.tiles, (t) => t.key, (t, i) => this.tile(st, t, i, blocked));
+    return html`<div class="ns-layout">
+      <div class="ns-main">
+        <div class="ns-row" data-testid="ns-tiles" data-generation=${st.shown ?? ""} data-ready=${String(st.ready)}>${row}</div>
+        ${this.bar}
+      </div>
+      <aside class="panel side">
+        <h2 class="gen-title" data-testid="generation">${generationText(g, total)}</h2>
+        <p class="muted" data-testid="ahead">${aheadText(g, s.progress)} · ${s.progress.simulations_done} simulations done</p>
+        <p class="muted learning" data-testid="learning" ?hidden=${!learned}>${learned}</p>
+        <div class="side-actions">
+          <div class="action-row"><button type="button" class="primary" ?disabled=${blocked || st.shown === null || (total !== null && st.shown + 1 >= total)} @click=${() => void this.go("next")}>Next generation</button>${key("N")}</div>
+          <div class="action-row"><button type="button" ?disabled=${blocked || !s.can_back} @click=${() => void this.go("back")}>Previous</button>${key("B")}</div>
+        </div>
+        <p class="load-info" aria-live="polite">${wait}</p>
+        ${this.map.el}
+      </aside>
+    </div>`;
   }
 
-  private controls(): void {
-    const s = this.link.session;
-    const total = s?.progress.generations_total ?? null;
-    const busyNow = this.waitingFor !== null;
-    this.next.disabled = busyNow || this.shown === null || (total !== null && this.shown + 1 >= total);
-    this.prev.disabled = busyNow || !s?.can_back;
-    this.row.querySelectorAll<HTMLButtonElement>("button.tile-save").forEach((b) => {
-      b.disabled = busyNow;
-    });
-  }
-
-  private renderStatus(): void {
-    const s = this.link.session;
-    if (!s) return;
-    const g = this.shown ?? s.generation;
-    this.genTitle.textContent = generationText(g, s.progress.generations_total);
-    this.ahead.textContent = `${aheadText(g, s.progress)} · ${s.progress.simulations_done} simulations done`;
-    this.learned.textContent = learningText(s);
-    this.learned.hidden = !this.learned.textContent;
-    this.updateCount();
-    this.controls();
-  }
-
-  private tile(t: Tile, i: number): HTMLElement {
-    const label = this.saved.get(i);
-    const meta = h("div", { class: "ns-meta" },
-      h("span", { class: "tile-num" }, String(i + 1)),
-      h("span", { class: "score", title: "novelty: mean distance to the k nearest behaviours in the archive" }, `novelty ${formatNumber(t.score ?? null)}`),
-      h("span", { class: "spacer" }),
-      label ? h("span", { class: "badge" }, `✓ ${label}`) : null);
-    const save = h("div", { class: "action-row" },
-      h("button", { type: "button", class: "tile-save", onclick: () => void this.save(i) }, `Save behaviour ${i + 1}`), kbd(String(i + 1)));
-    return h("figure", { class: `ns-tile${label ? " saved" : ""}`, "data-key": t.key }, gifImage(t.gif_url, `Behaviour ${i + 1}`), h("figcaption", {}, meta, save));
-  }
-
-  private renderTiles(): void {
-    replace(this.row, this.tiles.map((t, i) => this.tile(t, i)));
-    this.row.dataset.generation = String(this.shown);
+  private tile(st: NsState, t: Tile, i: number, blocked: boolean): TemplateResult {
+    const label = st.saved.get(i);
+    return html`<figure class="ns-tile${label ? " saved" : ""}" data-key=${t.key}>
+      ${gif(t.gif_url, `Behaviour ${i + 1}`)}
+      <figcaption>
+        <div class="ns-meta">
+          <span class="tile-num">${i + 1}</span>
+          <span class="score" title="novelty: mean distance to the k nearest behaviours in the archive">novelty ${formatNumber(t.score ?? null)}</span>
+          <span class="spacer"></span>
+          ${label ? html`<span class="badge">✓ ${label}</span>` : ""}
+        </div>
+        <div class="action-row"><button type="button" class="tile-save" ?disabled=${blocked} @click=${() => void this.save(i)}>Save behaviour ${i + 1}</button>${key(String(i + 1))}</div>
+      </figcaption>
+    </figure>`;
   }
 
   private async refreshMap(): Promise<void> {
@@ -113,66 +102,52 @@ class HilNsScreen extends SessionScreen {
   protected async adopt(s: SessionState): Promise<void> {
     if (s.pending || !s.current) {
       this.supersede();
-      this.waitingFor = s.generation;
-      this.wait.replaceChildren(h("span", { class: "spinner" }), ` Generation ${s.generation + 1} is being computed; the current behaviours keep playing.`);
-      if (this.shown === null) replace(this.row, [1, 2, 3].map(() => placeholder("computing…")));
+      this.update((st) => ({ ...st, waitingFor: s.generation, computing: true }));
       this.polling(true);
-      this.renderStatus();
       return;
     }
-    if (s.generation === this.shown) {
-      this.tiles = s.current.tiles; // the same behaviours, maybe fresher suggestions
-      this.supersede();
-      this.waitingFor = null;
-      this.wait.textContent = "";
-      this.renderStatus();
+    if (s.generation === this.state.shown) {
+      this.supersede(); // the same behaviours, maybe fresher suggestions
+      this.update((st) => ({ ...refreshed(st, s.generation, s.current!.tiles), waitingFor: null, computing: false }));
       return;
     }
-    this.waitingFor = s.generation;
-    this.controls();
+    this.update((st) => ({ ...st, waitingFor: s.generation, computing: false }));
     const saved = this.savedLabels(s, s.generation);
-    if (!(await this.preload(s.current.tiles.map((t) => t.gif_url), this.wait, "behaviours"))) return;
+    if (!(await this.preload(s.current.tiles.map((t) => t.gif_url), "behaviours"))) return;
     this.polling(false);
-    this.shown = s.generation;
-    this.tiles = s.current.tiles;
-    this.saved = await saved;
-    this.waitingFor = null;
-    this.renderTiles();
-    this.row.dataset.ready = "true";
+    const labels = await saved;
+    this.update((st) => ({ ...showing(st, s.generation, s.current!.tiles, labels), waitingFor: null }));
     this.reportShown(s.generation);
-    this.renderStatus();
     void this.refreshMap();
   }
 
   protected onEvent(e: SessionEvent): void {
-    const s = this.link.session;
-    if (!s) return;
-    if (e.type === "progress") {
-      const { generations_done, generations_total, simulations_done, phase, queue_position } = e;
-      s.progress = { generations_done, generations_total, simulations_done, phase, queue_position };
-      this.renderStatus();
-    } else if (e.type === "generation-ready") {
-      if (this.waitingFor === e.generation && this.shown !== e.generation) void this.link.reload();
+    // progress and discoveries are merged into the session already; the redraw shows them
+    if (e.type === "generation-ready") {
+      if (this.state.waitingFor === e.generation && this.state.shown !== e.generation) void this.link.reload();
       else void this.refreshMap();
-    } else if (e.type === "discoveries") this.renderStatus();
+    }
   }
 
   private async go(kind: "next" | "back"): Promise<void> {
-    if (this.waitingFor !== null || this.shown === null) return;
-    this.row.dataset.ready = "false";
-    const doing = kind === "next" ? "Could not move to the next generation" : "Could not go back";
-    const s = await busy([this.next, this.prev], this.ctx.notify, doing, () => (kind === "next" ? this.ctx.api.next(this.id) : this.ctx.api.back(this.id)));
-    if (s) this.link.apply(s);
-    else this.row.dataset.ready = "true";
+    if (this.state.waitingFor !== null || this.state.moving || this.state.shown === null) return;
+    this.update((st) => ({ ...leaving(st), moving: true }));
+    try {
+      const s = kind === "next" ? await this.ctx.api.next(this.id) : await this.ctx.api.back(this.id);
+      this.update((st) => ({ ...st, moving: false }));
+      this.link.apply(s);
+    } catch (e) {
+      this.ctx.notify.error(e, kind === "next" ? "Could not move to the next generation" : "Could not go back");
+      this.update((st) => ({ ...staying(st), moving: false }));
+    }
   }
 
   private async save(i: number): Promise<void> {
-    if (this.shown === null || !this.tiles[i] || this.waitingFor !== null) return;
-    const g = this.shown;
-    const label = await this.link.saveTile(g, i, `Save behaviour ${i + 1}`, this.tiles[i].gif_url, this.tiles[i].suggestions);
-    if (label && this.shown === g) {
-      this.saved.set(i, label);
-      this.renderTiles();
+    const { shown, tiles, waitingFor } = this.state;
+    if (shown === null || !tiles[i] || waitingFor !== null) return;
+    const label = await this.link.saveTile(shown, i, `Save behaviour ${i + 1}`, tiles[i].gif_url, tiles[i].suggestions);
+    if (label && this.state.shown === shown) {
+      this.update((st) => savedAs(st, shown, i, label));
       void this.refreshMap();
     }
   }

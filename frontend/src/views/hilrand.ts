@@ -1,15 +1,17 @@
 // HIL-Rand: the paper's 150 uniform random swarms, 8 to a page; save the interesting ones.
 
-import type { SessionState, Tile } from "../api/client";
-import type { SessionEvent } from "../api/events";
+import { html, type TemplateResult } from "lit-html";
+import { repeat } from "lit-html/directives/repeat.js";
+import type { SessionState } from "../api/client";
 import { digitShortcuts, parseAction, type Shortcut } from "../lib/keys";
 import type { Route } from "../lib/router";
+import { leaving, loadingNext, NOTHING_SHOWN, refreshed, savedAs, showing, staying, type ShownState } from "../lib/shownState";
+import { pageStatus } from "../lib/pages";
 import { shortcutBar, type AppContext, type View } from "../ui/context";
-import { h, kbd, replace } from "../ui/dom";
-import { busy } from "../ui/notify";
+import { h } from "../ui/dom";
 import { SessionScreen } from "../ui/sessionScreen";
 import { sessionStartPanel } from "../ui/sessionStart";
-import { gifImage } from "../ui/tile";
+import { gif, key } from "../ui/tile";
 
 const SHORTCUTS: Shortcut[] = [
   ...digitShortcuts(8, "save", "save that swarm"),
@@ -19,115 +21,83 @@ const SHORTCUTS: Shortcut[] = [
 
 const INTRO = "The paper's baseline: 150 swarms drawn uniformly from the genome domain, eight to a page. Save and label every behaviour you recognise.";
 
-class HilRandScreen extends SessionScreen {
-  private shown: number | null = null;
-  private tiles: Tile[] = [];
-  private saved = new Map<number, string>();
-  private loading = false;
-  private readonly grid = h("div", { class: "chem-grid", "data-testid": "rand-grid" });
-  private readonly pageTitle = h("h2", { class: "gen-title", "data-testid": "page" });
-  private readonly progressText = h("p", { class: "muted" });
-  private readonly bar = h("progress", { max: 1, value: 0, "aria-label": "Progress through the swarms" });
-  private readonly loadInfo = h("p", { class: "load-info muted", "aria-live": "polite" });
-  private readonly next = h("button", { type: "button", class: "primary", onclick: () => void this.go("next") }, "Next page");
-  private readonly prev = h("button", { type: "button", onclick: () => void this.go("back") }, "Previous page");
+interface RandState extends ShownState {
+  /** A move (next / back) is in flight. */
+  moving: boolean;
+}
+
+class HilRandScreen extends SessionScreen<RandState> {
+  private readonly bar = shortcutBar(SHORTCUTS);
 
   constructor(ctx: AppContext, id: number) {
-    super(ctx, id, "hil-rand", SHORTCUTS);
+    super(ctx, id, "hil-rand", SHORTCUTS, { ...NOTHING_SHOWN, moving: false });
   }
 
-  private get samples(): number {
-    return Number(this.link.session?.params.samples ?? 150);
-  }
-
-  private get pageSize(): number {
-    return Number(this.link.session?.params.page_size ?? 8);
-  }
-
-  protected body(): HTMLElement {
-    const side = h(
-      "aside",
-      { class: "panel side" },
-      this.pageTitle,
-      this.progressText,
-      this.bar,
-      h("div", { class: "side-actions" }, h("div", { class: "action-row" }, this.next, kbd("N")), h("div", { class: "action-row" }, this.prev, kbd("B"))),
-      this.loadInfo,
-    );
-    return h("div", { class: "chem-layout" }, h("div", { class: "chem-main" }, this.grid, shortcutBar(SHORTCUTS)), side);
-  }
-
-  private renderStatus(): void {
-    const s = this.link.session;
-    if (!s || this.shown === null) return;
-    const pages = s.progress.generations_total ?? 1;
-    const first = this.shown * this.pageSize + 1;
-    const last = Math.min(this.samples, first + this.tiles.length - 1);
-    this.pageTitle.textContent = `Page ${this.shown + 1} of ${pages}`;
-    this.progressText.textContent = `Swarms ${first}–${last} of ${this.samples}`;
-    this.bar.value = last / this.samples;
-    this.next.disabled = this.loading || this.shown + 1 >= pages;
-    this.prev.disabled = this.loading || !s.can_back;
-    this.updateCount();
-  }
-
-  private renderTiles(): void {
-    const base = (this.shown ?? 0) * this.pageSize;
-    const tiles = this.tiles.map((t, i) => {
-      const label = this.saved.get(i);
-      const frame = h("div", { class: "tile-frame" }, gifImage(t.gif_url, `Swarm ${base + i + 1}`), h("span", { class: "tile-num", "aria-hidden": "true" }, String(i + 1)));
-      const foot = h("div", { class: "tile-foot" },
-        label ? h("span", { class: "badge" }, `✓ ${label}`) : h("span", { class: "muted small" }, `#${base + i + 1}`),
-        h("button", { type: "button", class: "tile-save subtle", onclick: () => void this.save(i), "aria-label": `Save swarm ${i + 1}` }, "Save"));
-      return h("div", { class: `tile${label ? " saved" : ""}`, "data-key": t.key }, frame, foot);
-    });
-    replace(this.grid, tiles);
-    this.grid.dataset.page = String(this.shown);
+  protected body(st: RandState, s: SessionState): TemplateResult {
+    const p = pageStatus(st, s);
+    const blocked = st.loading || st.moving;
+    const base = (st.shown ?? 0) * p.pageSize;
+    const tile = (t: RandState["tiles"][number], i: number) => {
+      const label = st.saved.get(i);
+      return html`<div class="tile${label ? " saved" : ""}" data-key=${t.key}>
+        <div class="tile-frame">${gif(t.gif_url, `Swarm ${base + i + 1}`)}<span class="tile-num" aria-hidden="true">${i + 1}</span></div>
+        <div class="tile-foot">
+          ${label ? html`<span class="badge">✓ ${label}</span>` : html`<span class="muted small">#${base + i + 1}</span>`}
+          <button type="button" class="tile-save subtle" aria-label="Save swarm ${i + 1}" @click=${() => void this.save(i)}>Save</button>
+        </div>
+      </div>`;
+    };
+    const grid = st.shown === null ? [] : repeat(st.tiles, (t) => t.key, tile);
+    return html`<div class="chem-layout">
+      <div class="chem-main">
+        <div class="chem-grid" data-testid="rand-grid" data-page=${st.shown ?? ""} data-ready=${String(st.ready)}>${grid}</div>
+        ${this.bar}
+      </div>
+      <aside class="panel side">
+        <h2 class="gen-title" data-testid="page">${st.shown === null ? "" : p.title}</h2>
+        <p class="muted">${st.shown === null ? "" : p.range}</p>
+        <progress max="1" .value=${p.fraction} aria-label="Progress through the swarms"></progress>
+        <div class="side-actions">
+          <div class="action-row"><button type="button" class="primary" ?disabled=${blocked || !p.canNext} @click=${() => void this.go("next")}>Next page</button>${key("N")}</div>
+          <div class="action-row"><button type="button" ?disabled=${blocked || !p.canBack} @click=${() => void this.go("back")}>Previous page</button>${key("B")}</div>
+        </div>
+        <p class="load-info muted" aria-live="polite">${this.loadText}</p>
+      </aside>
+    </div>`;
   }
 
   protected async adopt(s: SessionState): Promise<void> {
-    if (s.current && s.generation === this.shown) this.tiles = s.current.tiles; // fresher suggestions
-    if (!s.current || s.generation === this.shown) {
+    if (!s.current || s.generation === this.state.shown) {
       this.supersede();
-      this.loading = false;
-      this.renderStatus();
+      this.update((st) => refreshed(st, s.generation, s.current?.tiles ?? null));
       return;
     }
-    this.loading = true;
-    this.renderStatus();
+    this.update(loadingNext);
     const saved = this.savedLabels(s, s.generation);
-    if (!(await this.preload(s.current.tiles.map((t) => t.gif_url), this.loadInfo, "swarms"))) return;
-    this.loading = false;
-    this.shown = s.generation;
-    this.tiles = s.current.tiles;
-    this.saved = await saved;
-    this.renderTiles();
-    this.grid.dataset.ready = "true";
+    if (!(await this.preload(s.current.tiles.map((t) => t.gif_url), "swarms"))) return;
+    const labels = await saved;
+    this.update((st) => showing(st, s.generation, s.current!.tiles, labels));
     this.reportShown(s.generation);
-    this.renderStatus();
-  }
-
-  protected onEvent(e: SessionEvent): void {
-    if (e.type === "discoveries") this.renderStatus();
   }
 
   private async go(kind: "next" | "back"): Promise<void> {
-    if (this.loading || this.shown === null) return;
-    this.grid.dataset.ready = "false";
-    const doing = kind === "next" ? "Could not show the next page" : "Could not go back";
-    const s = await busy([this.next, this.prev], this.ctx.notify, doing, () => (kind === "next" ? this.ctx.api.next(this.id) : this.ctx.api.back(this.id)));
-    if (s) this.link.apply(s);
-    else this.grid.dataset.ready = "true";
+    if (this.state.loading || this.state.moving || this.state.shown === null) return;
+    this.update((st) => ({ ...leaving(st), moving: true }));
+    try {
+      const s = kind === "next" ? await this.ctx.api.next(this.id) : await this.ctx.api.back(this.id);
+      this.update((st) => ({ ...st, moving: false }));
+      this.link.apply(s);
+    } catch (e) {
+      this.ctx.notify.error(e, kind === "next" ? "Could not show the next page" : "Could not go back");
+      this.update((st) => ({ ...staying(st), moving: false }));
+    }
   }
 
   private async save(i: number): Promise<void> {
-    if (this.shown === null || !this.tiles[i] || this.loading) return;
-    const page = this.shown;
-    const label = await this.link.saveTile(page, i, `Save swarm ${i + 1}`, this.tiles[i].gif_url, this.tiles[i].suggestions);
-    if (label && this.shown === page) {
-      this.saved.set(i, label);
-      this.renderTiles();
-    }
+    const { shown, tiles, loading } = this.state;
+    if (shown === null || !tiles[i] || loading) return;
+    const label = await this.link.saveTile(shown, i, `Save swarm ${i + 1}`, tiles[i].gif_url, tiles[i].suggestions);
+    if (label) this.update((st) => savedAs(st, shown, i, label));
   }
 
   protected onShortcut(action: string): void {
