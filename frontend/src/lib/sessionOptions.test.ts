@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import openapi from "../api/openapi.json";
-import { modeFields, paramSummary, sessionBody, type ServerOptions } from "./sessionOptions";
+import { fieldsOf, modeFields, paramSummary, sessionBody, type ServerOptions } from "./sessionOptions";
 
 function field(obj: unknown, key: string): unknown {
   return obj !== null && typeof obj === "object" ? Reflect.get(obj, key) : undefined;
@@ -46,6 +46,46 @@ const SERVER: ServerOptions = {
   limits: { ...BASE.limits, population: [3, 50] },
 };
 
+describe("modeFields", () => {
+  it("shows each mode's schema fields under the names the screens use", () => {
+    const labels = (m: keyof typeof FIELDS) => FIELDS[m].map((f) => `${f.name}:${f.label}${f.advanced ? "+" : ""}`);
+    expect(labels("hil-ns")).toEqual(["seed:Seed", "representation:Representation", "population:Population", "generations:Generations", "show:Show+", "learn_from_labels:Learn from my labels+", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
+    expect(labels("swarm-chemistry")).toEqual(["seed:Seed", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
+    expect(labels("hil-rand")).toEqual(["seed:Seed", "samples:Swarms", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
+    expect(labels("automated")).toEqual(["seed:Seed", "source:Archive", "representation:Representation", "clustering:Clustering", "k:Clusters (k)", "samples:Archive size", "population:Population+", "learn_from_labels:Learn from my labels+", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
+  });
+
+  it("takes types, limits and choices from the OpenAPI document", () => {
+    const props = field(field(openapi.components.schemas, "HilNsCreate"), "properties");
+    const show = FIELDS["hil-ns"].find((f) => f.name === "show")!;
+    expect(show.kind).toBe("select");
+    expect(show.choices!.map((c) => c.value)).toEqual(field(field(props, "show"), "enum"));
+    expect(FIELDS["hil-ns"].find((f) => f.name === "learn_from_labels")!.kind).toBe("bool");
+    const steps = fieldsOf({ ...BASE, limits: {} as ServerOptions["limits"] }, "hil-ns").find((f) => f.name === "steps")!;
+    expect([steps.kind, steps.min, steps.max]).toEqual(["int", field(field(props, "steps"), "minimum"), field(field(props, "steps"), "maximum")]);
+  });
+
+  it("shows a field the backend adds, under its title with its description, and hides the server's own", () => {
+    const schemas = {
+      "hil-rand": {
+        properties: {
+          mode: { type: "string", const: "hil-rand" },
+          seed: { type: "integer", minimum: 0, maximum: 9, default: 0 },
+          page_size: { type: "integer", minimum: 1, maximum: 64, default: 8 },
+          jitter: { type: "integer", minimum: 0, maximum: 5, default: 1, title: "Jitter", description: "how much the swarms shake" },
+          palette: { anyOf: [{ type: "string", enum: ["warm", "cold"] }, { type: "null" }], default: "warm", title: "Palette" },
+        },
+      },
+    };
+    const fields = fieldsOf({ ...BASE, defaults: {} }, "hil-rand", schemas);
+    expect(fields.map((f) => f.name)).toEqual(["seed", "jitter", "palette"]);
+    expect(fields[1]).toMatchObject({ label: "Jitter", kind: "int", min: 0, max: 5, default: 1, help: "how much the swarms shake" });
+    expect(fields[2]).toMatchObject({ label: "Palette", kind: "select", default: "warm" });
+    expect(fields[2].choices!.map((c) => c.value)).toEqual(["warm", "cold"]);
+    expect(() => fieldsOf(BASE, "automated", schemas)).toThrow(/no create-request schema for mode automated/);
+  });
+});
+
 describe("sessionBody", () => {
   it("fills the paper's defaults", () => {
     expect(sessionBody("hil-ns", {}, 2, FIELDS["hil-ns"])).toEqual({ mode: "hil-ns", seed: 0, representation: "handcrafted-aware", population: 100, generations: 50, n_agents: 24, steps: 1200, taxonomy_id: 2, show: "most-novel", learn_from_labels: false, suggestions: "prior" });
@@ -65,9 +105,9 @@ describe("sessionBody", () => {
   it("has a field spec for every mode option", () => {
     expect(FIELDS["hil-ns"].map((f) => f.name)).toContain("representation");
   });
-  it("takes every default from the server, none written in the frontend", () => {
+  it("takes the defaults from the schema, the server's where it gives one", () => {
     const noDefaults = { ...BASE, defaults: {} };
-    expect(() => modeFields(noDefaults)).toThrow(/no default for hil-ns option seed/);
+    expect(sessionBody("hil-ns", {}, null, modeFields(noDefaults)["hil-ns"])).toMatchObject({ seed: 0, population: 100, generations: 50, show: "most-novel" });
     const other = { ...BASE, defaults: { ...BASE.defaults, "hil-ns": { ...BASE.defaults["hil-ns"], population: 7 } } };
     expect(modeFields(other)["hil-ns"].find((f) => f.name === "population")?.default).toBe(7);
   });

@@ -1,9 +1,11 @@
-// The options of each discovery mode and the request body they make. Engine names, limits
-// and each option's default (the paper's) come from the server (GET /api/options): none of
-// them is written here.
+// The options of each discovery mode and the request body they make. Which fields a mode has,
+// their types, limits, defaults, choices and descriptions come from its create-request schema
+// in the OpenAPI document; the server (GET /api/options) refines what it runs here: its
+// registered engines (unavailable ones disabled), its limits and defaults. None is written here.
 
-import type { OptionsPublic, Schemas, SessionCreate } from "../api/client";
-import type { SessionMode } from "./router";
+import type { OptionsPublic, SessionCreate } from "../api/client";
+import { nonNull, SESSION_CREATE_SCHEMAS, type CreateSchema, type PropertySchema } from "../api/sessionSchemas";
+import { SESSION_MODES, type SessionMode } from "./router";
 
 export type FieldKind = "int" | "select" | "bool";
 
@@ -65,57 +67,85 @@ function named(values: readonly string[], labels: Record<string, string>): Choic
   return values.map((value) => ({ value, label: labels[value] ?? value }));
 }
 
-/** The default of one option of a mode, as the server gives it. */
-function serverDefault(options: ServerOptions, mode: SessionMode, name: string): number | string | boolean {
-  const value = options.defaults[mode]?.[name];
-  if (typeof value === "number" || typeof value === "string" || typeof value === "boolean") return value;
-  throw new Error(`the server gave no default for ${mode} option ${name}`);
-}
-
 const SHOW_LABELS: Record<string, string> = { "most-novel": "The 3 most novel (the paper's)", "new-to-you": "Novel and new to you" };
 const SUGGESTION_LABELS: Record<string, string> = { prior: "From my labels, the paper's gallery until then", own: "From my labels only", off: "None" };
+const CHOICE_LABELS: Record<string, Record<string, string>> = { clustering: CLUSTERING_LABELS, source: SOURCE_LABELS, show: SHOW_LABELS, suggestions: SUGGESTION_LABELS };
+
+// How the form presents the schema's fields: their names for people, which are under "More
+// options" (in this order), and which are left to the server's default. The fields, their
+// types, limits, defaults and choices are the schema's; a field the backend adds shows
+// (under its schema title, its description as help) without an edit here.
+const LABELS: Record<string, string> = {
+  seed: "Seed",
+  representation: "Representation",
+  population: "Population",
+  generations: "Generations",
+  show: "Show",
+  learn_from_labels: "Learn from my labels",
+  suggestions: "Label suggestions",
+  n_agents: "Agents",
+  steps: "Steps per run",
+  source: "Archive",
+  clustering: "Clustering",
+  k: "Clusters (k)",
+};
+const MODE_LABELS: Partial<Record<SessionMode, Record<string, string>>> = { "hil-rand": { samples: "Swarms" }, automated: { samples: "Archive size" } };
+const HELP: Record<string, string> = { seed: "same seed, same session" };
+const MODE_HELP: Partial<Record<SessionMode, Record<string, string>>> = {
+  "hil-ns": { learn_from_labels: 'novelty in a metric learned from your labels; hides what looks like your "Random" ones' },
+  automated: { learn_from_labels: "lets you re-cluster the archive in a metric learned from your labels" },
+};
+/** Known fields with no help of their own (their schema description is for API users). */
+const KNOWN = new Set([...Object.keys(LABELS), "samples"]);
+const ADVANCED = ["show", "learn_from_labels", "suggestions", "n_agents", "steps"];
+const MODE_ADVANCED: Partial<Record<SessionMode, string[]>> = { automated: ["population"] };
+/** Set elsewhere (mode, the taxonomy chooser) or left to the server's default. */
+const HIDDEN = new Set(["mode", "taxonomy_id", "novelty_k", "top", "page_size", "lookahead"]);
+/** Server limits (GET /api/options) by field name, where the limit's key differs. */
+const LIMIT_KEYS: Record<string, string> = { n_agents: "agents" };
+
+/** The create-request schema of ``mode``; an error when the OpenAPI document has none. */
+function createSchema(mode: SessionMode, schemas: Readonly<Record<string, CreateSchema>>): CreateSchema {
+  const schema = schemas[mode];
+  if (!schema) throw new Error(`the OpenAPI document has no create-request schema for mode ${mode}`);
+  return schema;
+}
+
+/** What this server runs of a registry the schema only names (engines can be unavailable). */
+function serverChoices(options: ServerOptions, name: string): Choice[] | null {
+  if (name === "representation") return options.representations.map((r) => ({ value: r.name, label: representationLabel(r), disabled: !r.available, reason: r.reason ?? undefined }));
+  if (name === "clustering") return named(options.clustering_methods, CLUSTERING_LABELS);
+  return null;
+}
+
+/** One field of a mode's start form from its schema property, refined by this server's options. */
+function fieldSpec(options: ServerOptions, mode: SessionMode, name: string, property: PropertySchema): FieldSpec {
+  const p = nonNull(property);
+  const kind: FieldKind = p.enum ? "select" : p.type === "boolean" ? "bool" : "int";
+  const serverDefault = options.defaults[mode]?.[name];
+  const def = serverDefault ?? p.default;
+  if (typeof def !== "number" && typeof def !== "string" && typeof def !== "boolean") throw new Error(`neither the server nor the schema gives a default for ${mode} option ${name}`);
+  const limit = Reflect.get(options.limits, LIMIT_KEYS[name] ?? name);
+  const [min, max] = Array.isArray(limit) && limit.length === 2 ? limit : [p.minimum, p.maximum];
+  const help = MODE_HELP[mode]?.[name] ?? HELP[name] ?? (KNOWN.has(name) ? undefined : p.description);
+  const spec: FieldSpec = { name, label: MODE_LABELS[mode]?.[name] ?? LABELS[name] ?? p.title ?? name, kind, default: def, help, advanced: ADVANCED.includes(name) || MODE_ADVANCED[mode]?.includes(name) };
+  if (kind === "int") return { ...spec, min, max };
+  if (kind === "select") return { ...spec, choices: serverChoices(options, name) ?? named(p.enum ?? [], CHOICE_LABELS[name] ?? {}) };
+  return spec;
+}
+
+/** A mode's start-form fields: the schema's properties (hidden ones left out), the main ones
+ *  first, then those under "More options" in ADVANCED's order. */
+export function fieldsOf(options: ServerOptions, mode: SessionMode, schemas: Readonly<Record<string, CreateSchema>> = SESSION_CREATE_SCHEMAS): FieldSpec[] {
+  const props = Object.entries(createSchema(mode, schemas).properties).filter(([name]) => !HIDDEN.has(name));
+  const fields = props.map(([name, p]) => fieldSpec(options, mode, name, p));
+  const rank = (f: FieldSpec) => (f.advanced ? 1 + [...(MODE_ADVANCED[mode] ?? []), ...ADVANCED].indexOf(f.name) : 0);
+  return fields.map((f, i) => ({ f, i })).sort((a, b) => rank(a.f) - rank(b.f) || a.i - b.i).map(({ f }) => f);
+}
 
 /** The start form's fields of every mode with the server's defaults, choices and limits. */
 export function modeFields(options: ServerOptions): Record<SessionMode, FieldSpec[]> {
-  const L = options.limits;
-  const range = (k: "population" | "generations" | "steps" | "agents" | "k" | "samples" | "seed") => ({ min: L[k][0], max: L[k][1] });
-  const reps: Choice[] = options.representations.map((r) => ({ value: r.name, label: representationLabel(r), disabled: !r.available, reason: r.reason ?? undefined }));
-  const def = (mode: SessionMode, name: string) => serverDefault(options, mode, name);
-  const seed = (m: SessionMode): FieldSpec => ({ name: "seed", label: "Seed", kind: "int", default: def(m, "seed"), ...range("seed"), help: "same seed, same session" });
-  const agents = (m: SessionMode): FieldSpec => ({ name: "n_agents", label: "Agents", kind: "int", default: def(m, "n_agents"), ...range("agents"), advanced: true });
-  const steps = (m: SessionMode): FieldSpec => ({ name: "steps", label: "Steps per run", kind: "int", default: def(m, "steps"), ...range("steps"), advanced: true });
-  const representation = (m: SessionMode): FieldSpec => ({ name: "representation", label: "Representation", kind: "select", default: def(m, "representation"), choices: reps });
-  const population = (m: SessionMode, advanced?: boolean): FieldSpec => ({ name: "population", label: "Population", kind: "int", default: def(m, "population"), ...range("population"), advanced });
-  const suggestions = (m: SessionMode): FieldSpec => ({ name: "suggestions", label: "Label suggestions", kind: "select", default: def(m, "suggestions"), choices: named(options.suggestion_modes, SUGGESTION_LABELS), advanced: true });
-  const learn = (m: SessionMode, help: string): FieldSpec => ({ name: "learn_from_labels", label: "Learn from my labels", kind: "bool", default: def(m, "learn_from_labels"), help, advanced: true });
-  return {
-    "hil-ns": [
-      seed("hil-ns"),
-      representation("hil-ns"),
-      population("hil-ns"),
-      { name: "generations", label: "Generations", kind: "int", default: def("hil-ns", "generations"), ...range("generations") },
-      { name: "show", label: "Show", kind: "select", default: def("hil-ns", "show"), choices: named(options.shows, SHOW_LABELS), advanced: true },
-      learn("hil-ns", 'novelty in a metric learned from your labels; hides what looks like your "Random" ones'),
-      suggestions("hil-ns"),
-      agents("hil-ns"),
-      steps("hil-ns"),
-    ],
-    "swarm-chemistry": [seed("swarm-chemistry"), suggestions("swarm-chemistry"), agents("swarm-chemistry"), steps("swarm-chemistry")],
-    "hil-rand": [seed("hil-rand"), { name: "samples", label: "Swarms", kind: "int", default: def("hil-rand", "samples"), ...range("samples") }, suggestions("hil-rand"), agents("hil-rand"), steps("hil-rand")],
-    automated: [
-      seed("automated"),
-      { name: "source", label: "Archive", kind: "select", default: def("automated", "source"), choices: named(options.sources, SOURCE_LABELS) },
-      representation("automated"),
-      { name: "clustering", label: "Clustering", kind: "select", default: def("automated", "clustering"), choices: named(options.clustering_methods, CLUSTERING_LABELS) },
-      { name: "k", label: "Clusters (k)", kind: "int", default: def("automated", "k"), ...range("k") },
-      { name: "samples", label: "Archive size", kind: "int", default: def("automated", "samples"), ...range("samples") },
-      population("automated", true),
-      learn("automated", "lets you re-cluster the archive in a metric learned from your labels"),
-      suggestions("automated"),
-      agents("automated"),
-      steps("automated"),
-    ],
-  };
+  return Object.fromEntries(SESSION_MODES.map((m) => [m, fieldsOf(options, m)])) as Record<SessionMode, FieldSpec[]>;
 }
 
 export class OptionError extends Error {}
@@ -142,103 +172,21 @@ export function readField(spec: FieldSpec, raw: string): number | string | boole
   return n;
 }
 
-type Values = Record<string, number | string | boolean>;
-
-function flag(values: Values, name: string): boolean {
-  const v = values[name];
-  if (typeof v !== "boolean") throw new OptionError(`${name} must be yes or no`);
-  return v;
-}
-
-function num(values: Values, name: string): number {
-  const v = values[name];
-  if (typeof v !== "number") throw new OptionError(`${name} must be a number`);
-  return v;
-}
-
-type Representation = NonNullable<Schemas["HilNsCreate"]["representation"]>;
-type Clustering = NonNullable<Schemas["AutomatedCreate"]["clustering"]>;
-type Source = NonNullable<Schemas["AutomatedCreate"]["source"]>;
-type Show = NonNullable<Schemas["HilNsCreate"]["show"]>;
-type Suggestions = NonNullable<Schemas["HilNsCreate"]["suggestions"]>;
-
-function isShow(fields: readonly FieldSpec[], v: number | string | boolean | undefined): v is Show {
-  return offered(fields, "show", v);
-}
-
-function isSuggestions(fields: readonly FieldSpec[], v: number | string | boolean | undefined): v is Suggestions {
-  return offered(fields, "suggestions", v);
-}
-
-/** A select's value is one of the choices the server offered (checked, not assumed). */
-function offered(fields: readonly FieldSpec[], name: string, value: number | string | boolean | undefined): value is string {
-  const spec = fields.find((f) => f.name === name);
-  return typeof value === "string" && (spec?.choices ?? []).some((c) => c.value === value && !c.disabled);
-}
-
-function isRepresentation(fields: readonly FieldSpec[], v: number | string | boolean | undefined): v is Representation {
-  return offered(fields, "representation", v);
-}
-
-function isClustering(fields: readonly FieldSpec[], v: number | string | boolean | undefined): v is Clustering {
-  return offered(fields, "clustering", v);
-}
-
-function isSource(fields: readonly FieldSpec[], v: number | string | boolean | undefined): v is Source {
-  return offered(fields, "source", v);
-}
-
-function choice<T extends string>(name: string, v: number | string | boolean | undefined, ok: (v: number | string | boolean | undefined) => v is T): T {
-  if (ok(v)) return v;
-  throw new OptionError(`${name} must be one of the choices the server offers, got "${v}"`);
-}
-
-/** The POST /api/sessions body for a mode from the form's text values (unset: the default). */
+/** The POST /api/sessions body for a mode from the form's text values (unset: the default).
+ *  Every value is checked against the field specs, which come from the same schema the
+ *  SessionCreate type is generated from. */
 export function sessionBody(mode: SessionMode, values: Record<string, string>, taxonomyId: number | null, fields: readonly FieldSpec[]): SessionCreate {
-  const v: Values = {};
+  const body: Record<string, number | string | boolean> = { mode };
   for (const spec of fields) {
     const raw = values[spec.name];
-    v[spec.name] = raw === undefined || raw === "" ? spec.default : readField(spec, raw);
+    const unset = raw === undefined || raw === "";
+    // a default choice is checked too: the server may not run it
+    body[spec.name] = unset && spec.kind !== "select" ? spec.default : readField(spec, unset ? String(spec.default) : raw);
   }
-  const common = {
-    seed: num(v, "seed"),
-    n_agents: num(v, "n_agents"),
-    steps: num(v, "steps"),
-    suggestions: choice("suggestions", v.suggestions, (x) => isSuggestions(fields, x)),
-    ...(taxonomyId === null ? {} : { taxonomy_id: taxonomyId }),
-  };
-  switch (mode) {
-    case "hil-ns":
-      return {
-        mode,
-        ...common,
-        representation: choice("representation", v.representation, (x) => isRepresentation(fields, x)),
-        population: num(v, "population"),
-        generations: num(v, "generations"),
-        show: choice("show", v.show, (x) => isShow(fields, x)),
-        learn_from_labels: flag(v, "learn_from_labels"),
-      };
-    case "swarm-chemistry":
-      return { mode, ...common };
-    case "hil-rand":
-      return { mode, ...common, samples: num(v, "samples") };
-    case "automated": {
-      const k = num(v, "k");
-      const samples = num(v, "samples");
-      if (k > samples) throw new OptionError(`Clusters (k) = ${k} must not exceed the archive size ${samples}`);
-      return {
-        mode,
-        ...common,
-        source: choice("source", v.source, (x) => isSource(fields, x)),
-        representation: choice("representation", v.representation, (x) => isRepresentation(fields, x)),
-        clustering: choice("clustering", v.clustering, (x) => isClustering(fields, x)),
-        k,
-        samples,
-        population: num(v, "population"),
-        learn_from_labels: flag(v, "learn_from_labels"),
-      };
-    }
-  }
+  const { k, samples } = body;
+  if (typeof k === "number" && typeof samples === "number" && k > samples) throw new OptionError(`Clusters (k) = ${k} must not exceed the archive size ${samples}`);
+  if (taxonomyId !== null) body.taxonomy_id = taxonomyId;
+  return body as SessionCreate;
 }
 
 /** A one-line summary of a session's options, e.g. "population 100 · 50 generations". */
