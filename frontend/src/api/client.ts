@@ -1,6 +1,9 @@
-// The typed REST client. Request and response types come from the generated schema.d.ts
-// (npm run gen:api), never written by hand.
+// The REST client: openapi-fetch typed by the generated schema.d.ts (npm run gen:api), so every
+// path, parameter, request body and response type is the OpenAPI document's. This file only
+// names the calls the screens make and turns a failure into an ApiError a person can act on
+// (the login is an HttpOnly cookie the browser sends by itself).
 
+import createClient from "openapi-fetch";
 import type { components, paths } from "./schema";
 import { errorDetail } from "../lib/format";
 
@@ -48,19 +51,6 @@ export type StudyResults = Schemas["StudyResults"];
 export type ConditionResults = Schemas["ConditionResults"];
 export type Stat = Schemas["Stat"];
 
-type Method = "get" | "post" | "patch" | "delete";
-type Json<R> = R extends { content: { "application/json": infer T } } ? T : void;
-/** The JSON body of the success response (200, 201 or 204) of an operation. */
-type Ok<Op> = Op extends { responses: infer Rs }
-  ? Rs extends { 200: infer R }
-    ? Json<R>
-    : Rs extends { 201: infer R }
-      ? Json<R>
-      : void
-  : never;
-type Body<Op> = Op extends { requestBody: { content: { "application/json": infer B } } } ? B : never;
-type OpOf<P extends keyof paths, M extends Method> = paths[P][M];
-
 /** An error the server (or the network) gave; ``message`` is a sentence a person can act on. */
 export class ApiError extends Error {
   constructor(
@@ -73,7 +63,14 @@ export class ApiError extends Error {
   }
 }
 
-export type FetchLike = (input: string, init?: RequestInit) => Promise<Response>;
+export type FetchLike = (input: Request) => Promise<Response>;
+
+/** What every openapi-fetch call answers. */
+interface Answer<D> {
+  data?: D;
+  error?: unknown;
+  response: Response;
+}
 
 /** Fill ``{name}`` placeholders of an OpenAPI path. */
 export function fillPath(template: string, params: Record<string, string | number> = {}): string {
@@ -83,188 +80,173 @@ export function fillPath(template: string, params: Record<string, string | numbe
   });
 }
 
-export class Api {
-  constructor(private readonly fetcher: FetchLike = (i, init) => fetch(i, init)) {}
-
-  /** One typed call: ``call("/api/sessions/{session_id}", "get", {session_id: 3})``. */
-  async call<P extends keyof paths, M extends Method & keyof paths[P]>(
-    template: P,
-    method: M,
-    params: Record<string, string | number> = {},
-    body?: Body<OpOf<P, M>>,
-    query?: Record<string, string>,
-  ): Promise<Ok<OpOf<P, M>>> {
-    let path = fillPath(template as string, params);
-    if (query) path += `?${new URLSearchParams(query).toString()}`;
-    return (await this.raw(path, method.toUpperCase(), body)) as Ok<OpOf<P, M>>;
+/** The success body of ``pending``, or an ApiError naming what went wrong. */
+export async function ok<D>(what: string, pending: Promise<Answer<D>>): Promise<D> {
+  let answer: Answer<D>;
+  try {
+    answer = await pending;
+  } catch (e) {
+    throw new ApiError(`Cannot reach the server (${what}): ${(e as Error).message}`, 0, what);
   }
+  const { response, error } = answer;
+  if (!response.ok) {
+    const fallback = typeof error === "string" && error && error.length < 300 ? error : `${response.status} ${response.statusText}`;
+    throw new ApiError(errorDetail(response.status, error, fallback), response.status, what);
+  }
+  return answer.data as D;
+}
 
-  /** An untyped call for routes the schema does not (yet) have; same errors. */
-  async raw(path: string, method = "GET", body?: unknown): Promise<unknown> {
-    let res: Response;
-    try {
-      res = await this.fetcher(path, {
-        method,
-        headers: body === undefined ? {} : { "content-type": "application/json" },
-        body: body === undefined ? undefined : JSON.stringify(body),
-      });
-    } catch (e) {
-      throw new ApiError(`Cannot reach the server (${method} ${path}): ${(e as Error).message}`, 0, path);
-    }
-    const text = await res.text();
-    let data: unknown = undefined;
-    if (text) {
-      try {
-        data = JSON.parse(text);
-      } catch {
-        data = text;
-      }
-    }
-    if (!res.ok) {
-      const fallback = typeof data === "string" && data.length < 300 ? data : `${res.status} ${res.statusText}`;
-      throw new ApiError(errorDetail(res.status, data, fallback), res.status, path);
-    }
-    return data;
+
+export class Api {
+  private readonly client: ReturnType<typeof createClient<paths>>;
+
+  constructor(fetcher?: FetchLike) {
+    // a relative base: the app and the API share one origin
+    this.client = createClient<paths>({ baseUrl: typeof location === "undefined" ? "http://localhost" : location.origin, fetch: fetcher });
   }
 
   health() {
-    return this.call("/api/health", "get");
+    return ok("GET /api/health", this.client.GET("/api/health"));
   }
   options() {
-    return this.call("/api/options", "get");
+    return ok("GET /api/options", this.client.GET("/api/options"));
   }
   gallery() {
-    return this.call("/api/gallery", "get");
+    return ok("GET /api/gallery", this.client.GET("/api/gallery"));
   }
   simulate(body: SimulationCreate) {
-    return this.call("/api/simulations", "post", {}, body);
+    return ok("POST /api/simulations", this.client.POST("/api/simulations", { body }));
   }
   taxonomies() {
-    return this.call("/api/taxonomies", "get");
+    return ok("GET /api/taxonomies", this.client.GET("/api/taxonomies"));
   }
-  taxonomy(id: number) {
-    return this.call("/api/taxonomies/{taxonomy_id}", "get", { taxonomy_id: id });
+  taxonomy(taxonomyId: number) {
+    return ok(`GET /api/taxonomies/${taxonomyId}`, this.client.GET("/api/taxonomies/{taxonomy_id}", { params: { path: { taxonomy_id: taxonomyId } } }));
   }
   createTaxonomy(name: string) {
-    return this.call("/api/taxonomies", "post", {}, { name });
+    return ok("POST /api/taxonomies", this.client.POST("/api/taxonomies", { body: { name } }));
   }
   addLabel(taxonomyId: number, label: string) {
-    return this.call("/api/taxonomies/{taxonomy_id}/labels", "post", { taxonomy_id: taxonomyId }, { label });
+    return ok(`POST /api/taxonomies/${taxonomyId}/labels`, this.client.POST("/api/taxonomies/{taxonomy_id}/labels", { params: { path: { taxonomy_id: taxonomyId } }, body: { label } }));
   }
   renameLabel(taxonomyId: number, label: string, name: string) {
-    return this.call("/api/taxonomies/{taxonomy_id}/labels/{label}", "patch", { taxonomy_id: taxonomyId, label }, { name });
+    const path = { taxonomy_id: taxonomyId, label };
+    return ok(`PATCH /api/taxonomies/${taxonomyId}/labels/${label}`, this.client.PATCH("/api/taxonomies/{taxonomy_id}/labels/{label}", { params: { path }, body: { name } }));
   }
   deleteLabel(taxonomyId: number, label: string) {
-    return this.call("/api/taxonomies/{taxonomy_id}/labels/{label}", "delete", { taxonomy_id: taxonomyId, label });
+    const path = { taxonomy_id: taxonomyId, label };
+    return ok(`DELETE /api/taxonomies/${taxonomyId}/labels/${label}`, this.client.DELETE("/api/taxonomies/{taxonomy_id}/labels/{label}", { params: { path } }));
   }
   mergeLabels(taxonomyId: number, sources: string[], into: string) {
-    return this.call("/api/taxonomies/{taxonomy_id}/labels/merge", "post", { taxonomy_id: taxonomyId }, { sources, into });
+    return ok(`POST /api/taxonomies/${taxonomyId}/labels/merge`, this.client.POST("/api/taxonomies/{taxonomy_id}/labels/merge", { params: { path: { taxonomy_id: taxonomyId } }, body: { sources, into } }));
   }
   saveDiscovery(taxonomyId: number, body: DiscoveryCreate) {
-    return this.call("/api/taxonomies/{taxonomy_id}/discoveries", "post", { taxonomy_id: taxonomyId }, body);
+    return ok(`POST /api/taxonomies/${taxonomyId}/discoveries`, this.client.POST("/api/taxonomies/{taxonomy_id}/discoveries", { params: { path: { taxonomy_id: taxonomyId } }, body }));
   }
-  updateDiscovery(id: number, body: DiscoveryUpdate) {
-    return this.call("/api/discoveries/{discovery_id}", "patch", { discovery_id: id }, body);
+  updateDiscovery(discoveryId: number, body: DiscoveryUpdate) {
+    return ok(`PATCH /api/discoveries/${discoveryId}`, this.client.PATCH("/api/discoveries/{discovery_id}", { params: { path: { discovery_id: discoveryId } }, body }));
   }
-  deleteDiscovery(id: number) {
-    return this.call("/api/discoveries/{discovery_id}", "delete", { discovery_id: id });
+  deleteDiscovery(discoveryId: number) {
+    return ok(`DELETE /api/discoveries/${discoveryId}`, this.client.DELETE("/api/discoveries/{discovery_id}", { params: { path: { discovery_id: discoveryId } } }));
   }
   sessions() {
-    return this.call("/api/sessions", "get");
+    return ok("GET /api/sessions", this.client.GET("/api/sessions"));
   }
   /** The paper's Table I from the automated sweep's sessions (empty cells without a sweep). */
   automatedTable() {
-    return this.call("/api/experiments/automated/table", "get");
+    return ok("GET /api/experiments/automated/table", this.client.GET("/api/experiments/automated/table"));
   }
-  session(id: number) {
-    return this.call("/api/sessions/{session_id}", "get", { session_id: id });
+  session(sessionId: number) {
+    return ok(`GET /api/sessions/${sessionId}`, this.client.GET("/api/sessions/{session_id}", { params: { path: { session_id: sessionId } } }));
   }
   createSession(body: SessionCreate) {
-    return this.call("/api/sessions", "post", {}, body);
+    return ok("POST /api/sessions", this.client.POST("/api/sessions", { body }));
   }
-  advance(id: number, selected: number[]) {
-    return this.call("/api/sessions/{session_id}/advance", "post", { session_id: id }, { selected });
+  advance(sessionId: number, selected: number[]) {
+    return ok(`POST /api/sessions/${sessionId}/advance`, this.client.POST("/api/sessions/{session_id}/advance", { params: { path: { session_id: sessionId } }, body: { selected } }));
   }
-  back(id: number) {
-    return this.call("/api/sessions/{session_id}/back", "post", { session_id: id });
+  back(sessionId: number) {
+    return ok(`POST /api/sessions/${sessionId}/back`, this.client.POST("/api/sessions/{session_id}/back", { params: { path: { session_id: sessionId } } }));
   }
-  skip(id: number) {
-    return this.call("/api/sessions/{session_id}/skip", "post", { session_id: id });
+  skip(sessionId: number) {
+    return ok(`POST /api/sessions/${sessionId}/skip`, this.client.POST("/api/sessions/{session_id}/skip", { params: { path: { session_id: sessionId } } }));
   }
-  next(id: number) {
-    return this.call("/api/sessions/{session_id}/next", "post", { session_id: id });
+  next(sessionId: number) {
+    return ok(`POST /api/sessions/${sessionId}/next`, this.client.POST("/api/sessions/{session_id}/next", { params: { path: { session_id: sessionId } } }));
   }
   /** Automated with learn_from_labels: cluster again in the metric learned from the labels. */
-  recluster(id: number) {
-    return this.call("/api/sessions/{session_id}/recluster", "post", { session_id: id });
+  recluster(sessionId: number) {
+    return ok(`POST /api/sessions/${sessionId}/recluster`, this.client.POST("/api/sessions/{session_id}/recluster", { params: { path: { session_id: sessionId } } }));
   }
   /** Run a failed session again (its ``error`` said why it stopped). */
-  retry(id: number) {
-    return this.call("/api/sessions/{session_id}/retry", "post", { session_id: id });
+  retry(sessionId: number) {
+    return ok(`POST /api/sessions/${sessionId}/retry`, this.client.POST("/api/sessions/{session_id}/retry", { params: { path: { session_id: sessionId } } }));
   }
   /** Log a decision made here: a generation shown (tile null), a tile selected or deselected. */
-  logEvent(id: number, body: EventCreate) {
-    return this.call("/api/sessions/{session_id}/events", "post", { session_id: id }, body);
+  logEvent(sessionId: number, body: EventCreate) {
+    return ok(`POST /api/sessions/${sessionId}/events`, this.client.POST("/api/sessions/{session_id}/events", { params: { path: { session_id: sessionId } }, body }));
   }
   /** Swarm Chemistry: show any node of the tree (``generation`` is a node id). */
-  goto(id: number, generation: number) {
-    return this.call("/api/sessions/{session_id}/goto", "post", { session_id: id }, { generation });
+  goto(sessionId: number, generation: number) {
+    return ok(`POST /api/sessions/${sessionId}/goto`, this.client.POST("/api/sessions/{session_id}/goto", { params: { path: { session_id: sessionId } }, body: { generation } }));
   }
   /** Swarm Chemistry: every generation ever made, in id order. */
-  tree(id: number) {
-    return this.call("/api/sessions/{session_id}/tree", "get", { session_id: id });
+  tree(sessionId: number) {
+    return ok(`GET /api/sessions/${sessionId}/tree`, this.client.GET("/api/sessions/{session_id}/tree", { params: { path: { session_id: sessionId } } }));
   }
   /** HIL-NS / automated: the archive behind the behaviour map (at most ``max`` entries). */
-  archive(id: number, max?: number) {
-    return this.call("/api/sessions/{session_id}/archive", "get", { session_id: id }, undefined, max === undefined ? undefined : { max: String(max) });
+  archive(sessionId: number, max?: number) {
+    return ok(`GET /api/sessions/${sessionId}/archive`, this.client.GET("/api/sessions/{session_id}/archive", { params: { path: { session_id: sessionId }, query: max === undefined ? {} : { max } } }));
   }
   // --- who am I; logging in keeps the token in an HttpOnly cookie ---------------------------
   auth() {
-    return this.call("/api/auth", "get");
+    return ok("GET /api/auth", this.client.GET("/api/auth"));
   }
   login(token: string) {
-    return this.call("/api/login", "post", {}, { token });
+    return ok("POST /api/login", this.client.POST("/api/login", { body: { token } }));
   }
   logout() {
-    return this.call("/api/logout", "post");
+    return ok("POST /api/logout", this.client.POST("/api/logout"));
   }
   // --- a participant's own study ------------------------------------------------------------
   me() {
-    return this.call("/api/me", "get");
+    return ok("GET /api/me", this.client.GET("/api/me"));
   }
   begin() {
-    return this.call("/api/me/begin", "post");
+    return ok("POST /api/me/begin", this.client.POST("/api/me/begin"));
   }
   finish() {
-    return this.call("/api/me/finish", "post");
+    return ok("POST /api/me/finish", this.client.POST("/api/me/finish"));
   }
   answer(answers: Record<string, number | string>) {
-    return this.call("/api/me/answers", "post", {}, { answers });
+    return ok("POST /api/me/answers", this.client.POST("/api/me/answers", { body: { answers } }));
   }
   // --- studies (the researcher) -------------------------------------------------------------
   studies() {
-    return this.call("/api/studies", "get");
+    return ok("GET /api/studies", this.client.GET("/api/studies"));
   }
-  study(id: number) {
-    return this.call("/api/studies/{study_id}", "get", { study_id: id });
+  study(studyId: number) {
+    return ok(`GET /api/studies/${studyId}`, this.client.GET("/api/studies/{study_id}", { params: { path: { study_id: studyId } } }));
   }
   createStudy(body: StudyCreate) {
-    return this.call("/api/studies", "post", {}, body);
+    return ok("POST /api/studies", this.client.POST("/api/studies", { body }));
   }
   participants(studyId: number) {
-    return this.call("/api/studies/{study_id}/participants", "get", { study_id: studyId });
+    return ok(`GET /api/studies/${studyId}/participants`, this.client.GET("/api/studies/{study_id}/participants", { params: { path: { study_id: studyId } } }));
   }
   addParticipants(studyId: number, count: number) {
-    return this.call("/api/studies/{study_id}/participants", "post", { study_id: studyId }, { count });
+    return ok(`POST /api/studies/${studyId}/participants`, this.client.POST("/api/studies/{study_id}/participants", { params: { path: { study_id: studyId } }, body: { count } }));
   }
   revoke(studyId: number, participantId: number) {
-    return this.call("/api/studies/{study_id}/participants/{participant_id}/revoke", "post", { study_id: studyId, participant_id: participantId });
+    const path = { study_id: studyId, participant_id: participantId };
+    return ok(`POST /api/studies/${studyId}/participants/${participantId}/revoke`, this.client.POST("/api/studies/{study_id}/participants/{participant_id}/revoke", { params: { path } }));
   }
   newLink(studyId: number, participantId: number) {
-    return this.call("/api/studies/{study_id}/participants/{participant_id}/link", "post", { study_id: studyId, participant_id: participantId });
+    const path = { study_id: studyId, participant_id: participantId };
+    return ok(`POST /api/studies/${studyId}/participants/${participantId}/link`, this.client.POST("/api/studies/{study_id}/participants/{participant_id}/link", { params: { path } }));
   }
   results(studyId: number) {
-    return this.call("/api/studies/{study_id}/results", "get", { study_id: studyId });
+    return ok(`GET /api/studies/${studyId}/results`, this.client.GET("/api/studies/{study_id}/results", { params: { path: { study_id: studyId } } }));
   }
   /** The URL of a study export (the browser downloads it; the cookie carries the token). */
   studyExportUrl(studyId: number, format: "json" | "csv" | "answers-csv"): string {

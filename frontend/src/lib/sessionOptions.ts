@@ -3,7 +3,7 @@
 // in the OpenAPI document; the server (GET /api/options) refines what it runs here: its
 // registered engines (unavailable ones disabled), its limits and defaults. None is written here.
 
-import type { OptionsPublic, SessionCreate } from "../api/client";
+import type { Api, SessionCreate } from "../api/client";
 import { nonNull, SESSION_CREATE_SCHEMAS, type CreateSchema, type PropertySchema } from "../api/sessionSchemas";
 import { SESSION_MODES, type SessionMode } from "./router";
 
@@ -30,8 +30,8 @@ export interface FieldSpec {
   advanced?: boolean;
 }
 
-/** What GET /api/options answers. */
-export type ServerOptions = OptionsPublic;
+/** What GET /api/options answers (as openapi-fetch reads it: a limit pair is a number[]). */
+export type ServerOptions = Awaited<ReturnType<Api["options"]>>;
 
 // Friendlier names for the engines this app knows; any other registered name shows as itself.
 const REPRESENTATION_LABELS: Record<string, string> = {
