@@ -42,8 +42,8 @@ function loaded(e: Event): void {
 }
 
 /** An animated GIF that says so when its render fails, and retries it once. */
-export function gif(url: string, alt: string, size = 300): TemplateResult {
-  return html`<img class="gif" src=${url} alt=${alt} width=${size} height=${size} decoding="async" @error=${retryOnce} @load=${loaded} />`;
+export function gif(url: string, alt: string, size = 300, lazy = false): TemplateResult {
+  return html`<img class="gif" src=${url} alt=${alt} width=${size} height=${size} decoding="async" loading=${lazy ? "lazy" : "eager"} @error=${retryOnce} @load=${loaded} />`;
 }
 
 /** A placeholder with the same footprint as a GIF while a generation is computed. */
