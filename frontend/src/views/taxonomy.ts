@@ -1,118 +1,61 @@
 // Taxonomy: every discovery grouped by label (GIF, genome, seed, source); relabel, delete, note;
 // rename / merge labels; JSON and CSV export; discovery counts per session, side by side.
+// One state object (TaxonomyState), one lit-html template.
 
-import type { DiscoveryPublic, SessionState, SweepTablePublic, TaxonomyDetail } from "../api/client";
+import { html, nothing, render, type TemplateResult } from "lit-html";
+import { repeat } from "lit-html/directives/repeat.js";
+import type { DiscoveryPublic, SessionState, TaxonomyDetail } from "../api/client";
 import { formatDate, plural, sourceText } from "../lib/format";
 import { formatGenome, genomeParam } from "../lib/genome";
 import { routePath, screenTitle, type Route } from "../lib/router";
 import { countsByMode, groupByLabel, UNLABELLED, type LabelGroup } from "../lib/taxonomy";
 import type { AppContext, View } from "../ui/context";
-import { h, replace } from "../ui/dom";
+import { h } from "../ui/dom";
 import { confirmDialog, promptText } from "../ui/dialogs";
 import { pickLabel } from "../ui/labelPicker";
-import { busy } from "../ui/notify";
 import { sweepTablePanel } from "../ui/sweepTable";
-import { gifImage } from "../ui/tile";
+import { gif } from "../ui/tile";
 
 const COMPARED = ["hil-ns", "swarm-chemistry", "hil-rand", "automated"] as const;
 
 /** Bars of distinct behaviours per session, grouped by mode (the paper's comparison figure). */
-function comparison(sessions: SessionState[], taxonomyId: number): HTMLElement {
-  const groups = countsByMode(sessions, taxonomyId, COMPARED);
+function comparison(sessions: readonly SessionState[], taxonomyId: number): TemplateResult {
+  const groups = countsByMode([...sessions], taxonomyId, COMPARED);
   const max = Math.max(1, ...groups.flatMap((g) => g.sessions.map((s) => s.count)));
-  if (!groups.some((g) => g.sessions.length)) return h("p", { class: "muted" }, "No sessions save into this taxonomy yet.");
-  const bar = (mode: string, s: { id: number; seed: number; count: number }): HTMLElement =>
-    h("a", { class: "bar-wrap", href: routePath(mode as (typeof COMPARED)[number], s.id), title: `session ${s.id} (seed ${s.seed}): ${s.count} distinct behaviours` },
-      h("span", { class: "bar-value" }, String(s.count)),
-      h("span", { class: `bar bar-${mode}`, style: `height:${Math.max(3, (100 * s.count) / max)}%` }),
-      h("span", { class: "bar-label" }, `#${s.id}`));
-  return h("div", { class: "compare", "data-testid": "compare" },
-    groups.map((g) =>
-      h("div", { class: "compare-group", "aria-label": `${screenTitle(g.mode)} sessions` },
-        h("h3", { class: "sub-small" }, screenTitle(g.mode), h("span", { class: "muted" }, g.sessions.length ? ` mean ${g.mean.toFixed(1)}` : "")),
-        g.sessions.length ? h("div", { class: "bars" }, g.sessions.map((s) => bar(g.mode, s))) : h("p", { class: "muted small" }, "no sessions"))));
+  if (!groups.some((g) => g.sessions.length)) return html`<p class="muted">No sessions save into this taxonomy yet.</p>`;
+  const bar = (mode: (typeof COMPARED)[number], s: { id: number; seed: number; count: number }) =>
+    html`<a class="bar-wrap" href=${routePath(mode, s.id)} title="session ${s.id} (seed ${s.seed}): ${s.count} distinct behaviours">
+      <span class="bar-value">${s.count}</span><span class="bar bar-${mode}" style="height:${Math.max(3, (100 * s.count) / max)}%"></span><span class="bar-label">#${s.id}</span></a>`;
+  return html`<div class="compare" data-testid="compare">${groups.map(
+    (g) => html`<div class="compare-group" aria-label="${screenTitle(g.mode)} sessions">
+      <h3 class="sub-small">${screenTitle(g.mode)}<span class="muted">${g.sessions.length ? ` mean ${g.mean.toFixed(1)}` : ""}</span></h3>
+      ${g.sessions.length ? html`<div class="bars">${g.sessions.map((x) => bar(g.mode, x))}</div>` : html`<p class="muted small">no sessions</p>`}
+    </div>`,
+  )}</div>`;
 }
 
-type Run = (doing: string, work: () => Promise<unknown>, btn?: HTMLButtonElement) => Promise<void>;
+type Loaded = { kind: "loading" } | { kind: "none" } | { kind: "failed" } | { kind: "ready"; t: TaxonomyDetail; sessions: readonly SessionState[]; sweep: HTMLElement | null };
 
-function button(text: string, cls: string, onclick: (b: HTMLButtonElement) => void, hidden = false): HTMLButtonElement {
-  const b = h("button", { type: "button", class: cls, hidden }, text);
-  b.addEventListener("click", () => onclick(b));
-  return b;
-}
-
-/** One discovery: GIF, genome, seed, source, note, relabel / delete / playground. */
-function discoveryCard(ctx: AppContext, d: DiscoveryPublic, labels: string[], run: Run): HTMLElement {
-  const note = h("textarea", { class: "note", rows: 2, placeholder: "Add a note…", "aria-label": `Note on discovery ${d.id}` });
-  note.value = d.note;
-  const saveNote = button("Save note", "subtle", (b) => void run("Could not save the note", () => ctx.api.updateDiscovery(d.id, { note: note.value }), b), true);
-  note.addEventListener("input", () => {
-    saveNote.hidden = note.value === d.note;
-  });
-  const relabel = button("Relabel", "subtle", (b) => void (async () => {
-    const picked = await pickLabel({ title: `Relabel discovery ${d.id}`, labels, initial: d.label, imageUrl: d.gif_url, withNote: false, confirmText: "Relabel" });
-    if (picked) await run("Could not relabel", () => ctx.api.updateDiscovery(d.id, { label: picked.label }), b);
-  })());
-  const del = button("Delete", "subtle danger-text", (b) => void (async () => {
-    const text = `Discovery ${d.id}${d.label ? ` (“${d.label}”)` : ""} will be removed from the taxonomy.`;
-    if (await confirmDialog("Delete this discovery?", text)) await run("Could not delete", () => ctx.api.deleteDiscovery(d.id), b);
-  })());
-  const img = gifImage(d.gif_url, d.label || "unlabelled discovery", 200);
-  img.loading = "lazy";
-  const q = { genome: genomeParam(d.genome), seed: String(d.seed), agents: String(d.n_agents), steps: String(d.steps), ...(d.label ? { name: d.label } : {}) };
-  return h("article", { class: "disc", "data-discovery": String(d.id) },
-    img,
-    h("div", { class: "disc-body" },
-      h("code", { class: "genome" }, formatGenome(d.genome)),
-      h("p", { class: "muted small" }, `seed ${d.seed} · ${d.n_agents} agents · ${d.steps} steps`),
-      h("p", { class: "small" }, sourceText(d), h("span", { class: "muted" }, ` · ${formatDate(d.created_at)}`)),
-      note, saveNote,
-      h("div", { class: "disc-actions" }, relabel, del, h("a", { class: "button subtle", href: routePath("playground", null, q) }, "Playground"))));
-}
-
-/** A label's section: its discoveries, with rename and merge. */
-function labelSection(ctx: AppContext, t: TaxonomyDetail, g: LabelGroup<DiscoveryPublic>, run: Run): HTMLElement {
-  const real = g.label !== UNLABELLED;
-  const rename = button("Rename", "subtle", (b) => void (async () => {
-    const name = (await promptText(`Rename “${g.label}”`, g.label, "Rename"))?.trim();
-    if (name && name !== g.label) await run("Could not rename", () => ctx.api.renameLabel(t.id, g.label, name), b);
-  })(), !real);
-  const merge = button("Merge into…", "subtle", (b) => void (async () => {
-    const picked = await pickLabel({ title: `Merge “${g.label}” into`, labels: t.labels.filter((l) => l !== g.label), withNote: false, confirmText: "Merge" });
-    if (picked) await run("Could not merge", () => ctx.api.mergeLabels(t.id, [g.label], picked.label), b);
-  })(), !real);
-  return h("section", { class: "label-group", "data-label": g.label },
-    h("div", { class: "group-head" }, h("h2", {}, g.label, h("span", { class: "muted" }, ` ${g.discoveries.length}`)), h("span", { class: "spacer" }), rename, merge),
-    h("div", { class: "disc-grid" }, g.discoveries.map((x) => discoveryCard(ctx, x, t.labels, run))));
-}
-
-function unusedLabels(ctx: AppContext, t: TaxonomyDetail, empty: string[], run: Run): HTMLElement | null {
-  if (!empty.length) return null;
-  const chips = empty.map((l) => h("li", { class: "chip" }, l,
-    button("×", "chip-x", (b) => void run("Could not delete the label", () => ctx.api.deleteLabel(t.id, l), b))));
-  chips.forEach((c, i) => c.lastElementChild?.setAttribute("aria-label", `Delete label ${empty[i]}`));
-  return h("details", { class: "panel unused" }, h("summary", {}, `${empty.length} labels without discoveries`), h("ul", { class: "chips" }, chips));
+interface TaxonomyState {
+  loaded: Loaded;
+  /** Notes edited and not saved yet: discovery id -> text. */
+  notes: ReadonlyMap<number, string>;
+  /** The control whose change is in flight (its button waits), or null. */
+  acting: string | null;
 }
 
 class TaxonomyScreen implements View {
   readonly el = h("div", { class: "screen taxonomy" });
-  private readonly picker = h("select", { "aria-label": "Taxonomy", id: "taxonomy-select" });
-  private readonly content = h("div", { class: "tax-content" }, h("p", { class: "muted" }, "Loading…"));
+  private state: TaxonomyState = { loaded: { kind: "loading" }, notes: new Map(), acting: null };
   private readonly off: () => void;
 
   constructor(
     private readonly ctx: AppContext,
     private readonly route: Route,
   ) {
-    const create = button("New taxonomy", "", (b) => void this.create(b));
-    this.picker.addEventListener("change", () => {
-      ctx.taxonomies.currentId = Number(this.picker.value);
-      ctx.navigate(routePath("taxonomy", Number(this.picker.value)));
-    });
-    replace(this.el, h("div", { class: "screen-head row" }, h("h1", {}, "Taxonomy"), this.picker, create), this.content);
     if (route.id !== null && ctx.taxonomies.byId(route.id)) ctx.taxonomies.currentId = route.id;
-    this.fillPicker();
-    this.off = ctx.taxonomies.onChange(() => this.fillPicker());
+    this.off = ctx.taxonomies.onChange(() => this.draw());
+    this.draw();
     void this.load();
   }
 
@@ -120,23 +63,136 @@ class TaxonomyScreen implements View {
     return this.route.id ?? this.ctx.taxonomies.currentId;
   }
 
-  private fillPicker(): void {
-    replace(this.picker, this.ctx.taxonomies.list.map((t) => h("option", { value: String(t.id), selected: t.id === this.id }, `${t.name} (${t.discovery_count})`)));
+  private update(patch: Partial<TaxonomyState>): void {
+    this.state = { ...this.state, ...patch };
+    this.draw();
   }
 
-  private async create(b: HTMLButtonElement): Promise<void> {
+  private draw(): void {
+    const pick = (e: Event) => {
+      const id = Number((e.currentTarget as HTMLSelectElement).value);
+      this.ctx.taxonomies.currentId = id;
+      this.ctx.navigate(routePath("taxonomy", id));
+    };
+    const picker = html`<select aria-label="Taxonomy" id="taxonomy-select" @change=${pick}>
+      ${this.ctx.taxonomies.list.map((t) => html`<option value=${String(t.id)} ?selected=${t.id === this.id}>${t.name} (${t.discovery_count})</option>`)}
+    </select>`;
+    render(
+      html`<div class="screen-head row"><h1>Taxonomy</h1>${picker}<button type="button" ?disabled=${this.state.acting === "create"} @click=${() => void this.create()}>New taxonomy</button></div>
+        <div class="tax-content">${this.content()}</div>`,
+      this.el,
+    );
+  }
+
+  private content(): TemplateResult {
+    const l = this.state.loaded;
+    if (l.kind === "loading") return html`<p class="muted">Loading…</p>`;
+    if (l.kind === "none") return html`<p class="muted">No taxonomy yet: create one.</p>`;
+    if (l.kind === "failed") return html`<p class="error-text">Could not load the taxonomy.</p>`;
+    const { t, sessions, sweep } = l;
+    const groups = groupByLabel(t.discoveries, t.labels);
+    const empty = t.labels.filter((x) => !groups.some((g) => g.label === x));
+    const used = groups.filter((g) => g.label !== UNLABELLED).length;
+    return html`<section class="panel">
+        <div class="group-head"><h2>Discoveries per session</h2><span class="spacer"></span><span class="muted small">distinct labels saved from each session, by mode</span></div>
+        ${comparison(sessions, t.id)}
+      </section>
+      ${sweep ?? nothing}
+      <div class="toolbar">
+        <span><strong>${t.discoveries.length}</strong> ${t.discoveries.length === 1 ? "discovery" : "discoveries"} · ${plural(used, "label")} used of ${t.labels.length}</span>
+        <span class="spacer"></span>
+        ${this.button("add-label", "Add label", "", () => this.addLabel(t))}
+        <a class="button" href=${this.ctx.api.exportUrl(t.id, "json")} download="taxonomy-${t.id}.json">Export JSON</a>
+        <a class="button" href=${this.ctx.api.exportUrl(t.id, "csv")} download="taxonomy-${t.id}.csv">Export CSV</a>
+      </div>
+      ${groups.length ? groups.map((g) => this.labelSection(t, g)) : html`<p class="muted panel">Nothing saved yet. Save behaviours from a discovery session or the playground.</p>`}
+      ${this.unusedLabels(t, empty)}`;
+  }
+
+  /** A button that waits while its change (``key``) is in flight. */
+  private button(key: string, text: string, cls: string, onclick: () => Promise<void> | void, hidden = false, label?: string): TemplateResult {
+    return html`<button type="button" class=${cls} ?hidden=${hidden} ?disabled=${this.state.acting === key} aria-label=${label ?? nothing} @click=${() => void onclick()}>${text}</button>`;
+  }
+
+  /** A label's section: its discoveries, with rename and merge. */
+  private labelSection(t: TaxonomyDetail, g: LabelGroup<DiscoveryPublic>): TemplateResult {
+    const real = g.label !== UNLABELLED;
+    const rename = async () => {
+      const name = (await promptText(`Rename “${g.label}”`, g.label, "Rename"))?.trim();
+      if (name && name !== g.label) await this.run(`rename:${g.label}`, "Could not rename", () => this.ctx.api.renameLabel(t.id, g.label, name));
+    };
+    const merge = async () => {
+      const picked = await pickLabel({ title: `Merge “${g.label}” into`, labels: t.labels.filter((x) => x !== g.label), withNote: false, confirmText: "Merge" });
+      if (picked) await this.run(`merge:${g.label}`, "Could not merge", () => this.ctx.api.mergeLabels(t.id, [g.label], picked.label));
+    };
+    return html`<section class="label-group" data-label=${g.label}>
+      <div class="group-head"><h2>${g.label}<span class="muted"> ${g.discoveries.length}</span></h2><span class="spacer"></span>
+        ${this.button(`rename:${g.label}`, "Rename", "subtle", rename, !real)}${this.button(`merge:${g.label}`, "Merge into…", "subtle", merge, !real)}</div>
+      <div class="disc-grid">${repeat(g.discoveries, (d) => d.id, (d) => this.discoveryCard(d, t.labels))}</div>
+    </section>`;
+  }
+
+  /** One discovery: GIF, genome, seed, source, note, relabel / delete / playground. */
+  private discoveryCard(d: DiscoveryPublic, labels: string[]): TemplateResult {
+    const edited = this.state.notes.get(d.id);
+    const typed = (e: Event) => {
+      const notes = new Map(this.state.notes);
+      const text = (e.currentTarget as HTMLTextAreaElement).value;
+      if (text === d.note) notes.delete(d.id);
+      else notes.set(d.id, text);
+      this.update({ notes });
+    };
+    const saveNote = () => this.run(`note:${d.id}`, "Could not save the note", () => this.ctx.api.updateDiscovery(d.id, { note: edited ?? d.note }));
+    const relabel = async () => {
+      const picked = await pickLabel({ title: `Relabel discovery ${d.id}`, labels, initial: d.label, imageUrl: d.gif_url, withNote: false, confirmText: "Relabel" });
+      if (picked) await this.run(`relabel:${d.id}`, "Could not relabel", () => this.ctx.api.updateDiscovery(d.id, { label: picked.label }));
+    };
+    const del = async () => {
+      const text = `Discovery ${d.id}${d.label ? ` (“${d.label}”)` : ""} will be removed from the taxonomy.`;
+      if (await confirmDialog("Delete this discovery?", text)) await this.run(`delete:${d.id}`, "Could not delete", () => this.ctx.api.deleteDiscovery(d.id));
+    };
+    const q = { genome: genomeParam(d.genome), seed: String(d.seed), agents: String(d.n_agents), steps: String(d.steps), ...(d.label ? { name: d.label } : {}) };
+    return html`<article class="disc" data-discovery=${d.id}>
+      ${gif(d.gif_url, d.label || "unlabelled discovery", 200, true)}
+      <div class="disc-body">
+        <code class="genome">${formatGenome(d.genome)}</code>
+        <p class="muted small">seed ${d.seed} · ${d.n_agents} agents · ${d.steps} steps</p>
+        <p class="small">${sourceText(d)}<span class="muted"> · ${formatDate(d.created_at)}</span></p>
+        <textarea class="note" rows="2" placeholder="Add a note…" aria-label="Note on discovery ${d.id}" .value=${edited ?? d.note} @input=${typed}></textarea>
+        ${this.button(`note:${d.id}`, "Save note", "subtle", saveNote, edited === undefined)}
+        <div class="disc-actions">${this.button(`relabel:${d.id}`, "Relabel", "subtle", relabel)}${this.button(`delete:${d.id}`, "Delete", "subtle danger-text", del)}<a class="button subtle" href=${routePath("playground", null, q)}>Playground</a></div>
+      </div>
+    </article>`;
+  }
+
+  private unusedLabels(t: TaxonomyDetail, empty: string[]): TemplateResult | typeof nothing {
+    if (!empty.length) return nothing;
+    const chip = (l: string) => html`<li class="chip">${l}${this.button(`delete-label:${l}`, "×", "chip-x", () => this.run(`delete-label:${l}`, "Could not delete the label", () => this.ctx.api.deleteLabel(t.id, l)), false, `Delete label ${l}`)}</li>`;
+    return html`<details class="panel unused"><summary>${empty.length} labels without discoveries</summary><ul class="chips">${empty.map(chip)}</ul></details>`;
+  }
+
+  private async addLabel(t: TaxonomyDetail): Promise<void> {
+    const name = (await promptText("New label", "", "Add"))?.trim();
+    if (name) await this.run("add-label", "Could not add the label", () => this.ctx.api.addLabel(t.id, name));
+  }
+
+  private async create(): Promise<void> {
     const name = (await promptText("Name of the new taxonomy", "", "Create"))?.trim();
     if (!name) return;
-    const t = await busy([b], this.ctx.notify, "Could not create the taxonomy", () => this.ctx.taxonomies.create(name));
-    if (t) this.ctx.navigate(routePath("taxonomy", t.id));
+    this.update({ acting: "create" });
+    try {
+      const t = await this.ctx.taxonomies.create(name);
+      this.ctx.navigate(routePath("taxonomy", t.id));
+    } catch (e) {
+      this.ctx.notify.error(e, "Could not create the taxonomy");
+    } finally {
+      this.update({ acting: null });
+    }
   }
 
   private async load(): Promise<void> {
     const id = this.id;
-    if (id === null) {
-      replace(this.content, h("p", { class: "muted" }, "No taxonomy yet: create one."));
-      return;
-    }
+    if (id === null) return this.update({ loaded: { kind: "none" } });
     try {
       // Table I is a summary beside the taxonomy: if it cannot load, the screen still works.
       const table = this.ctx.api.automatedTable().catch((e: unknown) => {
@@ -144,46 +200,27 @@ class TaxonomyScreen implements View {
         return null;
       });
       const [t, sessions, sweep] = await Promise.all([this.ctx.api.taxonomy(id), this.ctx.api.sessions(), table]);
-      this.render(t, sessions, sweep);
+      const notes = new Map([...this.state.notes].filter(([k, v]) => t.discoveries.some((d) => d.id === k && d.note !== v)));
+      this.update({ loaded: { kind: "ready", t, sessions, sweep: sweep ? sweepTablePanel(sweep) : null }, notes });
     } catch (e) {
-      replace(this.content, h("p", { class: "error-text" }, "Could not load the taxonomy."));
+      this.update({ loaded: { kind: "failed" } });
       this.ctx.notify.error(e, "Loading the taxonomy");
     }
   }
 
-  /** Run a change with its button disabled; then refresh the taxonomies and this screen. */
-  private readonly run: Run = async (doing, work, btn) => {
-    const ok = await busy([btn], this.ctx.notify, doing, async () => {
+  /** Run a change with its button waiting; then refresh the taxonomies and this screen. */
+  private async run(key: string, doing: string, work: () => Promise<unknown>): Promise<void> {
+    this.update({ acting: key });
+    try {
       await work();
-      return true;
-    });
-    if (!ok) return;
+    } catch (e) {
+      this.ctx.notify.error(e, doing);
+      return;
+    } finally {
+      this.update({ acting: null });
+    }
     await this.ctx.taxonomies.refresh().catch(() => undefined);
     await this.load();
-  };
-
-  private render(t: TaxonomyDetail, sessions: SessionState[], sweep: SweepTablePublic | null): void {
-    const groups = groupByLabel(t.discoveries, t.labels);
-    const empty = t.labels.filter((l) => !groups.some((g) => g.label === l));
-    const used = groups.filter((g) => g.label !== UNLABELLED).length;
-    const addLabel = button("Add label", "", (b) => void (async () => {
-      const name = (await promptText("New label", "", "Add"))?.trim();
-      if (name) await this.run("Could not add the label", () => this.ctx.api.addLabel(t.id, name), b);
-    })());
-    const head = h("div", { class: "group-head" }, h("h2", {}, "Discoveries per session"), h("span", { class: "spacer" }), h("span", { class: "muted small" }, "distinct labels saved from each session, by mode"));
-    const toolbar = h("div", { class: "toolbar" },
-      h("span", {}, h("strong", {}, String(t.discoveries.length)), ` ${t.discoveries.length === 1 ? "discovery" : "discoveries"} · ${plural(used, "label")} used of ${t.labels.length}`),
-      h("span", { class: "spacer" }),
-      addLabel,
-      h("a", { class: "button", href: this.ctx.api.exportUrl(t.id, "json"), download: `taxonomy-${t.id}.json` }, "Export JSON"),
-      h("a", { class: "button", href: this.ctx.api.exportUrl(t.id, "csv"), download: `taxonomy-${t.id}.csv` }, "Export CSV"));
-    const nothing = h("p", { class: "muted panel" }, "Nothing saved yet. Save behaviours from a discovery session or the playground.");
-    replace(this.content,
-      h("section", { class: "panel" }, head, comparison(sessions, t.id)),
-      sweep ? sweepTablePanel(sweep) : null,
-      toolbar,
-      groups.length ? groups.map((g) => labelSection(this.ctx, t, g, this.run)) : nothing,
-      unusedLabels(this.ctx, t, empty, this.run));
   }
 
   destroy(): void {
