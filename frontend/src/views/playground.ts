@@ -1,17 +1,19 @@
 // Playground: edit the 9 genes (sliders, or the paper's notation), seed, agents and steps;
-// simulate; see the GIF and behaviour vectors; save to a taxonomy.
+// simulate; see the GIF and behaviour vectors; save to a taxonomy. One state object (the editor's
+// in lib/playgroundState.ts), one lit-html template.
 
+import { html, nothing, render, type TemplateResult } from "lit-html";
 import type { SimulationPublic } from "../api/client";
 import { AGNOSTIC_NAMES, formatNumber } from "../lib/format";
-import { agentCounts, EXAMPLE_GENOME, formatGenome, GENE_NAMES, geneDescription, genomeParam, GenomeParseError, parseGenome, toGenome } from "../lib/genome";
+import { EXAMPLE_GENOME, GENE_NAMES, geneDescription, genomeParam, parseGenome, toGenome } from "../lib/genome";
+import { countsText, editor, sliderValue, slid, typed, withServerRunSize, type EditorState } from "../lib/playgroundState";
 import { routePath } from "../lib/router";
+import type { ServerOptions } from "../lib/sessionOptions";
 import { shortcutBar, type AppContext, type View } from "../ui/context";
-import { h, replace } from "../ui/dom";
+import { h } from "../ui/dom";
 import { pickLabel } from "../ui/labelPicker";
 import { serverOptions } from "../ui/sessionStart";
-import type { ServerOptions } from "../lib/sessionOptions";
-import { busy } from "../ui/notify";
-import { gifImage } from "../ui/tile";
+import { gif } from "../ui/tile";
 
 const INTRO = "Each controller is the left and right wheel speeds when the sensor sees nothing (0) and when it sees an agent (1); eta is the fraction of type-A agents.";
 
@@ -19,71 +21,48 @@ function intParam(text: string | undefined, fallback: number): number {
   return text !== undefined && /^\d+$/.test(text) ? Number(text) : fallback;
 }
 
-function field(label: string, control: HTMLElement & { id: string }, wide = false): HTMLElement {
-  return h("div", { class: `field${wide ? " wide" : ""}` }, h("label", { class: "field-label", for: control.id }, label), control);
+/** The behaviour vectors as a table: agnostic (5) beside type-aware (A, B, all). */
+function vectorTable(res: SimulationPublic): TemplateResult {
+  const a = res.aware;
+  const rows = AGNOSTIC_NAMES.map((name, i) => html`<tr><th>${name}</th>${[res.agnostic[i], a[i], a[5 + i], a[10 + i]].map((v) => html`<td>${formatNumber(v)}</td>`)}</tr>`);
+  return html`<table class="vectors" aria-label="Behaviour vectors"><thead><tr>${["feature", "agnostic", "type A", "type B", "all"].map((c) => html`<th>${c}</th>`)}</tr></thead><tbody>${rows}</tbody></table>`;
 }
 
-/** The behaviour vectors as a table: agnostic (5) beside type-aware (A, B, all). */
-function vectorTable(res: SimulationPublic): HTMLElement {
-  const a = res.aware;
-  const rows = AGNOSTIC_NAMES.map((name, i) =>
-    h("tr", {}, h("th", {}, name), ...[res.agnostic[i], a[i], a[5 + i], a[10 + i]].map((v) => h("td", {}, formatNumber(v)))),
-  );
-  const head = h("tr", {}, ...["feature", "agnostic", "type A", "type B", "all"].map((c) => h("th", {}, c)));
-  return h("table", { class: "vectors", "aria-label": "Behaviour vectors" }, h("thead", {}, head), h("tbody", {}, rows));
+type Result = { kind: "idle" } | { kind: "running" } | { kind: "failed" } | { kind: "done"; res: SimulationPublic };
+
+interface PlaygroundState {
+  editor: EditorState;
+  result: Result;
+  saving: boolean;
 }
 
 class Playground implements View {
-  readonly el: HTMLElement;
-  private genome: number[];
-  private last: SimulationPublic | null = null;
-  private readonly text: HTMLInputElement;
-  private readonly textError = h("p", { class: "field-error", role: "alert" });
-  private readonly sliders: HTMLInputElement[] = [];
-  private readonly values: HTMLElement[] = [];
-  private readonly counts = h("span", { class: "muted" });
-  private readonly seed: HTMLInputElement;
-  private readonly agents: HTMLInputElement;
-  private readonly steps: HTMLInputElement;
+  readonly el = h("div", { class: "screen playground" });
+  private state: PlaygroundState;
   private readonly options: Promise<ServerOptions>;
-  private readonly simulate = h("button", { type: "button", class: "primary", onclick: () => void this.run() }, "Simulate");
-  private readonly save = h("button", { type: "button", disabled: true, onclick: () => void this.saveResult() }, "Save to taxonomy");
-  private readonly result = h("div", { class: "pg-result" }, h("p", { class: "muted" }, "Press Simulate (or Enter in the genome field) to run this swarm."));
+  private readonly keys = shortcutBar([], [["Enter", "in the genome field: simulate"]]);
 
   constructor(
     private readonly ctx: AppContext,
     private readonly query: Record<string, string>,
   ) {
-    this.genome = this.initialGenome();
-    this.text = h("input", { type: "text", class: "genome-text", id: "genome-text", "aria-label": "Genome", spellcheck: "false", value: formatGenome(this.genome) });
-    this.seed = h("input", { type: "number", id: "pg-seed", min: 0, value: String(intParam(query.seed, 0)) });
     // the run size's defaults and limits are the server's (GET /api/options); a link may set them
-    this.agents = h("input", { type: "number", id: "pg-agents", value: query.agents ?? "" });
-    this.steps = h("input", { type: "number", id: "pg-steps", value: query.steps ?? "" });
+    this.state = { editor: editor(this.initialGenome(), String(intParam(query.seed, 0)), query.agents ?? "", query.steps ?? ""), result: { kind: "idle" }, saving: false };
     this.options = serverOptions(ctx.api);
-    this.options.then((o) => this.applyOptions(o)).catch((e: unknown) => ctx.notify.error(e, "Loading the server's options"));
-    this.text.addEventListener("input", () => this.readText());
-    this.text.addEventListener("keydown", (e) => {
-      if (e.key === "Enter") {
-        e.preventDefault();
-        void this.run();
-      }
-    });
-    this.agents.addEventListener("input", () => this.sync("sliders"));
-    this.el = this.layout();
-    this.sync("all");
-    if (query.genome && this.text.getAttribute("aria-invalid") !== "true") void this.run();
+    this.options
+      .then((o) => this.edit((st) => withServerRunSize(st, o.defaults.simulation ?? {}, o.limits.agents, o.limits.steps)))
+      .catch((e: unknown) => ctx.notify.error(e, "Loading the server's options"));
+    this.draw();
+    if (query.genome && !this.state.editor.textError) void this.run();
   }
 
-  private applyOptions(o: ServerOptions): void {
-    const d = o.defaults.simulation ?? {};
-    for (const [input, name, limit] of [[this.agents, "n_agents", o.limits.agents], [this.steps, "steps", o.limits.steps]] as const) {
-      input.min = String(limit[0]);
-      input.max = String(limit[1]);
-      const value = d[name];
-      if (!input.value && typeof value === "number") input.value = String(value);
-    }
-    this.sync("sliders");
+  private update(patch: Partial<PlaygroundState>): void {
+    this.state = { ...this.state, ...patch };
+    this.draw();
+  }
+
+  private edit(step: (st: EditorState) => EditorState): void {
+    this.update({ editor: step(this.state.editor) });
   }
 
   private initialGenome(): number[] {
@@ -97,119 +76,112 @@ class Playground implements View {
     }
   }
 
-  private layout(): HTMLElement {
-    const genes = h(
-      "div",
-      { class: "genes" },
-      h("div", { class: "gene-group" }, h("h2", { class: "sub-small" }, h("span", { class: "dot dot-a" }), "Type A controller"), [0, 1, 2, 3].map((i) => this.gene(i))),
-      h("div", { class: "gene-group" }, h("h2", { class: "sub-small" }, h("span", { class: "dot dot-b" }), "Type B controller"), [4, 5, 6, 7].map((i) => this.gene(i))),
-      h("div", { class: "gene-group eta-group" }, h("h2", { class: "sub-small" }, "Population ratio"), this.gene(8), this.counts),
-    );
-    const editor = h(
-      "section",
-      { class: "panel" },
-      h("div", { class: "field wide" }, h("label", { class: "field-label", for: this.text.id }, "Genome (paper's notation)"), this.text, this.textError),
-      genes,
-      h("div", { class: "fields" }, field("Seed", this.seed), field("Agents", this.agents), field("Steps", this.steps)),
-      h("div", { class: "actions" }, this.simulate, this.save),
-      shortcutBar([], [["Enter", "in the genome field: simulate"]]),
-    );
+  private draw(): void {
     const title = this.query.name ? `Playground: ${this.query.name}` : "Playground";
-    return h("div", { class: "screen playground" },
-      h("div", { class: "screen-head" }, h("h1", {}, title), h("p", { class: "intro" }, INTRO)),
-      h("div", { class: "pg-layout" }, editor, h("section", { class: "panel" }, this.result)));
+    render(
+      html`<div class="screen-head"><h1>${title}</h1><p class="intro">${INTRO}</p></div>
+        <div class="pg-layout">${this.editor(this.state.editor)}<section class="panel"><div class="pg-result">${this.result(this.state.result)}</div></section></div>`,
+      this.el,
+    );
   }
 
-  private gene(i: number): HTMLElement {
+  private editor(st: EditorState): TemplateResult {
+    const running = this.state.result.kind === "running";
+    const enter = (e: KeyboardEvent) => {
+      if (e.key !== "Enter") return;
+      e.preventDefault();
+      void this.run();
+    };
+    const input = (name: "seed" | "agents" | "steps") => (e: Event) => this.edit((x) => ({ ...x, [name]: (e.currentTarget as HTMLInputElement).value }));
+    const limits = (l: readonly number[] | null) => (l ? { min: String(l[0]), max: String(l[1]) } : { min: nothing, max: nothing });
+    const [agents, steps] = [limits(st.agentLimits), limits(st.stepLimits)];
+    return html`<section class="panel">
+      <div class="field wide"><label class="field-label" for="genome-text">Genome (paper's notation)</label>
+        <input type="text" class="genome-text" id="genome-text" aria-label="Genome" spellcheck="false" .value=${st.text} aria-invalid=${st.textError ? "true" : nothing} @input=${(e: Event) => this.edit((x) => typed(x, (e.currentTarget as HTMLInputElement).value))} @keydown=${enter} />
+        <p class="field-error" role="alert">${st.textError}</p></div>
+      <div class="genes">
+        <div class="gene-group"><h2 class="sub-small"><span class="dot dot-a"></span>Type A controller</h2>${[0, 1, 2, 3].map((i) => this.gene(st, i))}</div>
+        <div class="gene-group"><h2 class="sub-small"><span class="dot dot-b"></span>Type B controller</h2>${[4, 5, 6, 7].map((i) => this.gene(st, i))}</div>
+        <div class="gene-group eta-group"><h2 class="sub-small">Population ratio</h2>${this.gene(st, 8)}<span class="muted">${countsText(st)}</span></div>
+      </div>
+      <div class="fields">
+        <div class="field"><label class="field-label" for="pg-seed">Seed</label><input type="number" id="pg-seed" min="0" .value=${st.seed} @input=${input("seed")} /></div>
+        <div class="field"><label class="field-label" for="pg-agents">Agents</label><input type="number" id="pg-agents" min=${agents.min} max=${agents.max} .value=${st.agents} @input=${input("agents")} /></div>
+        <div class="field"><label class="field-label" for="pg-steps">Steps</label><input type="number" id="pg-steps" min=${steps.min} max=${steps.max} .value=${st.steps} @input=${input("steps")} /></div>
+      </div>
+      <div class="actions">
+        <button type="button" class="primary" ?disabled=${running} @click=${() => void this.run()}>Simulate</button>
+        <button type="button" ?disabled=${running || this.state.saving || this.state.result.kind !== "done"} @click=${() => void this.saveResult()}>Save to taxonomy</button>
+      </div>
+      ${this.keys}
+    </section>`;
+  }
+
+  private gene(st: EditorState, i: number): TemplateResult {
     const isEta = i === 8;
-    const s = h("input", { type: "range", id: `gene-${i}`, min: isEta ? 1 : -1, max: isEta ? 23 : 1, step: isEta ? 1 : 0.05, "aria-label": `${GENE_NAMES[i]}: ${geneDescription(i)}` });
-    const v = h("output", { for: s.id, class: "gene-value" });
-    this.sliders.push(s);
-    this.values.push(v);
-    s.addEventListener("input", () => {
-      this.genome[i] = isEta ? Number(s.value) / 24 : Number(Number(s.value).toFixed(2));
-      this.sync("sliders");
-    });
-    return h("label", { class: "gene", for: s.id, title: geneDescription(i) }, h("span", { class: "gene-name" }, GENE_NAMES[i]), s, v);
+    const g = st.genome[i];
+    const moved = (e: Event) => this.edit((x) => slid(x, i, Number((e.currentTarget as HTMLInputElement).value)));
+    return html`<label class="gene" for="gene-${i}" title=${geneDescription(i)}><span class="gene-name">${GENE_NAMES[i]}</span>
+      <input type="range" id="gene-${i}" min=${isEta ? 1 : -1} max=${isEta ? 23 : 1} step=${isEta ? 1 : 0.05} aria-label="${GENE_NAMES[i]}: ${geneDescription(i)}" .value=${sliderValue(st.genome, i)} @input=${moved} />
+      <output for="gene-${i}" class="gene-value">${isEta ? `${formatNumber(g * 24, 2)}/24` : g.toFixed(2)}</output></label>`;
   }
 
-  private readText(): void {
-    try {
-      this.genome = parseGenome(this.text.value);
-      this.setTextError("");
-      this.sync("text");
-    } catch (e) {
-      this.setTextError(e instanceof GenomeParseError ? e.message : String(e));
-    }
-  }
-
-  private setTextError(message: string): void {
-    this.textError.textContent = message;
-    if (message) this.text.setAttribute("aria-invalid", "true");
-    else this.text.removeAttribute("aria-invalid");
-  }
-
-  /** Bring sliders, values, text and agent counts in line with the genome. */
-  private sync(from: "text" | "sliders" | "all"): void {
-    this.genome.forEach((g, i) => {
-      if (from !== "sliders") this.sliders[i].value = String(i === 8 ? Math.round(g * 24) : g);
-      this.values[i].textContent = i === 8 ? `${formatNumber(g * 24, 2)}/24` : g.toFixed(2);
-    });
-    if (from !== "text") {
-      this.text.value = formatGenome(this.genome);
-      this.setTextError("");
-    }
-    const n = Number(this.agents.value);
-    if (!(n >= 2)) {
-      this.counts.textContent = "";
-      return;
-    }
-    const [a, b] = agentCounts(this.genome[8], n);
-    this.counts.textContent = `${a} type-A (red) and ${b} type-B (green) agents`;
+  private result(r: Result): TemplateResult {
+    if (r.kind === "idle") return html`<p class="muted">Press Simulate (or Enter in the genome field) to run this swarm.</p>`;
+    if (r.kind === "running") return html`<div class="gif placeholder"><span class="spinner"></span><span>Simulating…</span></div>`;
+    if (r.kind === "failed") return html`<p class="error-text">The simulation did not run; see the message.</p>`;
+    const res = r.res;
+    return html`${gif(res.gif_url, "Animated simulation of this genome", 300)}
+      <p class="muted">${res.counts[0]} type A, ${res.counts[1]} type B · seed ${res.seed} · ${res.steps} steps</p>
+      <h2 class="sub">Behaviour vectors</h2>
+      ${vectorTable(res)}
+      <p class="muted small">Type-agnostic vector (5) and type-aware vector (15 = type A, type B, all agents); means of the last 100 ticks.</p>`;
   }
 
   private async run(): Promise<void> {
     await this.options.catch(() => undefined); // the run size's defaults come with them
-    if (this.text.getAttribute("aria-invalid") === "true") {
-      this.ctx.notify.show(`Fix the genome first: ${this.textError.textContent}`, "error");
+    const st = this.state.editor;
+    if (st.textError) {
+      this.ctx.notify.show(`Fix the genome first: ${st.textError}`, "error");
       return;
     }
-    const body = { genome: toGenome(this.genome), seed: Number(this.seed.value), n_agents: Number(this.agents.value), steps: Number(this.steps.value) };
-    replace(this.result, h("div", { class: "gif placeholder" }, h("span", { class: "spinner" }), h("span", {}, "Simulating…")));
-    const res = await busy([this.simulate, this.save], this.ctx.notify, "Simulation failed", () => this.ctx.api.simulate(body));
-    if (!res) {
-      replace(this.result, h("p", { class: "error-text" }, "The simulation did not run; see the message."));
+    if (this.state.result.kind === "running") return;
+    const body = { genome: toGenome([...st.genome]), seed: Number(st.seed), n_agents: Number(st.agents), steps: Number(st.steps) };
+    this.update({ result: { kind: "running" } });
+    let res: SimulationPublic;
+    try {
+      res = await this.ctx.api.simulate(body);
+    } catch (e) {
+      this.ctx.notify.error(e, "Simulation failed");
+      this.update({ result: { kind: "failed" } });
       return;
     }
-    this.last = res;
-    this.save.disabled = false;
     const q = { genome: genomeParam(res.genome), seed: String(res.seed), agents: String(res.n_agents), steps: String(res.steps) };
     history.replaceState(null, "", routePath("playground", null, this.query.name ? { ...q, name: this.query.name } : q));
-    replace(
-      this.result,
-      gifImage(res.gif_url, "Animated simulation of this genome", 300),
-      h("p", { class: "muted" }, `${res.counts[0]} type A, ${res.counts[1]} type B · seed ${res.seed} · ${res.steps} steps`),
-      h("h2", { class: "sub" }, "Behaviour vectors"),
-      vectorTable(res),
-      h("p", { class: "muted small" }, "Type-agnostic vector (5) and type-aware vector (15 = type A, type B, all agents); means of the last 100 ticks."),
-    );
+    this.update({ result: { kind: "done", res } });
   }
 
   private async saveResult(): Promise<void> {
-    const res = this.last;
+    const r = this.state.result;
     const tax = this.ctx.taxonomies.current;
-    if (!res || !tax) {
+    if (r.kind !== "done" || !tax) {
       this.ctx.notify.show(tax ? "Simulate first, then save." : "Create a taxonomy first (Taxonomy screen).", "error");
       return;
     }
+    const res = r.res;
     const picked = await pickLabel({ title: `Save to “${tax.name}”`, labels: tax.labels, imageUrl: res.gif_url, initial: this.query.name ?? "", suggestions: res.suggestions });
     if (!picked) return;
-    await busy([this.save], this.ctx.notify, "Could not save", async () => {
+    this.update({ saving: true });
+    try {
       const { seed, n_agents, steps } = res;
       await this.ctx.api.saveDiscovery(tax.id, { genome: toGenome(res.genome), seed, n_agents, steps, label: picked.label, note: picked.note });
       this.ctx.notify.success(`Saved as “${picked.label}” in ${tax.name}.`);
       await this.ctx.taxonomies.refresh();
-    });
+    } catch (e) {
+      this.ctx.notify.error(e, "Could not save");
+    } finally {
+      this.update({ saving: false });
+    }
   }
 }
 
