@@ -105,14 +105,21 @@ def wait_drawn(page: Any) -> None:
         ("home", "/", "form.start-form"),
         ("gallery", "/gallery", "article.card"),
         ("playground", "/playground", "#pg-seed"),
-        ("playground with a result", "/playground?genome=[0.9,1.0,0.7,0.7,0.9,-0.7,1.0,0.8,8/24]&seed=1&steps=200", ".pg-result img.gif"),
+        (
+            "playground with a result",
+            "/playground?genome=[0.9,1.0,0.7,0.7,0.9,-0.7,1.0,0.8,8/24]&seed=1&steps=200",
+            ".pg-result img.gif",
+        ),
         ("taxonomy", "/taxonomy", "section.panel"),
         ("studies", "/studies", "section.panel"),
         ("not found", "/no-such-screen", "#main .screen"),
         *[(f"{mode} start form", f"/{mode}", "form.start-form") for mode in SESSIONS],
     ],
 )
-def test_screen_has_no_axe_violations(page: Any, screen: str, path: str, ready: str) -> None:
+def test_screen_has_no_axe_violations(
+    page: Any, sessions: dict[str, int], screen: str, path: str, ready: str
+) -> None:
+    # ``sessions`` first: the start forms list open sessions, the taxonomy compares them
     page.goto(path)
     page.locator(ready).first.wait_for()
     wait_drawn(page)
@@ -151,3 +158,50 @@ def test_login_page_has_no_axe_violations(browser: Any, locked: str) -> None:
         assert_accessible(page, "login")
     finally:
         context.close()
+
+
+STUDY = {
+    "name": "Axe study",
+    "instructions": "# Welcome\n\nSave every **interesting** swarm.",
+    "order": "fixed",
+    "conditions": [
+        {
+            "mode": "swarm-chemistry",
+            "title": "Breeding",
+            "options": {"steps": 100, "n_agents": 12},
+            "budget": {"generations": 2},
+            "questionnaire": {
+                "items": [{"kind": "likert", "id": "ease", "text": "How easy?", "scale": 5}]
+            },
+        }
+    ],
+}
+
+
+def test_study_screens_have_no_axe_violations(browser: Any, locked: str) -> None:
+    """The researcher's study dashboard, a participant's instructions and their working screen."""
+    study = post(locked, "/api/studies", STUDY, token=TOKEN)
+    person = post(locked, f"/api/studies/{study['id']}/participants", {"count": 1}, token=TOKEN)[0]
+    admin = browser.new_context(viewport=VIEWPORT, base_url=locked)
+    participant = browser.new_context(viewport=VIEWPORT, base_url=locked)
+    try:
+        page = admin.new_page()
+        page.goto("/studies")
+        page.get_by_label("Admin token").fill(TOKEN)
+        page.get_by_role("button", name="Log in").click()
+        page.get_by_role("link", name="Axe study").click()
+        page.get_by_test_id("participants-table").wait_for()
+        wait_drawn(page)
+        assert_accessible(page, "study dashboard")
+
+        page = participant.new_page()
+        page.goto(person["url"])
+        page.get_by_test_id("instructions").wait_for()
+        assert_accessible(page, "participant instructions")
+        page.get_by_role("button", name="Begin part 1").click()
+        page.wait_for_function(GIFS_SHOWN, arg=["[data-testid=chem-grid]", 8], timeout=120_000)
+        page.locator(".conn").filter(has_text="live").wait_for()
+        assert_accessible(page, "participant working")
+    finally:
+        admin.close()
+        participant.close()

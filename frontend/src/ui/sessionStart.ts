@@ -168,7 +168,7 @@ class StartPanel {
     if (!r.value.length) return html`<p class="muted">No ${screenTitle(this.mode)} sessions yet.</p>`;
     const rows = [...r.value].sort((a, b) => b.id - a.id);
     return html`<table class="sessions">
-      <thead><tr><th>Session</th><th>Started</th><th>Options</th><th>Where</th><th>Found</th><th></th></tr></thead>
+      <thead><tr><th>Session</th><th>Started</th><th>Options</th><th>Where</th><th>Found</th><th><span class="visually-hidden">Resume</span></th></tr></thead>
       <tbody>${rows.map((s) => this.row(s))}</tbody>
     </table>`;
   }

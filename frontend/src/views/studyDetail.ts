@@ -119,7 +119,7 @@ class StudyDetail implements View {
     replace(
       this.people,
       h("table", { class: "sessions", "data-testid": "participants-table" },
-        h("thead", {}, h("tr", {}, h("th", {}, "Code"), h("th", {}, "Order"), h("th", {}, "Done"), h("th", {}, "Now"), h("th", {}, "Joined"), h("th", {}, ""))),
+        h("thead", {}, h("tr", {}, h("th", {}, "Code"), h("th", {}, "Order"), h("th", {}, "Done"), h("th", {}, "Now"), h("th", {}, "Joined"), h("th", {}, h("span", { class: "visually-hidden" }, "Actions")))),
         h("tbody", {}, rows)),
     );
   }
