@@ -179,7 +179,7 @@ STUDY = {
 
 
 def test_study_screens_have_no_axe_violations(browser: Any, locked: str) -> None:
-    """The researcher's study dashboard, a participant's instructions and their working screen."""
+    """The researcher's study dashboard and a participant's screens, from instructions to done."""
     study = post(locked, "/api/studies", STUDY, token=TOKEN)
     person = post(locked, f"/api/studies/{study['id']}/participants", {"count": 1}, token=TOKEN)[0]
     admin = browser.new_context(viewport=VIEWPORT, base_url=locked)
@@ -202,6 +202,13 @@ def test_study_screens_have_no_axe_violations(browser: Any, locked: str) -> None
         page.wait_for_function(GIFS_SHOWN, arg=["[data-testid=chem-grid]", 8], timeout=120_000)
         page.locator(".conn").filter(has_text="live").wait_for()
         assert_accessible(page, "participant working")
+        page.get_by_test_id("study-bar").get_by_role("button").click()
+        page.get_by_test_id("questionnaire").wait_for()
+        assert_accessible(page, "participant questionnaire")
+        page.get_by_test_id("questionnaire").get_by_label("3", exact=True).check()
+        page.get_by_role("button", name="Send answers").click()
+        page.get_by_test_id("study-done").wait_for()
+        assert_accessible(page, "participant done")
     finally:
         admin.close()
         participant.close()

@@ -1,17 +1,18 @@
 // A participant's study: the instructions before each part, the part's session screen (the same
 // screens as the app's, without any way to other screens), how much of its budget is used, the
 // questionnaire after it, and a closing page. Everything comes from GET /api/me, so closing the
-// browser and opening the link again resumes exactly where the participant was.
+// browser and opening the link again resumes exactly where the participant was. One state
+// object (StudyState), one lit-html template; the part's session screen is embedded as it is.
 
+import { html, nothing, render, type TemplateResult } from "lit-html";
 import { ApiError, type ConditionState, type GalleryItem, type ParticipantState, type QuestionnairePublic } from "../api/client";
 import type { Route } from "../lib/router";
 import { budgetText, collectAnswers, remaining, sentence, useText } from "../lib/study";
 import type { AppContext, View } from "../ui/context";
-import { h, replace } from "../ui/dom";
+import { h } from "../ui/dom";
 import { markdown } from "../ui/markdown";
 import { SessionLink } from "../ui/session";
-import { busy } from "../ui/notify";
-import { gifImage } from "../ui/tile";
+import { gif } from "../ui/tile";
 import { chemistryView } from "./chemistry";
 import { hilNsView } from "./hilns";
 import { hilRandView } from "./hilrand";
@@ -25,36 +26,46 @@ function sessionScreen(ctx: AppContext, c: ConditionState): View {
   return hilRandView(ctx, route);
 }
 
+/** What the study screen shows beside the participant's state from GET /api/me. */
+interface StudyState {
+  me: ParticipantState | null;
+  /** The link stopped working (revoked, or the login ended): why. */
+  closed: string | null;
+  /** Why the questionnaire was not sent ("" when it was not refused). */
+  answerMessage: string;
+  /** The request in flight ("begin", "finish", "answer"), or null. */
+  acting: string | null;
+  gallery: readonly GalleryItem[] | null;
+}
+
 export class StudyScreen implements View {
-  readonly el = h("div", { class: "screen study", "data-testid": "study" });
-  private readonly head = h("div", { class: "study-head" });
-  private readonly body = h("div", { class: "study-body" });
-  private state: ParticipantState | null = null;
+  readonly el = h("div", { class: "study-root" });
+  private state: StudyState = { me: null, closed: null, answerMessage: "", acting: null, gallery: null };
   private shown = ""; // stage:position:session of what the body shows
   private inner: View | null = null;
-  private readonly bar = h("div", { class: "study-bar panel", role: "status", "data-testid": "study-bar" });
-  private readonly barText = h("span", { "data-testid": "budget" });
-  private readonly barNote = h("span", { class: "study-note" });
-  private readonly finishButton = h("button", { type: "button", onclick: () => void this.finish() }, "Finish this part");
+  private instructionsText: HTMLElement | null = null;
   private timer: number | null = null;
   private poll: number | null = null;
-  private finishing = false;
   private stopped = false;
 
   constructor(private readonly ctx: AppContext) {
-    replace(this.el, this.head, this.body);
-    replace(this.bar, this.barText, this.barNote, h("span", { class: "spacer" }), this.finishButton);
     this.timer = window.setInterval(() => this.tick(), 1000);
     // while a part runs, its budget is followed (the session screens move it on)
     this.poll = window.setInterval(() => {
-      if (this.state?.stage === "working") void this.refresh();
+      if (this.state.me?.stage === "working") void this.refresh();
     }, POLL_MS);
+    this.draw();
     void this.refresh();
   }
 
   /** The current state (for the end-to-end tests). */
   get current(): ParticipantState | null {
-    return this.state;
+    return this.state.me;
+  }
+
+  private update(patch: Partial<StudyState>): void {
+    this.state = { ...this.state, ...patch };
+    this.draw();
   }
 
   async refresh(): Promise<void> {
@@ -66,146 +77,162 @@ export class StudyScreen implements View {
         // the link was revoked (or the login ended): say so once, and stop asking
         this.stopped = true;
         this.destroy();
-        replace(this.body, h("section", { class: "panel study-done", role: "alert" }, h("h2", {}, "This link no longer opens the study"), h("p", {}, e.message), h("p", { class: "muted" }, "Ask the researcher for a new link.")));
+        this.update({ closed: e.message });
         return;
       }
       this.ctx.notify.error(e, "Loading your study");
     }
   }
 
-  private show(s: ParticipantState): void {
-    this.state = s;
-    this.renderHead(s);
-    const key = `${s.stage}:${s.position}:${s.current?.session_id ?? ""}`;
+  private show(me: ParticipantState): void {
+    const key = `${me.stage}:${me.position}:${me.current?.session_id ?? ""}`;
     if (key !== this.shown) {
       this.shown = key;
       this.inner?.destroy?.();
       this.inner = null;
+      this.instructionsText = me.instructions ? markdown(me.instructions) : null;
       window.scrollTo(0, 0);
-      if (s.stage === "instructions") replace(this.body, this.instructions(s));
-      else if (s.stage === "working" && s.current) {
-        this.inner = sessionScreen(this.ctx, s.current);
+      if (me.stage === "working" && me.current) {
+        this.inner = sessionScreen(this.ctx, me.current);
         // every move of the session (a generation made, a page turned) may use the budget
         if (this.inner.link instanceof SessionLink) this.inner.link.subscribe(() => void this.refresh());
-        replace(this.body, this.bar, this.inner.el, this.gallery(s));
-      } else if (s.stage === "questionnaire" && s.questionnaire) replace(this.body, this.questionnaire(s, s.questionnaire));
-      else replace(this.body, this.closing(s));
-      this.el.dataset.stage = s.stage;
-      this.el.dataset.position = String(s.position);
-    }
+      }
+      this.update({ me, answerMessage: "" });
+    } else this.update({ me });
     this.tick();
   }
 
-  private renderHead(s: ParticipantState): void {
-    const steps = s.conditions.map((c) =>
-      h("li", { class: `study-step ${c.status}`, "aria-current": c.status === "current" ? "step" : undefined }, `${c.position + 1}. ${c.title}`, c.status === "done" ? " ✓" : ""),
+  private draw(): void {
+    const { me, closed } = this.state;
+    const body = closed !== null ? this.closedNotice(closed) : me ? this.body(me) : nothing;
+    render(
+      html`<div class="screen study" data-testid="study" data-stage=${me?.stage ?? nothing} data-position=${me ? String(me.position) : nothing}>
+        <div class="study-head">${me ? this.head(me) : nothing}</div>
+        <div class="study-body">${body}</div>
+      </div>`,
+      this.el,
     );
-    replace(
-      this.head,
-      h("div", { class: "study-title" }, h("h1", {}, s.study_name), h("span", { class: "muted" }, `Participant ${s.code}`)),
-      h("ol", { class: "study-steps", "aria-label": "Your progress through the study", "data-testid": "study-progress" }, steps),
-    );
+  }
+
+  private body(me: ParticipantState): TemplateResult | typeof nothing {
+    if (me.stage === "instructions" && me.current) return this.instructions(me, me.current);
+    if (me.stage === "working" && this.inner) return html`${this.bar(me)}${this.inner.el}${this.galleryBox(me)}`;
+    if (me.stage === "questionnaire" && me.questionnaire) return this.questionnaire(me, me.questionnaire);
+    if (me.stage === "done") return this.closing(me);
+    return nothing;
+  }
+
+  private head(me: ParticipantState): TemplateResult {
+    const step = (c: ParticipantState["conditions"][number]) =>
+      html`<li class="study-step ${c.status}" aria-current=${c.status === "current" ? "step" : nothing}>${c.position + 1}. ${c.title}${c.status === "done" ? " ✓" : ""}</li>`;
+    return html`<div class="study-title"><h1>${me.study_name}</h1><span class="muted">Participant ${me.code}</span></div>
+      <ol class="study-steps" aria-label="Your progress through the study" data-testid="study-progress">${me.conditions.map(step)}</ol>`;
   }
 
   /** The budget line, the countdown and, when the time is up, the move on. */
+  private bar(me: ParticipantState): TemplateResult {
+    const use = me.use;
+    const left = use ? remaining(use, Date.now()) : null;
+    const reached = Boolean(use && (use.reached || left === 0));
+    const text = use ? `Part ${me.position + 1} of ${me.total}: ${me.current?.title ?? ""} · ${useText(use, left)}` : "";
+    const note = reached ? `${sentence(use?.why ?? "the time of this part is over")}. Save what you like, then continue.` : "";
+    return html`<div class="study-bar panel${reached ? " reached" : ""}" role="status" data-testid="study-bar">
+      <span data-testid="budget">${text}</span><span class="study-note">${note}</span><span class="spacer"></span>
+      <button type="button" class=${reached ? "primary" : ""} ?disabled=${this.state.acting === "finish"} @click=${() => void this.finish()}>${reached ? "Continue" : "Finish this part"}</button>
+    </div>`;
+  }
+
+  /** Once a second while a part runs: the countdown, and the move on when the time is up. */
   private tick(): void {
-    const s = this.state;
-    if (!s || s.stage !== "working" || !s.use) return;
-    const left = remaining(s.use, Date.now());
-    this.barText.textContent = `Part ${s.position + 1} of ${s.total}: ${s.current?.title ?? ""} · ${useText(s.use, left)}`;
-    const reached = s.use.reached || left === 0;
-    this.barNote.textContent = reached ? `${sentence(s.use.why ?? "the time of this part is over")}. Save what you like, then continue.` : "";
-    this.bar.classList.toggle("reached", reached);
-    this.finishButton.textContent = reached ? "Continue" : "Finish this part";
-    this.finishButton.className = reached ? "primary" : "";
-    if (left === 0 && !this.finishing) void this.finish();
+    const me = this.state.me;
+    if (!me || me.stage !== "working" || !me.use) return;
+    this.draw();
+    if (remaining(me.use, Date.now()) === 0 && this.state.acting !== "finish") void this.finish();
   }
 
-  private instructions(s: ParticipantState): HTMLElement {
-    const c = s.current!;
+  private instructions(me: ParticipantState, c: ConditionState): TemplateResult {
     const allowed = budgetText(c.budget, c.mode);
-    const begin = h("button", { type: "button", class: "primary", onclick: () => void this.begin(begin) }, `Begin part ${s.position + 1}`);
-    return h(
-      "section",
-      { class: "panel study-instructions", "data-testid": "instructions" },
-      h("h2", {}, `Part ${s.position + 1} of ${s.total}: ${c.title}`),
-      s.instructions ? markdown(s.instructions) : null,
-      allowed ? h("p", { class: "study-budget" }, `In this part you have ${allowed}.`) : null,
-      h("div", { class: "actions" }, begin),
-    );
+    return html`<section class="panel study-instructions" data-testid="instructions">
+      <h2>Part ${me.position + 1} of ${me.total}: ${c.title}</h2>
+      ${this.instructionsText ?? nothing}
+      ${allowed ? html`<p class="study-budget">In this part you have ${allowed}.</p>` : nothing}
+      <div class="actions"><button type="button" class="primary" ?disabled=${this.state.acting === "begin"} @click=${() => void this.act("begin", "Could not begin", () => this.ctx.api.begin())}>Begin part ${me.position + 1}</button></div>
+    </section>`;
   }
 
-  private async begin(button: HTMLButtonElement): Promise<void> {
-    const s = await busy([button], this.ctx.notify, "Could not begin", () => this.ctx.api.begin());
-    if (s) this.show(s);
-  }
-
-  private async finish(): Promise<void> {
-    if (this.finishing) return;
-    this.finishing = true;
+  /** One request that moves the study on; its answer is shown, a failure is told. */
+  private async act(key: string, doing: string, work: () => Promise<ParticipantState>): Promise<void> {
+    if (this.state.acting === key) return;
+    this.update({ acting: key });
+    let next: ParticipantState | null = null;
     try {
-      const s = await busy([this.finishButton], this.ctx.notify, "Could not finish this part", () => this.ctx.api.finish());
-      if (s) this.show(s);
+      next = await work();
+    } catch (e) {
+      this.ctx.notify.error(e, doing);
     } finally {
-      this.finishing = false;
+      this.update({ acting: null });
     }
+    if (next) this.show(next);
   }
 
-  private questionnaire(s: ParticipantState, q: QuestionnairePublic): HTMLElement {
-    const message = h("p", { class: "field-error", role: "alert" });
-    const submit = h("button", { type: "submit", class: "primary" }, "Send answers");
-    const items = q.items.map((item) => {
-      const legend = h("legend", {}, item.text, item.required ? null : h("span", { class: "muted" }, " (optional)"));
-      if (item.kind === "likert") {
-        const options = Array.from({ length: item.scale }, (_, i) => {
-          const value = String(i + 1);
-          const id = `q-${item.id}-${value}`;
-          return h("span", { class: "likert-option" }, h("input", { type: "radio", id, name: item.id, value }), h("label", { for: id }, value));
+  private finish(): Promise<void> {
+    return this.act("finish", "Could not finish this part", () => this.ctx.api.finish());
+  }
+
+  private questionnaire(me: ParticipantState, q: QuestionnairePublic): TemplateResult {
+    const item = (it: QuestionnairePublic["items"][number]) => {
+      const legend = html`<legend>${it.text}${it.required ? nothing : html`<span class="muted"> (optional)</span>`}</legend>`;
+      if (it.kind === "likert") {
+        const options = Array.from({ length: it.scale }, (_, i) => {
+          const id = `q-${it.id}-${i + 1}`;
+          return html`<span class="likert-option"><input type="radio" id=${id} name=${it.id} value=${String(i + 1)} /><label for=${id}>${i + 1}</label></span>`;
         });
-        return h("fieldset", { class: "likert" }, legend, h("div", { class: "likert-scale" }, item.low ? h("span", { class: "muted" }, item.low) : null, options, item.high ? h("span", { class: "muted" }, item.high) : null));
+        return html`<fieldset class="likert">${legend}<div class="likert-scale">${it.low ? html`<span class="muted">${it.low}</span>` : nothing}${options}${it.high ? html`<span class="muted">${it.high}</span>` : nothing}</div></fieldset>`;
       }
-      return h("fieldset", { class: "free-text" }, legend, h("textarea", { name: item.id, rows: 3, maxlength: item.max_length, "aria-label": item.text }));
-    });
-    const form = h("form", { class: "panel study-questionnaire", "aria-label": "Questionnaire", "data-testid": "questionnaire" },
-      h("h2", {}, `About part ${s.position + 1}: ${s.current?.title ?? ""}`), items, message, h("div", { class: "actions" }, submit));
-    form.addEventListener("submit", (e) => {
+      return html`<fieldset class="free-text">${legend}<textarea name=${it.id} rows="3" maxlength=${it.max_length ?? nothing} aria-label=${it.text}></textarea></fieldset>`;
+    };
+    const submit = (e: SubmitEvent) => {
       e.preventDefault();
       const values: Record<string, string> = {};
-      new FormData(form).forEach((v, k) => {
+      new FormData(e.currentTarget as HTMLFormElement).forEach((v, k) => {
         values[k] = String(v);
       });
       const { answers, missing } = collectAnswers(q, values);
-      message.textContent = missing.length ? `Please answer: ${missing.join("; ")}` : "";
-      if (missing.length) return;
-      void busy([submit], this.ctx.notify, "Could not send the answers", () => this.ctx.api.answer(answers)).then((next) => {
-        if (next) this.show(next);
-      });
-    });
-    return form;
+      this.update({ answerMessage: missing.length ? `Please answer: ${missing.join("; ")}` : "" });
+      if (!missing.length) void this.act("answer", "Could not send the answers", () => this.ctx.api.answer(answers));
+    };
+    return html`<form class="panel study-questionnaire" aria-label="Questionnaire" data-testid="questionnaire" @submit=${submit}>
+      <h2>About part ${me.position + 1}: ${me.current?.title ?? ""}</h2>
+      ${q.items.map(item)}
+      <p class="field-error" role="alert">${this.state.answerMessage}</p>
+      <div class="actions"><button type="submit" class="primary" ?disabled=${this.state.acting === "answer"}>Send answers</button></div>
+    </form>`;
   }
 
-  private closing(s: ParticipantState): HTMLElement {
-    return h(
-      "section",
-      { class: "panel study-done", "data-testid": "study-done" },
-      h("h2", {}, "Thank you!"),
-      h("p", {}, `You have finished the study “${s.study_name}”. You may close this page.`),
-      h("p", { class: "muted" }, "Your participant code: ", h("strong", {}, s.code)),
-    );
+  private closing(me: ParticipantState): TemplateResult {
+    return html`<section class="panel study-done" data-testid="study-done">
+      <h2>Thank you!</h2>
+      <p>You have finished the study “${me.study_name}”. You may close this page.</p>
+      <p class="muted">Your participant code: <strong>${me.code}</strong></p>
+    </section>`;
   }
 
-  /** The paper's behaviours, for reference, when the study shows them. */
-  private gallery(s: ParticipantState): HTMLElement | null {
-    if (!s.show_gallery) return null;
-    const grid = h("div", { class: "gallery-grid" });
-    const box = h("details", { class: "panel study-gallery" }, h("summary", {}, "The paper's 23 behaviours (for reference)"), grid);
-    box.addEventListener("toggle", () => {
-      if (!box.open || grid.childElementCount) return;
-      void this.ctx.api.gallery().then((items: GalleryItem[]) =>
-        replace(grid, items.map((b) => h("article", { class: "card", "aria-label": b.name }, gifImage(b.gif_url, b.name), h("div", { class: "card-body" }, h("h3", {}, b.name), h("p", {}, b.description))))),
-      ).catch((e: unknown) => this.ctx.notify.error(e, "Loading the gallery"));
-    });
-    return box;
+  private closedNotice(why: string): TemplateResult {
+    return html`<section class="panel study-done" role="alert"><h2>This link no longer opens the study</h2><p>${why}</p><p class="muted">Ask the researcher for a new link.</p></section>`;
+  }
+
+  /** The paper's behaviours, for reference, when the study shows them (loaded when opened). */
+  private galleryBox(me: ParticipantState): TemplateResult | typeof nothing {
+    if (!me.show_gallery) return nothing;
+    const toggled = (e: Event) => {
+      if (!(e.currentTarget as HTMLDetailsElement).open || this.state.gallery) return;
+      void this.ctx.api
+        .gallery()
+        .then((gallery) => this.update({ gallery }))
+        .catch((err: unknown) => this.ctx.notify.error(err, "Loading the gallery"));
+    };
+    const cards = (this.state.gallery ?? []).map((b) => html`<article class="card" aria-label=${b.name}>${gif(b.gif_url, b.name)}<div class="card-body"><h3>${b.name}</h3><p>${b.description}</p></div></article>`);
+    return html`<details class="panel study-gallery" @toggle=${toggled}><summary>The paper's 23 behaviours (for reference)</summary><div class="gallery-grid">${cards}</div></details>`;
   }
 
   destroy(): void {
