@@ -3,6 +3,7 @@
 // client-side routing between screens.
 
 import "./styles.css";
+import { html, nothing, render, type TemplateResult } from "lit-html";
 import { api, type AuthPublic } from "./api/client";
 import { parseRoute, routePath, SCREENS, type Route } from "./lib/router";
 import { createContext, type AppContext, type View } from "./ui/context";
@@ -28,8 +29,10 @@ function expose(ctx: AppContext, currentView: () => View | null): void {
   (window as unknown as { swarmatlas: unknown }).swarmatlas = { ctx, currentView };
 }
 
-function logoutButton(): HTMLElement {
-  return h("button", { type: "button", class: "subtle logout", onclick: () => void api.logout().finally(() => location.assign("/")) }, "Log out");
+function notFound(route: Route): HTMLElement {
+  const el = h("div", { class: "screen panel" });
+  render(html`<h1>Not found</h1><p>There is no screen at ${route.path}. <a href=${routePath("gallery")}>Go to the gallery</a>.</p>`, el);
+  return el;
 }
 
 function mount(ctx: AppContext, route: Route): View {
@@ -51,8 +54,25 @@ function mount(ctx: AppContext, route: Route): View {
     case "studies":
       return studiesView(ctx, route);
     default:
-      return { el: h("div", { class: "screen panel" }, h("h1", {}, "Not found"), h("p", {}, `There is no screen at ${route.path}. `, h("a", { href: routePath("gallery") }, "Go to the gallery"), ".")) };
+      return { el: notFound(route) };
   }
+}
+
+/** What the app's top bar shows. */
+interface ShellState {
+  view: Route["view"];
+  taxonomy: string;
+  health: { state: "" | "ok" | "down"; title: string };
+}
+
+function topBar(st: ShellState, who: AuthPublic | null): TemplateResult {
+  const logout = () => void api.logout().finally(() => location.assign("/"));
+  return html`<a class="brand" href="/" aria-label="SwarmAtlas home"><span class="brand-mark" aria-hidden="true"></span>SwarmAtlas</a>
+    <nav aria-label="Screens">${SCREENS.map((s) => html`<a href=${s.path} class="nav-link" data-view=${s.view} aria-current=${s.view === st.view ? "page" : nothing}>${s.title}</a>`)}</nav>
+    <span class="spacer"></span>
+    <a class="nav-taxonomy" href="/taxonomy" title="The taxonomy discoveries are saved into">${st.taxonomy}</a>
+    ${who?.role === "admin" ? html`<button type="button" class="subtle logout" @click=${logout}>Log out</button>` : nothing}
+    <span class="health${st.health.state ? ` ${st.health.state}` : ""}" title=${st.health.title}></span>`;
 }
 
 /** The app of the researcher (or of the single user). */
@@ -63,29 +83,19 @@ async function appShell(root: HTMLElement, who: AuthPublic | null): Promise<void
     show();
   });
   const main = h("main", { id: "main", class: "main" });
-  const navLinks = SCREENS.map((s) => h("a", { href: s.path, class: "nav-link", "data-view": s.view }, s.title));
-  const taxLabel = h("a", { class: "nav-taxonomy", href: "/taxonomy", title: "The taxonomy discoveries are saved into" });
-  const health = h("span", { class: "health", title: "server" });
-  const header = h(
-    "header",
-    { class: "topbar" },
-    h("a", { class: "brand", href: "/", "aria-label": "SwarmAtlas home" }, h("span", { class: "brand-mark", "aria-hidden": "true" }), "SwarmAtlas"),
-    h("nav", { "aria-label": "Screens" }, navLinks),
-    h("span", { class: "spacer" }),
-    taxLabel,
-    who?.role === "admin" ? logoutButton() : null,
-    health,
-  );
+  const header = h("header", { class: "topbar" });
+  let bar: ShellState = { view: "not-found", taxonomy: "", health: { state: "", title: "server" } };
+  const drawBar = (patch: Partial<ShellState>): void => {
+    bar = { ...bar, ...patch };
+    render(topBar(bar, who), header);
+  };
   let view: View | null = null;
   const show = (): void => {
     const route = parseRoute(location.pathname, location.search);
     view?.destroy?.();
     view = mount(ctx, route);
     replace(main, view.el);
-    for (const a of navLinks) {
-      if (a.dataset.view === route.view) a.setAttribute("aria-current", "page");
-      else a.removeAttribute("aria-current");
-    }
+    drawBar({ view: route.view });
     const title = SCREENS.find((s) => s.view === route.view)?.title ?? "Not found";
     document.title = `${title} · SwarmAtlas`;
     main.focus({ preventScroll: true });
@@ -93,7 +103,7 @@ async function appShell(root: HTMLElement, who: AuthPublic | null): Promise<void
   };
   const renderTaxonomy = (): void => {
     const t = ctx.taxonomies.current;
-    taxLabel.textContent = t ? `Taxonomy: ${t.name} (${t.discovery_count})` : "No taxonomy";
+    drawBar({ taxonomy: t ? `Taxonomy: ${t.name} (${t.discovery_count})` : "No taxonomy" });
   };
   // Same-origin links navigate without a page load.
   document.addEventListener("click", (e) => {
@@ -106,6 +116,7 @@ async function appShell(root: HTMLElement, who: AuthPublic | null): Promise<void
   });
   window.addEventListener("popstate", show);
   main.tabIndex = -1;
+  drawBar({});
   replace(root, header, main);
   document.body.append(ctx.notify.el);
   ctx.taxonomies.onChange(renderTaxonomy);
@@ -113,10 +124,9 @@ async function appShell(root: HTMLElement, who: AuthPublic | null): Promise<void
   try {
     await ctx.taxonomies.refresh();
     const hl = await ctx.api.health();
-    health.title = `server ${hl.version}, ${hl.workers} workers`;
-    health.className = "health ok";
+    drawBar({ health: { state: "ok", title: `server ${hl.version}, ${hl.workers} workers` } });
   } catch (e) {
-    health.className = "health down";
+    drawBar({ health: { state: "down", title: "server" } });
     ctx.notify.error(e, "The server is not answering");
   }
   show();
