@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import type { Tile } from "../api/client";
-import { filterLabels, labelError, labelOptions, moveHighlight, suggestionText, withSuggestions } from "./labels";
+import { filterLabels, labelError, labelOptions, moveHighlight, pickerChoices, suggestionText, withSuggestions } from "./labels";
 
 const LABELS = ["Nested Cycles", "Eye", "Cyclic Pursuit", "Milling", "Mill-Followers", "Milling + Disp.", "Dispersal"];
 
@@ -75,5 +75,22 @@ describe("withSuggestions", () => {
     expect(out.map((t) => (t.suggestions ?? []).map((s) => s.label))).toEqual([[], ["Milling"], []]);
     expect(out[0]).toBe(shown[0]);
     expect(shown[1].suggestions).toEqual([]); // a new array: the shown one is not changed
+  });
+});
+
+describe("pickerChoices", () => {
+  const labels = ["Dispersal", "Disk", "Ring"];
+  it("highlights nothing before typing, the first match after", () => {
+    expect(pickerChoices(labels, [], { text: "", highlight: -1, message: "" }).highlight).toBe(-1);
+    const got = pickerChoices(labels, [], { text: "dis", highlight: -1, message: "" });
+    expect(got.options[0].label).toBe("Dispersal");
+    expect(got.highlight).toBe(0);
+  });
+  it("keeps the highlight inside the choices", () => {
+    expect(pickerChoices(labels, [], { text: "ring", highlight: 5, message: "" }).highlight).toBe(0);
+  });
+  it("highlights the server's suggestion so Enter accepts it", () => {
+    const got = pickerChoices(labels, [{ label: "Ring", confidence: 0.8, source: "taxonomy" }] as never, { text: "", highlight: -1, message: "" });
+    expect([got.options[0].label, got.highlight]).toEqual(["Ring", 0]);
   });
 });

@@ -85,3 +85,19 @@ export function withSuggestions(tiles: readonly Tile[], fresh: readonly Tile[]):
     return s === undefined ? t : { ...t, suggestions: s };
   });
 }
+
+/** The picker's state: what is typed, which choice is highlighted (-1: none), why a pick was refused. */
+export interface PickerState {
+  text: string;
+  highlight: number;
+  message: string;
+}
+
+/** The choices for the picker's text, and the highlight kept inside them (the first choice
+ *  is highlighted once something is typed, or when the server suggested it). */
+export function pickerChoices(labels: readonly string[], suggestions: readonly SuggestedLabel[], st: PickerState): { options: LabelOption[]; highlight: number } {
+  const options = labelOptions(labels, st.text, suggestions);
+  let highlight = Math.min(st.highlight, options.length - 1);
+  if (highlight < 0 && options.length && (st.text.trim() || options[0]?.suggested)) highlight = 0;
+  return { options, highlight };
+}

@@ -1,9 +1,11 @@
 // The label picker: a dialog where typing filters the taxonomy's labels (or names a new one),
-// arrows move, Enter confirms, Escape cancels.
+// arrows move, Enter confirms, Escape cancels. One state object (PickerState), one lit-html
+// template; the choices and the highlight come from lib/labels.ts's pickerChoices.
 
-import { labelError, labelOptions, moveHighlight, normaliseLabel, suggestionText, type LabelOption, type SuggestedLabel } from "../lib/labels";
+import { html, nothing, render, type TemplateResult } from "lit-html";
+import { labelError, moveHighlight, normaliseLabel, pickerChoices, suggestionText, type LabelOption, type PickerState, type SuggestedLabel } from "../lib/labels";
 import { openModal } from "./dialogs";
-import { h, kbd, replace } from "./dom";
+import { h } from "./dom";
 
 export interface PickedLabel {
   label: string;
@@ -25,33 +27,17 @@ export interface PickerOptions {
 }
 
 class LabelPicker {
-  private readonly input: HTMLInputElement;
-  private readonly list = h("ul", { class: "picker-list", id: "picker-list", role: "listbox", "aria-label": "Choices" });
-  private readonly message = h("p", { class: "picker-message", role: "alert" });
-  private readonly note = h("textarea", { class: "picker-note", rows: 2, placeholder: "Note (optional)", "aria-label": "Note" });
   private readonly dialog: HTMLDialogElement;
+  private state: PickerState;
   private options: LabelOption[] = [];
-  private highlight = -1;
   private close: () => void = () => undefined;
 
   constructor(
     private readonly opts: PickerOptions,
     private readonly resolve: (v: PickedLabel | null) => void,
   ) {
-    this.input = h("input", { type: "text", class: "picker-input", placeholder: "Type to filter, or type a new label", "aria-label": "Label", autocomplete: "off", spellcheck: "false", role: "combobox", "aria-expanded": "true", "aria-controls": "picker-list", value: opts.initial ?? "" });
-    const confirm = h("button", { type: "button", class: "primary", onclick: () => this.done() }, opts.confirmText ?? "Save");
-    const cancel = h("button", { type: "button", onclick: () => this.finish(null) }, "Cancel");
-    const head = h("div", { class: "picker-head" },
-      opts.imageUrl ? h("img", { class: "picker-image", src: opts.imageUrl, alt: "" }) : null,
-      h("div", {}, h("h2", {}, opts.title), h("p", { class: "muted small" }, "Type to filter the taxonomy's labels, or type a new one.")));
-    const hint = h("span", { class: "hint" }, kbd("↑"), kbd("↓"), " choose · ", kbd("Enter"), " confirm · ", kbd("Esc"), " cancel");
-    this.dialog = h("dialog", { class: "picker", "aria-label": opts.title },
-      head, this.input, this.list, this.message, opts.withNote === false ? null : this.note,
-      h("div", { class: "picker-actions" }, hint, cancel, confirm));
-    this.input.addEventListener("input", () => {
-      this.highlight = -1;
-      this.render();
-    });
+    this.state = { text: opts.initial ?? "", highlight: -1, message: "" };
+    this.dialog = h("dialog", { class: "picker", "aria-label": opts.title });
     this.dialog.addEventListener("keydown", (e) => this.key(e));
     this.dialog.addEventListener("cancel", (e) => {
       e.preventDefault();
@@ -61,17 +47,48 @@ class LabelPicker {
 
   open(): void {
     this.close = openModal(this.dialog);
-    this.render();
-    this.input.focus();
-    this.input.select();
+    this.update({});
+    const input = this.input();
+    input.focus();
+    input.select();
+  }
+
+  private input(): HTMLInputElement {
+    return this.dialog.querySelector<HTMLInputElement>("input.picker-input")!;
+  }
+
+  private update(patch: Partial<PickerState>): void {
+    const next = { ...this.state, ...patch };
+    const { options, highlight } = pickerChoices(this.opts.labels, this.opts.suggestions ?? [], next);
+    this.options = options;
+    this.state = { ...next, highlight };
+    render(this.template(), this.dialog);
+    if (highlight >= 0) this.dialog.querySelector(`#picker-option-${highlight}`)?.scrollIntoView?.({ block: "nearest" });
+  }
+
+  private template(): TemplateResult {
+    const { opts, state } = this;
+    const typed = (e: Event) => this.update({ text: (e.currentTarget as HTMLInputElement).value, highlight: -1, message: "" });
+    const hint = html`<span class="hint"><kbd>↑</kbd><kbd>↓</kbd> choose · <kbd>Enter</kbd> confirm · <kbd>Esc</kbd> cancel</span>`;
+    return html`<div class="picker-head">
+        ${opts.imageUrl ? html`<img class="picker-image" src=${opts.imageUrl} alt="" />` : nothing}
+        <div><h2>${opts.title}</h2><p class="muted small">Type to filter the taxonomy's labels, or type a new one.</p></div>
+      </div>
+      <input type="text" class="picker-input" placeholder="Type to filter, or type a new label" aria-label="Label" autocomplete="off" spellcheck="false" role="combobox" aria-expanded="true" aria-controls="picker-list"
+        aria-activedescendant=${state.highlight >= 0 ? `picker-option-${state.highlight}` : nothing} .value=${state.text} @input=${typed} />
+      <ul class="picker-list" id="picker-list" role="listbox" aria-label="Choices">
+        ${this.options.length ? this.options.map((o, i) => this.option(o, i)) : html`<li class="picker-empty">No labels yet: type one</li>`}
+      </ul>
+      <p class="picker-message" role="alert">${state.message}</p>
+      ${opts.withNote === false ? nothing : html`<textarea class="picker-note" rows="2" placeholder="Note (optional)" aria-label="Note"></textarea>`}
+      <div class="picker-actions">${hint}<button type="button" @click=${() => this.finish(null)}>Cancel</button><button type="button" class="primary" @click=${() => this.done()}>${opts.confirmText ?? "Save"}</button></div>`;
   }
 
   private key(e: KeyboardEvent): void {
     if (e.key === "ArrowDown" || e.key === "ArrowUp") {
       e.preventDefault();
-      this.highlight = moveHighlight(this.highlight, e.key === "ArrowDown" ? 1 : -1, this.options.length);
-      this.render();
-    } else if (e.key === "Enter" && e.target !== this.note) {
+      this.update({ highlight: moveHighlight(this.state.highlight, e.key === "ArrowDown" ? 1 : -1, this.options.length), message: "" });
+    } else if (e.key === "Enter" && !(e.target instanceof HTMLTextAreaElement)) {
       e.preventDefault();
       this.done();
     } else if (e.key === "Escape") {
@@ -81,42 +98,30 @@ class LabelPicker {
     e.stopPropagation(); // keys typed here never reach the screen's shortcuts
   }
 
-  private option(o: LabelOption, i: number): HTMLElement {
-    const cls = `picker-option${i === this.highlight ? " active" : ""}${o.isNew ? " new" : ""}`;
+  private option(o: LabelOption, i: number): TemplateResult {
+    const active = i === this.state.highlight;
     const pick = (e: Event): void => {
       e.preventDefault();
-      this.highlight = i;
+      this.state = { ...this.state, highlight: i };
       this.done();
     };
     const text = o.isNew && !o.suggested ? `New label “${o.label}”` : o.label;
-    const badge = o.suggested ? h("span", { class: "suggested", title: "suggested: how likely, calibrated on your taxonomy" }, suggestionText(o.suggested)) : null;
-    return h("li", { role: "option", id: `picker-option-${i}`, class: `${cls}${o.suggested ? " suggestion" : ""}`, "aria-selected": String(i === this.highlight), onmousedown: pick }, text, badge);
-  }
-
-  private render(): void {
-    this.options = labelOptions(this.opts.labels, this.input.value, this.opts.suggestions ?? []);
-    if (this.highlight >= this.options.length) this.highlight = this.options.length - 1;
-    const suggested = Boolean(this.options[0]?.suggested);
-    if (this.highlight < 0 && this.options.length && (this.input.value.trim() || suggested)) this.highlight = 0;
-    replace(this.list, this.options.map((o, i) => this.option(o, i)));
-    if (!this.options.length) this.list.append(h("li", { class: "picker-empty" }, "No labels yet: type one"));
-    if (this.highlight >= 0) {
-      this.input.setAttribute("aria-activedescendant", `picker-option-${this.highlight}`);
-      this.list.children[this.highlight]?.scrollIntoView?.({ block: "nearest" });
-    } else this.input.removeAttribute("aria-activedescendant");
-    this.message.textContent = "";
+    return html`<li role="option" id="picker-option-${i}" class="picker-option${active ? " active" : ""}${o.isNew ? " new" : ""}${o.suggested ? " suggestion" : ""}" aria-selected=${String(active)} @mousedown=${pick}>
+      ${text}${o.suggested ? html`<span class="suggested" title="suggested: how likely, calibrated on your taxonomy">${suggestionText(o.suggested)}</span>` : nothing}
+    </li>`;
   }
 
   private done(): void {
-    const chosen = this.highlight >= 0 ? this.options[this.highlight] : null;
-    const text = normaliseLabel(chosen ? chosen.label : this.input.value);
+    const chosen = this.state.highlight >= 0 ? this.options[this.state.highlight] : null;
+    const text = normaliseLabel(chosen ? chosen.label : this.state.text);
     const err = labelError(text);
     if (err) {
-      this.message.textContent = `Choose a label: ${err}.`;
+      this.update({ message: `Choose a label: ${err}.` });
       return;
     }
     const existing = this.opts.labels.find((l) => l.toLowerCase() === text.toLowerCase());
-    this.finish({ label: existing ?? text, isNew: existing === undefined, note: this.note.value.trim() });
+    const note = this.dialog.querySelector<HTMLTextAreaElement>("textarea.picker-note")?.value.trim() ?? "";
+    this.finish({ label: existing ?? text, isNew: existing === undefined, note });
   }
 
   private finish(value: PickedLabel | null): void {
