@@ -1,12 +1,14 @@
 // The behaviour map: an archive projected to 2-D (PCA), coloured by generation or cluster,
-// saved discoveries ringed; clicking a point plays that swarm.
+// saved discoveries ringed; clicking a point plays that swarm. One state object (MapState) and
+// one lit-html template around the canvas, which is painted from the points.
 
 import type { Api } from "../api/client";
 import type { MapPoint } from "../lib/mapPoints";
 import { toGenome } from "../lib/genome";
 import { fitPoints, nearestPoint, pca2d } from "../lib/pca";
-import { h, replace } from "./dom";
-import { gifImage } from "./tile";
+import { html, nothing, render, type TemplateResult } from "lit-html";
+import { h } from "./dom";
+import { gif } from "./tile";
 
 export type { MapPoint };
 
@@ -38,30 +40,57 @@ export function simulatedGif(api: Api, params: Record<string, unknown>): (p: Map
   return async (p) => (await api.simulate({ genome: toGenome(p.genome), seed: p.seed, n_agents: Number(params.n_agents), steps: Number(params.steps) })).gif_url;
 }
 
+type Preview = { kind: "hint" } | { kind: "loading" } | { kind: "failed" } | { kind: "playing"; url: string; title: string };
+
+/** What the map shows beside its canvas. */
+interface MapState {
+  /** How many behaviours are on it (null before the first setPoints). */
+  count: number | null;
+  caption: string;
+  preview: Preview;
+}
+
 export class BehaviourMap {
   readonly el: HTMLElement;
-  private readonly canvas: HTMLCanvasElement;
-  private readonly caption: HTMLElement;
-  private readonly preview: HTMLElement;
   private points: MapPoint[] = [];
   private screen: [number, number][] = [];
+  private state: MapState = { count: null, caption: "No behaviours yet.", preview: { kind: "hint" } };
 
   constructor(private readonly opts: MapOptions) {
-    this.canvas = h("canvas", { class: "map-canvas", width: W, height: H, role: "img", "aria-label": "Behaviour map" });
-    this.caption = h("p", { class: "map-caption" }, "No behaviours yet.");
-    this.preview = h("div", { class: "map-preview" }, h("p", { class: "muted" }, "Click a point to play that swarm."));
-    this.el = h(
-      "section",
-      { class: "panel map", "aria-label": "Behaviour map" },
-      h("h2", {}, "Behaviour map"),
-      h("div", { class: "map-body" }, this.canvas, h("div", { class: "map-side" }, this.caption, this.preview)),
-    );
-    this.canvas.addEventListener("click", (e) => this.click(e));
-    this.canvas.addEventListener("mousemove", (e) => {
+    this.el = h("section", { class: "panel map", "aria-label": "Behaviour map" });
+    this.update({});
+  }
+
+  private canvas(): HTMLCanvasElement | null {
+    return this.el.querySelector("canvas");
+  }
+
+  private update(patch: Partial<MapState>): void {
+    this.state = { ...this.state, ...patch };
+    render(this.template(this.state), this.el);
+  }
+
+  private template(st: MapState): TemplateResult {
+    const p = st.preview;
+    const preview =
+      p.kind === "hint"
+        ? html`<p class="muted">Click a point to play that swarm.</p>`
+        : p.kind === "loading"
+          ? html`<p class="muted">Simulating that swarm…</p>`
+          : p.kind === "failed"
+            ? html`<p class="error-text">Could not play it.</p>`
+            : html`${gif(p.url, p.title, 160)}<p class="map-title">${p.title}</p>`;
+    const hover = (e: MouseEvent) => {
+      const c = e.currentTarget as HTMLCanvasElement;
       const i = this.hit(e);
-      this.canvas.title = i >= 0 ? this.points[i].title : "";
-      this.canvas.style.cursor = i >= 0 ? "pointer" : "default";
-    });
+      c.title = i >= 0 ? this.points[i].title : "";
+      c.style.cursor = i >= 0 ? "pointer" : "default";
+    };
+    return html`<h2>Behaviour map</h2>
+      <div class="map-body">
+        <canvas class="map-canvas" width=${W} height=${H} role="img" aria-label=${st.count === null ? "Behaviour map" : `Behaviour map of ${st.count} behaviours`} data-points=${st.count ?? nothing} @click=${(e: MouseEvent) => this.click(e)} @mousemove=${hover}></canvas>
+        <div class="map-side"><p class="map-caption">${st.caption}</p><div class="map-preview">${preview}</div></div>
+      </div>`;
   }
 
   setPoints(points: MapPoint[], note = ""): void {
@@ -75,18 +104,18 @@ export class BehaviourMap {
       explained = proj.explained;
       this.screen = fitPoints(proj.points, W, H);
     } else if (n === 1) this.screen = [[W / 2, H / 2]];
-    this.draw();
     const saved = points.filter((p) => p.saved).length;
     const pct = (x: number): string => `${Math.round(100 * x)}%`;
-    this.caption.textContent = n
+    const caption = n
       ? `${n} behaviours (${dims}-d, PCA: ${pct(explained[0])} + ${pct(explained[1])} of variance), coloured by ${this.opts.colourBy}; ${saved} saved (ringed).${note ? ` ${note}` : ""}`
       : `No behaviours yet.${note ? ` ${note}` : ""}`;
-    this.canvas.setAttribute("aria-label", `Behaviour map of ${n} behaviours`);
-    this.canvas.dataset.points = String(n);
+    this.update({ count: n, caption });
+    this.paint();
   }
 
-  private draw(): void {
-    const ctx = this.canvas.getContext("2d");
+  /** Paint the points on the canvas (a canvas has no DOM to render: it is drawn). */
+  private paint(): void {
+    const ctx = this.canvas()?.getContext("2d");
     if (!ctx) return;
     ctx.clearRect(0, 0, W, H);
     ctx.fillStyle = "#fbfbfd";
@@ -115,7 +144,7 @@ export class BehaviourMap {
   }
 
   private hit(e: MouseEvent): number {
-    const r = this.canvas.getBoundingClientRect();
+    const r = (e.currentTarget as HTMLCanvasElement).getBoundingClientRect();
     const x = ((e.clientX - r.left) * W) / r.width;
     const y = ((e.clientY - r.top) * H) / r.height;
     return nearestPoint(this.screen, x, y, 9);
@@ -127,18 +156,17 @@ export class BehaviourMap {
     if (!p) return;
     let url = p.gifUrl;
     if (!url && this.opts.resolveGif) {
-      replace(this.preview, h("p", { class: "muted" }, "Simulating that swarm…"));
+      this.update({ preview: { kind: "loading" } });
       try {
         url = await this.opts.resolveGif(p);
         p.gifUrl = url;
       } catch (e) {
-        replace(this.preview, h("p", { class: "error-text" }, "Could not play it."));
+        this.update({ preview: { kind: "failed" } });
         this.opts.onError?.(e);
         return;
       }
     }
-    if (!url) return;
-    replace(this.preview, gifImage(url, p.title, 160), h("p", { class: "map-title" }, p.title));
+    if (url) this.update({ preview: { kind: "playing", url, title: p.title } });
   }
 
   private click(e: MouseEvent): void {
