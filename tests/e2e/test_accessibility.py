@@ -149,6 +149,40 @@ def test_label_dialog_has_no_axe_violations(page: Any, sessions: dict[str, int])
     assert_accessible(page, "label dialog")
 
 
+def test_prompt_dialog_adds_a_label_and_has_no_axe_violations(
+    page: Any, sessions: dict[str, int]
+) -> None:
+    page.goto("/taxonomy")
+    page.get_by_role("button", name="Add label").click()
+    field = page.get_by_role("dialog", name="New label").get_by_label("New label")
+    field.wait_for()
+    assert_accessible(page, "prompt dialog")
+    field.fill("Axe spiral")
+    page.keyboard.press("Enter")
+    page.locator(".chips .chip").filter(has_text="Axe spiral").wait_for(state="attached")
+    assert page.get_by_role("dialog").count() == 0
+
+
+def test_confirm_dialog_deletes_a_discovery_and_has_no_axe_violations(
+    page: Any, server: str, sessions: dict[str, int]
+) -> None:
+    taxonomy = page.request.get("/api/taxonomies").json()[0]["id"]
+    run = {"genome": [0.9, 1.0, 0.7, 0.7, 0.9, -0.7, 1.0, 0.8, 8 / 24], "seed": 1}
+    saved = post(
+        server,
+        f"/api/taxonomies/{taxonomy}/discoveries",
+        {**run, "n_agents": 12, "steps": 100, "label": "Axe eye"},
+    )
+    page.goto(f"/taxonomy/{taxonomy}")
+    card = page.locator(f"article.disc[data-discovery='{saved['id']}']")
+    card.get_by_role("button", name="Delete").click()
+    dialog = page.get_by_role("dialog", name="Delete this discovery?")
+    dialog.wait_for()
+    assert_accessible(page, "confirm dialog")
+    dialog.get_by_role("button", name="Delete").click()
+    card.wait_for(state="detached")
+
+
 def test_login_page_has_no_axe_violations(browser: Any, locked: str) -> None:
     context = browser.new_context(viewport=VIEWPORT, base_url=locked)
     try:

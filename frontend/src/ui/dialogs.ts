@@ -1,6 +1,7 @@
 // Modal dialogs of our own (window.prompt blocks tests and looks poor): a text prompt and a
 // confirmation. While any of them is open, screen shortcuts are paused.
 
+import { html, render, type TemplateResult } from "lit-html";
 import { h } from "./dom";
 
 let openCount = 0;
@@ -25,54 +26,55 @@ export function openModal(dialog: HTMLDialogElement): () => void {
   };
 }
 
-/** Ask for one line of text; null when cancelled. */
-export function promptText(title: string, initial = "", confirmText = "OK"): Promise<string | null> {
+/** A dialog of ours from its template; ``finish`` closes it and resolves the answer. */
+function dialogOf<T>(title: string, body: (finish: (v: T) => void) => TemplateResult, onCancel: T, focus: string): Promise<T> {
   return new Promise((resolve) => {
-    const input = h("input", { type: "text", value: initial, "aria-label": title, class: "picker-input" });
-    const ok = h("button", { type: "button", class: "primary" }, confirmText);
-    const cancel = h("button", { type: "button" }, "Cancel");
-    const dialog = h("dialog", { class: "picker", "aria-label": title }, h("h2", {}, title), input, h("div", { class: "picker-actions" }, h("span", { class: "spacer" }), cancel, ok));
-    const close = openModal(dialog);
-    const finish = (v: string | null): void => {
+    const dialog = h("dialog", { class: "picker", "aria-label": title });
+    let close: () => void = () => undefined;
+    const finish = (v: T): void => {
       close();
       resolve(v);
     };
-    ok.addEventListener("click", () => finish(input.value));
-    cancel.addEventListener("click", () => finish(null));
+    render(body(finish), dialog);
+    close = openModal(dialog);
     dialog.addEventListener("cancel", (e) => {
       e.preventDefault();
-      finish(null);
+      finish(onCancel);
     });
-    dialog.addEventListener("keydown", (e) => {
-      if (e.key === "Enter") {
-        e.preventDefault();
-        finish(input.value);
-      }
-      e.stopPropagation();
-    });
-    input.focus();
-    input.select();
+    const first = dialog.querySelector<HTMLElement>(focus);
+    first?.focus();
+    if (first instanceof HTMLInputElement) first.select();
   });
+}
+
+/** Ask for one line of text; null when cancelled. */
+export function promptText(title: string, initial = "", confirmText = "OK"): Promise<string | null> {
+  return dialogOf<string | null>(
+    title,
+    (finish) => {
+      const value = (e: Event) => (e.currentTarget as HTMLElement).closest("dialog")!.querySelector<HTMLInputElement>("input")!.value;
+      const key = (e: KeyboardEvent) => {
+        if (e.key === "Enter") {
+          e.preventDefault();
+          finish(value(e));
+        }
+        e.stopPropagation(); // keys typed here never reach the screen's shortcuts
+      };
+      return html`<div @keydown=${key}><h2>${title}</h2><input type="text" .value=${initial} aria-label=${title} class="picker-input" />
+        <div class="picker-actions"><span class="spacer"></span><button type="button" @click=${() => finish(null)}>Cancel</button><button type="button" class="primary" @click=${(e: Event) => finish(value(e))}>${confirmText}</button></div></div>`;
+    },
+    null,
+    "input",
+  );
 }
 
 /** A yes/no confirmation; resolves true when confirmed. */
 export function confirmDialog(title: string, text: string, confirmText = "Delete"): Promise<boolean> {
-  return new Promise((resolve) => {
-    const ok = h("button", { type: "button", class: "danger" }, confirmText);
-    const cancel = h("button", { type: "button" }, "Cancel");
-    const dialog = h("dialog", { class: "picker", "aria-label": title }, h("h2", {}, title), h("p", {}, text), h("div", { class: "picker-actions" }, h("span", { class: "spacer" }), cancel, ok));
-    const close = openModal(dialog);
-    const finish = (v: boolean): void => {
-      close();
-      resolve(v);
-    };
-    ok.addEventListener("click", () => finish(true));
-    cancel.addEventListener("click", () => finish(false));
-    dialog.addEventListener("cancel", (e) => {
-      e.preventDefault();
-      finish(false);
-    });
-    dialog.addEventListener("keydown", (e) => e.stopPropagation());
-    cancel.focus();
-  });
+  return dialogOf<boolean>(
+    title,
+    (finish) => html`<div @keydown=${(e: KeyboardEvent) => e.stopPropagation()}><h2>${title}</h2><p>${text}</p>
+      <div class="picker-actions"><span class="spacer"></span><button type="button" class="cancel" @click=${() => finish(false)}>Cancel</button><button type="button" class="danger" @click=${() => finish(true)}>${confirmText}</button></div></div>`,
+    false,
+    "button.cancel",
+  );
 }

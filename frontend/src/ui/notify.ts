@@ -1,25 +1,35 @@
 // Messages for people: errors from the server (never swallowed), and short confirmations.
+// One state object (the toasts shown), one lit-html template.
 
+import { html, render } from "lit-html";
+import { repeat } from "lit-html/directives/repeat.js";
 import { ApiError } from "../api/client";
 import { h } from "./dom";
 
 export type Tone = "error" | "info" | "success";
 
+interface Toast {
+  id: number;
+  message: string;
+  tone: Tone;
+}
+
+/** The newest toasts kept on screen at once. */
+const MAX_SHOWN = 4;
+
 export class Notifier {
   readonly el: HTMLElement;
+  private toasts: readonly Toast[] = [];
+  private next = 0;
 
   constructor() {
     this.el = h("div", { class: "toasts", "aria-live": "polite" });
   }
 
-  show(message: string, tone: Tone = "info", ms = tone === "error" ? 9000 : 3500): HTMLElement {
-    const close = h("button", { class: "toast-close", "aria-label": "Dismiss", type: "button" }, "×");
-    const toast = h("div", { class: `toast toast-${tone}`, role: tone === "error" ? "alert" : "status" }, h("span", {}, message), close);
-    close.addEventListener("click", () => toast.remove());
-    this.el.append(toast);
-    while (this.el.children.length > 4) this.el.firstElementChild?.remove();
-    window.setTimeout(() => toast.remove(), ms);
-    return toast;
+  show(message: string, tone: Tone = "info", ms = tone === "error" ? 9000 : 3500): void {
+    const toast = { id: this.next++, message, tone };
+    this.set([...this.toasts, toast].slice(-MAX_SHOWN));
+    window.setTimeout(() => this.dismiss(toast.id), ms);
   }
 
   error(e: unknown, doing?: string): void {
@@ -31,33 +41,16 @@ export class Notifier {
   success(message: string): void {
     this.show(message, "success");
   }
-}
 
-/**
- * Run ``work`` with ``buttons`` disabled (and aria-busy) until it settles; errors go to the
- * notifier and come back as undefined, so a click handler never throws.
- */
-export async function busy<T>(
-  buttons: (HTMLButtonElement | HTMLInputElement | null | undefined)[],
-  notifier: Notifier,
-  doing: string,
-  work: () => Promise<T>,
-): Promise<T | undefined> {
-  const live = buttons.filter((b): b is HTMLButtonElement | HTMLInputElement => Boolean(b));
-  const before = live.map((b) => b.disabled);
-  live.forEach((b) => {
-    b.disabled = true;
-    b.setAttribute("aria-busy", "true");
-  });
-  try {
-    return await work();
-  } catch (e) {
-    notifier.error(e, doing);
-    return undefined;
-  } finally {
-    live.forEach((b, i) => {
-      b.removeAttribute("aria-busy");
-      if (b.dataset.keepDisabled !== "true") b.disabled = before[i];
-    });
+  private dismiss(id: number): void {
+    if (this.toasts.some((t) => t.id === id)) this.set(this.toasts.filter((t) => t.id !== id));
+  }
+
+  private set(toasts: readonly Toast[]): void {
+    this.toasts = toasts;
+    const toast = (t: Toast) => html`<div class="toast toast-${t.tone}" role=${t.tone === "error" ? "alert" : "status"}>
+      <span>${t.message}</span><button class="toast-close" aria-label="Dismiss" type="button" @click=${() => this.dismiss(t.id)}>×</button>
+    </div>`;
+    render(html`${repeat(this.toasts, (t) => t.id, toast)}`, this.el);
   }
 }
