@@ -62,6 +62,7 @@ PARTICIPANT_RULES: dict[str, Rule] = {
     "advance_session": Rule("session", "generation"),
     "skip_session": Rule("session", "generation"),
     "next_session": Rule("session", "generation"),
+    "more_session": Rule("session", "generation"),
     "back_session": Rule("session", "move"),
     "goto_session": Rule("session", "move"),
     "retry_session": Rule("session", "retry"),

@@ -37,6 +37,11 @@ from swarmatlas.api.fields import (
 )
 from swarmatlas.config import LIMITS
 from swarmatlas.defaults import PAPER
+from swarmatlas.sessions.guided_options import (
+    DEFAULT_GUIDED_REPRESENTATION,
+    TILES,
+    GuidedOptions,
+)
 from swarmatlas.sessions.vocabulary import Mode, RenderLinks, Suggestion
 from swarmatlas.store.exchange import EXPORT_FORMAT, EXPORT_VERSION
 
@@ -292,14 +297,23 @@ class AutomatedCreate(SessionBase):
     )
 
 
+class GuidedCreate(SessionBase, GuidedOptions):
+    """Guided: the options of :class:`~swarmatlas.sessions.guided_options.GuidedOptions`."""
+
+    mode: Literal[Mode.GUIDED]
+    representation: Representation = DEFAULT_GUIDED_REPRESENTATION
+
+
 SessionCreate = Annotated[
-    HilNsCreate | ChemistryCreate | HilRandCreate | AutomatedCreate, Field(discriminator="mode")
+    HilNsCreate | ChemistryCreate | HilRandCreate | AutomatedCreate | GuidedCreate,
+    Field(discriminator="mode"),
 ]
 CREATE_MODELS: dict[Mode, type[SessionBase]] = {
     Mode.HIL_NS: HilNsCreate,
     Mode.SWARM_CHEMISTRY: ChemistryCreate,
     Mode.HIL_RAND: HilRandCreate,
     Mode.AUTOMATED: AutomatedCreate,
+    Mode.GUIDED: GuidedCreate,
 }
 
 
@@ -308,6 +322,12 @@ class AdvanceRequest(Strict):
         list[Annotated[int, Field(ge=0, le=PAPER.chemistry_tiles - 1), JsonNumber]],
         Field(min_length=1, max_length=2, json_schema_extra={"uniqueItems": True}),
     ] = Field(description="1 or 2 distinct tile indices of the shown generation")
+
+
+class MoreRequest(Strict):
+    tile: Annotated[int, Field(ge=0, le=TILES[1] - 1), JsonNumber] = Field(
+        description="the tile of the shown (latest) round to see more like"
+    )
 
 
 class GotoRequest(Strict):

@@ -42,6 +42,7 @@ def _options_model(mode: Mode, name: str) -> Any:
 HilNsOptions = _options_model(Mode.HIL_NS, "HilNsOptions")
 ChemistryOptions = _options_model(Mode.SWARM_CHEMISTRY, "ChemistryOptions")
 HilRandOptions = _options_model(Mode.HIL_RAND, "HilRandOptions")
+GuidedOptions = _options_model(Mode.GUIDED, "GuidedConditionOptions")
 
 Text = Annotated[
     str,
@@ -67,7 +68,7 @@ Pages = Annotated[int, Field(ge=1, le=LIMITS.samples[1]), JsonNumber]
 
 class GenerationsBudget(Strict):
     """HIL-NS: generations seen (at most the session's ``generations``); Swarm Chemistry:
-    generations made (the first one included)."""
+    generations made (the first one included); Guided: rounds seen (at most its ``rounds``)."""
 
     generations: Generations | None = None
     minutes: Minutes | None = None
@@ -145,8 +146,21 @@ class HilRandCondition(Strict):
     vary_seed: VarySeed = False
 
 
+class GuidedCondition(Strict):
+    mode: Literal[Mode.GUIDED]
+    title: Title | None = Field(default=None, description="default: the mode's name")
+    options: GuidedOptions = Field(default_factory=GuidedOptions)  # type: ignore[valid-type]
+    budget: GenerationsBudget = Field(
+        default_factory=GenerationsBudget,
+        description="generations: rounds seen (at most the session's rounds)",
+    )
+    questionnaire: QuestionnaireCreate | None = None
+    vary_seed: VarySeed = False
+
+
 ConditionCreate = Annotated[
-    HilNsCondition | ChemistryCondition | HilRandCondition, Field(discriminator="mode")
+    HilNsCondition | ChemistryCondition | HilRandCondition | GuidedCondition,
+    Field(discriminator="mode"),
 ]
 
 

@@ -318,6 +318,9 @@ class BaseSession:
     async def goto(self, generation: int) -> None:
         raise self._unsupported("goto")
 
+    async def more(self, tile: int) -> None:
+        raise self._unsupported("more")
+
     async def recluster(self) -> None:
         raise self._unsupported("recluster")
 

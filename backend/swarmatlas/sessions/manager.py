@@ -24,6 +24,7 @@ from swarmatlas.representations import RepresentationError, representation_names
 from swarmatlas.sessions.automated import AutomatedSession
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.chemistry import ChemistrySession
+from swarmatlas.sessions.guided import GuidedSession
 from swarmatlas.sessions.hil_ns import HilNsSession
 from swarmatlas.sessions.hil_rand import HilRandSession
 from swarmatlas.sessions.options import check_representation, representation_info
@@ -35,7 +36,8 @@ from swarmatlas.store import taxonomies
 log = logging.getLogger(__name__)
 
 SESSION_TYPES: dict[Mode, type[BaseSession]] = {
-    cls.mode: cls for cls in (HilNsSession, ChemistrySession, HilRandSession, AutomatedSession)
+    cls.mode: cls
+    for cls in (HilNsSession, ChemistrySession, HilRandSession, AutomatedSession, GuidedSession)
 }
 #: Loaded (not live) sessions kept in memory for reads.
 LOADED_CACHE = 256
@@ -62,6 +64,11 @@ async def check_params(mode: Mode, params: dict[str, Any]) -> None:
         raise InvalidInputError(
             f"clustering must be one of {', '.join(ALL_METHODS)}, got {method!r}",
             field="clustering",
+        )
+    if mode is Mode.GUIDED and int(params["block"]) > int(params["pool_size"]):
+        raise InvalidInputError(
+            f"block ({params['block']}) must not exceed pool_size ({params['pool_size']})",
+            field="block",
         )
     if mode is Mode.AUTOMATED:
         k, samples = int(params.get("k", 0)), int(params.get("samples", 0))

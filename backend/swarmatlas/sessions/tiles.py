@@ -71,6 +71,8 @@ def make_tiles(
                 steps=steps,
                 score=t.get("score"),
                 suggestions=list(suggestions[i]) if suggestions is not None else [],
+                reason=t.get("reason"),
+                reason_detail=t.get("reason_detail"),
                 **renders.links(job.key).model_dump(),
             )
         )

@@ -9,14 +9,14 @@ carries the same types, so the browser casts nothing.
   session's run size, its position and its render links; :mod:`swarmatlas.sessions.tiles`
   builds every one of them.
 - A *generation* is the tiles shown together (a HIL-NS generation, a Swarm Chemistry node, a
-  HIL-Rand page, the Automated representatives).
+  HIL-Rand page, the Automated representatives, a Guided round).
 """
 
 from __future__ import annotations
 
 from datetime import datetime
 from enum import StrEnum
-from typing import Annotated, Any, Literal, TypedDict
+from typing import Annotated, Any, Literal, NotRequired, TypedDict
 
 from pydantic import BaseModel, Field
 
@@ -28,6 +28,7 @@ class Mode(StrEnum):
     SWARM_CHEMISTRY = "swarm-chemistry"
     HIL_RAND = "hil-rand"
     AUTOMATED = "automated"
+    GUIDED = "guided"
 
 
 MODES: tuple[str, ...] = tuple(m.value for m in Mode)
@@ -44,12 +45,19 @@ Status = Literal["running", "ready", "failed"]
 Phase = Literal["simulating", "queued", "waiting", "clustering", "ready", "done", "failed"]
 
 
+#: Why a Guided tile is shown (:mod:`swarmatlas.learning.guided`): the centre of a region the
+#: person has not seen, near a behaviour they asked more of, or rated likely by the interest model.
+Reason = Literal["unexplored", "near-saved", "interest"]
+
+
 class StoredTile(TypedDict):
-    """A shown behaviour as a generation record keeps it."""
+    """A shown behaviour as a generation record keeps it (Guided adds why it is shown)."""
 
     genome: list[float]
     seed: int
     score: float | None
+    reason: NotRequired[Reason]
+    reason_detail: NotRequired[str]
 
 
 class Suggestion(BaseModel):
@@ -76,9 +84,17 @@ class Tile(RenderLinks):
     seed: int
     n_agents: int
     steps: int
-    score: float | None = Field(default=None, description="novelty (HIL-NS) or cluster size")
+    score: float | None = Field(
+        default=None, description="novelty (HIL-NS), cluster size or the pick's score (Guided)"
+    )
     suggestions: list[Suggestion] = Field(
         default_factory=list, description="up to 3 labels it may deserve, most likely first"
+    )
+    reason: Reason | None = Field(
+        default=None, description="Guided: why this tile is shown; null in the other modes"
+    )
+    reason_detail: str | None = Field(
+        default=None, description="Guided: the reason as a sentence for the person"
     )
 
 

@@ -15,6 +15,7 @@ from swarmatlas.store.errors import StoreError
 from swarmatlas.store.models import DecisionEvent, utcnow
 
 #: What a person can decide; the browser logs "shown", "selected" and "deselected" itself.
+#: "proposed": a Guided round was chosen (its detail says why each tile is shown).
 DecisionKind = Literal[
     "shown",
     "saved",
@@ -28,6 +29,7 @@ DecisionKind = Literal[
     "labelled",
     "relabelled",
     "reclustered",
+    "proposed",
 ]
 EVENT_KINDS: tuple[str, ...] = get_args(DecisionKind)
 

@@ -20,7 +20,12 @@ from swarmatlas.store import studies as rows
 from swarmatlas.store import taxonomies
 from swarmatlas.store.models import Study
 
-MODE_TITLES = {"hil-ns": "HIL-NS", "swarm-chemistry": "Swarm Chemistry", "hil-rand": "HIL-Rand"}
+MODE_TITLES = {
+    "hil-ns": "HIL-NS",
+    "swarm-chemistry": "Swarm Chemistry",
+    "hil-rand": "HIL-Rand",
+    "guided": "Guided",
+}
 
 
 def condition_record(index: int, cond: dict[str, Any]) -> dict[str, Any]:

@@ -117,6 +117,10 @@ def budget_use(
         gens, gen_limit = shown + 1, int(row.params["generations"])
         if gens >= gen_limit:
             why = f"you have seen all {gen_limit} generations of this part"
+    elif mode == "guided":
+        gens, gen_limit = shown + 1, int(row.params["rounds"])
+        if gens >= gen_limit:
+            why = f"you have seen all {gen_limit} rounds of this part"
     elif mode == "swarm-chemistry":
         gens = session_rows.count_generations(db, session_id=part.session_id)
         gen_limit = budget.get("generations")

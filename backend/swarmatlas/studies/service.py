@@ -35,7 +35,7 @@ def session_options(
     The condition's options (every default filled in when the study was made), its seed
     (plus the participant's number when the condition varies it), the budget applied where
     the session itself can keep it: a HIL-NS session has at most the budget's generations, a
-    HIL-Rand session at most the budget's pages.
+    Guided session at most as many rounds, a HIL-Rand session at most the budget's pages.
     """
     options = dict(condition["options"])
     seed = int(options.pop("seed", 0))
@@ -44,6 +44,8 @@ def session_options(
     budget = condition["budget"]
     if condition["mode"] == Mode.HIL_NS and budget.get("generations") is not None:
         options["generations"] = min(int(options["generations"]), int(budget["generations"]))
+    if condition["mode"] == Mode.GUIDED and budget.get("generations") is not None:
+        options["rounds"] = min(int(options["rounds"]), int(budget["generations"]))
     if condition["mode"] == Mode.HIL_RAND and budget.get("pages") is not None:
         cap = int(budget["pages"]) * int(options["page_size"])
         options["samples"] = min(int(options["samples"]), cap)

@@ -17,6 +17,7 @@ from swarmatlas.api.schemas import (
     EventCreate,
     EventPublic,
     GotoRequest,
+    MoreRequest,
     SessionCreate,
 )
 from swarmatlas.sessions.base import BaseSession
@@ -128,8 +129,18 @@ async def skip_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) 
 
 @router.post("/{session_id:int}/next", response_model=SessionState, responses=ACTION_ERRORS)
 async def next_session(session_id: SessionId, sessions: SessionsDep, db: DbDep) -> SessionState:
-    """HIL-NS / HIL-Rand: move on; ``pending`` is true until the generation is ready."""
+    """HIL-NS / HIL-Rand: move on; Guided: "something else" (a new round; the unsaved tiles of
+    this one are passed over); ``pending`` is true until the generation is ready."""
     return await _act(session_id, sessions, db, lambda r: r.next())
+
+
+@router.post("/{session_id:int}/more", response_model=SessionState, responses=ACTION_ERRORS)
+async def more_session(
+    session_id: SessionId, body: MoreRequest, sessions: SessionsDep, db: DbDep
+) -> SessionState:
+    """Guided: "more like this": the next round looks near a tile of the latest round
+    (``pending`` is true until it is chosen)."""
+    return await _act(session_id, sessions, db, lambda r: r.more(body.tile))
 
 
 @router.post(
