@@ -17,6 +17,7 @@ from swarmatlas.representations import representation_names
 from swarmatlas.representations.registry import register, unregister
 from swarmatlas.search.chemistry import ChemistryTree
 from swarmatlas.search.novelty import NoveltySearch
+from swarmatlas.sessions.guided_options import DEFAULT_GUIDED_REPRESENTATION
 from swarmatlas.sessions.hil_ns import novelty_config
 from swarmatlas.workers.tasks import evaluate
 from tests.api.support import running_client, session_ready, wait_for
@@ -237,7 +238,8 @@ def test_linear_modes_count_generations_from_one(client: TestClient) -> None:
 
 def test_options_list_the_registered_engines_and_the_limits(client: TestClient) -> None:
     body = client.get("/api/options").json()
-    assert body["modes"] == ["hil-ns", "swarm-chemistry", "hil-rand", "automated"]
+    assert body["modes"] == ["hil-ns", "swarm-chemistry", "hil-rand", "automated", "guided"]
+    assert body["defaults"]["guided"]["representation"] == DEFAULT_GUIDED_REPRESENTATION
     names = [r["name"] for r in body["representations"]]
     assert sorted(names) == representation_names()
     assert names[0] == body["default_representation"] == "handcrafted-aware"

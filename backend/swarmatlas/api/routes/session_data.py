@@ -10,7 +10,7 @@ from fastapi.responses import JSONResponse
 
 from swarmatlas.api.deps import SessionId, SessionsDep
 from swarmatlas.api.errors import responses
-from swarmatlas.api.schemas import ArchivePublic
+from swarmatlas.api.session_schemas import ArchivePublic
 from swarmatlas.config import LIMITS
 from swarmatlas.errors import ConflictError
 from swarmatlas.sessions.vocabulary import TreeNode

@@ -12,14 +12,8 @@ from fastapi import APIRouter, Response
 
 from swarmatlas.api.deps import DbDep, DiscoveriesDep, SessionId, SessionsDep
 from swarmatlas.api.errors import responses
-from swarmatlas.api.schemas import (
-    AdvanceRequest,
-    EventCreate,
-    EventPublic,
-    GotoRequest,
-    MoreRequest,
-    SessionCreate,
-)
+from swarmatlas.api.schemas import EventCreate, EventPublic, SessionCreate
+from swarmatlas.api.session_schemas import AdvanceRequest, GotoRequest, MoreRequest
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.manager import SessionManager
 from swarmatlas.sessions.view import session_state
