@@ -22,7 +22,8 @@ export type SessionCreate =
   | Schemas["HilNsCreate"]
   | Schemas["ChemistryCreate"]
   | Schemas["HilRandCreate"]
-  | Schemas["AutomatedCreate"];
+  | Schemas["AutomatedCreate"]
+  | Schemas["GuidedCreate"];
 export type DiscoveryCreate = Schemas["TileDiscoveryCreate"] | Schemas["RunDiscoveryCreate"];
 export type EventCreate = Schemas["EventCreate"];
 export type ArchivePublic = Schemas["ArchivePublic"];

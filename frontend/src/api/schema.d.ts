@@ -514,9 +514,31 @@ export interface paths {
         put?: never;
         /**
          * Next Session
-         * @description HIL-NS / HIL-Rand: move on; ``pending`` is true until the generation is ready.
+         * @description HIL-NS / HIL-Rand: move on; Guided: "something else" (a new round; the unsaved tiles of
+         *     this one are passed over); ``pending`` is true until the generation is ready.
          */
         post: operations["next_session"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/sessions/{session_id}/more": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * More Session
+         * @description Guided: "more like this": the next round looks near a tile of the latest round
+         *     (``pending`` is true until it is chosen).
+         */
+        post: operations["more_session"];
         delete?: never;
         options?: never;
         head?: never;
@@ -1590,7 +1612,7 @@ export interface components {
         /**
          * GenerationsBudget
          * @description HIL-NS: generations seen (at most the session's ``generations``); Swarm Chemistry:
-         *     generations made (the first one included).
+         *     generations made (the first one included); Guided: rounds seen (at most its ``rounds``).
          */
         GenerationsBudget: {
             /** Generations */
@@ -1605,6 +1627,156 @@ export interface components {
              * @description node id of the tree (see /tree)
              */
             generation: number;
+        };
+        /** GuidedCondition */
+        GuidedCondition: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "guided";
+            /**
+             * Title
+             * @description default: the mode's name
+             */
+            title?: string | null;
+            options?: components["schemas"]["GuidedConditionOptions"];
+            /** @description generations: rounds seen (at most the session's rounds) */
+            budget?: components["schemas"]["GenerationsBudget"];
+            questionnaire?: components["schemas"]["QuestionnaireCreate"] | null;
+            /**
+             * Vary Seed
+             * @description participant k's session seed is the options' seed + k (default: the same)
+             * @default false
+             */
+            vary_seed?: boolean;
+        };
+        /**
+         * GuidedConditionOptions
+         * @description The session options of a guided condition (as POST /api/sessions takes).
+         */
+        GuidedConditionOptions: {
+            /**
+             * Representation
+             * @description a registered representation (GET /api/options)
+             * @default ssl-aware
+             * @enum {string}
+             */
+            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware" | "ssl" | "ssl-aware";
+            /**
+             * Tiles
+             * @description tiles a round shows
+             * @default 8
+             */
+            tiles?: number;
+            /**
+             * Pool Size
+             * @description swarms explored in the background (rounded down to whole blocks)
+             * @default 30000
+             */
+            pool_size?: number;
+            /**
+             * Block
+             * @description swarms per exploration block (each is stored)
+             * @default 500
+             */
+            block?: number;
+            /**
+             * Rounds
+             * @description rounds the session may show
+             * @default 100
+             */
+            rounds?: number;
+            /**
+             * Seed
+             * @description random seed
+             * @default 0
+             */
+            seed?: number;
+            /**
+             * N Agents
+             * @description swarm size
+             * @default 24
+             */
+            n_agents?: number;
+            /**
+             * Steps
+             * @description ticks per run
+             * @default 1200
+             */
+            steps?: number;
+        };
+        /**
+         * GuidedCreate
+         * @description Guided: the options of :class:`~swarmatlas.sessions.guided_options.GuidedOptions`.
+         */
+        GuidedCreate: {
+            /**
+             * Representation
+             * @description a registered representation (GET /api/options)
+             * @default ssl-aware
+             * @enum {string}
+             */
+            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware" | "ssl" | "ssl-aware";
+            /**
+             * Tiles
+             * @description tiles a round shows
+             * @default 8
+             */
+            tiles?: number;
+            /**
+             * Pool Size
+             * @description swarms explored in the background (rounded down to whole blocks)
+             * @default 30000
+             */
+            pool_size?: number;
+            /**
+             * Block
+             * @description swarms per exploration block (each is stored)
+             * @default 500
+             */
+            block?: number;
+            /**
+             * Rounds
+             * @description rounds the session may show
+             * @default 100
+             */
+            rounds?: number;
+            /**
+             * Seed
+             * @description random seed
+             * @default 0
+             */
+            seed?: number;
+            /**
+             * Taxonomy Id
+             * @description default: the first taxonomy
+             */
+            taxonomy_id?: number | null;
+            /**
+             * N Agents
+             * @description swarm size
+             * @default 24
+             */
+            n_agents?: number;
+            /**
+             * Steps
+             * @description ticks per run
+             * @default 1200
+             */
+            steps?: number;
+            /**
+             * Suggestions
+             * @description label suggestions on tiles: "prior" (the taxonomy's discoveries, the paper's gallery for labels that have none yet), "own" (the taxonomy only), "off"
+             * @default prior
+             * @enum {string}
+             */
+            suggestions?: "prior" | "own" | "off";
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "guided";
         };
         /** HealthPublic */
         HealthPublic: {
@@ -2105,7 +2277,15 @@ export interface components {
          * @description The discovery modes.
          * @enum {string}
          */
-        Mode: "hil-ns" | "swarm-chemistry" | "hil-rand" | "automated";
+        Mode: "hil-ns" | "swarm-chemistry" | "hil-rand" | "automated" | "guided";
+        /** MoreRequest */
+        MoreRequest: {
+            /**
+             * Tile
+             * @description the tile of the shown (latest) round to see more like
+             */
+            tile: number;
+        };
         /**
          * OptionsPublic
          * @description What the start forms offer: engine names registered on this server, the limits and each
@@ -2670,7 +2850,7 @@ export interface components {
              */
             order?: "fixed" | "counterbalanced";
             /** Conditions */
-            conditions: (components["schemas"]["HilNsCondition"] | components["schemas"]["ChemistryCondition"] | components["schemas"]["HilRandCondition"])[];
+            conditions: (components["schemas"]["HilNsCondition"] | components["schemas"]["ChemistryCondition"] | components["schemas"]["HilRandCondition"] | components["schemas"]["GuidedCondition"])[];
             /**
              * Labels
              * @description the labels each participant's taxonomy starts with; none by default (the paper's labels only if listed here)
@@ -3060,7 +3240,7 @@ export interface components {
             steps: number;
             /**
              * Score
-             * @description novelty (HIL-NS) or cluster size
+             * @description novelty (HIL-NS), cluster size or the pick's score (Guided)
              */
             score?: number | null;
             /**
@@ -3068,6 +3248,16 @@ export interface components {
              * @description up to 3 labels it may deserve, most likely first
              */
             suggestions?: components["schemas"]["Suggestion"][];
+            /**
+             * Reason
+             * @description Guided: why this tile is shown; null in the other modes
+             */
+            reason?: ("unexplored" | "near-saved" | "interest") | null;
+            /**
+             * Reason Detail
+             * @description Guided: the reason as a sentence for the person
+             */
+            reason_detail?: string | null;
         };
         /**
          * TileDiscoveryCreate
@@ -4779,7 +4969,7 @@ export interface operations {
         };
         requestBody: {
             content: {
-                "application/json": components["schemas"]["HilNsCreate"] | components["schemas"]["ChemistryCreate"] | components["schemas"]["HilRandCreate"] | components["schemas"]["AutomatedCreate"];
+                "application/json": components["schemas"]["HilNsCreate"] | components["schemas"]["ChemistryCreate"] | components["schemas"]["HilRandCreate"] | components["schemas"]["AutomatedCreate"] | components["schemas"]["GuidedCreate"];
             };
         };
         responses: {
@@ -5309,6 +5499,96 @@ export interface operations {
             };
             /** @description not an action of this mode, not possible now, or the session failed */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    more_session: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a session id */
+                session_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["MoreRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SessionState"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description not an action of this mode, not possible now, or the session failed */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };

@@ -9,7 +9,7 @@ function field(obj: unknown, key: string): unknown {
 /** Each mode's defaults as the server documents them (its request schemas), like /api/options. */
 function documentedDefaults(): ServerOptions["defaults"] {
   const out: ServerOptions["defaults"] = {};
-  const models = { "hil-ns": "HilNsCreate", "swarm-chemistry": "ChemistryCreate", "hil-rand": "HilRandCreate", automated: "AutomatedCreate" };
+  const models = { "hil-ns": "HilNsCreate", "swarm-chemistry": "ChemistryCreate", "hil-rand": "HilRandCreate", automated: "AutomatedCreate", guided: "GuidedCreate" };
   for (const [mode, model] of Object.entries(models)) {
     const props = field(field(openapi.components.schemas, model), "properties");
     const entries = props !== null && typeof props === "object" ? Object.entries(props) : [];
@@ -19,7 +19,7 @@ function documentedDefaults(): ServerOptions["defaults"] {
 }
 
 const BASE: ServerOptions = {
-  modes: ["hil-ns", "swarm-chemistry", "hil-rand", "automated"],
+  modes: ["hil-ns", "swarm-chemistry", "hil-rand", "automated", "guided"],
   representations: [
     { name: "handcrafted-aware", available: true, reason: null, dim: 15, type_aware: true },
     { name: "handcrafted", available: true, reason: null, dim: 5, type_aware: false },
@@ -53,6 +53,7 @@ describe("sessionBody", () => {
     expect(() => sessionBody("hil-ns", { learn_from_labels: "maybe" }, null, FIELDS["hil-ns"])).toThrow(/Learn from my labels must be yes or no/);
     expect(sessionBody("automated", {}, null, FIELDS.automated)).toMatchObject({ k: 20, samples: 5000, clustering: "kmedoids", source: "novelty" });
     expect(sessionBody("hil-rand", {}, null, FIELDS["hil-rand"])).toMatchObject({ samples: 150 });
+    expect(sessionBody("guided", { representation: "handcrafted-aware" }, null, FIELDS.guided)).toMatchObject({ mode: "guided", rounds: 100, pool_size: 30000, suggestions: "prior" });
     expect(sessionBody("swarm-chemistry", {}, null, FIELDS["swarm-chemistry"])).toEqual({ mode: "swarm-chemistry", seed: 0, n_agents: 24, steps: 1200, suggestions: "prior" });
   });
   it("reads typed values and names the bad field", () => {

@@ -115,6 +115,15 @@ export function modeFields(options: ServerOptions): Record<SessionMode, FieldSpe
       agents("automated"),
       steps("automated"),
     ],
+    guided: [
+      seed("guided"),
+      representation("guided"),
+      { name: "rounds", label: "Rounds", kind: "int", default: def("guided", "rounds"), min: 1, max: 500 },
+      { name: "pool_size", label: "Swarms explored", kind: "int", default: def("guided", "pool_size"), min: 100, max: 100000, advanced: true },
+      suggestions("guided"),
+      agents("guided"),
+      steps("guided"),
+    ],
   };
 }
 
@@ -238,6 +247,14 @@ export function sessionBody(mode: SessionMode, values: Record<string, string>, t
         learn_from_labels: flag(v, "learn_from_labels"),
       };
     }
+    case "guided":
+      return {
+        mode,
+        ...common,
+        representation: choice("representation", v.representation, (x) => isRepresentation(fields, x)),
+        rounds: num(v, "rounds"),
+        pool_size: num(v, "pool_size"),
+      };
   }
 }
 
