@@ -11,10 +11,15 @@ saves every swarm it can name, once per behaviour it has not saved yet.
 
 For each mode and seeds 0-4 it prints the distinct behaviours found within 150 shown swarms
 (mean and standard error) and the wall time: HIL-NS most-novel (the paper's), new-to-you,
-learn_from_labels, both together, HIL-Rand (150) and Automated (k-medoids, 20 representatives).
+learn_from_labels, both together, HIL-Rand (150), Automated (k-medoids, 20 representatives) and
+Guided (rounds of 8: it saves what it names, marks "Random" one in four of the rest, then asks
+for "something else"). Beside each it prints the CVT coverage of what was shown: the share of the
+100 cells of a k-means of a random archive of 5,000 (seed 99, the person's type-aware features,
+standardised) that the shown swarms fall in. Every session runs with suggestions off; the method
+sees only what the person does.
 
     python benchmarks/bench_discovery.py [--seeds 0,1,2,3,4] [--modes ...] [--workers 2]
-    python benchmarks/bench_discovery.py --representation NAME   # HIL-NS/Automated in another
+    python benchmarks/bench_discovery.py --representation NAME   # HIL-NS/Automated/Guided
 """
 
 from __future__ import annotations
@@ -36,6 +41,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 from bench_api_support import BenchServer  # noqa: E402
 
 SHOWN = 150
+PAPER_REPRESENTATION = "handcrafted-aware"
 Z = 3.0  # spreads from a behaviour's centre that still look like it
 KNOWN_SEEDS = range(20)
 RANDOM = "Random"
@@ -86,6 +92,7 @@ class SimulatedPerson:
 @dataclass
 class Run:
     found: set[str] = field(default_factory=set)
+    seen: list[np.ndarray] = field(default_factory=list)  # what the person saw, (15,) each
     shown: int = 0
     randoms: int = 0
     seconds: float = 0.0
@@ -125,6 +132,7 @@ class Driver:
         )
         for tile, vector in zip(tiles, self.person.perceive(tiles), strict=True):
             self.run.shown += 1
+            self.run.seen.append(vector)
             label = self.person.name(vector)
             if label is None:
                 if not self.person.bored():
@@ -147,12 +155,22 @@ class Driver:
                 self.run.found.add(label)
 
 
-def drive(c: httpx.Client, person: SimulatedPerson, mode: str, seed: int, rep: str) -> Run:
+def drive(c: httpx.Client, person: SimulatedPerson, mode: str, seed: int, rep: str | None) -> Run:
+    """One session of ``mode`` worked to 150 shown (``rep`` None: the mode's default; for
+    HIL-NS and Automated the hand-crafted aware representation)."""
+    from swarmatlas.sessions.guided_options import DEFAULT_GUIDED_REPRESENTATION
+
     tax = c.post("/api/taxonomies", json={"name": f"{mode} seed {seed}", "labels": []}).json()["id"]
-    body: dict[str, Any] = {"seed": seed, "taxonomy_id": tax}
-    if mode.startswith("hil-ns"):
+    body: dict[str, Any] = {"seed": seed, "taxonomy_id": tax, "suggestions": "off"}
+    if mode == "guided":
+        # 150 shown take 19 rounds, which choose among the first 37 blocks of 500 (the schedule):
+        # a pool of 20,000 gives the rounds the default pool of 30,000 gives, sooner
+        body |= {"mode": "guided", "pool_size": 20_000}
+        body["representation"] = rep or DEFAULT_GUIDED_REPRESENTATION
+    elif mode.startswith("hil-ns"):
         # the budget is 150 shown swarms: the paper's 3 a generation take 50 generations; a
         # session that hides some (as like "Random") may go on for more to show its 150
+        rep = rep or PAPER_REPRESENTATION
         body |= {"mode": "hil-ns", "representation": rep, "generations": 2 * SHOWN // 3}
         body["show"] = "new-to-you" if "new" in mode else "most-novel"
         body["learn_from_labels"] = "learn" in mode
@@ -164,7 +182,7 @@ def drive(c: httpx.Client, person: SimulatedPerson, mode: str, seed: int, rep: s
             "source": "novelty",
             "clustering": "kmedoids",
             "k": 20,
-            "representation": rep,
+            "representation": rep or PAPER_REPRESENTATION,
         }
     t0 = time.perf_counter()
     sid = c.post("/api/sessions", json=body).json()["id"]
@@ -189,7 +207,31 @@ MODES = (
     "hil-ns learn+new-to-you",
     "hil-rand",
     "automated",
+    "guided",
 )
+CVT_CELLS = 100
+CVT_SAMPLES = 5000
+CVT_SEED = 99  # not a session seed: Guided's reservoir is the random archive of its seed
+
+
+class Coverage:
+    """CVT cells: a k-means of a random archive in the person's (standardised) feature space."""
+
+    def __init__(self, person: SimulatedPerson) -> None:
+        from sklearn.cluster import KMeans
+
+        from swarmatlas.search.random_archive import random_samples
+
+        g, s = random_samples(CVT_SEED, CVT_SAMPLES)
+        aware = person._simulate(g, s).aware
+        self.mean, self.std = aware.mean(axis=0), aware.std(axis=0) + 1e-12
+        km = KMeans(n_clusters=CVT_CELLS, n_init=3, random_state=0)
+        self.kmeans = km.fit((aware - self.mean) / self.std)
+
+    def share(self, seen: list[np.ndarray]) -> float:
+        """Share of the cells the seen vectors ``(T, 15)`` fall in."""
+        cells = self.kmeans.predict((np.asarray(seen) - self.mean) / self.std)
+        return len(set(cells.tolist())) / CVT_CELLS
 
 
 def main() -> None:
@@ -197,7 +239,11 @@ def main() -> None:
     parser.add_argument("--seeds", default="0,1,2,3,4")
     parser.add_argument("--modes", default=",".join(MODES))
     parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--representation", default="handcrafted-aware")
+    parser.add_argument(
+        "--representation",
+        default=None,
+        help="default: handcrafted-aware for HIL-NS and Automated, Guided's own default",
+    )
     parser.add_argument(
         "--lookahead",
         type=int,
@@ -211,6 +257,7 @@ def main() -> None:
     modes = [m.strip() for m in args.modes.split(",") if m.strip()]
 
     person = SimulatedPerson(0)
+    coverage = Coverage(person)
     data = Path(tempfile.mkdtemp(prefix="swarmatlas-discovery-"))
     small = {
         "SWARMATLAS_RENDER_SIZE": "64",
@@ -231,18 +278,21 @@ def main() -> None:
                             "found": sorted(run.found),
                             "shown": run.shown,
                             "randoms": run.randoms,
+                            "coverage": coverage.share(run.seen),
                             "seconds": round(run.seconds, 1),
                         }
                     )
                     print(
                         f"{mode} seed {seed}: {len(run.found)} behaviours in {run.shown} shown "
-                        f"({run.randoms} marked Random), {run.seconds:.0f} s",
+                        f"({run.randoms} marked Random), CVT coverage "
+                        f"{results[mode][-1]['coverage']:.2f}, {run.seconds:.0f} s",
                         flush=True,
                     )
     finally:
         server.stop()
     print(
-        f"\nrepresentation {args.representation}, lookahead {args.lookahead}; distinct "
+        f"\nrepresentation {args.representation or 'each mode default'}, lookahead "
+        f"{args.lookahead}; distinct "
         f"behaviours found within {SHOWN} shown, seeds {args.seeds}:"
     )
     for mode, runs in results.items():
@@ -250,7 +300,12 @@ def main() -> None:
         mean = statistics.fmean(counts)
         se = statistics.stdev(counts) / len(counts) ** 0.5 if len(counts) > 1 else 0.0
         wall = statistics.fmean(r["seconds"] for r in runs)
-        print(f"  {mode:26s} {mean:5.2f} ± {se:.2f}   (per seed {counts}; {wall:.0f} s a run)")
+        cover = [r["coverage"] for r in runs]
+        cse = statistics.stdev(cover) / len(cover) ** 0.5 if len(cover) > 1 else 0.0
+        print(
+            f"  {mode:26s} {mean:5.2f} ± {se:.2f}   CVT coverage {statistics.fmean(cover):.3f} "
+            f"± {cse:.3f}   (per seed {counts}; {wall:.0f} s a run)"
+        )
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=1))
 
