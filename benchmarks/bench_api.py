@@ -4,6 +4,8 @@
 2. HIL-NS: ``next`` until the next generation's 3 GIFs are pushed and fetchable, with the search
    running ahead (goal p50 < 0.3 s) and without a generation ready in advance (goal < 2 s).
 3. 8 clients advancing 8 Swarm Chemistry sessions at once: latency distribution, failures.
+4. Guided: ``next`` ("something else") until the new round's 8 GIFs are pushed and fetchable,
+   with the background exploration running (its default pool: 30,000; goal p50 < 0.5 s).
 
 Run: ``python benchmarks/bench_api.py [--workers 2] [--rounds 15]`` (paper-size runs: 24 agents,
 1200 steps, 300 px GIFs every 10 ticks; HIL-NS population 100).
@@ -21,6 +23,7 @@ import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
+from typing import Any
 
 import httpx
 from websockets.sync.client import connect
@@ -50,7 +53,7 @@ def bench_chemistry(url: str, rounds: int) -> list[float]:
 
 
 def _next_until_pushed(c: httpx.Client, ws_url: str, sid: int, think: float) -> float:
-    """One person step: wait ``think`` s, POST next, wait for the generation and its 3 GIFs."""
+    """One person step: wait ``think`` s, POST next, wait for the generation and its GIFs."""
     with connect(f"{ws_url}/api/sessions/{sid}/events") as ws:
         ws.recv()  # hello
         time.sleep(think)
@@ -79,6 +82,29 @@ def bench_hil_ns(url: str, ws_url: str, rounds: int, think: float) -> list[float
         for _ in range(rounds):
             times.append(_next_until_pushed(c, ws_url, sid, think))
     return times
+
+
+def bench_guided(url: str, ws_url: str, rounds: int, think: float) -> tuple[list[float], int]:
+    """Guided rounds after ``think`` s each; returns the times and the swarms explored by the
+    end (fewer than the pool: exploration ran throughout)."""
+    times = []
+    with httpx.Client(base_url=url, timeout=300) as c:
+        sid = c.post("/api/sessions", json={"mode": "guided", "seed": 3}).json()["id"]
+        deadline = time.monotonic() + 300
+        while c.get(f"/api/sessions/{sid}").json()["current"] is None:
+            if time.monotonic() > deadline:
+                raise RuntimeError("the first round never came")
+            time.sleep(0.05)
+        for _ in range(rounds):
+            times.append(_next_until_pushed(c, ws_url, sid, think))
+        explored = c.get(f"/api/sessions/{sid}").json()["progress"]["simulations_done"]
+    return times, int(explored)
+
+
+def print_guided(server: Any, rounds: int, think: float) -> None:
+    times, explored = bench_guided(server.url, server.ws_url, rounds, think)
+    name = f"Guided next -> 8 GIFs pushed+fetched (exploring, think {think}s)"
+    print(f"{summary(name, times)}; {explored} of 30000 explored by the end")
 
 
 def bench_concurrent(url: str, clients: int, rounds: int) -> tuple[list[float], list[float], int]:
@@ -118,6 +144,9 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--rounds", type=int, default=15)
     parser.add_argument(
+        "--only", choices=["all", "guided"], default="all", help="guided: only the Guided figure"
+    )
+    parser.add_argument(
         "--think", type=float, default=1.5, help="seconds the person looks at a HIL-NS generation"
     )
     args = parser.parse_args()
@@ -127,6 +156,12 @@ def main() -> None:
     )
     with tempfile.TemporaryDirectory() as tmp:
         server = BenchServer(Path(tmp) / "a", args.workers)
+        if args.only == "guided":
+            try:
+                print_guided(server, args.rounds, args.think)
+            finally:
+                server.stop()
+            return
         try:
             print(
                 summary(
@@ -140,6 +175,7 @@ def main() -> None:
                     bench_hil_ns(server.url, server.ws_url, args.rounds, args.think),
                 )
             )
+            print_guided(server, args.rounds, args.think)
             adv, gifs, fails = bench_concurrent(server.url, 8, 5)
             print(summary("8 concurrent clients: advance response", adv))
             print(summary("8 concurrent clients: advance -> 8 GIFs", gifs))

@@ -37,7 +37,15 @@ def _create(client: TestClient, **over: Any) -> int:
 
 
 def _round(client: TestClient, sid: int) -> dict[str, Any]:
-    return dict(wait_for(session_ready(client, sid), timeout=120))
+    ready = session_ready(client, sid)
+
+    def check() -> dict[str, Any] | None:
+        body = ready()
+        failed = client.get(f"/api/sessions/{sid}").json()
+        assert failed["status"] != "failed", failed["error"]
+        return body
+
+    return dict(wait_for(check, timeout=120))
 
 
 def _save(client: TestClient, sid: int, generation: int, tile: int, label: str) -> None:

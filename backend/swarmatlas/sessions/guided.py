@@ -19,9 +19,12 @@ learned from the taxonomy's labels), never on timing.
 from __future__ import annotations
 
 import asyncio
+import json
+import logging
 from typing import Any, Literal
 
 import numpy as np
+from sqlalchemy.exc import IntegrityError
 
 from swarmatlas.errors import ConflictError, InvalidInputError
 from swarmatlas.sessions.base import BaseSession
@@ -29,7 +32,7 @@ from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.guided_options import blocks_for_round, total_blocks
 from swarmatlas.sessions.guided_pool import GuidedPool, judged_members, plan_round
 from swarmatlas.sessions.learned import Space, current_space
-from swarmatlas.sessions.tiles import stored_tiles
+from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
 from swarmatlas.sessions.vocabulary import (
     GenerationReadyEvent,
     Mode,
@@ -43,8 +46,15 @@ from swarmatlas.store import taxonomies
 from swarmatlas.store import vectors as vector_rows
 from swarmatlas.store.taxonomies import UNINTERESTING_LABEL
 
+log = logging.getLogger(__name__)
+
 #: Exploration blocks are stored after every possible round (rounds <= 500).
 BLOCK_RECORDS = 1_000_000
+
+
+def spec_key(spec: dict[str, Any]) -> str:
+    """Everything a round is chosen from, as one comparable string."""
+    return json.dumps(spec, sort_keys=True)
 
 
 class GuidedSession(BaseSession):
@@ -68,6 +78,7 @@ class GuidedSession(BaseSession):
         self._grown = asyncio.Event()
         self._members: list[list[int]] = []  # each round's pool members, tile by tile
         self._focus: dict[int, int] = {}  # round -> the tile "more like this" was asked of
+        self._guess: tuple[str, dict[str, Any]] | None = None  # (spec_key, the round's payload)
 
     # --- the store: every access of this mode -------------------------------------------------
     def _save_block(self, index: int, payload: dict[str, Any]) -> None:
@@ -98,14 +109,22 @@ class GuidedSession(BaseSession):
 
     def _keep_vectors(self, tiles: list[StoredTile], vectors: np.ndarray) -> None:
         """The shown tiles' vectors into the vector store: the knowledge service (labels,
-        metric) finds them there instead of simulating them again."""
+        metric) finds them there instead of simulating them again. Another session (same
+        seed) or the knowledge service may be writing the same keys: a lost race is retried
+        (the rows then exist) and at worst leaves them to be computed again."""
         rep = self.representation
         keys = {
             vector_rows.vector_key(t["genome"], t["seed"], self.n_agents, self.steps, rep): v
             for t, v in zip(tiles, vectors.tolist(), strict=True)
         }
-        with self.db() as db:
-            vector_rows.save_vectors(db, representation=self.representation, vectors=keys)
+        for _ in range(3):
+            try:
+                with self.db() as db:
+                    vector_rows.save_vectors(db, representation=rep, vectors=keys)
+                return
+            except IntegrityError:
+                continue
+        log.warning("session %s: the shown tiles' vectors were not kept", self.id)
 
     # --- lifecycle -----------------------------------------------------------------------
     async def load(self) -> None:
@@ -164,16 +183,19 @@ class GuidedSession(BaseSession):
         if self.status == "running" and "pending" not in self.state:
             self.persist(status="ready")
 
-    async def _pool_reached(self, n_blocks: int) -> None:
-        """Wait until the first ``n_blocks`` blocks are explored (they go first meanwhile)."""
-        self._need = n_blocks
-        if self.pool.blocks < n_blocks:
+    async def _pool_reached(self, n_blocks: int, *, urgent: bool = True) -> None:
+        """Wait until the first ``n_blocks`` blocks are explored (``urgent``: a person waits,
+        so they go first meanwhile)."""
+        if urgent:
+            self._need = n_blocks
+        if urgent and self.pool.blocks < n_blocks:
             self.services.compute.promote(self.id, Priority.SOON)
             self.services.slots.nudge()
         while self.pool.blocks < n_blocks:
             self._grown.clear()
             await self._grown.wait()
-        self._need = 0
+        if urgent:
+            self._need = 0
 
     # --- rounds ----------------------------------------------------------------------------
     async def _space_now(self) -> Space:
@@ -193,8 +215,12 @@ class GuidedSession(BaseSession):
         r = int(spec["round"])
         n_blocks = blocks_for_round(r, self.pool.total)
         space = Space.from_json(spec["space"]) if spec["space"] else await self._space_now()
-        await self._pool_reached(n_blocks)
-        payload = await asyncio.to_thread(self._choose, spec, space, n_blocks)
+        guess, self._guess = self._guess, None
+        if guess is not None and guess[0] == spec_key(spec):
+            payload = guess[1]  # chosen while the person looked, from exactly these inputs
+        else:
+            await self._pool_reached(n_blocks)
+            payload = await asyncio.to_thread(self._choose, spec, space, n_blocks)
         tiles: list[StoredTile] = payload["tiles"]
         for job in self.register(tiles):
             self.services.renders.ensure_soon(job)
@@ -213,6 +239,25 @@ class GuidedSession(BaseSession):
         ready = self.tiles(tiles, vectors)
         self.publish(GenerationReadyEvent(session_id=self.id, generation=r, tiles=ready))
         self.publish_progress()
+        if r + 1 < self.rounds:
+            self.spawn(self._guess_next(r + 1))
+
+    async def _guess_next(self, r: int) -> None:
+        """While the person looks: choose the round "something else" with nothing more saved
+        would give (what a person does most), and render it behind all other work. It is used
+        only if the step they take has exactly its inputs (:func:`spec_key`), so it changes no
+        round; it makes the usual step immediate."""
+        spec = await self._spec("next", None)
+        n_blocks = blocks_for_round(r, self.pool.total)
+        await self._pool_reached(n_blocks, urgent=False)
+        space = Space.from_json(spec["space"])
+        payload = await asyncio.to_thread(self._choose, spec, space, n_blocks)
+        if self._made != r or "pending" in self.state:
+            return  # the person moved on first
+        self._guess = (spec_key(spec), payload)
+        renders = self.services.renders
+        for job in tile_jobs(renders, payload["tiles"], n_agents=self.n_agents, steps=self.steps):
+            renders.ensure_soon(job, priority=Priority.BACKGROUND)
 
     def _choose(self, spec: dict[str, Any], space: Space, n_blocks: int) -> dict[str, Any]:
         """The round's record payload (runs in a thread: fitting and choosing are CPU work)."""
@@ -255,23 +300,27 @@ class GuidedSession(BaseSession):
         self.save_generation(r, payload)
         self._keep_vectors(payload["tiles"], np.asarray(payload["tile_vectors"]))
 
-    async def _ask_round(self, action: Literal["next", "more"], tile: int | None) -> None:
-        """Ask for the next round: what the person judged so far is captured now."""
-        shown = self.shown_index()
-        focus = None if tile is None else [shown, tile]
+    async def _spec(self, action: Literal["next", "more"], tile: int | None) -> dict[str, Any]:
+        """What the round after the latest one is chosen from, as the person leaves it now."""
+        latest = self._made - 1
         focus_of = dict(self._focus)
         if tile is not None:
-            focus_of[shown] = tile
+            focus_of[latest] = tile
         saves = await asyncio.to_thread(self._saves)
         judged = judged_members(self._members, saves, focus_of, random_label=UNINTERESTING_LABEL)
         space = await self._space_now()
-        spec = {
-            "round": shown + 1,
+        return {
+            "round": latest + 1,
             "action": action,
-            "focus": focus,
+            "focus": None if tile is None else [latest, tile],
             "judged": [[m, y] for m, y in judged],
             "space": space.to_json(),
         }
+
+    async def _ask_round(self, action: Literal["next", "more"], tile: int | None) -> None:
+        """Ask for the next round: what the person judged so far is captured now."""
+        shown = self.shown_index()
+        spec = await self._spec(action, tile)
         self.state.update(shown=shown + 1, pending=spec)
         self.persist(status="running")
         detail = {"action": action, "to": shown + 1, **({} if tile is None else {"tile": tile})}

@@ -126,16 +126,15 @@ class GuidedPool:
         blocks (N = n_blocks * block)."""
         if n_blocks > self.blocks:
             raise ValueError(f"{n_blocks} blocks asked for, {self.blocks} explored")
-        if self._joined is None or self._joined[0] != n_blocks:
-            self._joined = (
-                n_blocks,
-                (
-                    np.concatenate(self._genomes[:n_blocks]),
-                    np.concatenate(self._seeds[:n_blocks]),
-                    np.concatenate(self._vectors[:n_blocks]),
-                ),
+        joined = self._joined  # one read: a round and a guess may ask from two threads
+        if joined is None or joined[0] != n_blocks:
+            arrays = (
+                np.concatenate(self._genomes[:n_blocks]),
+                np.concatenate(self._seeds[:n_blocks]),
+                np.concatenate(self._vectors[:n_blocks]),
             )
-        return self._joined[1]
+            joined = self._joined = (n_blocks, arrays)
+        return joined[1]
 
 
 @dataclass(frozen=True)
