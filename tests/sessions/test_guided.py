@@ -172,31 +172,37 @@ def test_random_marks_and_passes_train_the_interest_model(client: TestClient) ->
 
 
 def test_a_restart_keeps_exploration_rounds_and_the_interest_model(tmp_path: Path) -> None:
-    with running_client(tmp_path / "data") as client:
-        sid = _create(client, pool_size=1500)
+    def before_the_stop(client: TestClient, sid: int) -> dict[str, Any]:
         _round(client, sid)
         _save(client, sid, 0, 6, "Dipole")
-        before = _act(client, sid, "next")
-        wait_for(lambda: _explored(client, sid) >= 700, timeout=120)
+        _act(client, sid, "next")
+        return _act(client, sid, "more", {"tile": 3})
+
+    def after_the_stop(client: TestClient, sid: int) -> list[tuple[Any, ...]]:
+        _save(client, sid, 2, 2, "Random")
+        return _shown(_act(client, sid, "next"))
+
+    with running_client(tmp_path / "data") as client:
+        sid = _create(client, pool_size=1500)
+        before = before_the_stop(client, sid)
+        wait_for(lambda: _explored(client, sid) >= 900, timeout=120)
         explored = _explored(client, sid)
     with running_client(tmp_path / "data") as client:
         after = client.get(f"/api/sessions/{sid}").json()
         assert after["progress"]["simulations_done"] >= explored  # no finished block lost
         assert _shown(after) == _shown(before)
-        _save(client, sid, 1, 2, "Random")
-        resumed = _shown(_act(client, sid, "next"))
+        resumed = after_the_stop(client, sid)
         wait_for(lambda: _explored(client, sid) == 1500, timeout=180)
         blocks = [_record(client, sid, BLOCK_RECORDS + b)["source"] for b in range(15)]
         assert blocks == ["random", "novelty"] * 7 + ["random"]
-        interest = _record(client, sid, 2)["interest"]
+        judged, interest = (_record(client, sid, 3)[k] for k in ("judged", "interest"))
+        assert interest is not None
     with running_client(tmp_path / "straight") as client:
         sid = _create(client, pool_size=1500)
-        _round(client, sid)
-        _save(client, sid, 0, 6, "Dipole")
-        _act(client, sid, "next")
-        _save(client, sid, 1, 2, "Random")
-        assert _shown(_act(client, sid, "next")) == resumed
-        assert _record(client, sid, 2)["interest"] == interest
+        before_the_stop(client, sid)
+        assert after_the_stop(client, sid) == resumed
+        assert _record(client, sid, 3)["judged"] == judged
+        assert _record(client, sid, 3)["interest"] == interest
 
 
 def test_exploration_runs_in_the_background_behind_the_renders_of_shown_tiles(
@@ -257,5 +263,7 @@ def test_actions_of_the_wrong_state_are_a_409(client: TestClient) -> None:
     r = client.post(f"/api/sessions/{sid}/more", json={"tile": 0})
     assert r.status_code == 409 and "latest" in r.json()["detail"]
     rand = client.post("/api/sessions", json={"mode": "hil-rand", "steps": 60}).json()["id"]
+    tiles = client.get(f"/api/sessions/{rand}").json()["current"]["tiles"]
+    assert {(t["reason"], t["reason_detail"]) for t in tiles} == {(None, None)}
     assert client.post(f"/api/sessions/{rand}/more", json={"tile": 0}).status_code == 409
     assert client.post("/api/sessions/999/more", json={"tile": 0}).status_code == 404

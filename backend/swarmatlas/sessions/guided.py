@@ -136,7 +136,7 @@ class GuidedSession(BaseSession):
         rounds, blocks = await asyncio.to_thread(self._records)
         await asyncio.to_thread(self._replay, blocks)
         self._made, self._explored = len(rounds), self.pool.blocks
-        self._focus = {r: p["focus"][1] for r, p in enumerate(rounds) if p.get("focus")}
+        self._focus = {p["focus"][0]: p["focus"][1] for p in rounds if p.get("focus")}
         self._members = [list(p["members"]) for p in rounds]
         if not self.pool.done:
             self.spawn(self._explore())
