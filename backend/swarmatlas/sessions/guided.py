@@ -148,6 +148,8 @@ class GuidedSession(BaseSession):
             spec = {"round": 0, "action": "start", "focus": None, "space": None}
         if spec is not None and int(spec["round"]) == self._made:
             self.spawn(self._make_round(spec))
+        elif spec is None and self._made < self.rounds:
+            self.spawn(self._guess_next(self._made))
         status: Status = "running" if not self.pool.done or spec is not None else "ready"
         if status != self.status:
             self.persist(status=status)
