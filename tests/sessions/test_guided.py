@@ -4,18 +4,18 @@ model, restart, background exploration behind interactive work, option bounds.""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, get_args
 
 import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
 from swarmatlas.learning.guided import REASONS
-from swarmatlas.sessions.guided import BLOCK_RECORDS
 from swarmatlas.sessions.guided_pool import plan_round
 from swarmatlas.sessions.learned import Space
 from swarmatlas.sessions.vocabulary import Reason
-from swarmatlas.store import sessions as session_rows
+from swarmatlas.store import records as record_rows
+from swarmatlas.store.records import RecordKind
 from swarmatlas.workers.scheduler import Priority
 from tests.api.support import running_client, session_ready, wait_for
 
@@ -55,10 +55,10 @@ def _save(client: TestClient, sid: int, generation: int, tile: int, label: str) 
     assert r.status_code == 201, r.text
 
 
-def _record(client: TestClient, sid: int, index: int) -> dict[str, Any]:
+def _record(client: TestClient, sid: int, number: int, kind: RecordKind = "round") -> Any:
     services = client.app.state.swarmatlas.services  # type: ignore[attr-defined]
     with services.db() as db:
-        rec = session_rows.get_generation(db, session_id=sid, index=index)
+        rec = record_rows.get_record(db, session_id=sid, kind=kind, number=number)
         assert rec is not None
         return dict(rec.payload)
 
@@ -77,7 +77,7 @@ def _act(client: TestClient, sid: int, path: str, body: Any = None) -> dict[str,
 
 
 def test_reasons_are_the_choosers() -> None:
-    assert set(REASONS) == set(Reason.__args__)  # type: ignore[attr-defined]
+    assert set(REASONS) == set(get_args(Reason))
 
 
 def test_a_session_shows_rounds_of_8_with_their_reasons_in_the_default_representation(
@@ -193,7 +193,7 @@ def test_a_restart_keeps_exploration_rounds_and_the_interest_model(tmp_path: Pat
         assert _shown(after) == _shown(before)
         resumed = after_the_stop(client, sid)
         wait_for(lambda: _explored(client, sid) == 1500, timeout=180)
-        blocks = [_record(client, sid, BLOCK_RECORDS + b)["source"] for b in range(15)]
+        blocks = [_record(client, sid, b, "block")["source"] for b in range(15)]
         assert blocks == ["random", "novelty"] * 7 + ["random"]
         judged, interest = (_record(client, sid, 3)[k] for k in ("judged", "interest"))
         assert interest is not None

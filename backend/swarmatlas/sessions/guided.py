@@ -1,11 +1,10 @@
 """Guided discovery: a large pool explored in the background, rounds of typical exemplars of
 what the person has not seen, an interest model learned from what they judge.
 
-Records (``generation_record``): round ``r`` at index ``r`` (its tiles with their reasons, the
-tiles' vectors, their pool members, how many blocks it chose among, the action that asked for it
-and what the person had judged then); exploration block ``b`` at index
-:data:`BLOCK_RECORDS` ``+ b`` (:mod:`swarmatlas.sessions.guided_pool`), so a restart loses no
-finished block and exploration resumes after the last one. State: ``{"shown": r, "pending":
+Records: ``round`` r (its tiles with their reasons, the tiles' vectors, their pool members, how
+many blocks it chose among, the action that asked for it and what the person had judged then);
+``block`` b of the pool (:mod:`swarmatlas.sessions.guided_pool`), so a restart loses no finished
+block and exploration resumes after the last one. State: ``{"shown": r, "pending":
 spec}``: ``pending`` is the round being chosen (kept so a restart chooses it exactly).
 
 Exploration runs at ``Priority.BACKGROUND``, one background turn per block (ahead of the person,
@@ -32,6 +31,7 @@ from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.guided_options import blocks_for_round, total_blocks
 from swarmatlas.sessions.guided_pool import GuidedPool, judged_members, plan_round
 from swarmatlas.sessions.learned import Space, current_space
+from swarmatlas.sessions.mode_options import GuidedOptions
 from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
 from swarmatlas.sessions.vocabulary import (
     GenerationReadyEvent,
@@ -41,15 +41,11 @@ from swarmatlas.sessions.vocabulary import (
     Status,
     StoredTile,
 )
-from swarmatlas.store import sessions as session_rows
 from swarmatlas.store import taxonomies
 from swarmatlas.store import vectors as vector_rows
 from swarmatlas.store.taxonomies import UNINTERESTING_LABEL
 
 log = logging.getLogger(__name__)
-
-#: Exploration blocks are stored after every possible round (rounds <= 500).
-BLOCK_RECORDS = 1_000_000
 
 
 def spec_key(spec: dict[str, Any]) -> str:
@@ -59,15 +55,19 @@ def spec_key(spec: dict[str, Any]) -> str:
 
 class GuidedSession(BaseSession):
     mode = Mode.GUIDED
+    record_kinds = ("round", "block")
+    shown_kind = "round"
+    options: GuidedOptions
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
-        p = self.params
-        self.n_tiles, self.rounds = int(p["tiles"]), int(p["rounds"])
+        o = self.options
+        self.n_tiles, self.rounds = o.tiles, o.rounds
+        self.round_records, self.blocks = self.records("round"), self.records("block")
         self.pool = GuidedPool(
             self.seed,
-            block=int(p["block"]),
-            total=total_blocks(int(p["pool_size"]), int(p["block"])),
+            block=o.block,
+            total=total_blocks(o.pool_size, o.block),
             representation=self.representation,
             n_agents=self.n_agents,
             steps=self.steps,
@@ -82,21 +82,17 @@ class GuidedSession(BaseSession):
 
     # --- the store: every access of this mode -------------------------------------------------
     def _save_block(self, index: int, payload: dict[str, Any]) -> None:
-        with self.db() as db:
-            session_rows.save_generation(
-                db, session_id=self.id, index=BLOCK_RECORDS + index, payload=payload
-            )
+        self.blocks.save(index, payload)
 
     def _records(self) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
-        """The stored rounds and blocks, each in order (one query)."""
-        rounds: list[dict[str, Any]] = []
-        blocks: list[dict[str, Any]] = []
-        for index, payload in self.load_payloads():
-            if index < BLOCK_RECORDS and index == len(rounds):
-                rounds.append(payload)
-            elif index == BLOCK_RECORDS + len(blocks):
-                blocks.append(payload)
-        return rounds, blocks
+        """The stored rounds and blocks, each in order up to the first gap."""
+        out: tuple[list[dict[str, Any]], list[dict[str, Any]]] = ([], [])
+        for records, kept in zip((self.round_records, self.blocks), out, strict=True):
+            for number, payload in records.payloads():
+                if number != len(kept):
+                    break
+                kept.append(payload)
+        return out
 
     def _saves(self) -> dict[tuple[int, int], list[str]]:
         """``(round, tile) -> labels`` of this session's saved discoveries."""
@@ -128,8 +124,7 @@ class GuidedSession(BaseSession):
 
     # --- lifecycle -----------------------------------------------------------------------
     async def load(self) -> None:
-        self._made = self.count_generations() - self.count_generations(since=BLOCK_RECORDS)
-        self._explored = self.count_generations(since=BLOCK_RECORDS)
+        self._made, self._explored = self.round_records.count(), self.blocks.count()
 
     async def start(self) -> None:
         await super().start()
@@ -299,7 +294,7 @@ class GuidedSession(BaseSession):
         }
 
     def _finish_round(self, r: int, payload: dict[str, Any]) -> None:
-        self.save_generation(r, payload)
+        self.round_records.save(r, payload)
         self._keep_vectors(payload["tiles"], np.asarray(payload["tile_vectors"]))
 
     async def _spec(self, action: Literal["next", "more"], tile: int | None) -> dict[str, Any]:

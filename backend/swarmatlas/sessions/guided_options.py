@@ -1,5 +1,5 @@
-"""The options of a Guided session (one model; the API's create schema derives from it) and the
-fixed schedule its rounds follow.
+"""The bounds of a Guided session's options (the model is ``mode_options.GuidedOptions``) and
+the fixed schedule its rounds follow.
 
 A Guided session explores a pool of ``pool_size`` swarms in blocks of ``block`` (rounded down to
 whole blocks), alternating a seeded random reservoir and a novelty search; round ``r`` chooses
@@ -11,11 +11,11 @@ explore several blocks, so a round rarely waits.
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Annotated
 
-from pydantic import BaseModel, BeforeValidator, Field
+from pydantic import Field
 
-from swarmatlas.defaults import PAPER
+from swarmatlas.sessions.fields import JsonNumber
 
 #: The representation a Guided session explores in unless told otherwise.
 DEFAULT_GUIDED_REPRESENTATION = "ssl-aware"
@@ -29,14 +29,7 @@ BLOCK = (10, 1000)  # a novelty generation holds at most 1000
 ROUNDS = (1, 500)
 
 
-def _number(value: Any) -> Any:
-    """A JSON number: true, false and "5" are not (pydantic would take them as 1, 0 and 5)."""
-    if isinstance(value, bool | str):
-        raise ValueError(f"must be a number, got {value!r}")
-    return value
-
-
-Number = BeforeValidator(_number)
+Number = JsonNumber
 Tiles = Annotated[int, Field(ge=TILES[0], le=TILES[1], description="tiles a round shows"), Number]
 PoolSize = Annotated[
     int,
@@ -55,21 +48,6 @@ Block = Annotated[
 Rounds = Annotated[
     int, Field(ge=ROUNDS[0], le=ROUNDS[1], description="rounds the session may show"), Number
 ]
-
-
-class GuidedOptions(BaseModel):
-    """A Guided session's own options (besides seed, taxonomy, run size and suggestions, which
-    every mode has); bounds in the fields, ``block <= pool_size`` checked when the session is
-    made."""
-
-    representation: str = Field(
-        default=DEFAULT_GUIDED_REPRESENTATION,
-        description="the representation the pool is explored and chosen in",
-    )
-    tiles: Tiles = PAPER.chemistry_tiles
-    pool_size: PoolSize = 30_000
-    block: Block = 500
-    rounds: Rounds = 100
 
 
 def total_blocks(pool_size: int, block: int) -> int:

@@ -1068,11 +1068,6 @@ export interface components {
              */
             suggestions?: "prior" | "own" | "off";
             /**
-             * @description discriminator enum property added by openapi-typescript
-             * @enum {string}
-             */
-            mode: "automated";
-            /**
              * Source
              * @default novelty
              * @enum {string}
@@ -1115,6 +1110,11 @@ export interface components {
              * @default false
              */
             learn_from_labels?: boolean;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "automated";
         };
         /**
          * BudgetPublic
@@ -1657,37 +1657,6 @@ export interface components {
          */
         GuidedConditionOptions: {
             /**
-             * Representation
-             * @description a registered representation (GET /api/options)
-             * @default ssl-aware
-             * @enum {string}
-             */
-            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware" | "ssl" | "ssl-aware";
-            /**
-             * Tiles
-             * @description tiles a round shows
-             * @default 8
-             */
-            tiles?: number;
-            /**
-             * Pool Size
-             * @description swarms explored in the background (rounded down to whole blocks)
-             * @default 30000
-             */
-            pool_size?: number;
-            /**
-             * Block
-             * @description swarms per exploration block (each is stored)
-             * @default 500
-             */
-            block?: number;
-            /**
-             * Rounds
-             * @description rounds the session may show
-             * @default 100
-             */
-            rounds?: number;
-            /**
              * Seed
              * @description random seed
              * @default 0
@@ -1705,12 +1674,6 @@ export interface components {
              * @default 1200
              */
             steps?: number;
-        };
-        /**
-         * GuidedCreate
-         * @description Guided: the options of :class:`~swarmatlas.sessions.guided_options.GuidedOptions`.
-         */
-        GuidedCreate: {
             /**
              * Representation
              * @description a registered representation (GET /api/options)
@@ -1742,6 +1705,9 @@ export interface components {
              * @default 100
              */
             rounds?: number;
+        };
+        /** GuidedCreate */
+        GuidedCreate: {
             /**
              * Seed
              * @description random seed
@@ -1772,6 +1738,37 @@ export interface components {
              * @enum {string}
              */
             suggestions?: "prior" | "own" | "off";
+            /**
+             * Representation
+             * @description a registered representation (GET /api/options)
+             * @default ssl-aware
+             * @enum {string}
+             */
+            representation?: "handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware" | "ssl" | "ssl-aware";
+            /**
+             * Tiles
+             * @description tiles a round shows
+             * @default 8
+             */
+            tiles?: number;
+            /**
+             * Pool Size
+             * @description swarms explored in the background (rounded down to whole blocks)
+             * @default 30000
+             */
+            pool_size?: number;
+            /**
+             * Block
+             * @description swarms per exploration block (each is stored)
+             * @default 500
+             */
+            block?: number;
+            /**
+             * Rounds
+             * @description rounds the session may show
+             * @default 100
+             */
+            rounds?: number;
             /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
@@ -1857,11 +1854,6 @@ export interface components {
              */
             suggestions?: "prior" | "own" | "off";
             /**
-             * @description discriminator enum property added by openapi-typescript
-             * @enum {string}
-             */
-            mode: "hil-ns";
-            /**
              * Representation
              * @description a registered representation (GET /api/options)
              * @default handcrafted-aware
@@ -1898,6 +1890,11 @@ export interface components {
              * @default false
              */
             learn_from_labels?: boolean;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "hil-ns";
         };
         /**
          * HilNsOptions
@@ -2015,11 +2012,6 @@ export interface components {
              */
             suggestions?: "prior" | "own" | "off";
             /**
-             * @description discriminator enum property added by openapi-typescript
-             * @enum {string}
-             */
-            mode: "hil-rand";
-            /**
              * Samples
              * @default 150
              */
@@ -2029,6 +2021,11 @@ export interface components {
              * @default 8
              */
             page_size?: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "hil-rand";
         };
         /**
          * HilRandOptions

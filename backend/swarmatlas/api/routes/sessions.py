@@ -12,8 +12,15 @@ from fastapi import APIRouter, Response
 
 from swarmatlas.api.deps import DbDep, DiscoveriesDep, SessionId, SessionsDep
 from swarmatlas.api.errors import responses
-from swarmatlas.api.schemas import EventCreate, EventPublic, SessionCreate
-from swarmatlas.api.session_schemas import AdvanceRequest, GotoRequest, MoreRequest
+from swarmatlas.api.schemas import (
+    AdvanceRequest,
+    EventCreate,
+    EventPublic,
+    GotoRequest,
+    MoreRequest,
+    SessionCreate,
+    create_options,
+)
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.manager import SessionManager
 from swarmatlas.sessions.view import session_state
@@ -56,9 +63,11 @@ ACTION_ERRORS = responses(
 )
 async def create_session(body: SessionCreate, sessions: SessionsDep, db: DbDep) -> SessionState:
     """Start a session; mode options are checked against the documented limits."""
-    params = body.model_dump(exclude={"mode", "seed", "taxonomy_id"})
     runner = await sessions.create(
-        mode=Mode(body.mode), seed=body.seed, taxonomy_id=body.taxonomy_id, params=params
+        mode=Mode(body.mode),
+        seed=body.seed,
+        taxonomy_id=body.taxonomy_id,
+        options=create_options(body),
     )
     return session_state(db, runner)
 
