@@ -36,10 +36,12 @@ from swarmatlas.api.fields import (
 )
 from swarmatlas.config import LIMITS
 from swarmatlas.defaults import PAPER
+from swarmatlas.sessions.guided_options import TILES
 from swarmatlas.sessions.mode_options import (
     MODE_OPTIONS,
     AutomatedOptions,
     ChemistryOptions,
+    GuidedOptions,
     HilNsOptions,
     HilRandOptions,
     SessionOptions,
@@ -259,14 +261,20 @@ class AutomatedCreate(AutomatedOptions, SessionBase):
     mode: Literal[Mode.AUTOMATED]
 
 
+class GuidedCreate(GuidedOptions, SessionBase):
+    mode: Literal[Mode.GUIDED]
+
+
 SessionCreate = Annotated[
-    HilNsCreate | ChemistryCreate | HilRandCreate | AutomatedCreate, Field(discriminator="mode")
+    HilNsCreate | ChemistryCreate | HilRandCreate | AutomatedCreate | GuidedCreate,
+    Field(discriminator="mode"),
 ]
 CREATE_MODELS: dict[Mode, type[SessionBase]] = {
     Mode.HIL_NS: HilNsCreate,
     Mode.SWARM_CHEMISTRY: ChemistryCreate,
     Mode.HIL_RAND: HilRandCreate,
     Mode.AUTOMATED: AutomatedCreate,
+    Mode.GUIDED: GuidedCreate,
 }
 
 
@@ -283,6 +291,12 @@ class AdvanceRequest(Strict):
         list[Annotated[int, Field(ge=0, le=PAPER.chemistry_tiles - 1), JsonNumber]],
         Field(min_length=1, max_length=2, json_schema_extra={"uniqueItems": True}),
     ] = Field(description="1 or 2 distinct tile indices of the shown generation")
+
+
+class MoreRequest(Strict):
+    tile: Annotated[int, Field(ge=0, le=TILES[1] - 1), JsonNumber] = Field(
+        description="the tile of the shown (latest) round to see more like"
+    )
 
 
 class GotoRequest(Strict):

@@ -22,9 +22,15 @@ from swarmatlas.representations import RepresentationError, representation_names
 from swarmatlas.sessions.automated import AutomatedSession
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.chemistry import ChemistrySession
+from swarmatlas.sessions.guided import GuidedSession
 from swarmatlas.sessions.hil_ns import HilNsSession
 from swarmatlas.sessions.hil_rand import HilRandSession
-from swarmatlas.sessions.mode_options import MODE_OPTIONS, AutomatedOptions, SessionOptions
+from swarmatlas.sessions.mode_options import (
+    MODE_OPTIONS,
+    AutomatedOptions,
+    GuidedOptions,
+    SessionOptions,
+)
 from swarmatlas.sessions.options import check_representation as check_representation_here
 from swarmatlas.sessions.options import representation_info
 from swarmatlas.sessions.services import Services
@@ -35,7 +41,8 @@ from swarmatlas.store import taxonomies
 log = logging.getLogger(__name__)
 
 SESSION_TYPES: dict[Mode, type[BaseSession]] = {
-    cls.mode: cls for cls in (HilNsSession, ChemistrySession, HilRandSession, AutomatedSession)
+    cls.mode: cls
+    for cls in (HilNsSession, ChemistrySession, HilRandSession, AutomatedSession, GuidedSession)
 }
 #: Loaded (not live) sessions kept in memory for reads.
 LOADED_CACHE = 256
@@ -60,6 +67,11 @@ async def check_options(options: SessionOptions) -> None:
     """Checks the options model cannot make: engine names registered and runnable here, and
     (Automated) k within samples and a clustering that fits in memory."""
     await check_representation(options.space)
+    if isinstance(options, GuidedOptions) and options.block > options.pool_size:
+        raise InvalidInputError(
+            f"block ({options.block}) must not exceed pool_size ({options.pool_size})",
+            field="block",
+        )
     if isinstance(options, AutomatedOptions):  # its clustering is one of ALL_METHODS (typed)
         k, samples = options.k, options.samples
         if k > samples:

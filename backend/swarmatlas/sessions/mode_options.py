@@ -31,6 +31,13 @@ from swarmatlas.sessions.fields import (
     Strict,
     limited,
 )
+from swarmatlas.sessions.guided_options import (
+    DEFAULT_GUIDED_REPRESENTATION,
+    Block,
+    PoolSize,
+    Rounds,
+    Tiles,
+)
 from swarmatlas.sessions.knowledge import SuggestionMode
 from swarmatlas.sessions.vocabulary import Mode
 
@@ -114,11 +121,27 @@ class AutomatedOptions(SessionOptions):
         return self.representation
 
 
+class GuidedOptions(SessionOptions):
+    """Guided (:mod:`swarmatlas.sessions.guided`); ``block <= pool_size`` is checked when the
+    session is made."""
+
+    representation: Representation = DEFAULT_GUIDED_REPRESENTATION
+    tiles: Tiles = PAPER.chemistry_tiles
+    pool_size: PoolSize = 30_000
+    block: Block = 500
+    rounds: Rounds = 100
+
+    @property
+    def space(self) -> str:
+        return self.representation
+
+
 MODE_OPTIONS: dict[Mode, type[SessionOptions]] = {
     Mode.HIL_NS: HilNsOptions,
     Mode.SWARM_CHEMISTRY: ChemistryOptions,
     Mode.HIL_RAND: HilRandOptions,
     Mode.AUTOMATED: AutomatedOptions,
+    Mode.GUIDED: GuidedOptions,
 }
 
 

@@ -6,7 +6,10 @@ The kinds, who writes them and what their payload holds:
 - ``generation`` (HIL-NS): a finished generation, number = the generation (0-based); the whole
   population (``genomes``, ``seeds``, ``vectors``, ``novelty``) and its ``top`` / ``tiles``.
 - ``node`` (Swarm Chemistry): a node of the tree, number = the node id; its ``tiles``.
-- ``block`` (Automated): a finished block of the archive, number = the block (0-based);
+- ``round`` (Guided): a round shown, number = the round; its ``tiles`` (with their reasons),
+  ``tile_vectors``, pool ``members``, the ``blocks`` it chose among and what it was chosen from.
+- ``block`` (Automated, Guided): a finished block of the archive (Guided: of its pool, with its
+  ``source``, "random" or "novelty"), number = the block (0-based);
   ``genomes``, ``seeds``, ``vectors`` and, for a novelty archive, ``novelty``.
 - ``representatives`` (Automated): a page of the clustering's representatives, number 0 for the
   first clustering and one past the highest for each re-cluster; ``tiles``, ``archive_index``,
@@ -26,7 +29,7 @@ from sqlmodel import Session, col, func, select
 from swarmatlas.store.errors import StoreError
 from swarmatlas.store.models import SessionRecord
 
-RecordKind = Literal["generation", "node", "block", "representatives"]
+RecordKind = Literal["generation", "node", "block", "representatives", "round"]
 RECORD_KINDS: tuple[str, ...] = get_args(RecordKind)
 
 

@@ -25,6 +25,7 @@ from swarmatlas.errors import ConflictError, InvalidInputError
 from swarmatlas.sessions.base import shown_number
 from swarmatlas.sessions.mode_options import (
     ChemistryOptions,
+    GuidedOptions,
     HilNsOptions,
     HilRandOptions,
     stored_options,
@@ -125,6 +126,10 @@ def budget_use(
         gens, gen_limit = shown + 1, options.generations
         if gens >= gen_limit:
             why = f"you have seen all {gen_limit} generations of this part"
+    elif isinstance(options, GuidedOptions):
+        gens, gen_limit = shown + 1, options.rounds
+        if gens >= gen_limit:
+            why = f"you have seen all {gen_limit} rounds of this part"
     elif isinstance(options, ChemistryOptions):
         gens = record_rows.count_records(db, session_id=part.session_id, kind="node")
         gen_limit = budget.get("generations")

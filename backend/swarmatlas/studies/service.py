@@ -18,6 +18,7 @@ from swarmatlas.config import LIMITS
 from swarmatlas.errors import ConflictError, SwarmAtlasError
 from swarmatlas.sessions.manager import SessionManager
 from swarmatlas.sessions.mode_options import (
+    GuidedOptions,
     HilNsOptions,
     HilRandOptions,
     SessionOptions,
@@ -41,7 +42,7 @@ def session_options(
     The condition's options (every default filled in when the study was made), its seed
     (plus the participant's number when the condition varies it), the budget applied where
     the session itself can keep it: a HIL-NS session has at most the budget's generations, a
-    HIL-Rand session at most the budget's pages.
+    Guided session at most as many rounds, a HIL-Rand session at most the budget's pages.
     """
     raw = dict(condition["options"])
     seed = int(raw.pop("seed", 0))
@@ -54,6 +55,8 @@ def session_options(
     budget = condition["budget"]
     if isinstance(options, HilNsOptions) and budget.get("generations") is not None:
         options.generations = min(options.generations, int(budget["generations"]))
+    if isinstance(options, GuidedOptions) and budget.get("generations") is not None:
+        options.rounds = min(options.rounds, int(budget["generations"]))
     if isinstance(options, HilRandOptions) and budget.get("pages") is not None:
         options.samples = min(options.samples, int(budget["pages"]) * options.page_size)
     return seed, options

@@ -16,7 +16,7 @@ import { pickLabel } from "../ui/labelPicker";
 import { sweepTablePanel } from "../ui/sweepTable";
 import { gif } from "../ui/tile";
 
-const COMPARED = ["hil-ns", "swarm-chemistry", "hil-rand", "automated"] as const;
+const COMPARED = ["hil-ns", "swarm-chemistry", "hil-rand", "automated", "guided"] as const;
 
 /** Bars of distinct behaviours per session, grouped by mode (the paper's comparison figure). */
 function comparison(sessions: readonly SessionState[], taxonomyId: number): TemplateResult {
