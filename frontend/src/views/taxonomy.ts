@@ -7,7 +7,7 @@ import { repeat } from "lit-html/directives/repeat.js";
 import type { DiscoveryPublic, SessionState, TaxonomyDetail } from "../api/client";
 import { formatDate, plural, sourceText } from "../lib/format";
 import { formatGenome, genomeParam } from "../lib/genome";
-import { routePath, screenTitle, type Route } from "../lib/router";
+import { routePath, screenTitle, type Route, type SessionMode } from "../lib/router";
 import { countsByMode, groupByLabel, UNLABELLED, type LabelGroup } from "../lib/taxonomy";
 import type { AppContext, View } from "../ui/context";
 import { h } from "../ui/dom";
@@ -23,7 +23,7 @@ function comparison(sessions: readonly SessionState[], taxonomyId: number): Temp
   const groups = countsByMode([...sessions], taxonomyId, COMPARED);
   const max = Math.max(1, ...groups.flatMap((g) => g.sessions.map((s) => s.count)));
   if (!groups.some((g) => g.sessions.length)) return html`<p class="muted">No sessions save into this taxonomy yet.</p>`;
-  const bar = (mode: (typeof COMPARED)[number], s: { id: number; seed: number; count: number }) =>
+  const bar = (mode: SessionMode, s: { id: number; seed: number; count: number }) =>
     html`<a class="bar-wrap" href=${routePath(mode, s.id)} title="session ${s.id} (seed ${s.seed}): ${s.count} distinct behaviours">
       <span class="bar-value">${s.count}</span><span class="bar bar-${mode}" style="height:${Math.max(3, (100 * s.count) / max)}%"></span><span class="bar-label">#${s.id}</span></a>`;
   return html`<div class="compare" data-testid="compare">${groups.map(
