@@ -69,7 +69,11 @@ def add_experiment_parser(subparsers: Any) -> argparse.ArgumentParser:
     )
     auto.add_argument("--sources", type=_names, default=None, metavar="novelty,random")
     auto.add_argument(
-        "--methods", type=_names, default=None, metavar="kmedoids,hierarchical,spectral"
+        "--methods",
+        type=_names,
+        default=None,
+        metavar="kmedoids,hierarchical,spectral",
+        help="default: the paper's three; add guided for Guided discovery's exemplars",
     )
     auto.add_argument("--seeds", type=_ints, default=None, metavar="0,1,2")
     auto.add_argument("--k", type=int, default=None, help="clusters (default 20)")

@@ -16,6 +16,7 @@ import numpy as np
 
 from swarmatlas.clustering.base import DEFAULT_K, ClusterError, Clustering
 from swarmatlas.clustering.budget import DEFAULT_MEMORY_BUDGET
+from swarmatlas.clustering.exemplars import GUIDED, guided_clustering
 from swarmatlas.clustering.methods import cluster
 from swarmatlas.search.archive import Archive, ArchiveEntry
 
@@ -48,7 +49,8 @@ class TaxonomyMember:
 
 
 def default_rule(method: str) -> str:
-    return "medoid" if method == "kmedoids" else "mean"
+    # guided's picks are its representatives, as k-medoids' medoids are
+    return "medoid" if method in ("kmedoids", GUIDED) else "mean"
 
 
 def representatives(
@@ -101,12 +103,17 @@ def taxonomy(
 ) -> tuple[Clustering, list[TaxonomyMember]]:
     """Cluster an archive's vectors and return the clustering and its representatives.
 
+    ``method`` is one of the clustering methods or ``guided`` (:mod:`.exemplars`).
+
     Raises:
         ClusterError: empty archive, unknown method or rule, bad k.
         ClusteringBudgetError: the clustering would not fit ``memory_budget`` bytes.
     """
     if len(archive) == 0:
         raise ClusterError("the archive is empty: nothing to cluster")
-    result = cluster(archive.vectors, method, k=k, seed=seed, memory_budget=memory_budget)
+    if method == GUIDED:
+        result = guided_clustering(archive.vectors, k, seed=seed)
+    else:
+        result = cluster(archive.vectors, method, k=k, seed=seed, memory_budget=memory_budget)
     reps = representatives(archive.vectors, result, rule=rule)
     return result, [TaxonomyMember(r, archive.entry(r.index)) for r in reps]

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from swarmatlas.clustering import METHODS
+from swarmatlas.clustering.exemplars import EXTRA_METHODS
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 
 #: The six representations of the paper's comparison, in the table's column order.
@@ -50,7 +51,8 @@ def is_aware(representation: str) -> bool:
 
 @dataclass(frozen=True)
 class SweepConfig:
-    """Settings of a sweep; the defaults are the paper's (50 x 100 novelty, 5000 random, k 20)."""
+    """Settings of a sweep; the defaults are the paper's (50 x 100 novelty, 5000 random, k 20,
+    its three clustering methods; ``guided`` is an extra method one may add)."""
 
     representations: tuple[str, ...] = REPRESENTATIONS
     sources: tuple[str, ...] = SOURCES
@@ -70,7 +72,7 @@ class SweepConfig:
 
         _choices("representations", self.representations, tuple(representation_names()))
         _choices("sources", self.sources, SOURCES)
-        _choices("methods", self.methods, METHODS)
+        _choices("methods", self.methods, METHODS + EXTRA_METHODS)
         if not self.seeds or any(
             isinstance(s, bool) or not isinstance(s, int) or s < 0 for s in self.seeds
         ):

@@ -1,7 +1,8 @@
 """The paper's Table I from the labels people gave the sweep's sessions.
 
 Rows: (NS | Random) x (agnostic | aware); columns: representation family (hand-crafted,
-learned, ResNet18) x clustering method. Each cell is the number of distinct labels saved from
+learned, ResNet18) x clustering method (the paper's three, then ``guided`` when the sweep ran
+it). Each cell is the number of distinct labels saved from
 that cell's sessions, as mean and standard error over the seeds (SE = sample std / sqrt(n);
 0 with one seed). A session with no saved label yet is "unlabelled" and left out of its cell
 (``n`` says how many seeds a cell has; ``unlabelled_sessions`` lists the sessions left to label).
@@ -17,6 +18,7 @@ from sqlalchemy.engine import Engine
 from sqlmodel import Session
 
 from swarmatlas.clustering import METHODS
+from swarmatlas.clustering.exemplars import EXTRA_METHODS
 from swarmatlas.store import sessions as session_rows
 from swarmatlas.store import taxonomies
 
@@ -93,8 +95,10 @@ def sweep_table(engine: Engine) -> dict[str, Any]:
             else:
                 pending.append(row.id)
     extra = sorted({fam for _, _, fam, _ in found} - set(FAMILIES))
+    ran = {m for _, _, _, m in found}
+    methods = (*METHODS, *(m for m in EXTRA_METHODS if m in ran))
     columns = [
-        (f, m, f"{FAMILY_TITLES.get(f, f)} {m}") for f in (*FAMILIES, *extra) for m in METHODS
+        (f, m, f"{FAMILY_TITLES.get(f, f)} {m}") for f in (*FAMILIES, *extra) for m in methods
     ]
     rows = [(s, a, f"{ROW_TITLES[s]} {'aware' if a else 'agnostic'}") for s, a in ROWS]
     cells: dict[str, dict[str, Any]] = {}

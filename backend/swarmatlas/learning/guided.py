@@ -18,7 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swarmatlas.learning.suggest import pairwise, typical_distance
+from swarmatlas.learning.suggest import pairwise
+from swarmatlas.rng import Purpose, derive_rng
 
 #: Why a tile is shown: the centre of a region far from everything the person has seen.
 REASON_UNEXPLORED = "unexplored"
@@ -30,8 +31,19 @@ REASONS: tuple[str, ...] = (REASON_UNEXPLORED, REASON_NEAR_SAVED, REASON_INTERES
 
 #: Neighbours that define a member's local density.
 DENSITY_NEIGHBOURS = 10
-#: At most this many pool members are scored for density at once (a seeded subsample beyond).
+#: Densities are measured against a seeded reference subsample of at most this many members.
 DENSITY_SAMPLE = 4000
+#: The region scale ``r`` in neighbour distances (see :class:`PreparedPool`); measured best of
+#: 1-8 for three simulated people (``benchmarks/bench_guided_offline.py``).
+REGION_FACTOR = 8.0
+#: How strongly typical (dense) members are preferred over sparse ones (0: not at all).
+TYPICAL_POWER = 1.0
+#: Around a focus ("more like this") picks stay within this fraction of ``r``.
+FOCUS_SCALE = 0.5
+#: The interest model's kernel width, in the judged swarms' median nearest-neighbour spacing.
+INTEREST_BANDWIDTH = 2.0
+#: Votes of 0.5 every point gets before any judgement (regions nobody judged stay at 0.5).
+INTEREST_PRIOR = 1.0
 
 
 @dataclass(frozen=True)
@@ -47,14 +59,32 @@ class Pick:
 
 @dataclass(frozen=True)
 class InterestModel:
-    """Logistic regression on points: ``predict(points (P, D)) -> (P,)`` in (0, 1)."""
+    """A kernel estimate of how likely a swarm is to interest this person.
 
-    coef: np.ndarray  # (D,)
-    intercept: float
+    ``predict(points (P, D)) -> (P,)`` in (0, 1): every judged swarm votes 1 (saved with a
+    label) or 0 (passed over, or marked "Random") with weight ``exp(-(d / bandwidth)**2 / 2)``,
+    plus :data:`INTEREST_PRIOR` votes of 0.5, so regions like what was passed over go down,
+    neighbours of saves go up and regions nobody judged stay at 0.5. (A linear classifier was
+    measured worse: it raises a whole half-space around the first saves, which is where their
+    duplicates are.) Refit from the judged swarms, it is the same bytes: nothing else to keep.
+    """
+
+    points: np.ndarray  # (N, D) the judged swarms
+    votes: np.ndarray  # (N,) 1.0 interesting, 0.0 not
+    bandwidth: float
 
     def predict(self, points: np.ndarray) -> np.ndarray:
-        z = np.asarray(points, dtype=np.float64) @ self.coef + self.intercept
-        return 1.0 / (1.0 + np.exp(-np.clip(z, -30.0, 30.0)))
+        p = np.asarray(points, dtype=np.float64)
+        out = np.empty(len(p))
+        q_sq = (self.points * self.points).sum(axis=1)
+        for a in range(0, len(p), 8192):  # bounded memory: 8192 x N at a time
+            x = p[a : a + 8192]
+            d2 = np.maximum((x * x).sum(axis=1)[:, None] + q_sq - 2.0 * (x @ self.points.T), 0)
+            w = np.exp(-0.5 * d2 / self.bandwidth**2)
+            out[a : a + 8192] = (0.5 * INTEREST_PRIOR + w @ self.votes) / (
+                INTEREST_PRIOR + w.sum(axis=1)
+            )
+        return out
 
 
 def fit_interest(points: np.ndarray, interesting: np.ndarray, *, seed: int) -> InterestModel | None:
@@ -63,38 +93,119 @@ def fit_interest(points: np.ndarray, interesting: np.ndarray, *, seed: int) -> I
     Args:
         points: ``(N, D)`` the judged swarms.
         interesting: ``(N,)`` bool, True for a save with a real label.
-        seed: the fit's seed (the solver is deterministic; kept for the contract).
+        seed: kept for the contract (the fit draws nothing).
 
-    Returns None until both kinds were seen (nothing to learn from one kind).
+    Returns None until two swarms were judged (no spacing to set the kernel width).
     """
-    from sklearn.linear_model import LogisticRegression
-
-    y = np.asarray(interesting, dtype=bool)
-    if y.all() or not y.any():
-        return None
-    model = LogisticRegression(C=1.0, class_weight="balanced", random_state=seed, max_iter=500)
-    model.fit(np.asarray(points, dtype=np.float64), y)
-    return InterestModel(model.coef_[0].astype(np.float64), float(model.intercept_[0]))
-
-
-def local_density(points: np.ndarray, *, seed: int) -> np.ndarray:
-    """``(P,)`` density of each point in (0, 1]: its mean distance to its
-    :data:`DENSITY_NEIGHBOURS` nearest neighbours (among a seeded subsample of at most
-    :data:`DENSITY_SAMPLE` points), inverted and divided by the largest."""
-    from sklearn.neighbors import NearestNeighbors
-
+    del seed
     p = np.asarray(points, dtype=np.float64)
-    if len(p) <= 1:
-        return np.ones(len(p))
-    ref = p
-    if len(p) > DENSITY_SAMPLE:
-        rows = np.random.default_rng([seed, 71]).choice(len(p), DENSITY_SAMPLE, replace=False)
-        ref = p[np.sort(rows)]
+    y = np.asarray(interesting, dtype=bool)
+    if len(p) < 2:
+        return None
+    spacing = float(np.median(_nearest_other(p)))
+    width = INTEREST_BANDWIDTH * (spacing if spacing > 0 else 1.0)
+    return InterestModel(p.copy(), y.astype(np.float64), width)
+
+
+def _nearest_other(p: np.ndarray) -> np.ndarray:
+    """``(N,)`` each row's distance to the nearest other row."""
+    d = pairwise(p, p)
+    np.fill_diagonal(d, np.inf)
+    return d.min(axis=1)
+
+
+@dataclass(frozen=True)
+class PreparedPool:
+    """Per-member quantities of a pool, computed once per explored block (and again when the
+    space changes, e.g. a new learned metric), so a round costs only the greedy picks.
+
+    Attributes:
+        density: ``(P,)`` each member's log density: minus the log of its mean distance to its
+            :data:`DENSITY_NEIGHBOURS` nearest members of the reference (a member itself in the
+            reference is skipped). Per member: a new block's members are measured against the
+            same reference and appended (:func:`member_density`).
+        scale: the region scale ``r``: :data:`REGION_FACTOR` x the reference's median distance
+            to its :data:`DENSITY_NEIGHBOURS`-th neighbour; picks closer than about ``r`` to a
+            seen point look like it.
+    """
+
+    density: np.ndarray
+    scale: float
+
+
+def reference_sample(points: np.ndarray, *, seed: int) -> np.ndarray:
+    """``(min(P, DENSITY_SAMPLE), D)`` a seeded subsample of the pool that densities are
+    measured against (keep it fixed for a session's blocks)."""
+    p = np.asarray(points, dtype=np.float64)
+    if len(p) <= DENSITY_SAMPLE:
+        return p
+    rows = derive_rng(seed, Purpose.GUIDED_DENSITY_REFERENCE).choice(
+        len(p), DENSITY_SAMPLE, replace=False
+    )
+    return p[np.sort(rows)]
+
+
+def member_density(points: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """``(P,)`` log density of each point against ``reference (R, D)`` (see
+    :class:`PreparedPool`); a distance of exactly 0 (the point itself, or a twin) is skipped.
+    Row i depends only on point i and the reference, so blocks can be computed apart."""
+    p = np.asarray(points, dtype=np.float64)
+    ref = np.asarray(reference, dtype=np.float64)
+    if len(p) == 0 or len(ref) == 0:
+        return np.zeros(len(p))
     k = min(DENSITY_NEIGHBOURS + 1, len(ref))
-    dist, _ = NearestNeighbors(n_neighbors=k).fit(ref).kneighbors(p)
-    mean = dist[:, 1:].mean(axis=1) if k > 1 else dist[:, 0]
-    inv = 1.0 / (mean + 1e-12)
-    return inv / inv.max()
+    dist, _ = _knn(p, ref, k)
+    own = dist[:, 0] <= 1e-12  # the point itself (or a twin) is not its own neighbour
+    kept = np.where(own[:, None], np.roll(dist, -1, axis=1), dist)[:, : max(k - 1, 1)]
+    return -np.log(kept.mean(axis=1) + 1e-12)
+
+
+def _knn(p: np.ndarray, ref: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """``(P, k)`` distances to and rows of each point's ``k`` nearest reference rows, nearest
+    first (brute force, 1024 points per matrix product: faster than a tree in 15-32 dims)."""
+    ref_sq = (ref * ref).sum(axis=1)
+    dist = np.empty((len(p), k))
+    idx = np.empty((len(p), k), dtype=np.int64)
+    for a in range(0, len(p), 1024):
+        x = p[a : a + 1024]
+        d2 = (x * x).sum(axis=1)[:, None] + ref_sq[None, :] - 2.0 * (x @ ref.T)
+        part = (
+            np.argpartition(d2, k - 1, axis=1)[:, :k]
+            if k < len(ref)
+            else np.tile(np.arange(len(ref)), (len(x), 1))
+        )
+        near = np.take_along_axis(d2, part, axis=1)
+        order = np.lexsort((part, near), axis=1)  # by distance, ties by row
+        idx[a : a + 1024] = np.take_along_axis(part, order, axis=1)
+        dist[a : a + 1024] = np.sqrt(np.maximum(np.take_along_axis(near, order, axis=1), 0.0))
+    return dist, idx
+
+
+def region_scale(reference: np.ndarray) -> float:
+    """The region scale ``r`` of :class:`PreparedPool` (1.0 when undefined)."""
+    ref = np.asarray(reference, dtype=np.float64)
+    if len(ref) < 2:
+        return 1.0
+    k = min(DENSITY_NEIGHBOURS + 1, len(ref))
+    dist, _ = _knn(ref, ref, k)
+    r = float(np.median(dist[:, -1]))
+    return REGION_FACTOR * r if r > 0 else 1.0
+
+
+def prepare_pool(points: np.ndarray, *, seed: int) -> PreparedPool:
+    """The per-member quantities of ``points (P, D)`` (see :class:`PreparedPool`)."""
+    ref = reference_sample(points, seed=seed)
+    return PreparedPool(member_density(points, ref), region_scale(ref))
+
+
+def typicality(density: np.ndarray, ok: np.ndarray) -> np.ndarray:
+    """``(P,)`` in (0, 1]: each member's density rank among the allowed ones (the densest 1),
+    so the trade-off with distance does not depend on the dimension."""
+    out = np.zeros(len(density))
+    rows = np.flatnonzero(ok)
+    order = np.argsort(density[rows], kind="stable")
+    out[rows[order]] = (np.arange(len(rows)) + 1.0) / len(rows)
+    return out
 
 
 def choose_round(
@@ -106,6 +217,7 @@ def choose_round(
     focus: np.ndarray | None = None,
     allowed: np.ndarray | None = None,
     seed: int = 0,
+    prepared: PreparedPool | None = None,
 ) -> list[Pick]:
     """Greedily ``n`` pool members to show next.
 
@@ -116,43 +228,67 @@ def choose_round(
         interest: ``(P,)`` the interest model's probabilities, or None (no model yet).
         focus: ``(F, D)`` points to look near ("more like this"), or None.
         allowed: ``(P,)`` bool, which members may be picked (default all).
-        seed: the seed of the density subsample.
+        seed: the seed of the density reference (when ``prepared`` is None).
+        prepared: :func:`prepare_pool` of these points (computed here when None).
 
-    Each pick maximises ``density * (1 - exp(-d / d0)) * weight``: ``d`` the distance to the
-    nearest seen point or earlier pick, ``d0`` the pool's typical nearest-neighbour distance,
-    ``weight`` the interest probability (0.5 without a model); with a focus, ``density`` is
-    replaced by ``exp(-f / d0)``, ``f`` the distance to the nearest focus point. Ties go to the
-    lower row. Fewer than ``n`` allowed members: all of them.
+    Each pick maximises ``typical**TYPICAL_POWER * weight * (1 - exp(-(d / r)**2))``:
+    ``typical`` the member's density rank among the allowed (the densest 1: emergent behaviours
+    are attractors, so the middle of a dense region is a typical exemplar, an extreme is not),
+    ``weight`` the interest probability (0.5 without a model), ``d`` its distance to the nearest
+    seen point or earlier pick, ``r`` the region scale. With a focus, ``r`` becomes
+    ``r * FOCUS_SCALE`` and the score is multiplied by ``exp(-(f / r)**2)``, ``f`` the distance
+    to the nearest focus point. Ties go to the lower row. Fewer than ``n`` allowed members: all
+    of them.
     """
     p = np.asarray(points, dtype=np.float64)
     ok = np.ones(len(p), dtype=bool) if allowed is None else np.asarray(allowed, dtype=bool).copy()
     if not ok.any() or n <= 0:
         return []
-    d0 = typical_distance(p[np.flatnonzero(ok)[:2000]])
+    prep = prepare_pool(p, seed=seed) if prepared is None else prepared
+    r = prep.scale
     seen_pts = np.asarray(seen, dtype=np.float64).reshape(-1, p.shape[1])
-    nearest = pairwise(p, seen_pts).min(axis=1) if len(seen_pts) else np.full(len(p), np.inf)
+    p_sq = (p * p).sum(axis=1)
+    nearest = _nearest(p, seen_pts, p_sq)
     weight = np.full(len(p), 0.5) if interest is None else np.asarray(interest, dtype=np.float64)
+    base = typicality(prep.density, ok) ** TYPICAL_POWER * weight
+    reason, r_far = REASON_UNEXPLORED, r
     if focus is not None and len(focus):
-        f = pairwise(p, np.asarray(focus, dtype=np.float64)).min(axis=1)
-        base, reason = np.exp(-f / d0), REASON_NEAR_SAVED
-    else:
-        base, reason = local_density(p, seed=seed), REASON_UNEXPLORED
+        r_far = r * FOCUS_SCALE
+        f = _nearest(p, np.asarray(focus, dtype=np.float64).reshape(-1, p.shape[1]), p_sq)
+        base, reason = base * np.exp(-((f / r_far) ** 2)), REASON_NEAR_SAVED
     picks: list[Pick] = []
     for _ in range(min(n, int(ok.sum()))):
-        far = 1.0 - np.exp(-nearest / d0)
-        score = np.where(ok, base * far * weight, -np.inf)
+        far = 1.0 - np.exp(-((nearest / r_far) ** 2))
+        score = np.where(ok, base * far, -np.inf)
         i = int(np.argmax(score))
         why = reason
         if interest is not None and reason == REASON_UNEXPLORED and weight[i] > 0.5:
             why = REASON_INTEREST
-        picks.append(Pick(i, why, _detail(why, nearest[i], d0, weight[i]), float(score[i])))
+        picks.append(Pick(i, why, _detail(why, nearest[i], r_far, weight[i]), float(score[i])))
         ok[i] = False
-        nearest = np.minimum(nearest, np.linalg.norm(p - p[i], axis=1))
+        nearest = np.minimum(nearest, _nearest(p, p[i : i + 1], p_sq))
     return picks
 
 
+def _nearest(p: np.ndarray, q: np.ndarray, p_sq: np.ndarray | None = None) -> np.ndarray:
+    """``(P,)`` distance of each row of ``p`` to the nearest row of ``q`` (inf when empty).
+
+    One matrix product per 512 rows of ``q``: ``|x - y|^2 = |x|^2 + min_y(|y|^2 - 2 x.y)``, the
+    square root taken once per row (``p_sq``: ``|x|^2`` when the caller has it)."""
+    if len(q) == 0:
+        return np.full(len(p), np.inf)
+    sq = (p * p).sum(axis=1) if p_sq is None else p_sq
+    best = np.full(len(p), np.inf)
+    for a in range(0, len(q), 512):
+        part = q[a : a + 512]
+        best = np.minimum(
+            best, ((part * part).sum(axis=1)[None, :] - 2.0 * (p @ part.T)).min(axis=1)
+        )
+    return np.sqrt(np.maximum(sq + best, 0.0))
+
+
 def _detail(reason: str, nearest: float, d0: float, weight: float) -> str:
-    far = "nothing seen yet" if not np.isfinite(nearest) else f"{nearest / d0:.1f}x spacing away"
+    far = "nothing seen yet" if not np.isfinite(nearest) else f"{nearest / d0:.1f} regions away"
     if reason == REASON_NEAR_SAVED:
         return f"near a behaviour you saved; {far} from what you have seen"
     if reason == REASON_INTEREST:
