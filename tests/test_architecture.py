@@ -178,6 +178,7 @@ def test_purpose_codes_are_unique_and_never_renumbered() -> None:
         "CLUSTER_CLARA": 40,
         "CLUSTER_LANCZOS": 41,
         "CLUSTER_PROBE_DATA": 42,
+        "GUIDED_DENSITY_REFERENCE": 55,
         "TRAINING_DATASET": 9100,
         "TRAINING_TRIPLETS": 9200,
         "TRAINING_SSL_DATASET": 9300,

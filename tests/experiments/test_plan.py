@@ -17,6 +17,8 @@ def test_the_default_sweep_is_the_papers_grid() -> None:
     assert {cfg.run_size(r.source) for r in runs} == {5000}
     assert len({r.key(m) for r in runs for m in cfg.methods}) == 108
     assert cfg.k == 20 and (cfg.population, cfg.generations) == (100, 50)
+    assert cfg.methods == ("kmedoids", "hierarchical", "spectral")  # guided only when asked
+    assert SweepConfig(methods=("kmedoids", "guided")).methods == ("kmedoids", "guided")
     quick = SweepConfig.quick()
     assert (quick.population, quick.generations, quick.samples, quick.steps) == (20, 5, 500, 300)
     assert SweepConfig.from_dict(quick.to_dict()) == quick

@@ -15,13 +15,13 @@ from swarmatlas.store import taxonomies
 GENOME = [0.1] * 8 + [0.5]
 
 
-def _session(db: Session, tax: int, seed: int, labels: list[str]) -> None:
+def _session(db: Session, tax: int, seed: int, labels: list[str], method: str = "kmedoids") -> None:
     params = {
         "sweep": {
-            "key": f"handcrafted/random/kmedoids/s{seed}",
+            "key": f"handcrafted/random/{method}/s{seed}",
             "family": "handcrafted",
             "aware": False,
-            "method": "kmedoids",
+            "method": method,
             "source": "random",
             "seed": seed,
         }
@@ -67,3 +67,25 @@ def test_cells_average_distinct_labels_over_labelled_seeds(tmp_path: Path) -> No
     text = format_table(table)
     assert "| Random agnostic | 3.00 ± 1.00 (2) |" in text
     assert text.count("\n") == 6
+
+
+def test_guided_gets_its_columns_only_when_the_sweep_ran_it(tmp_path: Path) -> None:
+    engine = open_store(tmp_path)
+    with Session(engine) as db:
+        tax = sweep_taxonomy_id(db)
+        _session(db, tax, 0, ["Milling"])
+    assert "guided" not in {c["method"] for c in sweep_table(engine)["columns"]}
+    with Session(engine) as db:
+        _session(db, tax, 0, ["Milling", "Snake", "Random"], method="guided")
+    table = sweep_table(engine)
+    titles = [c["title"] for c in table["columns"]]
+    assert len(titles) == 12  # the paper's 9, then guided for each family
+    assert titles[:4] == [
+        "Hand-crafted kmedoids",
+        "Hand-crafted hierarchical",
+        "Hand-crafted spectral",
+        "Hand-crafted guided",
+    ]
+    cell = table["cells"]["Random agnostic"]["Hand-crafted guided"]
+    assert cell["counts"] == [2]
+    assert table["cells"]["Random agnostic"]["Hand-crafted kmedoids"]["counts"] == [1]
