@@ -20,6 +20,7 @@ one ``choose_round`` (plus the once-per-block :func:`prepare_pool` seconds).
 
     python benchmarks/bench_guided_offline.py [--seeds 0,1,2,3,4] [--space ssl] [--pool 15000]
         [--methods random,extremes,guided] [--cache /tmp/guided-cache]
+    OPENBLAS_NUM_THREADS=1 python benchmarks/bench_guided_offline.py --timing
 """
 
 from __future__ import annotations
@@ -129,6 +130,43 @@ def play_guided(pts: np.ndarray, person: guided_pool.Person, seed: int, **kw: ob
     return play
 
 
+def timing(pool_size: int = 50_000, dim: int = 32, rounds: int = 10) -> None:
+    """CPU seconds (``time.process_time``: the machine is shared, so not the wall clock) of one
+    round on a pool of ``pool_size`` x ``dim`` with 150 seen, and of the once-per-pool parts.
+    Run with ``OPENBLAS_NUM_THREADS=1`` for one core."""
+    rng = np.random.default_rng(0)
+    pts = rng.standard_normal((pool_size, dim))
+    t0 = time.process_time()
+    prepared = guided.prepare_pool(pts, seed=0)
+    prep = time.process_time() - t0
+    ref = guided.reference_sample(pts, seed=0)
+    t0 = time.process_time()
+    guided.member_density(pts[:1000], ref)
+    block = time.process_time() - t0
+    seen = pts[rng.choice(pool_size, 150, replace=False)]
+    model = guided.fit_interest(seen, rng.random(150) < 0.05, seed=0)
+    assert model is not None
+    fit, predict, choose = [], [], []
+    for r in range(rounds):
+        t0 = time.process_time()
+        model = guided.fit_interest(seen, rng.random(150) < 0.05, seed=0)
+        t1 = time.process_time()
+        assert model is not None
+        interest = model.predict(pts)
+        t2 = time.process_time()
+        guided.choose_round(pts, seen, n=ROUND, interest=interest, seed=r, prepared=prepared)
+        t3 = time.process_time()
+        fit.append(t1 - t0)
+        predict.append(t2 - t1)
+        choose.append(t3 - t2)
+    ms = lambda xs: f"{statistics.median(xs) * 1e3:.0f} ms"  # noqa: E731
+    print(
+        f"pool {pool_size} x {dim}, 150 seen, CPU time: choose_round p50 {ms(choose)}, "
+        f"interest fit {ms(fit)} + predict {ms(predict)}; once per pool: prepare_pool "
+        f"{prep:.2f} s, a block of 1,000 members' density {block * 1e3:.0f} ms"
+    )
+
+
 def coverage(aware: np.ndarray, shown: list[int], centres: np.ndarray) -> int:
     """CVT cells (nearest k-means centre) the shown rows fall in."""
     d = ((aware[shown][:, None, :] - centres[None]) ** 2).sum(axis=2)
@@ -156,7 +194,11 @@ def main() -> None:
         metavar="NAME=VALUE",
         help="override one of learning/guided.py's constants (to measure a setting)",
     )
+    parser.add_argument("--timing", action="store_true", help="only the cost of one round")
     args = parser.parse_args()
+    if args.timing:
+        timing()
+        return
     for item in args.set:
         name, _, value = item.partition("=")
         setattr(guided, name, type(getattr(guided, name))(float(value)))
