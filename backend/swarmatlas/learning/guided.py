@@ -5,11 +5,18 @@ standardised by the session's scale and, once the person has labels, mapped by t
 from them. The session (``sessions/guided.py``) owns the pool of explored swarms and what the
 person did; this module only chooses and explains.
 
-- :func:`fit_interest` trains the interest model: what the person saved (a real label) against
-  what they passed over or marked "Random".
-- :func:`choose_round` picks ``n`` members of the pool: typical members of dense regions (not
-  extremes) far from everything the person has seen, weighted by the interest model; with a
-  ``focus`` ("more like this") it picks near the focus instead.
+- :func:`fit_interest` fits the interest model: a kernel vote of what the person saved (a real
+  label) against what they passed over or marked "Random".
+- :func:`choose_round` picks ``n`` members of the pool greedily: typical members of dense regions
+  (a member's density rank; not extremes) far from everything the person has seen (at the region
+  scale ``r``), weighted by the interest model; with a ``focus`` ("more like this") only near it.
+
+What a session caches (per explored block; all again when the space changes, e.g. a new learned
+metric): ``ref = reference_sample(first pool, seed=)`` once, then ``member_density(block, ref)``
+for each new block (row i depends only on member i and ``ref``), appended into
+``PreparedPool(density, region_scale(ref))``, passed as ``choose_round(..., prepared=)``. A round
+then costs two matrix products of the pool against what was seen and judged (about 100 ms of one
+core for 50,000 x 32 with 150 seen, and about as much for ``InterestModel.predict``).
 """
 
 from __future__ import annotations
@@ -40,8 +47,9 @@ REGION_FACTOR = 8.0
 TYPICAL_POWER = 1.0
 #: Around a focus ("more like this") picks stay within this fraction of ``r``.
 FOCUS_SCALE = 0.5
-#: The interest model's kernel width, in the judged swarms' median nearest-neighbour spacing.
-INTEREST_BANDWIDTH = 2.0
+#: The interest model's kernel width, in the judged swarms' median nearest-neighbour spacing
+#: (4 measured a little better than 1 and 2 for the three simulated people).
+INTEREST_BANDWIDTH = 4.0
 #: Votes of 0.5 every point gets before any judgement (regions nobody judged stay at 0.5).
 INTEREST_PRIOR = 1.0
 
