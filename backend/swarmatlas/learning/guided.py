@@ -40,8 +40,9 @@ REASONS: tuple[str, ...] = (REASON_UNEXPLORED, REASON_NEAR_SAVED, REASON_INTERES
 DENSITY_NEIGHBOURS = 10
 #: Densities are measured against a seeded reference subsample of at most this many members.
 DENSITY_SAMPLE = 4000
-#: The region scale ``r`` in neighbour distances (see :class:`PreparedPool`); measured best of
-#: 1-8 for three simulated people (``benchmarks/bench_guided_offline.py``).
+#: The region scale ``r`` in neighbour distances (see :class:`PreparedPool`); of 0.5-16 measured
+#: with three simulated people (``benchmarks/bench_guided_offline.py``), 8 and above were best
+#: (above 12 the picks no longer change: the distance term is then ``(d / r)**2``).
 REGION_FACTOR = 8.0
 #: How strongly typical (dense) members are preferred over sparse ones (0: not at all).
 TYPICAL_POWER = 1.0
