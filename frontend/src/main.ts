@@ -11,6 +11,7 @@ import { h, replace } from "./ui/dom";
 import { automatedView } from "./views/automated";
 import { chemistryView } from "./views/chemistry";
 import { galleryView } from "./views/gallery";
+import { guidedView } from "./views/guided";
 import { hilNsView } from "./views/hilns";
 import { hilRandView } from "./views/hilrand";
 import { joinFailedPage, joinWithLink, loginPage } from "./views/login";
@@ -45,6 +46,8 @@ function mount(ctx: AppContext, route: Route): View {
       return hilRandView(ctx, route);
     case "automated":
       return automatedView(ctx, route);
+    case "guided":
+      return guidedView(ctx, route);
     case "taxonomy":
       return taxonomyView(ctx, route);
     case "gallery":

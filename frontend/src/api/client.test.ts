@@ -21,6 +21,8 @@ describe("Api (openapi-fetch)", () => {
     await api.advance(3, [1, 4]);
     expect(seen[1].method).toBe("POST");
     expect(await seen[1].json()).toEqual({ selected: [1, 4] });
+    await api.more(3, 6);
+    expect([seen[2].method, new URL(seen[2].url).pathname, await seen[2].json()]).toEqual(["POST", "/api/sessions/3/more", { tile: 6 }]);
   });
 
   it("turns the server's detail into an ApiError with the status", async () => {

@@ -175,6 +175,10 @@ export class Api {
   next(sessionId: number) {
     return ok(`POST /api/sessions/${sessionId}/next`, this.client.POST("/api/sessions/{session_id}/next", { params: { path: { session_id: sessionId } } }));
   }
+  /** Guided: "more like this": the next round looks near ``tile`` of the latest round. */
+  more(sessionId: number, tile: number) {
+    return ok(`POST /api/sessions/${sessionId}/more`, this.client.POST("/api/sessions/{session_id}/more", { params: { path: { session_id: sessionId } }, body: { tile } }));
+  }
   /** Automated with learn_from_labels: cluster again in the metric learned from the labels. */
   recluster(sessionId: number) {
     return ok(`POST /api/sessions/${sessionId}/recluster`, this.client.POST("/api/sessions/{session_id}/recluster", { params: { path: { session_id: sessionId } } }));

@@ -13,8 +13,6 @@ const MODE_TITLES: Record<SessionMode, string> = {
   automated: "Automated",
   guided: "Guided",
 };
-/** Modes whose screen comes later (issue 18: Guided is driven through the API for now). */
-const NO_SCREEN_YET: readonly SessionMode[] = ["guided"];
 const OTHER_SCREENS = [
   { view: "taxonomy", title: "Taxonomy" },
   { view: "gallery", title: "Gallery" },
@@ -23,9 +21,7 @@ const OTHER_SCREENS = [
 ] as const;
 
 export type ViewName = SessionMode | (typeof OTHER_SCREENS)[number]["view"];
-export const SESSION_MODES: readonly SessionMode[] = Object.keys(MODE_TITLES)
-  .filter(isSessionModeKey)
-  .filter((m) => !NO_SCREEN_YET.includes(m));
+export const SESSION_MODES: readonly SessionMode[] = Object.keys(MODE_TITLES).filter(isSessionModeKey);
 export const SCREENS: readonly { view: ViewName; path: string; title: string }[] = [
   ...SESSION_MODES.map((m) => ({ view: m, path: `/${m}`, title: MODE_TITLES[m] })),
   ...OTHER_SCREENS.map((o) => ({ view: o.view, path: `/${o.view}`, title: o.title })),

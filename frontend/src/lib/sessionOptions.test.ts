@@ -53,6 +53,8 @@ describe("modeFields", () => {
     expect(labels("swarm-chemistry")).toEqual(["seed:Seed", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
     expect(labels("hil-rand")).toEqual(["seed:Seed", "samples:Swarms", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
     expect(labels("automated")).toEqual(["seed:Seed", "source:Archive", "representation:Representation", "clustering:Clustering", "k:Clusters (k)", "samples:Archive size", "population:Population+", "learn_from_labels:Learn from my labels+", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
+    expect(labels("guided")).toEqual(["seed:Seed", "representation:Representation", "pool_size:Swarms to explore", "rounds:Rounds", "block:Exploration block+", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
+    expect(FIELDS.guided.find((f) => f.name === "pool_size")!.help).toMatch(/explored in the background/);
   });
 
   it("takes types, limits and choices from the OpenAPI document", () => {
@@ -137,5 +139,6 @@ describe("sessionBody", () => {
   });
   it("summarises a session's options", () => {
     expect(paramSummary("hil-ns", { population: 100, generations: 50, representation: "handcrafted-aware", n_agents: 24, steps: 300 })).toBe("population 100 · 50 generations · handcrafted-aware · 300 steps");
+    expect(paramSummary("guided", { pool_size: 2000, rounds: 100, representation: "ssl-aware", n_agents: 24, steps: 1200 })).toBe("2000 explored · 100 rounds · ssl-aware");
   });
 });

@@ -89,7 +89,12 @@ const LABELS: Record<string, string> = {
   clustering: "Clustering",
   k: "Clusters (k)",
 };
-const MODE_LABELS: Partial<Record<SessionMode, Record<string, string>>> = { "hil-rand": { samples: "Swarms" }, automated: { samples: "Archive size" } };
+// Guided's own fields keep their schema descriptions as help (they are written for people).
+const MODE_LABELS: Partial<Record<SessionMode, Record<string, string>>> = {
+  "hil-rand": { samples: "Swarms" },
+  automated: { samples: "Archive size" },
+  guided: { pool_size: "Swarms to explore", rounds: "Rounds", block: "Exploration block" },
+};
 const HELP: Record<string, string> = { seed: "same seed, same session" };
 const MODE_HELP: Partial<Record<SessionMode, Record<string, string>>> = {
   "hil-ns": { learn_from_labels: 'novelty in a metric learned from your labels; hides what looks like your "Random" ones' },
@@ -98,9 +103,10 @@ const MODE_HELP: Partial<Record<SessionMode, Record<string, string>>> = {
 /** Known fields with no help of their own (their schema description is for API users). */
 const KNOWN = new Set([...Object.keys(LABELS), "samples"]);
 const ADVANCED = ["show", "learn_from_labels", "suggestions", "n_agents", "steps"];
-const MODE_ADVANCED: Partial<Record<SessionMode, string[]>> = { automated: ["population"] };
-/** Set elsewhere (mode, the taxonomy chooser) or left to the server's default. */
-const HIDDEN = new Set(["mode", "taxonomy_id", "novelty_k", "top", "page_size", "lookahead"]);
+const MODE_ADVANCED: Partial<Record<SessionMode, string[]>> = { automated: ["population"], guided: ["block"] };
+/** Set elsewhere (mode, the taxonomy chooser) or left to the server's default (Guided's
+ *  ``tiles``: its screen is a grid of 8 driven by the keys 1-8). */
+const HIDDEN = new Set(["mode", "taxonomy_id", "novelty_k", "top", "page_size", "lookahead", "tiles"]);
 /** Server limits (GET /api/options) by field name, where the limit's key differs. */
 const LIMIT_KEYS: Record<string, string> = { n_agents: "agents" };
 
@@ -196,6 +202,7 @@ export function paramSummary(mode: string, params: Record<string, unknown>): str
   if (mode === "hil-ns") parts.push(`population ${p.population}`, `${p.generations} generations`, String(p.representation));
   if (mode === "hil-rand") parts.push(`${p.samples} swarms`);
   if (mode === "automated") parts.push(`${p.source} archive of ${p.samples}`, `${p.clustering}, k = ${p.k}`);
+  if (mode === "guided") parts.push(`${p.pool_size} explored`, `${p.rounds} rounds`, String(p.representation));
   if (p.n_agents !== undefined && p.n_agents !== 24) parts.push(`${p.n_agents} agents`);
   if (p.steps !== undefined && p.steps !== 1200) parts.push(`${p.steps} steps`);
   return parts.join(" · ");

@@ -14,6 +14,7 @@ import { markdown } from "../ui/markdown";
 import { SessionLink } from "../ui/session";
 import { gif } from "../ui/tile";
 import { chemistryView } from "./chemistry";
+import { guidedView } from "./guided";
 import { hilNsView } from "./hilns";
 import { hilRandView } from "./hilrand";
 
@@ -23,6 +24,7 @@ function sessionScreen(ctx: AppContext, c: ConditionState): View {
   const route: Route = { view: c.mode, id: c.session_id, query: {}, path: `/study` };
   if (c.mode === "hil-ns") return hilNsView(ctx, route);
   if (c.mode === "swarm-chemistry") return chemistryView(ctx, route);
+  if (c.mode === "guided") return guidedView(ctx, route);
   return hilRandView(ctx, route);
 }
 
