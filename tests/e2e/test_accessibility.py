@@ -32,6 +32,13 @@ SESSIONS = {
     "swarm-chemistry": {"mode": "swarm-chemistry", **SMALL},
     "hil-rand": {"mode": "hil-rand", "samples": 16, **SMALL},
     "automated": {"mode": "automated", "source": "random", "samples": 12, "k": 3, **SMALL},
+    "guided": {
+        "mode": "guided",
+        "representation": "handcrafted-aware",
+        "pool_size": 100,
+        "block": 20,
+        **SMALL,
+    },
 }
 #: What shows that a running session screen is drawn (its tiles loaded).
 READY = {
@@ -39,6 +46,7 @@ READY = {
     "swarm-chemistry": ("gifs", "[data-testid=chem-grid]", 8),
     "hil-rand": ("gifs", "[data-testid=rand-grid]", 8),
     "automated": ("selector", "[data-testid=cluster-title]", 0),
+    "guided": ("gifs", "[data-testid=guided-grid]", 8),
 }
 
 
@@ -139,6 +147,17 @@ def test_running_session_screen_has_no_axe_violations(
     page.locator(".conn").filter(has_text="live").wait_for()
     wait_drawn(page)
     assert_accessible(page, f"{mode} session")
+
+
+def test_guided_reason_shown_on_focus_has_no_axe_violations(
+    page: Any, sessions: dict[str, int]
+) -> None:
+    page.goto(f"/guided/{sessions['guided']}")
+    page.wait_for_function(GIFS_SHOWN, arg=["[data-testid=guided-grid]", 8], timeout=120_000)
+    page.get_by_role("button", name="Select swarm 1", exact=True).focus()
+    page.locator("#guided-why-0").wait_for(state="visible")
+    wait_drawn(page)
+    assert_accessible(page, "guided reason on focus")
 
 
 def test_label_dialog_has_no_axe_violations(page: Any, sessions: dict[str, int]) -> None:
