@@ -241,3 +241,51 @@ def test_two_participants_run_a_counterbalanced_study_and_the_researcher_exports
     assert {r["kind"] for r in rows} >= {"shown", "saved", "labelled", "advanced", "selected"}
     assert not page.errors, page.errors
     page.context.close()
+
+
+GUIDED_STUDY = {
+    "name": "Guided study",
+    "instructions": "Save what you recognise.",
+    "order": "fixed",
+    "conditions": [
+        {
+            "mode": "guided",
+            "title": "Guided",
+            "options": {
+                "representation": "handcrafted-aware",
+                "pool_size": 100,
+                "block": 20,
+                "steps": 200,
+            },
+            "budget": {"generations": 2},
+        }
+    ],
+}
+
+
+def test_a_participant_works_a_guided_condition_on_its_own_screen(browser: Any, lab: str) -> None:
+    study = api(lab, "POST", "/api/studies", GUIDED_STUDY)
+    person = api(lab, "POST", f"/api/studies/{study['id']}/participants", {"count": 1})[0]
+    page = new_page(browser, lab)
+    page.goto(person["url"])
+    wait_stage(page, "instructions", 0)
+    assert "2 rounds" in page.get_by_test_id("instructions").inner_text()
+    page.get_by_role("button", name="Begin part 1").click()
+    wait_stage(page, "working", 0)
+    grid = "[data-testid=guided-grid]"
+    page.wait_for_function(GIFS_SHOWN, arg=[grid, 8], timeout=90_000)
+    assert page.locator(f"{grid} [data-testid=reason]").count() == 8
+    page.get_by_test_id("budget").filter(has_text="Round 1 of 2").wait_for()
+    page.keyboard.press("2")
+    page.keyboard.press("s")
+    page.get_by_role("dialog").get_by_label("Label").fill("Snake")
+    page.keyboard.press("Enter")
+    page.get_by_text("Saved as “Snake”").first.wait_for()
+    page.keyboard.press("m")
+    page.wait_for_function(f"() => document.querySelector('{grid}')?.dataset.round === '1'")
+    page.wait_for_function(GIFS_SHOWN, arg=[grid, 8], timeout=90_000)
+    page.get_by_test_id("budget").filter(has_text="Round 2 of 2").wait_for()
+    continue_when_used(page)
+    wait_stage(page, "done", 1)
+    assert not page.errors, page.errors
+    page.context.close()

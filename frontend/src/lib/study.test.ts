@@ -11,6 +11,7 @@ describe("budgets", () => {
   it("says what a condition allows", () => {
     expect(budgetText({ generations: 5, pages: null, minutes: 10 }, "swarm-chemistry")).toBe("5 generations, 10 minutes");
     expect(budgetText({ generations: null, pages: 1, minutes: 0.5 }, "hil-rand")).toBe("1 page, 30 seconds");
+    expect(budgetText({ generations: 1, pages: null, minutes: null }, "guided")).toBe("1 round");
     expect(budgetText({ generations: null, pages: null, minutes: null }, "hil-ns")).toBe("until the last generation");
     expect(budgetText({ generations: null, pages: null, minutes: null }, "swarm-chemistry")).toBe("");
   });
@@ -29,6 +30,7 @@ describe("budgets", () => {
   it("says what is used of the part in progress", () => {
     expect(useText(use({ generations_used: 2, generations_limit: 5 }), 190)).toBe("Generation 2 of 5 · 3:10 left");
     expect(useText(use({ pages_used: 1, pages_limit: 19 }), null)).toBe("Page 1 of 19");
+    expect(useText(use({ generations_used: 2, generations_limit: 2 }), null, "guided")).toBe("Round 2 of 2");
     expect(useText(use({ generations_used: 4 }), null)).toBe("Generation 4");
   });
 });

@@ -5,10 +5,15 @@ import type { BudgetUse, ConditionState, QuestionnairePublic, Stat } from "../ap
 
 type Budget = ConditionState["budget"];
 
+/** What a ``generations`` budget counts in ``mode``: Guided's are rounds. */
+function generationWord(mode: string): string {
+  return mode === "guided" ? "round" : "generation";
+}
+
 /** "5 generations, 10 minutes" (what a condition allows); "" when it has no limit. */
 export function budgetText(budget: Budget, mode: string): string {
   const parts: string[] = [];
-  if (budget.generations != null) parts.push(`${budget.generations} generation${budget.generations === 1 ? "" : "s"}`);
+  if (budget.generations != null) parts.push(`${budget.generations} ${generationWord(mode)}${budget.generations === 1 ? "" : "s"}`);
   if (budget.pages != null) parts.push(`${budget.pages} page${budget.pages === 1 ? "" : "s"}`);
   if (budget.minutes != null) parts.push(`${formatMinutes(budget.minutes)}`);
   if (!parts.length) return mode === "hil-ns" ? "until the last generation" : "";
@@ -34,11 +39,12 @@ export function remaining(use: BudgetUse | null | undefined, now: number): numbe
   return Math.max(0, (Date.parse(use.deadline) - now) / 1000);
 }
 
-/** "Generation 2 of 5 · 3:10 left" (what is used of the part in progress). */
-export function useText(use: BudgetUse, secondsLeft: number | null): string {
+/** "Generation 2 of 5 · 3:10 left" (what is used of the part in progress; Guided: "Round"). */
+export function useText(use: BudgetUse, secondsLeft: number | null, mode = ""): string {
   const parts: string[] = [];
   if (use.generations_used != null) {
-    parts.push(use.generations_limit != null ? `generation ${use.generations_used} of ${use.generations_limit}` : `generation ${use.generations_used}`);
+    const word = generationWord(mode);
+    parts.push(use.generations_limit != null ? `${word} ${use.generations_used} of ${use.generations_limit}` : `${word} ${use.generations_used}`);
   }
   if (use.pages_used != null) parts.push(use.pages_limit != null ? `page ${use.pages_used} of ${use.pages_limit}` : `page ${use.pages_used}`);
   if (secondsLeft != null) parts.push(`${clock(secondsLeft)} left`);

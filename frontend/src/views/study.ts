@@ -136,7 +136,7 @@ export class StudyScreen implements View {
     const use = me.use;
     const left = use ? remaining(use, Date.now()) : null;
     const reached = Boolean(use && (use.reached || left === 0));
-    const text = use ? `Part ${me.position + 1} of ${me.total}: ${me.current?.title ?? ""} · ${useText(use, left)}` : "";
+    const text = use ? `Part ${me.position + 1} of ${me.total}: ${me.current?.title ?? ""} · ${useText(use, left, me.current?.mode ?? "")}` : "";
     const note = reached ? `${sentence(use?.why ?? "the time of this part is over")}. Save what you like, then continue.` : "";
     return html`<div class="study-bar panel${reached ? " reached" : ""}" role="status" data-testid="study-bar">
       <span data-testid="budget">${text}</span><span class="study-note">${note}</span><span class="spacer"></span>
