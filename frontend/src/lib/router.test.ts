@@ -8,6 +8,7 @@ describe("parseRoute", () => {
   });
   it("reads session ids on session screens and taxonomy ids", () => {
     expect(parseRoute("/swarm-chemistry/12")).toMatchObject({ view: "swarm-chemistry", id: 12 });
+    expect(parseRoute("/guided/7")).toMatchObject({ view: "guided", id: 7 });
     expect(parseRoute("/taxonomy/3/")).toMatchObject({ view: "taxonomy", id: 3 });
     expect(parseRoute("/studies/4")).toMatchObject({ view: "studies", id: 4 });
     expect(parseRoute("/studies")).toMatchObject({ view: "studies", id: null });
