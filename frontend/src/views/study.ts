@@ -14,6 +14,7 @@ import { markdown } from "../ui/markdown";
 import { SessionLink } from "../ui/session";
 import { gif } from "../ui/tile";
 import { chemistryView } from "./chemistry";
+import { guidedView } from "./guided";
 import { hilNsView } from "./hilns";
 import { hilRandView } from "./hilrand";
 
@@ -23,6 +24,7 @@ function sessionScreen(ctx: AppContext, c: ConditionState): View {
   const route: Route = { view: c.mode, id: c.session_id, query: {}, path: `/study` };
   if (c.mode === "hil-ns") return hilNsView(ctx, route);
   if (c.mode === "swarm-chemistry") return chemistryView(ctx, route);
+  if (c.mode === "guided") return guidedView(ctx, route);
   return hilRandView(ctx, route);
 }
 
@@ -134,7 +136,7 @@ export class StudyScreen implements View {
     const use = me.use;
     const left = use ? remaining(use, Date.now()) : null;
     const reached = Boolean(use && (use.reached || left === 0));
-    const text = use ? `Part ${me.position + 1} of ${me.total}: ${me.current?.title ?? ""} · ${useText(use, left)}` : "";
+    const text = use ? `Part ${me.position + 1} of ${me.total}: ${me.current?.title ?? ""} · ${useText(use, left, me.current?.mode ?? "")}` : "";
     const note = reached ? `${sentence(use?.why ?? "the time of this part is over")}. Save what you like, then continue.` : "";
     return html`<div class="study-bar panel${reached ? " reached" : ""}" role="status" data-testid="study-bar">
       <span data-testid="budget">${text}</span><span class="study-note">${note}</span><span class="spacer"></span>
