@@ -20,12 +20,14 @@ from __future__ import annotations
 import asyncio
 import json
 import logging
+import threading
 from typing import Any, Literal
 
 import numpy as np
 from sqlalchemy.exc import IntegrityError
 
 from swarmatlas.errors import ConflictError, InvalidInputError
+from swarmatlas.learning.guided import PreparedPool, prepare_pool
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.guided_options import blocks_for_round, total_blocks
@@ -78,6 +80,10 @@ class GuidedSession(BaseSession):
         self._grown = asyncio.Event()
         self._members: list[list[int]] = []  # each round's pool members, tile by tile
         self._focus: dict[int, int] = {}  # round -> the tile "more like this" was asked of
+        # the pool's per-member densities for (space, blocks): computed once, shared by the
+        # round chosen ahead and the round the person asks for (both run in threads)
+        self._prepared: dict[tuple[str, int], PreparedPool] = {}
+        self._prepared_lock = threading.Lock()
         self._guess: tuple[str, dict[str, Any]] | None = None  # (spec_key, the round's payload)
 
     # --- the store: every access of this mode -------------------------------------------------
@@ -266,6 +272,7 @@ class GuidedSession(BaseSession):
         focus_member = None if not focus else self._members[focus[0]][focus[1]]
         plan = plan_round(
             points,
+            prepared=self._prepared_pool(space, n_blocks, points),
             shown=shown,
             judged=[(int(m), bool(y)) for m, y in judged],
             focus=focus_member,
@@ -290,8 +297,19 @@ class GuidedSession(BaseSession):
             "space": space.to_json(),
             "interest": None
             if interest is None
-            else {"coef": interest.coef.tolist(), "intercept": interest.intercept},
+            else {"judged": int(len(interest.votes)), "bandwidth": interest.bandwidth},
         }
+
+    def _prepared_pool(self, space: Space, n_blocks: int, points: np.ndarray) -> PreparedPool:
+        """The pool's per-member quantities in ``space`` over its first ``n_blocks`` (a pure
+        function of both, so caching them changes no round)."""
+        key = (json.dumps(space.to_json(), sort_keys=True), n_blocks)
+        with self._prepared_lock:
+            if key not in self._prepared:
+                if len(self._prepared) >= 2:  # the current space and the one before it
+                    self._prepared.pop(next(iter(self._prepared)))
+                self._prepared[key] = prepare_pool(points, seed=self.seed)
+            return self._prepared[key]
 
     def _finish_round(self, r: int, payload: dict[str, Any]) -> None:
         self.round_records.save(r, payload)

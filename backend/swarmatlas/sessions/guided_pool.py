@@ -17,7 +17,13 @@ from typing import Any
 
 import numpy as np
 
-from swarmatlas.learning.guided import InterestModel, Pick, choose_round, fit_interest
+from swarmatlas.learning.guided import (
+    InterestModel,
+    Pick,
+    PreparedPool,
+    choose_round,
+    fit_interest,
+)
 from swarmatlas.search.novelty import NoveltyConfig, NoveltySearch
 from swarmatlas.search.random_archive import random_samples
 
@@ -154,6 +160,7 @@ def plan_round(
     focus: int | None,
     n: int,
     seed: int,
+    prepared: PreparedPool | None = None,
 ) -> RoundPlan:
     """Choose a round among the pool's ``points (N, D)`` (already in the session's space).
 
@@ -164,6 +171,8 @@ def plan_round(
         focus: the member "more like this" asked about, or None.
         n: tiles to pick.
         seed: the choice's seed (the density subsample).
+        prepared: the pool's per-member quantities (``prepare_pool(points, seed=seed)``,
+            computed here when None).
     """
     p = np.asarray(points, dtype=np.float64)
     allowed = np.ones(len(p), dtype=bool)
@@ -181,6 +190,7 @@ def plan_round(
         focus=None if focus is None else p[[focus]],
         allowed=allowed,
         seed=seed,
+        prepared=prepared,
     )
     return RoundPlan(picks, model)
 
