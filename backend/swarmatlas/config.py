@@ -13,12 +13,15 @@ import stat
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 from pydantic import Field, SecretStr, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 from swarmatlas.genome import MAX_AGENTS, MAX_STEPS
+
+if TYPE_CHECKING:
+    from swarmatlas.representations.weights import WeightFiles
 
 
 @dataclass(frozen=True)
@@ -188,6 +191,9 @@ class Settings(BaseSettings):
     learned_weights: Path | None = Field(
         default=None, description="learned-embedding weights (.npz); default the shipped file"
     )
+    ssl_weights: Path | None = Field(
+        default=None, description="ssl-embedding weights (.npz); default the shipped file"
+    )
 
     admin_token: SecretStr | None = Field(
         default=None,
@@ -221,7 +227,9 @@ class Settings(BaseSettings):
         default=16 * 2**20, ge=1024, le=2**30, description="largest request body accepted"
     )
 
-    @field_validator("resnet_weights", "learned_weights", "admin_token_file", mode="before")
+    @field_validator(
+        "resnet_weights", "learned_weights", "ssl_weights", "admin_token_file", mode="before"
+    )
     @classmethod
     def _empty_is_unset(cls, value: object) -> object:
         return None if value == "" else value
@@ -291,14 +299,14 @@ class Settings(BaseSettings):
         """Content-addressed render files live here."""
         return self.data_dir / "renders"
 
-    def weights_environ(self) -> dict[str, str]:
-        """The weights settings that are set, as the environment variables the representation
-        modules (and the spawned workers) read: ``{"SWARMATLAS_RESNET_WEIGHTS": "/abs/path"}``."""
-        pairs = (
-            ("SWARMATLAS_RESNET_WEIGHTS", self.resnet_weights),
-            ("SWARMATLAS_LEARNED_WEIGHTS", self.learned_weights),
+    def weight_files(self) -> WeightFiles:
+        """The weights files this server's representations are built from (absolute paths,
+        handed to its pools and their workers as a value)."""
+        from swarmatlas.representations.weights import WeightFiles
+
+        return WeightFiles.of(
+            resnet=self.resnet_weights, learned=self.learned_weights, ssl=self.ssl_weights
         )
-        return {name: str(path.resolve()) for name, path in pairs if path is not None}
 
     @property
     def frontend_dir(self) -> Path:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import os
 from pathlib import Path
 
 import pytest
@@ -56,37 +55,21 @@ def test_limits_are_the_documented_ones() -> None:
 def test_weights_settings_come_from_the_environment(
     monkeypatch: pytest.MonkeyPatch, tmp_path: Path
 ) -> None:
-    from swarmatlas.representations import learned, resnet
+    from swarmatlas.representations import learned, resnet, ssl
+    from swarmatlas.representations.weights import WeightFiles
 
     monkeypatch.setenv(resnet.WEIGHTS_ENV, str(tmp_path / "r.pth"))
     monkeypatch.setenv(learned.WEIGHTS_ENV, "")  # empty = not set
+    monkeypatch.setenv(ssl.WEIGHTS_ENV, str(tmp_path / "s.npz"))
     s = Settings()
     assert (s.resnet_weights, s.learned_weights) == (tmp_path / "r.pth", None)
-    assert s.weights_environ() == {resnet.WEIGHTS_ENV: str((tmp_path / "r.pth").resolve())}
+    assert s.ssl_weights == tmp_path / "s.npz"
+    files = WeightFiles(str((tmp_path / "r.pth").resolve()), None, str(tmp_path / "s.npz"))
+    assert s.weight_files() == files == WeightFiles.from_environ()
     both = Settings(resnet_weights=Path("a.pth"), learned_weights=Path("b.npz"))
-    assert both.weights_environ() == {
-        resnet.WEIGHTS_ENV: str(Path("a.pth").resolve()),
-        learned.WEIGHTS_ENV: str(Path("b.npz").resolve()),
-    }
-
-
-def test_create_app_exports_only_the_weights_that_are_set(
-    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
-) -> None:
-    from swarmatlas.api.app import create_app
-    from swarmatlas.representations import learned, resnet
-
-    monkeypatch.setenv(resnet.WEIGHTS_ENV, "")  # monkeypatch restores both afterwards
-    monkeypatch.setenv(learned.WEIGHTS_ENV, "")
-    unset = Settings(data_dir=tmp_path)
-    one = Settings(data_dir=tmp_path, learned_weights=tmp_path / "w.npz")
-    monkeypatch.setenv(resnet.WEIGHTS_ENV, "kept")
-    monkeypatch.setenv(learned.WEIGHTS_ENV, "kept too")
-    create_app(unset)
-    assert (os.environ[resnet.WEIGHTS_ENV], os.environ[learned.WEIGHTS_ENV]) == ("kept", "kept too")
-    create_app(one)
-    assert os.environ[learned.WEIGHTS_ENV] == str((tmp_path / "w.npz").resolve())
-    assert os.environ[resnet.WEIGHTS_ENV] == "kept"
+    assert both.weight_files() == WeightFiles(
+        str(Path("a.pth").resolve()), str(Path("b.npz").resolve()), str(tmp_path / "s.npz")
+    )
 
 
 def test_a_server_with_resnet_weights_offers_resnet(

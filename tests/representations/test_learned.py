@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from swarmatlas.genome import random_genomes
-from swarmatlas.representations import RepresentationError, get_representation
+from swarmatlas.representations import RepresentationError, WeightFiles, get_representation
 from swarmatlas.representations._cnn import (
     PARAM_SHAPES,
     WeightsError,
@@ -150,8 +150,10 @@ def test_another_weights_file_can_be_chosen(tmp_path: Path, monkeypatch) -> None
     np.savez(path, **random_params(9))
     x = sparse_images(2)
     direct = learned(path).embed_images(x)
-    monkeypatch.setenv("SWARMATLAS_LEARNED_WEIGHTS", str(path))
-    assert np.array_equal(learned().embed_images(x), direct)
+    monkeypatch.setenv("SWARMATLAS_LEARNED_WEIGHTS", str(path))  # read where a command starts
+    chosen = get_representation("learned", WeightFiles.from_environ())
+    assert np.array_equal(chosen.embed_images(x), direct)
+    assert not np.array_equal(learned().embed_images(x), direct)  # the shipped file
     assert learned_aware(path).dim == 15
     with pytest.raises(RepresentationError, match="not found"):
         learned(tmp_path / "missing.npz")

@@ -30,8 +30,8 @@ def _batch(rep, genomes=GENOMES, seeds=SEEDS):
 
 
 @pytest.mark.parametrize("name", representation_names())
-def test_every_representation_honours_the_contract(name: str) -> None:
-    rep = get_representation(name)
+def test_every_representation_honours_the_contract(name: str, weight_files) -> None:
+    rep = get_representation(name, weight_files)
     assert rep.name == name
     assert isinstance(rep.dim, int) and rep.dim >= 1
     assert isinstance(rep.type_aware, bool)

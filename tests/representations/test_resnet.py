@@ -25,6 +25,7 @@ from swarmatlas.representations.resnet import (
     resnet_aware,
     write_random_state_dict,
 )
+from swarmatlas.representations.weights import WeightFiles
 from swarmatlas.sim.simulate import simulate_batch
 
 #: A sample of torchvision resnet18's state-dict entries and shapes (torchvision 0.x, 122 keys).
@@ -90,14 +91,15 @@ def test_a_file_with_missing_or_extra_keys_is_refused(tmp_path: Path, weights: P
 
 
 def test_missing_weights_say_where_to_put_the_file(tmp_path: Path, monkeypatch) -> None:
-    monkeypatch.delenv(WEIGHTS_ENV, raising=False)
+    monkeypatch.setenv(WEIGHTS_ENV, str(tmp_path / "ignored.pth"))  # only a command reads it
     with pytest.raises(RepresentationError, match=f"set {WEIGHTS_ENV}="):
         resnet()
     with pytest.raises(RepresentationError, match="does not exist"):
         resnet_aware(tmp_path / "nope.pth")
-    # the registry's factory fails the same way, and stays registered for a later retry
+    # the registry fails the same way without a file, and stays registered for a later retry
     with pytest.raises(RepresentationError, match=WEIGHTS_ENV):
-        registry._resnet()
+        registry.get_representation("resnet")
+    assert "resnet" in registry.representation_names()
 
 
 def test_preprocess_upscales_repeats_grey_and_normalises() -> None:
@@ -119,9 +121,10 @@ def test_preprocess_upscales_repeats_grey_and_normalises() -> None:
         preprocess(np.zeros((1, 50, 50, 4)))
 
 
-def test_representations_embed_simulations_row_by_row(weights: Path, monkeypatch) -> None:
-    monkeypatch.setenv(WEIGHTS_ENV, str(weights))
-    agn, aware = registry._resnet(), registry._resnet_aware()
+def test_representations_embed_simulations_row_by_row(weights: Path) -> None:
+    files = WeightFiles.of(resnet=weights)
+    agn = registry.get_representation("resnet", files)
+    aware = registry.get_representation("resnet-aware", files)
     assert (agn.name, agn.dim, agn.type_aware) == ("resnet", 512, False)
     assert (aware.name, aware.dim, aware.type_aware) == ("resnet-aware", 512, True)
     genomes = random_genomes(np.random.default_rng(2), 3)

@@ -129,7 +129,10 @@ def test_type_awareness_sees_which_type_is_which() -> None:
 def test_the_env_variable_points_to_other_weights(tmp_path) -> None:
     path = tmp_path / "w.npz"
     np.savez(path, **random_params())
-    code = "from swarmatlas.representations.ssl import ssl_aware; print(ssl_aware().dim)"
+    code = (
+        "from swarmatlas.representations import WeightFiles, get_representation; "
+        "print(get_representation('ssl-aware', WeightFiles.from_environ()).dim)"
+    )
     env = {**os.environ, "SWARMATLAS_SSL_WEIGHTS": str(path)}
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr

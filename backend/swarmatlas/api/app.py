@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import asyncio
 import logging
-import os
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
@@ -67,9 +66,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     """
     settings = settings or get_settings()
     admin_secret = settings.admin_secret()
-    # The representation modules and the spawned workers (which inherit the environment) read
-    # the weights files from these variables, so they are set before the lifespan builds the pool.
-    os.environ.update(settings.weights_environ())
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:

@@ -10,10 +10,21 @@ from typing import Any
 SCHEDULER_ENV = "SWARMATLAS_DASK_SCHEDULER"
 
 
+def weight_files() -> Any:
+    """The weights files of this command: ``$SWARMATLAS_RESNET_WEIGHTS``,
+    ``$SWARMATLAS_LEARNED_WEIGHTS`` and ``$SWARMATLAS_SSL_WEIGHTS``, read here, once."""
+    from swarmatlas.representations.weights import WeightFiles
+
+    return WeightFiles.from_environ()
+
+
 def make_pool(workers: int, n_agents: int, steps: int, scheduler: str | None = None) -> Any:
     """A warmed pool of ``workers`` processes, or the in-process pool for 0 (``--workers``), or
-    with ``scheduler`` (``--scheduler``) a :class:`~swarmatlas.workers.dask_pool.DaskPool`."""
+    with ``scheduler`` (``--scheduler``) a :class:`~swarmatlas.workers.dask_pool.DaskPool`;
+    representations built from :func:`weight_files`."""
     from swarmatlas.workers.pool import SerialPool, WorkerPool, dask_pool
+
+    weights = weight_files()
 
     if workers < 0:
         raise ValueError(f"--workers must be >= 0 (0 = in-process), got {workers}")
@@ -23,7 +34,7 @@ def make_pool(workers: int, n_agents: int, steps: int, scheduler: str | None = N
                 f"--workers {workers} asks for local worker processes and --scheduler "
                 f"{scheduler} for a Dask cluster: give one of them"
             )
-        dask = dask_pool(scheduler, n_agents=n_agents, steps=steps)
+        dask = dask_pool(scheduler, n_agents=n_agents, steps=steps, weights=weights)
         try:
             dask.warm()
         except BaseException:
@@ -31,8 +42,8 @@ def make_pool(workers: int, n_agents: int, steps: int, scheduler: str | None = N
             raise
         return dask
     if workers == 0:
-        return SerialPool(n_agents=n_agents, steps=steps)
-    pool = WorkerPool(workers, n_agents=n_agents, steps=steps)
+        return SerialPool(n_agents=n_agents, steps=steps, weights=weights)
+    pool = WorkerPool(workers, n_agents=n_agents, steps=steps, weights=weights)
     pool.warm()
     return pool
 

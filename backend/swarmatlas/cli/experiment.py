@@ -22,6 +22,7 @@ from swarmatlas.cli.common import (
     fail,
     make_pool,
     scheduler_choice,
+    weight_files,
 )
 from swarmatlas.workers.scheduler import WorkerError
 
@@ -142,7 +143,7 @@ def run_automated(args: argparse.Namespace) -> int:
         config = config_from_args(args)
         for name in config.representations:  # fail at once (e.g. resnet without weights)
             try:
-                get_representation(name)
+                get_representation(name, weight_files())
             except ValueError as exc:
                 others = ",".join(r for r in config.representations if family(r) != "resnet")
                 hint = ""

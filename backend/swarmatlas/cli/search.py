@@ -146,8 +146,8 @@ def run_random_command(args: argparse.Namespace) -> int:
     from swarmatlas.search.runs import run_random
 
     try:
-        get_representation(args.representation)
         with _pool(args) as pool:
+            get_representation(args.representation, pool.weights)
             total = -(-args.samples // 100) if args.samples > 0 else 0
             bar = _progress(total, 0, "random archive", not args.no_progress)
 

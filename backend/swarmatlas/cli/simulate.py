@@ -293,9 +293,11 @@ def _batch_json(batch, b: int) -> dict:
 # --- --representation NAME (issue #6) ---------------------------------------------------------
 def _representations(names: list[str]) -> list:
     """The named representations, in order, each once (RepresentationError is a ValueError)."""
+    from swarmatlas.cli.common import weight_files
     from swarmatlas.representations import get_representation
 
-    return [get_representation(n) for n in dict.fromkeys(names)]
+    weights = weight_files()
+    return [get_representation(n, weights) for n in dict.fromkeys(names)]
 
 
 def _needs_trajectory(rep) -> bool:

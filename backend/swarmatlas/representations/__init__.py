@@ -9,12 +9,15 @@ from swarmatlas.representations.registry import (
     register_factory,
     representation_names,
 )
+from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 
 __all__ = [
     "DEFAULT_REPRESENTATION",
+    "DEFAULT_WEIGHTS",
     "REQUIREMENTS",
     "Representation",
     "RepresentationError",
+    "WeightFiles",
     "get_representation",
     "quality",
     "register",

@@ -7,8 +7,8 @@
 
 The weights ship with the package (``data/learned_embedding.npz``, trained by
 ``swarmatlas train embedding``; its card ``data/learned_embedding.json`` says how). Another file
-can be used by passing ``weights=`` or setting ``SWARMATLAS_LEARNED_WEIGHTS``. PyTorch is never
-imported here.
+can be used by passing ``weights=`` (a server's ``learned_weights`` setting, the CLI's
+``$SWARMATLAS_LEARNED_WEIGHTS``). PyTorch is never imported here.
 """
 
 from __future__ import annotations
@@ -29,11 +29,12 @@ from swarmatlas.representations._cnn import (
 )
 from swarmatlas.representations.base import RepresentationError, check_vectors
 from swarmatlas.representations.shipped import ShippedWeights
+from swarmatlas.representations.weights import LEARNED_ENV
 
 if TYPE_CHECKING:
     from swarmatlas.sim.simulate import SimulationBatch
 
-WEIGHTS_ENV = "SWARMATLAS_LEARNED_WEIGHTS"
+WEIGHTS_ENV = LEARNED_ENV
 SHIPPED_WEIGHTS = "data/learned_embedding.npz"
 SHIPPED_CARD = "data/learned_embedding.json"
 #: Colour-channel threshold of the type-aware variant, applied after the 50 x 50 downsampling.

@@ -12,8 +12,9 @@ its rows run alone give the same bytes on this CPU build of torch).
 
 Needs PyTorch (``pip install "swarmatlas[torch]"`` or ``pip install torch==2.13.0``) and a
 torchvision ResNet18 state-dict file (e.g. ``resnet18-f37072fd.pth``; nothing is downloaded),
-given as ``weights=`` or in ``$SWARMATLAS_RESNET_WEIGHTS``. Without either, building the
-representation fails at once with a message that says what to do.
+given as ``weights=`` (a server's ``resnet_weights`` setting, the CLI's
+``$SWARMATLAS_RESNET_WEIGHTS``: see :mod:`swarmatlas.representations.weights`). Without it,
+building the representation fails at once with a message that says what to do.
 """
 
 from __future__ import annotations
@@ -28,11 +29,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from swarmatlas.representations.base import RepresentationError, check_vectors
+from swarmatlas.representations.weights import RESNET_ENV
 
 if TYPE_CHECKING:
     from swarmatlas.sim.simulate import SimulationBatch
 
-WEIGHTS_ENV = "SWARMATLAS_RESNET_WEIGHTS"
+WEIGHTS_ENV = RESNET_ENV
 FEATURE_DIM = 512
 UPSCALE = 4  # 50 -> 200 pixels
 CHUNK = 32
@@ -56,14 +58,24 @@ def torch_available() -> bool:
         return False
 
 
-def resolve_weights_path(weights: str | os.PathLike[str] | None = None) -> Path:
-    """The state-dict file: the argument, else ``$SWARMATLAS_RESNET_WEIGHTS``.
+#: Torch threads of this process (None: torch's own choice); a worker sets 1 (one core).
+_torch_threads: int | None = None
+
+
+def limit_torch_threads(threads: int) -> None:
+    """Run torch on ``threads`` threads in this process (a worker's initialiser: one core)."""
+    global _torch_threads
+    _torch_threads = int(threads)
+
+
+def resolve_weights_path(weights: str | os.PathLike[str] | None) -> Path:
+    """The state-dict file ``weights``.
 
     Raises:
-        RepresentationError: neither is set, or the file does not exist (the message says how
-            to provide it).
+        RepresentationError: none given, or the file does not exist (the message says how to
+            provide it).
     """
-    text = str(weights) if weights is not None else os.environ.get(WEIGHTS_ENV, "")
+    text = "" if weights is None else str(weights)
     if not text:
         raise RepresentationError(f"the resnet representations need weights: {WEIGHTS_HINT}")
     path = Path(text)
@@ -79,10 +91,10 @@ def _require_torch() -> Any:
         raise RepresentationError(
             f"the resnet representations need PyTorch: {INSTALL_HINT}"
         ) from None
-    # A worker process is one core (workers.tasks.init_worker sets this): keep torch to it too.
-    threads = os.environ.get("SWARMATLAS_TORCH_THREADS")
-    if threads and torch.get_num_threads() != int(threads):
-        torch.set_num_threads(int(threads))
+    # A worker process is one core (workers.tasks.init_worker says so): keep torch to it too.
+    threads = _torch_threads
+    if threads and torch.get_num_threads() != threads:
+        torch.set_num_threads(threads)
     return torch
 
 
@@ -205,10 +217,11 @@ def _make(name: str, aware: bool, weights: str | os.PathLike[str] | None) -> Res
 
 
 def resnet(weights: str | os.PathLike[str] | None = None) -> ResNetRepresentation:
-    """The ``resnet`` representation (grey capture, 512-d)."""
+    """The ``resnet`` representation (grey capture, 512-d) with the state dict ``weights``."""
     return _make("resnet", False, weights)
 
 
 def resnet_aware(weights: str | os.PathLike[str] | None = None) -> ResNetRepresentation:
-    """The ``resnet-aware`` representation (colour capture, 512-d)."""
+    """The ``resnet-aware`` representation (colour capture, 512-d) with the state dict
+    ``weights``."""
     return _make("resnet-aware", True, weights)

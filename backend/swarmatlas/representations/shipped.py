@@ -12,8 +12,8 @@ from typing import Any
 
 @dataclass(frozen=True)
 class ShippedWeights:
-    """A representation's weights: ``weights`` and ``card`` inside the package, overridable by
-    the environment variable ``env``."""
+    """A representation's weights: ``weights`` and ``card`` inside the package; ``env`` names
+    the variable a command reads another file from (:mod:`swarmatlas.representations.weights`)."""
 
     env: str
     weights: str
@@ -30,8 +30,5 @@ class ShippedWeights:
         return card
 
     def resolve(self, weights: str | os.PathLike[str] | None = None) -> Path:
-        """The weights file to use: the argument, else ``$env``, else the shipped one."""
-        if weights is not None:
-            return Path(weights)
-        path = os.environ.get(self.env)
-        return Path(path) if path else self.shipped_path()
+        """The weights file to use: the argument, else the shipped one."""
+        return Path(weights) if weights is not None else self.shipped_path()

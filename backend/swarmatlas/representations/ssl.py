@@ -9,7 +9,8 @@ distances between them are what the search sees.
 
 The weights of both networks ship with the package in one file (``data/ssl_embedding.npz``;
 its card ``data/ssl_embedding.json`` says how they were made). Another file can be used by
-passing ``weights=`` or setting ``SWARMATLAS_SSL_WEIGHTS``. PyTorch is never imported here.
+passing ``weights=`` (a server's ``ssl_weights`` setting, the CLI's ``$SWARMATLAS_SSL_WEIGHTS``).
+PyTorch is never imported here.
 """
 
 from __future__ import annotations
@@ -24,11 +25,12 @@ import numpy as np
 from swarmatlas.representations._convnet import ConvNet, ConvNetError, check_net, forward
 from swarmatlas.representations.base import RepresentationError, check_vectors
 from swarmatlas.representations.shipped import ShippedWeights
+from swarmatlas.representations.weights import SSL_ENV
 
 if TYPE_CHECKING:
     from swarmatlas.sim.simulate import SimulationBatch
 
-WEIGHTS_ENV = "SWARMATLAS_SSL_WEIGHTS"
+WEIGHTS_ENV = SSL_ENV
 SHIPPED_WEIGHTS = "data/ssl_embedding.npz"
 SHIPPED_CARD = "data/ssl_embedding.json"
 #: Network prefix in the weights file per variant.

@@ -23,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from swarmatlas.representations import get_representation
+from swarmatlas.representations.registry import check_name
 from swarmatlas.search.archive import Archive
 from swarmatlas.search.novelty import NoveltyConfig, NoveltySearch, SearchError, check_seed
 from swarmatlas.search.random_archive import RandomSearch
@@ -172,7 +172,9 @@ def run_random(
     on_block: Callable[[RandomSearch], None] | None = None,
 ) -> RandomSearch:
     """Build (or resume) a random archive of ``samples`` evaluations into the folder ``out``."""
-    get_representation(representation)  # validate everything before touching the disk
+    # validate everything before touching the disk; the evaluations build it (with the
+    # caller's weights files), and the CLI builds it first
+    check_name(representation)
     search = RandomSearch(seed, samples)
     run = Path(out)
     saved = _prepare(run, random_meta(seed, samples, representation, n_agents, steps), resume)

@@ -21,6 +21,7 @@ from swarmatlas.clustering import (
 )
 from swarmatlas.errors import ConflictError, InvalidInputError
 from swarmatlas.representations import RepresentationError, representation_names
+from swarmatlas.representations.weights import WeightFiles
 from swarmatlas.sessions.automated import AutomatedSession
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.chemistry import ChemistrySession
@@ -43,8 +44,9 @@ LOADED_CACHE = 256
 MEMORY_BUDGET = DEFAULT_MEMORY_BUDGET
 
 
-async def check_params(mode: Mode, params: dict[str, Any]) -> None:
-    """Checks the request schema cannot make: engine names registered and runnable here."""
+async def check_params(mode: Mode, params: dict[str, Any], *, weights: WeightFiles) -> None:
+    """Checks the request schema cannot make: engine names registered and runnable here (with
+    this server's weights files)."""
     rep = params.get("representation")
     if rep is not None:
         if rep not in representation_names():
@@ -53,7 +55,7 @@ async def check_params(mode: Mode, params: dict[str, Any]) -> None:
                 field="representation",
             )
         try:  # off the loop: building a representation may read a weights file
-            await asyncio.to_thread(check_representation, rep)
+            await asyncio.to_thread(check_representation, rep, weights)
         except RepresentationError as exc:  # registered, but this server lacks what it needs
             message = f"representation {rep!r} cannot run on this server: {exc}"
             raise ConflictError(message) from None
@@ -67,7 +69,7 @@ async def check_params(mode: Mode, params: dict[str, Any]) -> None:
         k, samples = int(params.get("k", 0)), int(params.get("samples", 0))
         if k > samples:
             raise InvalidInputError(f"k ({k}) must not exceed samples ({samples})", field="k")
-        dim = representation_info(str(rep)).dim if rep is not None else None
+        dim = representation_info(str(rep), weights).dim if rep is not None else None
         try:  # before anything is simulated: would the clustering fit in memory here?
             check_budget(str(method), samples, int(dim or 15), k, budget=MEMORY_BUDGET)
         except ClusteringBudgetError as exc:
@@ -112,7 +114,7 @@ class SessionManager:
         self, *, mode: Mode, seed: int, taxonomy_id: int | None, params: dict[str, Any]
     ) -> BaseSession:
         """A new session, started; ``params`` are the mode's options (already schema-checked)."""
-        await check_params(mode, params)
+        await check_params(mode, params, weights=self.services.weights)
         with self.services.db() as db:
             if taxonomy_id is None:
                 tax_id = taxonomies.ensure_default_taxonomy(db).id

@@ -20,6 +20,7 @@ from swarmatlas.representations import (
     quality,
     representation_names,
 )
+from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 
 #: The archive an automated session clusters.
 SOURCES: tuple[str, ...] = ("novelty", "random")
@@ -42,7 +43,7 @@ class RepresentationInfo:
         return out
 
 
-def _resnet_probe(name: str) -> RepresentationInfo:
+def _resnet_probe(name: str, weights: WeightFiles) -> RepresentationInfo:
     from swarmatlas.representations import resnet
 
     aware = name.endswith("-aware")
@@ -50,26 +51,27 @@ def _resnet_probe(name: str) -> RepresentationInfo:
         reason = f"the resnet representations need PyTorch: {resnet.INSTALL_HINT}"
         return RepresentationInfo(name, False, reason, resnet.FEATURE_DIM, aware)
     try:
-        resnet.resolve_weights_path()
+        resnet.resolve_weights_path(weights.resnet)
     except RepresentationError as exc:
         return RepresentationInfo(name, False, str(exc), resnet.FEATURE_DIM, aware)
     return RepresentationInfo(name, True, None, resnet.FEATURE_DIM, aware)
 
 
 #: Representations whose availability is checked without building them (expensive to build).
-PROBES: dict[str, Callable[[str], RepresentationInfo]] = {
+PROBES: dict[str, Callable[[str, WeightFiles], RepresentationInfo]] = {
     "resnet": _resnet_probe,
     "resnet-aware": _resnet_probe,
 }
 
 
-def representation_info(name: str) -> RepresentationInfo:
-    """Whether ``name`` can run here, with its dimension; never raises for a registered name."""
+def representation_info(name: str, weights: WeightFiles = DEFAULT_WEIGHTS) -> RepresentationInfo:
+    """Whether ``name`` can run here (built from ``weights``, the server's files), with its
+    dimension; never raises for a registered name."""
     probe = PROBES.get(name)
     if probe is not None:
-        return probe(name)
+        return probe(name, weights)
     try:
-        rep = get_representation(name)
+        rep = get_representation(name, weights)
     except RepresentationError as exc:
         return RepresentationInfo(name, False, str(exc))
     except Exception as exc:  # a broken optional engine must not break the options list
@@ -77,25 +79,27 @@ def representation_info(name: str) -> RepresentationInfo:
     return RepresentationInfo(name, True, None, int(rep.dim), bool(rep.type_aware))
 
 
-def representations() -> list[RepresentationInfo]:
-    """Every registered representation, the default first, then by name."""
+def representations(weights: WeightFiles = DEFAULT_WEIGHTS) -> list[RepresentationInfo]:
+    """Every registered representation (built from ``weights``), the default first, then by
+    name."""
     names = representation_names()
     ordered = [n for n in names if n == DEFAULT_REPRESENTATION] + [
         n for n in names if n != DEFAULT_REPRESENTATION
     ]
-    return [representation_info(n) for n in ordered]
+    return [representation_info(n, weights) for n in ordered]
 
 
-def check_representation(name: str) -> None:
-    """Build ``name`` (a session's first batch would); a clear error when it cannot run here.
+def check_representation(name: str, weights: WeightFiles = DEFAULT_WEIGHTS) -> None:
+    """Build ``name`` from ``weights`` (a session's first batch would); a clear error when it
+    cannot run here.
 
     Raises:
         RepresentationError: unknown, or cannot be built on this server (the message says why).
     """
-    info = representation_info(name)
+    info = representation_info(name, weights)
     if not info.available:
         raise RepresentationError(info.reason or f"representation {name!r} is not available")
-    get_representation(name)
+    get_representation(name, weights)
 
 
 def clustering_methods() -> list[str]:

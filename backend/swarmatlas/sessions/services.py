@@ -15,6 +15,7 @@ from sqlalchemy.engine import Engine
 from sqlmodel import Session
 
 from swarmatlas.config import Settings
+from swarmatlas.representations.weights import WeightFiles
 from swarmatlas.sessions.compute import Compute
 from swarmatlas.sessions.hub import EventHub
 from swarmatlas.sessions.knowledge import Knowledge
@@ -32,9 +33,11 @@ from swarmatlas.workers.split import SplitPool
 @dataclass
 class Services:
     """Settings, database engine, compute, renders, live events, background turns and what the
-    labels taught (vectors, suggestions, metrics)."""
+    labels taught (vectors, suggestions, metrics); ``weights``: the files this server's
+    representations are built from (its pools hand them to every task)."""
 
     settings: Settings
+    weights: WeightFiles
     engine: Engine
     compute: Compute
     renders: RenderStore
@@ -64,12 +67,14 @@ def spec_writer(engine: Engine) -> Callable[[list[RenderSpecFields]], int]:
 def make_server_pool(settings: Settings) -> EvaluationPool:
     """The local worker pool; with ``dask_scheduler`` set, a :class:`SplitPool` that sends
     searches running ahead (``SOON``/``BACKGROUND`` evaluations) to the Dask cluster and keeps
-    renders and interactive simulations in the local workers."""
-    local = make_pool(settings.workers)
+    renders and interactive simulations in the local workers. Both build representations from
+    the settings' weights files."""
+    weights = settings.weight_files()
+    local = make_pool(settings.workers, weights=weights)
     if settings.dask_scheduler is None:
         return local
     try:
-        remote = dask_pool(settings.dask_scheduler, environ=settings.weights_environ())
+        remote = dask_pool(settings.dask_scheduler, weights=weights)
     except BaseException:
         local.close()
         raise
@@ -93,6 +98,7 @@ def build_services(settings: Settings, *, render_url_prefix: str) -> Services:
     )
     return Services(
         settings=settings,
+        weights=settings.weight_files(),
         engine=engine,
         compute=compute,
         renders=renders,

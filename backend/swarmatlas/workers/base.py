@@ -10,6 +10,7 @@ import numpy as np
 
 from swarmatlas.genome import GenomeError, validate_genomes
 from swarmatlas.representations.registry import get_representation
+from swarmatlas.representations.weights import WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers.scheduler import Priority
 
@@ -21,10 +22,12 @@ class EvaluationPool(Protocol):
     round-robin by group); a pool without a queue (``SerialPool``) ignores them. Pools retry
     work lost to a dead worker themselves: callers never retry. ``submit_task`` runs one pure,
     importable function in a worker (a sweep's clusterings), queued like an evaluation.
+    ``weights`` are the files named representations are built from, in every worker.
     """
 
     n_agents: int
     steps: int
+    weights: WeightFiles
 
     def warm(self) -> list[int]: ...
 
@@ -134,10 +137,11 @@ def call_size(pool: Any, n_agents: int | None, steps: int | None) -> tuple[int, 
 
 
 def check_batch(
-    genomes: np.ndarray, seeds: np.ndarray, representation: str
+    genomes: np.ndarray, seeds: np.ndarray, representation: str, weights: WeightFiles
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Validate in the caller's process, so bad input fails fast with a clear message."""
-    get_representation(representation)
+    """Validate in the caller's process, so bad input fails fast with a clear message
+    (``representation`` is built from ``weights``, as the workers will)."""
+    get_representation(representation, weights)
     g = validate_genomes(genomes)
     s = np.asarray(seeds)
     if s.shape != (g.shape[0],) or (s.size and not np.issubdtype(s.dtype, np.integer)):

@@ -13,7 +13,6 @@ import contextlib
 import logging
 import os
 import threading
-from collections.abc import Mapping
 from typing import Any
 
 from swarmatlas.config import check_scheduler
@@ -68,14 +67,10 @@ def worker_identity() -> dict[str, Any]:
 
 
 class WarmWorkers(distributed.WorkerPlugin):
-    """Set-up of every worker that joins, now or later (a restarted one too): the caller's
-    weights settings in its environment, one numba thread, the kernels loaded."""
-
-    def __init__(self, environ: Mapping[str, str]) -> None:
-        self.environ = dict(environ)
+    """Set-up of every worker that joins, now or later (a restarted one too): one numba
+    thread, the kernels loaded. (The weights files travel with each task, as a value.)"""
 
     def setup(self, worker: Any) -> None:
-        os.environ.update(self.environ)
         tasks.init_worker()
 
 
@@ -104,19 +99,15 @@ class DaskLink:
     """A client of the scheduler ``scheduler`` (``tcp://HOST:PORT`` or ``local:N``).
 
     Args:
-        environ: environment variables every worker sets before its first task.
         connect_timeout: seconds to reach the scheduler (and to win it back after a loss,
             which the client tries by itself first).
     """
 
-    def __init__(
-        self, scheduler: str, *, environ: Mapping[str, str] | None = None, connect_timeout: float
-    ) -> None:
+    def __init__(self, scheduler: str, *, connect_timeout: float) -> None:
         self.scheduler = check_scheduler(scheduler)
         self.restarts = 0  # workers that left the cluster without being asked to
         self.threads = 1
         self.closed = False
-        self._environ = dict(environ or {})
         self._timeout = connect_timeout
         self._scheduler_id: str | None = None
         self._lock = threading.Lock()
@@ -152,7 +143,7 @@ class DaskLink:
 
     def _setup(self, client: Any) -> None:
         """Plugins and topics live on the scheduler: set up again whenever it is a new one."""
-        client.register_plugin(WarmWorkers(self._environ), name="swarmatlas-warm")
+        client.register_plugin(WarmWorkers(), name="swarmatlas-warm")
         client.subscribe_topic("all", self._on_event)
         info = client.scheduler_info(n_workers=0)
         self._scheduler_id = info.get("id")

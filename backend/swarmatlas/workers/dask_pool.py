@@ -26,7 +26,7 @@ import math
 import os
 import threading
 import time
-from collections.abc import Callable, Hashable, Mapping
+from collections.abc import Callable, Hashable
 from concurrent.futures import Future
 from typing import Any
 
@@ -34,6 +34,7 @@ import numpy as np
 
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.registry import get_representation
+from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
 from swarmatlas.workers.base import WaitsForSubmitted, call_size, check_batch
@@ -71,7 +72,8 @@ class DaskPool(WaitsForSubmitted):
             ``LocalCluster`` of N worker processes that this pool starts and stops.
         n_agents, steps: the simulation size a job uses unless it says otherwise.
         chunk: simulations per task, fixed (default None: chosen per batch, see above).
-        environ: environment variables every worker sets (the weights files' paths).
+        weights: the files named representations are built from (sent with every task; the
+            workers read them at the same paths).
         connect_timeout: seconds to reach the scheduler.
     """
 
@@ -82,7 +84,7 @@ class DaskPool(WaitsForSubmitted):
         n_agents: int = DEFAULT_AGENTS,
         steps: int = DEFAULT_STEPS,
         chunk: int | None = None,
-        environ: Mapping[str, str] | None = None,
+        weights: WeightFiles = DEFAULT_WEIGHTS,
         connect_timeout: float = 30.0,
     ) -> None:
         check_run_size(n_agents, steps)
@@ -91,9 +93,10 @@ class DaskPool(WaitsForSubmitted):
         if chunk is not None and chunk < 1:
             raise ValueError(f"chunk must be an integer >= 1 or None, got {chunk!r}")
         self.n_agents, self.steps, self.chunk = n_agents, steps, chunk
+        self.weights = weights
         self._costs: dict[tuple[str, int, int], float] = {}
         self._costs_lock = threading.Lock()
-        self._link = DaskLink(scheduler, environ=environ, connect_timeout=connect_timeout)
+        self._link = DaskLink(scheduler, connect_timeout=connect_timeout)
         self._jobs = DaskJobs(self._link)
 
     @property
@@ -193,14 +196,14 @@ class DaskPool(WaitsForSubmitted):
         """Vectors ``(B, D) float64`` of ``genomes (B, 9)`` with ``seeds (B,)``, as a Future;
         bad input raises here, in the caller."""
         n, t = call_size(self, n_agents, steps)
-        g, s = check_batch(genomes, seeds, representation)
+        g, s = check_batch(genomes, seeds, representation, self.weights)
         if g.shape[0] == 0:
             done: Future[np.ndarray] = Future()
-            done.set_result(np.zeros((0, get_representation(representation).dim)))
+            done.set_result(np.zeros((0, get_representation(representation, self.weights).dim)))
             return done
         key = (representation, n, t)
         bounds = self.chunk_bounds(g.shape[0], *key)
-        fn = functools.partial(evaluate_timed, threads=1)
+        fn = functools.partial(evaluate_timed, threads=1, weights=self.weights)
         calls: list[Chunk] = [
             (fn, (g[a:b], s[a:b], representation, n, t))
             for a, b in zip(bounds[:-1], bounds[1:], strict=True)

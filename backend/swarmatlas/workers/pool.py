@@ -26,6 +26,7 @@ import numpy as np
 
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.registry import get_representation
+from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
 from swarmatlas.workers.base import EvaluationPool, WaitsForSubmitted, call_size, check_batch
@@ -61,6 +62,7 @@ class _DispatchingPool(WaitsForSubmitted):
     n_workers: int
     n_agents: int
     steps: int
+    weights: WeightFiles
     _dispatcher: Dispatcher
     _task_kwargs: dict[str, Any]
 
@@ -91,14 +93,15 @@ class _DispatchingPool(WaitsForSubmitted):
         for this call; ``priority`` and ``group`` place its chunks in the queue.
         """
         n, t = call_size(self, n_agents, steps)
-        g, s = check_batch(genomes, seeds, representation)
+        g, s = check_batch(genomes, seeds, representation, self.weights)
         if g.shape[0] == 0:
             done: Future[np.ndarray] = Future()
-            done.set_result(np.zeros((0, get_representation(representation).dim)))
+            done.set_result(np.zeros((0, get_representation(representation, self.weights).dim)))
             return done
         bounds = self._chunks(g.shape[0])
+        kwargs = {**self._task_kwargs, "weights": self.weights}
         calls: list[Call] = [
-            (tasks.evaluate, (g[a:b], s[a:b], representation, n, t), self._task_kwargs)
+            (tasks.evaluate, (g[a:b], s[a:b], representation, n, t), kwargs)
             for a, b in zip(bounds[:-1], bounds[1:], strict=True)
         ]
         return self._dispatcher.submit(calls, combine=_concat, priority=priority, group=group)
@@ -156,6 +159,7 @@ class WorkerPool(_DispatchingPool):
         n_workers: worker processes (>= 1); one per core is the sensible maximum.
         n_agents, steps: the simulation size a job uses unless it says otherwise.
         max_restarts: how many executors one job may lose a chunk in before it fails.
+        weights: the files named representations are built from (sent with every task).
     """
 
     def __init__(
@@ -165,11 +169,13 @@ class WorkerPool(_DispatchingPool):
         n_agents: int = DEFAULT_AGENTS,
         steps: int = DEFAULT_STEPS,
         max_restarts: int = 3,
+        weights: WeightFiles = DEFAULT_WEIGHTS,
     ) -> None:
         if isinstance(n_workers, bool) or not isinstance(n_workers, int) or n_workers < 1:
             raise ValueError(f"n_workers must be an integer >= 1, got {n_workers!r}")
         check_run_size(n_agents, steps)
         self.n_workers, self.n_agents, self.steps = n_workers, n_agents, steps
+        self.weights = weights
         self._ctx = multiprocessing.get_context("spawn")
         self._task_kwargs = {}
         self._dispatcher = Dispatcher(self._new_executor, n_workers, max_restarts=max_restarts)
@@ -206,9 +212,16 @@ class ThreadedPool(_DispatchingPool):
     """The tasks in one background thread of this process (one numba thread): for tests and
     ``--workers 0``, with the same priorities and interface as :class:`WorkerPool`."""
 
-    def __init__(self, *, n_agents: int = DEFAULT_AGENTS, steps: int = DEFAULT_STEPS) -> None:
+    def __init__(
+        self,
+        *,
+        n_agents: int = DEFAULT_AGENTS,
+        steps: int = DEFAULT_STEPS,
+        weights: WeightFiles = DEFAULT_WEIGHTS,
+    ) -> None:
         check_run_size(n_agents, steps)
         self.n_workers, self.n_agents, self.steps = 0, n_agents, steps
+        self.weights = weights
         self._task_kwargs = {"threads": 1}
         self._dispatcher = Dispatcher(self._new_executor, 1)
 
@@ -221,9 +234,12 @@ class ThreadedPool(_DispatchingPool):
         return list(self._dispatcher.submit([call], priority=Priority.INTERACTIVE).result())
 
 
-def make_pool(workers: int) -> WorkerPool | ThreadedPool:
-    """``workers`` worker processes, or the in-process threaded pool for 0."""
-    return ThreadedPool() if workers == 0 else WorkerPool(workers)
+def make_pool(workers: int, *, weights: WeightFiles = DEFAULT_WEIGHTS) -> WorkerPool | ThreadedPool:
+    """``workers`` worker processes, or the in-process threaded pool for 0; representations
+    built from ``weights``."""
+    if workers == 0:
+        return ThreadedPool(weights=weights)
+    return WorkerPool(workers, weights=weights)
 
 
 def dask_pool(scheduler: str, **kwargs: Any) -> EvaluationPool:

@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
+from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
 from swarmatlas.workers.base import call_size, check_batch
@@ -28,10 +29,12 @@ class SerialPool:
         n_agents: int = DEFAULT_AGENTS,
         steps: int = DEFAULT_STEPS,
         threads: int | None = None,
+        weights: WeightFiles = DEFAULT_WEIGHTS,
     ) -> None:
         check_run_size(n_agents, steps)
         self.n_agents, self.steps, self.threads = n_agents, steps, threads
         self.n_workers = 1
+        self.weights = weights
 
     def warm(self) -> list[int]:
         return [tasks.warm_up()]
@@ -50,8 +53,10 @@ class SerialPool:
         """``(B, 9), (B,) -> (B, D) float64``; n_agents/steps override the pool's for this call
         (``priority`` and ``group`` are ignored: every call runs at once, here)."""
         n, t = call_size(self, n_agents, steps)
-        g, s = check_batch(genomes, seeds, representation)
-        return tasks.evaluate(g, s, representation, n, t, threads=self.threads)
+        g, s = check_batch(genomes, seeds, representation, self.weights)
+        return tasks.evaluate(
+            g, s, representation, n, t, threads=self.threads, weights=self.weights
+        )
 
     def submit_evaluate(
         self,
@@ -65,7 +70,7 @@ class SerialPool:
         group: Hashable = None,
     ) -> Future[np.ndarray]:
         n, t = call_size(self, n_agents, steps)  # bad input raises here, as with any pool
-        g, s = check_batch(genomes, seeds, representation)
+        g, s = check_batch(genomes, seeds, representation, self.weights)
         return _resolved(lambda: self.evaluate(g, s, representation, n_agents=n, steps=t))
 
     def render(

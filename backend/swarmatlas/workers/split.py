@@ -25,7 +25,7 @@ class SplitPool(WaitsForSubmitted):
 
     def __init__(self, local: EvaluationPool, remote: EvaluationPool) -> None:
         self.local, self.remote = local, remote
-        self.n_agents, self.steps = local.n_agents, local.steps
+        self.n_agents, self.steps, self.weights = local.n_agents, local.steps, local.weights
 
     def _for(self, priority: Priority) -> EvaluationPool:
         return self.local if Priority(priority) == Priority.INTERACTIVE else self.remote

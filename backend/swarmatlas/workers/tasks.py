@@ -1,7 +1,9 @@
 """Pure, top-level task functions a worker process runs (picklable by reference, no state).
 
 Every task takes plain arrays, ints and strings and returns arrays or small dicts; the
-representation travels by *name* and is looked up in the worker's own registry.
+representation travels by *name*, with the weights files it is built from (a
+:class:`~swarmatlas.representations.weights.WeightFiles` value), and is looked up in the
+worker's own registry by both: a worker never reads its environment for them.
 """
 
 from __future__ import annotations
@@ -16,10 +18,13 @@ import numpy as np
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, GenomeError
 from swarmatlas.representations.base import Representation, check_vectors, needs_trajectory
 from swarmatlas.representations.registry import get_representation
+from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 
 
-def _resolve(representation: str | Representation) -> Representation:
-    return get_representation(representation) if isinstance(representation, str) else representation
+def _resolve(representation: str | Representation, weights: WeightFiles) -> Representation:
+    if isinstance(representation, str):
+        return get_representation(representation, weights)
+    return representation
 
 
 def evaluate(
@@ -30,16 +35,18 @@ def evaluate(
     steps: int = DEFAULT_STEPS,
     *,
     threads: int | None = None,
+    weights: WeightFiles = DEFAULT_WEIGHTS,
 ) -> np.ndarray:
     """Simulate B (genome, seed) pairs and embed them: ``(B, 9), (B,) -> (B, D) float64``.
 
     Args:
         representation: a registered name (what crosses process boundaries) or an object.
         threads: numba threads for the batch (None = the process's setting; workers use 1).
+        weights: the files a named representation is built from (the caller's settings).
     """
     from swarmatlas.sim.simulate import simulate_batch
 
-    rep = _resolve(representation)
+    rep = _resolve(representation, weights)
     g = np.asarray(genomes, dtype=np.float64)
     if g.ndim != 2:
         raise GenomeError(f"genomes must have shape (B, 9), got {g.shape}")
@@ -158,8 +165,10 @@ def init_worker() -> None:
     """Process-pool initializer: one numba thread per worker (a worker is one core), then warm."""
     import numba
 
+    from swarmatlas.representations.resnet import limit_torch_threads
+
     numba.set_num_threads(1)
-    os.environ["SWARMATLAS_TORCH_THREADS"] = "1"  # read when a representation first needs torch
+    limit_torch_threads(1)  # applied when a representation first needs torch
     warm_up()
 
 

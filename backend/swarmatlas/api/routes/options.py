@@ -8,6 +8,7 @@ from typing import get_args
 from fastapi import APIRouter
 from pydantic import BaseModel
 
+from swarmatlas.api.deps import ServicesDep
 from swarmatlas.api.schemas import (
     CREATE_MODELS,
     LimitsPublic,
@@ -42,7 +43,7 @@ def mode_defaults() -> dict[str, dict[str, object]]:
 
 
 @router.get("/options", response_model=OptionsPublic)
-def read_options() -> OptionsPublic:
+def read_options(services: ServicesDep) -> OptionsPublic:
     """Modes, representations (with ``available`` and the reason when one cannot run here),
     clustering methods, archive sources, every limit the API enforces and each mode's
     defaults."""
@@ -50,7 +51,7 @@ def read_options() -> OptionsPublic:
         modes=list(Mode),
         representations=[
             RepresentationOption.model_validate(info.to_json())
-            for info in options.representations()
+            for info in options.representations(services.weights)
         ],
         default_representation=PAPER.representation,
         clustering_methods=options.clustering_methods(),

@@ -67,7 +67,7 @@ async def create_study(body: StudyCreate, state: StateDep, db: DbDep) -> StudyPu
     _require_token(state)
     fields = study_fields(body)
     for cond in fields["conditions"]:  # what would stop a participant's session, said now
-        await check_params(Mode(cond["mode"]), cond["options"])
+        await check_params(Mode(cond["mode"]), cond["options"], weights=state.services.weights)
     study = definition.create_study(db, **fields)
     return participants.study_public(db, study)
 

@@ -205,7 +205,9 @@ async def suggest_taxonomy_labels(
     without discoveries unless ``suggestions`` is "own")."""
     taxonomies.get_taxonomy(db, taxonomy_id=taxonomy_id)
     db.close()
-    await check_params(Mode.HIL_NS, {"representation": body.representation})
+    await check_params(
+        Mode.HIL_NS, {"representation": body.representation}, weights=services.weights
+    )
     run = Run(tuple(body.genome), body.seed, body.n_agents, body.steps)
     vector = await services.knowledge.vectors(
         [run], body.representation, priority=Priority.INTERACTIVE
