@@ -12,9 +12,10 @@ import signal
 import socket
 import subprocess
 import sys
-import time
 from pathlib import Path
 from typing import Any
+
+from tests.support import children, wait_for
 
 # the `dask` console script the extra installs beside this interpreter (else the same CLI
 # through `python -m dask`)
@@ -62,18 +63,20 @@ class DaskProcesses:
 
     def start_scheduler(self) -> None:
         args = ["scheduler", "--host", "127.0.0.1", "--port", str(self.port), "--no-dashboard"]
-        self.scheduler = self._spawn(args, f"scheduler-{self.port}")
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline:
-            if self.scheduler.poll() is not None:
+        scheduler = self._spawn(args, f"scheduler-{self.port}")
+        self.scheduler = scheduler
+
+        def listening() -> bool:
+            if scheduler.poll() is not None:
                 raise AssertionError(f"dask scheduler exited: see {self.log_dir}")
             with (
                 contextlib.suppress(OSError),
                 socket.create_connection(("127.0.0.1", self.port), timeout=0.5),
             ):
-                return
-            time.sleep(0.1)
-        raise AssertionError("dask scheduler did not listen")
+                return True
+            return False
+
+        wait_for(listening, timeout=60, what="the dask scheduler listens")
 
     def start_worker(self) -> subprocess.Popen[bytes]:
         i = len(self.workers)
@@ -108,6 +111,11 @@ class DaskProcesses:
 
         with distributed.Client(self.address, timeout=30, set_as_default=False) as client:
             client.wait_for_workers(n, timeout=timeout)
+
+    def worker_processes(self) -> list[int]:
+        """Every process of the workers: each ``dask worker`` (its nanny) and its children."""
+        pids = [p.pid for p in self.workers if p.poll() is None]
+        return pids + [c for p in pids for c in children(p)]
 
     def kill_scheduler(self) -> None:
         if self.scheduler is not None and self.scheduler.poll() is None:

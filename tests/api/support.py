@@ -1,8 +1,8 @@
-"""Shared helpers of the web-backend tests: an app on a temporary data folder, polling."""
+"""Shared helpers of the web-backend tests: an app on a temporary data folder (waiting on a
+condition is ``tests.support.wait_for``)."""
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -34,18 +34,6 @@ def running_client(data_dir: Path, **overrides: Any) -> Iterator[TestClient]:
     """A TestClient whose lifespan (engine, pool, resume) runs for the ``with`` block."""
     with TestClient(create_app(make_settings(data_dir, **overrides))) as client:
         yield client
-
-
-def wait_for(predicate: Callable[[], Any], *, timeout: float = 60.0, every: float = 0.05) -> Any:
-    """Poll until ``predicate()`` is truthy; returns its value (fails after ``timeout`` s)."""
-    deadline = time.monotonic() + timeout
-    while True:
-        value = predicate()
-        if value:
-            return value
-        if time.monotonic() > deadline:
-            raise AssertionError(f"condition not met within {timeout} s")
-        time.sleep(every)
 
 
 def session_ready(client: TestClient, session_id: int) -> Callable[[], dict[str, Any] | None]:

@@ -6,7 +6,8 @@ import numpy as np
 from fastapi.testclient import TestClient
 
 from swarmatlas.sim.simulate import simulate
-from tests.api.support import GOOD_GENOME, wait_for
+from tests.api.support import GOOD_GENOME
+from tests.support import wait_for
 
 
 def test_simulation_returns_the_simulators_vectors(client: TestClient) -> None:

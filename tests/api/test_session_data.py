@@ -19,7 +19,8 @@ from swarmatlas.search.chemistry import ChemistryTree
 from swarmatlas.search.novelty import NoveltySearch
 from swarmatlas.sessions.hil_ns import novelty_config
 from swarmatlas.workers.tasks import evaluate
-from tests.api.support import running_client, session_ready, wait_for
+from tests.api.support import running_client, session_ready
+from tests.support import wait_for
 
 NS = {"mode": "hil-ns", "seed": 4, "steps": 80, "population": 10, "generations": 3}
 CHEM = {"mode": "swarm-chemistry", "seed": 8, "steps": 60}

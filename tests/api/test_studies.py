@@ -7,7 +7,7 @@ import csv
 import hashlib
 import io
 import math
-import time
+from datetime import timedelta
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +15,7 @@ import pytest
 from fastapi.testclient import TestClient
 from sqlmodel import Session, select
 
+from swarmatlas.store import studies as study_rows
 from swarmatlas.store.db import make_engine
 from swarmatlas.store.models import Participant
 from tests.api.study_support import (
@@ -27,7 +28,8 @@ from tests.api.study_support import (
     make_study,
     two_conditions,
 )
-from tests.api.support import running_client, wait_for, without_suggestions
+from tests.api.support import running_client, without_suggestions
+from tests.support import wait_for
 
 
 @pytest.fixture
@@ -239,15 +241,18 @@ def test_the_study_resumes_exactly_after_the_browser_and_the_server_stop(tmp_pat
         )
 
 
-def test_minutes_end_a_condition(admin: TestClient) -> None:
+def test_minutes_end_a_condition(admin: TestClient, monkeypatch: pytest.MonkeyPatch) -> None:
     body = two_conditions(order="fixed")
-    body["conditions"][0]["budget"] = {"minutes": 0.01}  # 0.6 s
+    body["conditions"][0]["budget"] = {"minutes": 5}
     study = make_study(admin, body)
     token = add_people(admin, study["id"], 1)[0]["token"]
     me = begin(admin, token)
     sid = me["current"]["session_id"]
-    assert me["use"]["deadline"] is not None and me["use"]["remaining_s"] > 0
-    time.sleep(0.8)
+    assert me["use"]["deadline"] is not None and 0 < me["use"]["remaining_s"] <= 300
+    assert not me["use"]["time_up"]
+    # the studies' clock (every route reads it) moves past the budget: no waiting for it
+    later = study_rows.now() + timedelta(minutes=5, seconds=1)
+    monkeypatch.setattr(study_rows, "now", lambda: later)
     me = admin.get("/api/me", headers=bearer(token)).json()
     assert me["use"]["time_up"] and me["use"]["remaining_s"] == 0
     r = admin.post(f"/api/sessions/{sid}/advance", json={"selected": [0]}, headers=bearer(token))

@@ -10,12 +10,13 @@ import signal
 import socket
 import subprocess
 import sys
-import time
 import urllib.request
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
+
+from tests.support import wait_for
 
 ROOT = Path(__file__).resolve().parents[2]
 STATIC = ROOT / "backend" / "swarmatlas" / "static"
@@ -99,18 +100,16 @@ def running_server(
     )
     base = f"http://127.0.0.1:{port}"
     try:
-        deadline = time.monotonic() + 60
-        while True:
+
+        def answers() -> bool:
             if proc.poll() is not None:
                 raise RuntimeError(f"swarmatlas serve exited with {proc.returncode}; see {log}")
             try:
-                if get_json(f"{base}/api/health", timeout=2)["status"] == "ok":
-                    break
+                return bool(get_json(f"{base}/api/health", timeout=2)["status"] == "ok")
             except OSError:
-                pass
-            if time.monotonic() > deadline:
-                raise RuntimeError("swarmatlas serve did not answer /api/health within 60 s")
-            time.sleep(0.2)
+                return False
+
+        wait_for(answers, timeout=60, what="swarmatlas serve answers /api/health")
         yield base
     finally:
         if proc.poll() is None:

@@ -8,11 +8,12 @@ import signal
 import socket
 import subprocess
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
 import httpx
+
+from tests.support import children, process_state, wait_for
 
 # The real command line, ``swarmatlas serve``, run with this interpreter.
 SERVE = [sys.executable, "-m", "swarmatlas.cli", "serve"]
@@ -78,17 +79,18 @@ class Server:
                 stderr=subprocess.STDOUT,
                 env=self.env,
             )
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if self.proc.poll() is not None:
+        proc = self.proc
+
+        def answers() -> bool:
+            if proc.poll() is not None:
                 raise AssertionError(f"server exited: {self.log.read_text()[-2000:]}")
             try:
-                if httpx.get(f"{self.url}/api/health", timeout=1).status_code == 200:
-                    return self
+                return httpx.get(f"{self.url}/api/health", timeout=1).status_code == 200
             except httpx.HTTPError:
-                pass
-            time.sleep(0.1)
-        raise AssertionError("server did not come up")
+                return False
+
+        wait_for(answers, timeout=timeout, what="the server answers /api/health")
+        return self
 
     def kill(self) -> list[int]:
         """SIGKILL the server; returns the pids of its pool workers, which must exit by
@@ -115,18 +117,7 @@ class Server:
     def children(self) -> list[int]:
         """Process ids whose parent is the server (pool workers, resource tracker)."""
         assert self.proc is not None
-        out = []
-        for entry in Path("/proc").iterdir():
-            if not entry.name.isdigit():
-                continue
-            try:
-                stat = (entry / "stat").read_text()
-            except OSError:
-                continue
-            ppid = int(stat.rsplit(")", 1)[1].split()[1])
-            if ppid == self.proc.pid:
-                out.append(int(entry.name))
-        return out
+        return children(self.proc.pid)
 
     def worker_pids(self) -> list[int]:
         pids = []
@@ -147,6 +138,12 @@ class Server:
         r = httpx.get(self.url + path, timeout=60, headers=self.headers)
         assert r.status_code == 200, r.text
         return r.json()
+
+    def fetch(self, path: str) -> bytes:
+        """The body of a GET (a render file)."""
+        r = httpx.get(self.url + path, timeout=120, headers=self.headers)
+        assert r.status_code == 200, r.text
+        return r.content
 
     def post(self, path: str, body: Any = None, status: int | None = None) -> Any:
         r = httpx.post(self.url + path, json=body, timeout=60, headers=self.headers)
@@ -169,31 +166,16 @@ def serve_refuses(data_dir: Path, *args: str, env: dict[str, str] | None = None)
 
 def alive(pid: int) -> bool:
     """Whether process ``pid`` exists and is not a zombie."""
-    try:
-        stat = Path(f"/proc/{pid}/stat").read_text()
-    except OSError:
-        return False
-    return stat.rsplit(")", 1)[1].split()[0] != "Z"
+    return process_state(pid) not in (None, "Z")
 
 
 def wait_gone(pids: list[int], timeout: float = 20.0) -> list[int]:
     """Wait until none of ``pids`` runs; SIGKILL and return those still running at ``timeout``
     (so a failing test leaves no process behind)."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline and any(alive(p) for p in pids):
-        time.sleep(0.1)
+    with contextlib.suppress(AssertionError):
+        wait_for(lambda: not any(alive(p) for p in pids), timeout=timeout, what="processes end")
     left = [p for p in pids if alive(p)]
     for pid in left:
         with contextlib.suppress(ProcessLookupError):
             os.kill(pid, signal.SIGKILL)
     return left
-
-
-def wait_until(fn: Any, timeout: float = 120.0) -> Any:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        value = fn()
-        if value:
-            return value
-        time.sleep(0.05)
-    raise AssertionError(f"condition not met within {timeout} s")

@@ -12,7 +12,6 @@ from __future__ import annotations
 import subprocess
 import sys
 import threading
-import time
 from collections.abc import Hashable
 from pathlib import Path
 from typing import Any
@@ -25,6 +24,7 @@ from swarmatlas.experiments.plan import SweepConfig
 from swarmatlas.workers import ThreadedPool, WorkerError
 from tests.dask_support import DaskProcesses, subprocess_env
 from tests.experiments.test_sweep import _run
+from tests.support import wait_for
 
 CONFIG = {
     "representations": "handcrafted,learned",
@@ -137,12 +137,11 @@ def test_a_failing_run_stops_the_sweep_and_a_rerun_finishes_the_same_bytes(
 
 
 def _wait_for(path: Path, lines: int, timeout: float = 120.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if path.exists() and path.read_bytes().count(b"\n") >= lines:
-            return
-        time.sleep(0.05)
-    raise AssertionError(f"{path} never reached {lines} lines")
+    wait_for(
+        lambda: path.exists() and path.read_bytes().count(b"\n") >= lines,
+        timeout=timeout,
+        what=f"{path} reaches {lines} lines",
+    )
 
 
 @pytest.mark.slow

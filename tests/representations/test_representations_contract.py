@@ -110,19 +110,38 @@ def test_factories_build_lazily_once() -> None:
         unregister("test-lazy")
 
 
-def test_a_factory_runs_once_when_threads_ask_for_it_first_at_once() -> None:
+def test_a_factory_runs_once_when_threads_ask_for_it_first_at_once(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     import dataclasses
     import threading
-    import time
+
+    from tests.support import wait_for
 
     from swarmatlas.representations import registry
     from swarmatlas.representations.handcrafted import HANDCRAFTED, HandcraftedRepresentation
 
+    class CountingLock:
+        """The registry's lock, counting the threads that asked for it."""
+
+        def __init__(self) -> None:
+            self.lock, self.count, self.asked = threading.RLock(), threading.Lock(), 0
+
+        def __enter__(self) -> None:
+            with self.count:
+                self.asked += 1
+            self.lock.acquire()
+
+        def __exit__(self, *exc: object) -> None:
+            self.lock.release()
+
+    lock, release = CountingLock(), threading.Event()
+    monkeypatch.setattr(registry, "_building", lock)
     built: list[int] = []
 
     def slow_factory() -> HandcraftedRepresentation:
         built.append(1)
-        time.sleep(0.2)  # every thread arrives while the first one builds
+        assert release.wait(30)  # every thread arrives while the first one builds
         return dataclasses.replace(HANDCRAFTED, name="test-slow")
 
     registry.register_factory("test-slow", slow_factory)
@@ -134,6 +153,8 @@ def test_a_factory_runs_once_when_threads_ask_for_it_first_at_once() -> None:
         ]
         for t in threads:
             t.start()
+        wait_for(lambda: lock.asked == 4 and built, what="four threads ask, one builds")
+        release.set()
         for t in threads:
             t.join()
         assert len(got) == 4 and len({id(r) for r in got}) == 1 and built == [1]

@@ -7,12 +7,12 @@ from __future__ import annotations
 import subprocess
 import sys
 import threading
-import time
 from pathlib import Path
 
 import pytest
 from tests.dask_support import DaskProcesses, kill_one_worker, subprocess_env
 from tests.search.test_cli_search import run_cli
+from tests.support import wait_for
 
 NOVELTY = ["search", "novelty", "--population", "20", "--generations", "4", "--k", "5"]
 NOVELTY += ["--steps", "200", "--seed", "3", "--no-progress"]
@@ -63,12 +63,11 @@ def test_the_environment_variable_chooses_the_scheduler_and_workers_overrides_it
 
 
 def _wait_for_lines(path: Path, n: int, timeout: float = 120.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if path.exists() and path.read_bytes().count(b"\n") >= n:
-            return
-        time.sleep(0.05)
-    raise AssertionError(f"{path} never reached {n} lines")
+    wait_for(
+        lambda: path.exists() and path.read_bytes().count(b"\n") >= n,
+        timeout=timeout,
+        what=f"{path} reaches {n} lines",
+    )
 
 
 SLOW = ["search", "novelty", "--population", "10", "--generations", "5", "--k", "4"]

@@ -7,6 +7,9 @@ from typing import Any
 
 import pytest
 from fastapi.testclient import TestClient
+from pydantic import BaseModel
+
+from tests.support import wait_for
 
 
 def _until(ws: Any, kind: str, limit: int = 200) -> dict:
@@ -51,8 +54,6 @@ def test_chemistry_pushes_a_render_ready_per_tile(client: TestClient) -> None:
 def test_chemistry_answers_an_advance_first_and_pushes_its_suggestions_after(
     client: TestClient,
 ) -> None:
-    from tests.api.support import wait_for
-
     sid = client.post(
         "/api/sessions", json={"mode": "swarm-chemistry", "seed": 2, "steps": 50}
     ).json()["id"]
@@ -76,22 +77,55 @@ def test_chemistry_answers_an_advance_first_and_pushes_its_suggestions_after(
     ]
 
 
+class Marker(BaseModel):
+    """An event the test publishes itself: everything published before it arrives before it."""
+
+    type: str = "test-marker"
+    session_id: int
+
+
+def _events_until_quiet(client: TestClient, ws: Any, sid: int) -> list[dict]:
+    """Every event of ``sid`` up to the moment its session has no background work left (a
+    suggestions push is the last step of such work): a marker published then ends the list."""
+    app_state = client.app.state.swarmatlas  # type: ignore[attr-defined]
+
+    async def quiet() -> bool:
+        runner = await app_state.sessions.get(sid)
+        if runner.running:
+            return False
+        app_state.services.hub.publish(Marker(session_id=sid))
+        return True
+
+    wait_for(lambda: client.portal.call(quiet), what="the session's background work ends")
+    events = []
+    while (msg := ws.receive_json())["type"] != "test-marker":
+        events.append(msg)
+    return events
+
+
 @pytest.mark.timeout(60)
-def test_chemistry_with_suggestions_off_pushes_none(client: TestClient) -> None:
+@pytest.mark.parametrize(("mode", "pushes"), [("off", 0), ("prior", 1)])
+def test_chemistry_pushes_suggestions_only_when_they_are_on(
+    client: TestClient, mode: str, pushes: int
+) -> None:
     sid = client.post(
         "/api/sessions",
-        json={"mode": "swarm-chemistry", "seed": 2, "steps": 50, "suggestions": "off"},
+        json={"mode": "swarm-chemistry", "seed": 2, "steps": 50, "suggestions": mode},
     ).json()["id"]
     with client.websocket_connect(f"/api/sessions/{sid}/events") as ws:
         ws.receive_json()
         client.post(f"/api/sessions/{sid}/advance", json={"selected": [1]})
-        seen = set()
-        while len(seen) < 8:  # every render of the new generation, and no suggestions event
-            msg = ws.receive_json()
-            assert msg["type"] != "suggestions-ready"
+        seen, events = set(), []
+        while len(seen) < 8:  # every render of the new generation
+            events.append(msg := ws.receive_json())
             if msg["type"] == "render-ready" and msg["generation"] == 1:
                 seen.add(msg["tile"]["tile"])
-                assert msg["tile"]["suggestions"] == []
+                if mode == "off":
+                    assert msg["tile"]["suggestions"] == []
+        # and on, until everything that could push one has happened
+        events += _events_until_quiet(client, ws, sid)
+    kinds = [m["type"] for m in events]
+    assert kinds.count("suggestions-ready") == pushes, kinds
 
 
 def test_unknown_session_socket_is_closed(client: TestClient) -> None:

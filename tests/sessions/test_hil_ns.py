@@ -9,7 +9,8 @@ from fastapi.testclient import TestClient
 
 from swarmatlas.search.novelty import NoveltySearch
 from swarmatlas.sessions.hil_ns import novelty_config
-from tests.api.support import running_client, session_ready, wait_for, without_suggestions
+from tests.api.support import running_client, session_ready, without_suggestions
+from tests.support import wait_for
 
 SMALL = {"mode": "hil-ns", "seed": 3, "steps": 120, "population": 12, "generations": 6}
 

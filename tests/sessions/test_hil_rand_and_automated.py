@@ -5,7 +5,8 @@ from __future__ import annotations
 from fastapi.testclient import TestClient
 
 from swarmatlas.search.random_archive import hil_rand_sequence
-from tests.api.support import session_ready, wait_for
+from tests.api.support import session_ready
+from tests.support import wait_for
 
 
 def test_hil_rand_serves_150_genomes_in_pages_of_8(client: TestClient) -> None:

@@ -8,7 +8,8 @@ from typing import Any
 
 from fastapi.testclient import TestClient
 
-from tests.api.support import GOOD_GENOME, running_client, session_ready, wait_for
+from tests.api.support import GOOD_GENOME, running_client, session_ready
+from tests.support import wait_for
 
 HIL_NS = {"mode": "hil-ns", "seed": 2, "steps": 80, "population": 10, "generations": 8}
 

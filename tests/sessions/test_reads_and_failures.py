@@ -8,7 +8,8 @@ from typing import Any
 import numpy as np
 from fastapi.testclient import TestClient
 
-from tests.api.support import running_client, session_ready, wait_for
+from tests.api.support import running_client, session_ready
+from tests.support import wait_for
 
 HIL_NS = {"mode": "hil-ns", "seed": 5, "steps": 60, "population": 6, "generations": 3}
 

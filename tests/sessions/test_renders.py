@@ -10,6 +10,7 @@ import pytest
 from swarmatlas.sessions.renders import RenderJob, RenderStore, render_key
 from swarmatlas.store.renders import RenderSpecFields
 from swarmatlas.workers.scheduler import Priority
+from tests.support import eventually
 
 
 class SpecLog:
@@ -24,15 +25,19 @@ class SpecLog:
 
 
 class CountingRenderer:
+    """Counts renders; with a ``gate``, a render waits for it (is in flight until it is set)."""
+
     def __init__(self, fail: bool = False) -> None:
         self.calls = 0
         self.fail = fail
+        self.gate: asyncio.Event | None = None
 
     async def render(
         self, job: RenderJob, gif_path: Path, png_path: Path, *, priority: Priority
     ) -> None:
         self.calls += 1
-        await asyncio.sleep(0.01)
+        if self.gate is not None:
+            await self.gate.wait()
         if self.fail:
             raise RuntimeError("renderer broke")
         gif_path.write_bytes(b"GIF89a" + job.key.encode())
@@ -59,7 +64,13 @@ def test_concurrent_requests_share_one_render(tmp_path: Path) -> None:
     job = store.job(GENOME, 1, 24, 100)
 
     async def go() -> list[str]:
-        return await asyncio.gather(*(store.ensure(job) for _ in range(10)))
+        renderer.gate = asyncio.Event()
+        calls = [asyncio.create_task(store.ensure(job)) for _ in range(10)]
+        # every call has run up to its first wait: one render in flight, nine waiting for it
+        await eventually(lambda: renderer.calls == 1, what="the first render starts")
+        assert not any(c.done() for c in calls)
+        renderer.gate.set()
+        return await asyncio.gather(*calls)
 
     keys = asyncio.run(go())
     assert set(keys) == {job.key}

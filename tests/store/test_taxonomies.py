@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import time
+from datetime import UTC, datetime, timedelta
 from pathlib import Path
 
 import pytest
@@ -56,18 +56,22 @@ def test_merge_keeps_the_targets_position(db: Session) -> None:
     assert [d.label for d in taxonomies.list_discoveries(db, taxonomy_id=tax.id)] == ["b"]
 
 
-def test_event_since_shown_counts_from_the_latest_show(db: Session) -> None:
+def test_event_since_shown_counts_from_the_latest_show(
+    db: Session, monkeypatch: pytest.MonkeyPatch
+) -> None:
     tax = taxonomies.ensure_default_taxonomy(db)
     assert tax.id is not None
     row = session_rows.create_session_row(
         db, mode="hil-rand", seed=0, taxonomy_id=tax.id, params={}
     )
     assert row.id is not None
+    shown_at = datetime(2026, 1, 2, 3, 4, 5, tzinfo=UTC)
+    clock = iter([shown_at, shown_at + timedelta(seconds=2.5), shown_at + timedelta(seconds=3)])
+    monkeypatch.setattr(decisions, "utcnow", lambda: next(clock))  # the log's clock
     decisions.log_event(db, kind="shown", session_id=row.id, generation=0, tile=1)
-    time.sleep(0.02)
     saved = decisions.log_event(db, kind="saved", session_id=row.id, generation=0, tile=1)
     other = decisions.log_event(db, kind="saved", session_id=row.id, generation=0, tile=2)
-    assert saved.since_shown_s is not None and saved.since_shown_s >= 0.02
+    assert saved.since_shown_s == 2.5
     assert other.since_shown_s is None
     with pytest.raises(StoreError, match="kind must be one of"):
         decisions.log_event(db, kind="danced", session_id=row.id)

@@ -9,16 +9,18 @@ coming back, the version check, and the extra being optional.
 from __future__ import annotations
 
 import math
+import os
+import signal
 import subprocess
 import sys
-import time
 from collections.abc import Iterator
 from concurrent.futures import Future
 from pathlib import Path
 
 import numpy as np
 import pytest
-from tests.dask_support import DaskProcesses, kill_one_worker
+from tests.dask_support import DaskProcesses
+from tests.support import hold, release, wait_for
 
 from swarmatlas.config import Settings, check_scheduler
 from swarmatlas.genome import random_genomes
@@ -41,6 +43,12 @@ def pool(dask_cluster: DaskProcesses) -> Iterator[DaskPool]:
         yield p
 
 
+def _running(pool: DaskPool) -> dict[str, int]:
+    """``{worker address: process id}`` of the workers that have a task of ours now."""
+    busy = {a for a, keys in pool.client.processing().items() if keys}
+    return {a: pid for a, pid in pool.worker_pids().items() if a in busy}
+
+
 def _finish_order(*futures: Future[object]) -> list[int]:
     """Indices of ``futures`` in the order they finished."""
     order: list[int] = []
@@ -55,7 +63,7 @@ def test_interactive_work_submitted_to_a_busy_cluster_goes_first(pool: DaskPool)
     # 100 background chunks of ~20 ms on 2 workers (~1 s), then one interactive simulation:
     # in arrival order it would end last
     busy = pool.submit_evaluate(GENOMES, SEEDS, "handcrafted", steps=2000, group="bg")
-    time.sleep(0.1)
+    wait_for(lambda: _running(pool), what="the cluster is busy with the background job")
     urgent = pool.submit_evaluate(
         GENOMES[:1], SEEDS[:1], "handcrafted", steps=300, priority=Priority.INTERACTIVE
     )
@@ -67,7 +75,7 @@ def test_interactive_work_submitted_to_a_busy_cluster_goes_first(pool: DaskPool)
 def test_background_jobs_take_turns_chunk_by_chunk(pool: DaskPool) -> None:
     # an old large job does not hold back a new small one of the same level
     large = pool.submit_evaluate(GENOMES, SEEDS, "handcrafted", steps=2000, group="a")
-    time.sleep(0.2)
+    wait_for(lambda: _running(pool), what="the cluster is busy with the large job")
     small = pool.submit_evaluate(GENOMES[:12], SEEDS[:12], "handcrafted", steps=2000, group="b")
     assert _finish_order(large, small) == [1, 0]
 
@@ -121,14 +129,16 @@ def test_a_worker_killed_mid_batch_costs_a_retry_not_the_numbers(
     dask_cluster: DaskProcesses,
 ) -> None:
     genomes, seeds = GENOMES[:96], SEEDS[:96]
-    steps = 20000  # ~0.3 s a chunk of 8, 12 chunks: the kill lands while chunks run
+    steps = 20000
     ref = tasks.evaluate(genomes, seeds, "handcrafted-aware", 24, steps)
     with DaskPool(dask_cluster.address, chunk=8) as p:
         p.warm()
         fut = p.submit_evaluate(genomes, seeds, "handcrafted-aware", steps=steps)
-        time.sleep(0.5)
+        # a worker running a chunk, stopped: the chunk is unfinished when it is killed
+        victim = next(iter(wait_for(lambda: _running(p), what="a worker runs a chunk").values()))
+        hold([victim])
         assert not fut.done()
-        kill_one_worker(p)
+        os.kill(victim, signal.SIGKILL)
         vectors = fut.result(timeout=300)
         assert np.array_equal(vectors, ref)
         assert p.restarts >= 1  # the scheduler saw the worker die and re-ran its chunk
@@ -147,8 +157,12 @@ def test_the_scheduler_going_away_fails_the_job_clearly_and_the_pool_reconnects(
         with DaskPool(cluster.address, chunk=2, connect_timeout=3.0) as p:
             p.warm()
             fut = p.submit_evaluate(GENOMES[:40], SEEDS[:40], "handcrafted", steps=20000, group="g")
-            time.sleep(0.5)
+            wait_for(lambda: _running(p), what="the job runs on the cluster")
+            held = cluster.worker_processes()
+            hold(held)  # the job cannot finish before the scheduler is gone
+            assert not fut.done()
             cluster.kill_scheduler()
+            release(held)
             assert p.promote("g", Priority.SOON) >= 0  # a person's action never raises here
             with pytest.raises(SchedulerError, match="lost the connection to the Dask scheduler"):
                 fut.result(timeout=60)
@@ -156,14 +170,18 @@ def test_the_scheduler_going_away_fails_the_job_clearly_and_the_pool_reconnects(
                 p.evaluate(GENOMES[:2], SEEDS[:2], "handcrafted")
             cluster.stop()
             cluster.start()  # a new scheduler on the same address, a new worker
-            deadline = time.monotonic() + 60
-            while True:
+
+            def evaluated() -> np.ndarray | None:
                 try:
-                    vectors = p.evaluate(GENOMES[:6], SEEDS[:6], "handcrafted", steps=200)
-                    break
+                    return p.evaluate(GENOMES[:6], SEEDS[:6], "handcrafted", steps=200)
                 except SchedulerError:
-                    assert time.monotonic() < deadline, "the pool never reconnected"
-                    time.sleep(0.5)
+                    return None  # not connected again yet
+
+            vectors = wait_for(
+                lambda: (v := evaluated()) is not None and [v],
+                what="the pool reconnects",
+                every=0.5,
+            )[0]
             assert np.array_equal(
                 vectors, tasks.evaluate(GENOMES[:6], SEEDS[:6], "handcrafted", 24, 200)
             )

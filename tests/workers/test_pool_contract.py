@@ -108,7 +108,6 @@ def test_a_process_exits_when_its_parent_is_gone(tmp_path) -> None:
     # a parent that starts a child watching it, then dies without a word (like a SIGKILL)
     import subprocess
     import sys
-    import time
 
     script = (
         "import os, sys, time\n"
@@ -125,8 +124,6 @@ def test_a_process_exits_when_its_parent_is_gone(tmp_path) -> None:
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
     child = int(out.stdout.split()[0])
     from tests.e2e_server.support import alive
+    from tests.support import wait_for
 
-    deadline = time.monotonic() + 20
-    while alive(child) and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert not alive(child)
+    wait_for(lambda: not alive(child), timeout=20, what="the orphaned worker exits")

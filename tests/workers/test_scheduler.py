@@ -14,16 +14,23 @@ from swarmatlas.workers.scheduler import Dispatcher, Priority, WorkerError
 
 
 class Recorder:
-    """Task functions that log their name when they run; ``gate`` holds the first one."""
+    """Task functions that log their name when they run; ``gate`` holds the first one, which
+    sets ``started`` once it occupies its slot."""
 
     def __init__(self) -> None:
         self.order: list[str] = []
         self.lock = threading.Lock()
         self.gate = threading.Event()
+        self.started = threading.Event()
 
     def blocker(self) -> str:
+        self.started.set()
         self.gate.wait(10)
         return "blocker"
+
+    def occupying(self) -> None:
+        """Wait until the blocker occupies the only slot."""
+        assert self.started.wait(10), "the blocker never started"
 
     def work(self, name: str) -> str:
         with self.lock:
@@ -43,7 +50,7 @@ def test_interactive_tasks_overtake_queued_background_tasks() -> None:
     rec, d = Recorder(), one_worker()
     try:
         first = d.submit([(rec.blocker, (), {})], priority=Priority.BACKGROUND, group="a")
-        time.sleep(0.05)  # the blocker occupies the only slot
+        rec.occupying()
         back = d.submit(_calls(rec, "b1", "b2", "b3"), priority=Priority.BACKGROUND, group="a")
         now = d.submit(_calls(rec, "i1"), priority=Priority.INTERACTIVE)
         rec.gate.set()
@@ -58,7 +65,7 @@ def test_background_groups_take_turns() -> None:
     rec, d = Recorder(), one_worker()
     try:
         d.submit([(rec.blocker, (), {})], group="x")
-        time.sleep(0.05)
+        rec.occupying()
         a = d.submit(_calls(rec, "a1", "a2", "a3"), group="a")
         b = d.submit(_calls(rec, "b1"), group="b")
         c = d.submit(_calls(rec, "c1", "c2"), group="c")
@@ -74,7 +81,7 @@ def test_promote_moves_a_group_ahead_of_other_background_work() -> None:
     rec, d = Recorder(), one_worker()
     try:
         d.submit([(rec.blocker, (), {})], group="x")
-        time.sleep(0.05)
+        rec.occupying()
         a = d.submit(_calls(rec, "a1", "a2"), group="a")
         b = d.submit(_calls(rec, "b1", "b2"), group="b")
         assert d.promote("b") == 2
@@ -157,7 +164,7 @@ def test_a_job_that_keeps_losing_workers_fails_with_a_clear_error() -> None:
 def test_closing_fails_queued_jobs() -> None:
     rec, d = Recorder(), one_worker()
     d.submit([(rec.blocker, (), {})])
-    time.sleep(0.05)
+    rec.occupying()
     queued = d.submit(_calls(rec, "late"))
     closer = threading.Thread(target=d.close)
     closer.start()  # close waits for the running blocker, but fails the queued job at once
@@ -174,7 +181,7 @@ def test_three_levels_each_before_the_next_and_round_robin_within() -> None:
     rec, d = Recorder(), one_worker()
     try:
         d.submit([(rec.blocker, (), {})], group="x")
-        time.sleep(0.05)
+        rec.occupying()
         futs = [
             d.submit(_calls(rec, "b1", "b2"), priority=Priority.BACKGROUND, group="b"),
             d.submit(_calls(rec, "s1", "s2"), priority=Priority.SOON, group="s"),

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import os
 import signal
-import time
 
 import numpy as np
 import pytest
+from tests.support import computing, wait_for
 
 from swarmatlas.genome import random_genomes
 from swarmatlas.representations import RepresentationError
@@ -52,16 +52,23 @@ def test_bad_input_fails_in_the_caller(pool) -> None:
 def test_a_worker_killed_mid_batch_is_replaced_and_the_batch_rerun() -> None:
     genomes = random_genomes(np.random.default_rng(2), 64)
     seeds = np.arange(64, dtype=np.int64) + 100
-    steps = 5000  # ~0.4 s of work per worker, so the kill lands while the batch runs
+    steps = 5000
     ref = tasks.evaluate(genomes, seeds, "handcrafted", 24, steps)
     with WorkerPool(2, steps=steps) as pool:
         victims = pool.warm()
         fut = pool.submit_evaluate(genomes, seeds, "handcrafted")
-        time.sleep(0.05)
-        os.kill(victims[0], signal.SIGKILL)
+        # the batch is the pool's only work: a worker computing is computing a chunk of it;
+        # stopped, it holds that chunk until killed, however fast this machine is
+        victim = wait_for(
+            lambda: next((p for p in victims if computing(p)), None),
+            what="a worker computes a chunk of the batch",
+        )
+        os.kill(victim, signal.SIGSTOP)
+        assert not fut.done()
+        os.kill(victim, signal.SIGKILL)
         vectors = fut.result(timeout=120)
         assert pool.restarts >= 1  # the batch saw the dead worker and was re-run
-        assert victims[0] not in pool.worker_pids()
+        assert victim not in pool.worker_pids()
         assert np.array_equal(vectors, ref)
         # the replacement pool keeps working
         assert np.array_equal(pool.evaluate(genomes[:4], seeds[:4], "handcrafted"), ref[:4])
