@@ -3,7 +3,9 @@
 Every operation of ``/openapi.json`` is exercised with schema-valid and schema-violating
 requests (examples, coverage, fuzzing) and in stateful sequences (create a session, act on it,
 save its tiles, ...); each response must match what the schema documents: its status, its body
-shape, its headers (``Allow`` on 405s), and no 5xx. A fixed seed makes the run repeatable.
+shape, its headers (``Allow`` on 405s), and no 5xx. Fixed seeds make the runs repeatable;
+several seeds with fewer examples each explore more than one seed with many (another seed
+found what the first one never reached).
 """
 
 from __future__ import annotations
@@ -21,8 +23,9 @@ from tests.e2e_server.support import Server
 pytestmark = [pytest.mark.slow, pytest.mark.timeout(900)]
 
 CONFIG = Path(__file__).with_name("schemathesis.toml")
-SEED = os.environ.get("SWARMATLAS_CONTRACT_SEED", "1")
-EXAMPLES = os.environ.get("SWARMATLAS_CONTRACT_EXAMPLES", "30")
+#: The seeds the contract runs with (comma-separated); each run makes EXAMPLES per operation.
+SEEDS = os.environ.get("SWARMATLAS_CONTRACT_SEEDS", "1,2,3").split(",")
+EXAMPLES = os.environ.get("SWARMATLAS_CONTRACT_EXAMPLES", "10")
 
 
 def _schemathesis() -> str:
@@ -32,7 +35,7 @@ def _schemathesis() -> str:
     return exe
 
 
-def _run(server: Server, tmp_path: Path, *extra: str, timeout: int = 840) -> str:
+def _run(server: Server, tmp_path: Path, seed: str, *extra: str, timeout: int = 840) -> str:
     run = subprocess.run(
         [
             _schemathesis(),
@@ -41,7 +44,7 @@ def _run(server: Server, tmp_path: Path, *extra: str, timeout: int = 840) -> str
             "run",
             f"{server.url}/openapi.json",  # every check is on (schemathesis.toml)
             "--seed",
-            SEED,
+            seed,
             "--max-examples",
             EXAMPLES,
             "--workers",
@@ -62,11 +65,12 @@ def _run(server: Server, tmp_path: Path, *extra: str, timeout: int = 840) -> str
     return report
 
 
-def test_every_operation_keeps_its_documented_contract(tmp_path: Path) -> None:
+@pytest.mark.parametrize("seed", SEEDS)
+def test_every_operation_keeps_its_documented_contract(tmp_path: Path, seed: str) -> None:
     """The single-user server (no token): every operation."""
     server = Server(tmp_path / "data", workers=2).start()
     try:
-        _run(server, tmp_path)
+        _run(server, tmp_path, seed)
     finally:
         server.stop()
 
@@ -85,8 +89,9 @@ PARTICIPANT_STUDY = {
 }
 
 
+@pytest.mark.parametrize("seed", SEEDS)
 def test_the_study_and_login_routes_keep_their_contract_with_an_admin_token(
-    tmp_path: Path,
+    tmp_path: Path, seed: str
 ) -> None:
     """With an admin token: the study, participant and login routes, the token sent as a
     bearer (schemathesis's ignored_auth check then also asks each of them without it, and
@@ -98,6 +103,7 @@ def test_the_study_and_login_routes_keep_their_contract_with_an_admin_token(
         _run(
             server,
             tmp_path,
+            seed,
             "--header",
             f"Authorization: Bearer {ADMIN}",
             "--include-path-regex",
@@ -110,6 +116,7 @@ def test_the_study_and_login_routes_keep_their_contract_with_an_admin_token(
         _run(
             server,
             tmp_path,
+            seed,
             "--header",
             f"Authorization: Bearer {link['token']}",
             "--include-path-regex",
