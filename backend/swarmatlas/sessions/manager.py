@@ -19,6 +19,7 @@ from swarmatlas.clustering import (
 )
 from swarmatlas.errors import ConflictError, InvalidInputError
 from swarmatlas.representations import RepresentationError, representation_names
+from swarmatlas.representations.weights import WeightFiles
 from swarmatlas.sessions.automated import AutomatedSession
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.chemistry import ChemistrySession
@@ -50,23 +51,24 @@ LOADED_CACHE = 256
 MEMORY_BUDGET = DEFAULT_MEMORY_BUDGET
 
 
-async def check_representation(rep: str) -> None:
-    """A representation registered and runnable on this server (422 / 409 otherwise)."""
+async def check_representation(rep: str, *, weights: WeightFiles) -> None:
+    """A representation registered and runnable on this server, with its weights files (422 /
+    409 otherwise)."""
     if rep not in representation_names():
         raise InvalidInputError(
             f"representation must be one of {', '.join(representation_names())}, got {rep!r}",
             field="representation",
         )
     try:  # off the loop: building a representation may read a weights file
-        await asyncio.to_thread(check_representation_here, rep)
+        await asyncio.to_thread(check_representation_here, rep, weights)
     except RepresentationError as exc:  # registered, but this server lacks what it needs
         raise ConflictError(f"representation {rep!r} cannot run on this server: {exc}") from None
 
 
-async def check_options(options: SessionOptions) -> None:
+async def check_options(options: SessionOptions, *, weights: WeightFiles) -> None:
     """Checks the options model cannot make: engine names registered and runnable here, and
     (Automated) k within samples and a clustering that fits in memory."""
-    await check_representation(options.space)
+    await check_representation(options.space, weights=weights)
     if isinstance(options, GuidedOptions) and options.block > options.pool_size:
         raise InvalidInputError(
             f"block ({options.block}) must not exceed pool_size ({options.pool_size})",
@@ -76,7 +78,7 @@ async def check_options(options: SessionOptions) -> None:
         k, samples = options.k, options.samples
         if k > samples:
             raise InvalidInputError(f"k ({k}) must not exceed samples ({samples})", field="k")
-        dim = representation_info(options.representation).dim
+        dim = representation_info(options.representation, weights).dim
         try:  # before anything is simulated: would the clustering fit in memory here?
             check_budget(options.clustering, samples, int(dim or 15), k, budget=MEMORY_BUDGET)
         except ClusteringBudgetError as exc:
@@ -123,7 +125,7 @@ class SessionManager:
         """A new session, started, with its mode's ``options`` (stored as its ``params``)."""
         if type(options) is not MODE_OPTIONS[mode]:
             raise TypeError(f"a {mode} session takes {MODE_OPTIONS[mode].__name__}")
-        await check_options(options)
+        await check_options(options, weights=self.services.weights)
         params = options.model_dump()
         with self.services.db() as db:
             if taxonomy_id is None:

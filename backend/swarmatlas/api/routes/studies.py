@@ -67,7 +67,9 @@ async def create_study(body: StudyCreate, state: StateDep, db: DbDep) -> StudyPu
     _require_token(state)
     fields = study_fields(body)
     for cond in fields["conditions"]:  # what would stop a participant's session, said now
-        await check_options(stored_options(cond["mode"], cond["options"]))
+        await check_options(
+            stored_options(cond["mode"], cond["options"]), weights=state.services.weights
+        )
     study = definition.create_study(db, **fields)
     return participants.study_public(db, study)
 
