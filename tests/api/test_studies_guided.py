@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from tests.api.study_support import ADMIN_H, QUICK, add_people, admin_client, bearer, make_study
-from tests.api.support import wait_for
+from tests.support import wait_for
 
 GUIDED = {
     **QUICK,

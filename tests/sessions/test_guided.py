@@ -17,7 +17,8 @@ from swarmatlas.sessions.vocabulary import Reason
 from swarmatlas.store import records as record_rows
 from swarmatlas.store.records import RecordKind
 from swarmatlas.workers.scheduler import Priority
-from tests.api.support import running_client, session_ready, wait_for
+from tests.api.support import running_client, session_ready
+from tests.support import wait_for
 
 QUICK: dict[str, Any] = {
     "mode": "guided",

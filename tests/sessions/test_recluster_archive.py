@@ -13,8 +13,9 @@ import pytest
 from fastapi.testclient import TestClient
 
 from swarmatlas.search.random_archive import RANDOM_BLOCK
-from tests.api.support import running_client, session_ready, wait_for, without_suggestions
+from tests.api.support import running_client, session_ready, without_suggestions
 from tests.store.test_existing_data import REPLACED
+from tests.support import wait_for
 
 AUTOMATED = {
     "mode": "automated",
