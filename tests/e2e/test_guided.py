@@ -97,7 +97,8 @@ def test_a_round_by_keyboard_save_more_like_this_something_else(page: Any) -> No
     assert reasons(page) == ["near-saved"] * 8
     assert set(tile_keys(page)).isdisjoint(first)
     tiles.nth(0).hover()
-    assert "near a behaviour you saved" in tiles.nth(0).get_by_test_id("reason-detail").inner_text()
+    detail = tiles.nth(0).get_by_test_id("reason-detail").inner_text()
+    assert "near the swarm you asked more of" in detail
     screenshot(page, "guided-more-like-this")
 
     # N: something else, a third round; B goes back to the second exactly.

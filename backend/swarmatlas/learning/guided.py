@@ -46,8 +46,9 @@ DENSITY_SAMPLE = 4000
 REGION_FACTOR = 8.0
 #: How strongly typical (dense) members are preferred over sparse ones (0: not at all).
 TYPICAL_POWER = 1.0
-#: Around a focus ("more like this") picks stay within this fraction of ``r``.
-FOCUS_SCALE = 0.5
+#: Around a focus ("more like this") picks stay within about this many neighbour spacings
+#: (``r / REGION_FACTOR``) of it.
+FOCUS_SCALE = 2.0
 #: The interest model's kernel width, in the judged swarms' median nearest-neighbour spacing
 #: (4 measured a little better than 1 and 2 for the three simulated people).
 INTEREST_BANDWIDTH = 4.0
@@ -244,10 +245,11 @@ def choose_round(
     ``typical`` the member's density rank among the allowed (the densest 1: emergent behaviours
     are attractors, so the middle of a dense region is a typical exemplar, an extreme is not),
     ``weight`` the interest probability (0.5 without a model), ``d`` its distance to the nearest
-    seen point or earlier pick, ``r`` the region scale. With a focus, ``r`` becomes
-    ``r * FOCUS_SCALE`` and the score is multiplied by ``exp(-(f / r)**2)``, ``f`` the distance
-    to the nearest focus point. Ties go to the lower row. Fewer than ``n`` allowed members: all
-    of them.
+    seen point or earlier pick, ``r`` the region scale. With a focus, the score is multiplied
+    by ``exp(-(f / (s * FOCUS_SCALE))**2)``, ``f`` the distance to the nearest focus point, and
+    ``d`` is measured in the neighbours' spacing ``s = r / REGION_FACTOR`` instead of ``r`` (the
+    focus's own region is searched, its near-duplicates avoided). Ties go to the lower row.
+    Fewer than ``n`` allowed members: all of them.
     """
     p = np.asarray(points, dtype=np.float64)
     ok = np.ones(len(p), dtype=bool) if allowed is None else np.asarray(allowed, dtype=bool).copy()
@@ -262,9 +264,11 @@ def choose_round(
     base = typicality(prep.density, ok) ** TYPICAL_POWER * weight
     reason, r_far = REASON_UNEXPLORED, r
     if focus is not None and len(focus):
-        r_far = r * FOCUS_SCALE
+        # near the focus (within about FOCUS_SCALE spacings), kept apart from what was seen only
+        # at the neighbours' spacing: a region's variations, not its duplicates
+        r_far = r / REGION_FACTOR
         f = _nearest(p, np.asarray(focus, dtype=np.float64).reshape(-1, p.shape[1]), p_sq)
-        base, reason = base * np.exp(-((f / r_far) ** 2)), REASON_NEAR_SAVED
+        base, reason = base * np.exp(-((f / (r_far * FOCUS_SCALE)) ** 2)), REASON_NEAR_SAVED
     picks: list[Pick] = []
     for _ in range(min(n, int(ok.sum()))):
         far = 1.0 - np.exp(-((nearest / r_far) ** 2))
@@ -297,9 +301,16 @@ def _nearest(p: np.ndarray, q: np.ndarray, p_sq: np.ndarray | None = None) -> np
 
 
 def _detail(reason: str, nearest: float, d0: float, weight: float) -> str:
-    far = "nothing seen yet" if not np.isfinite(nearest) else f"{nearest / d0:.1f} regions away"
+    """A sentence for the person; ``d0`` the scale ``nearest`` is measured in (a region, or with
+    a focus the neighbours' spacing)."""
+    if not np.isfinite(nearest):
+        far = "nothing seen yet"
+    elif reason == REASON_NEAR_SAVED:
+        far = f"{nearest / d0:.1f} neighbour spacings"
+    else:
+        far = f"{nearest / d0:.1f} regions away"
     if reason == REASON_NEAR_SAVED:
-        return f"near a behaviour you saved; {far} from what you have seen"
+        return f"near the swarm you asked more of; {far} from what you have seen"
     if reason == REASON_INTEREST:
         return f"the interest model rates it {weight:.0%}; {far} from what you have seen"
     return f"the centre of a region you have not seen ({far})"

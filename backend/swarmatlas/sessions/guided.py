@@ -26,7 +26,7 @@ from typing import Any, Literal
 import numpy as np
 from sqlalchemy.exc import IntegrityError
 
-from swarmatlas.errors import ConflictError, InvalidInputError
+from swarmatlas.errors import ConflictError, NotFoundError
 from swarmatlas.learning.guided import PreparedPool, prepare_pool
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
@@ -396,10 +396,8 @@ class GuidedSession(BaseSession):
             )
         count = len(self.current_tiles() or [])
         if not 0 <= tile < count:
-            raise InvalidInputError(
-                f"tile must be a tile of the round, 0..{count - 1}, got {tile}",
-                field="tile",
-            )
+            # like a save's tile: the schema allows any tile a round may have, this round lacks it
+            raise NotFoundError(f"tile {tile} does not exist: tiles are 0..{count - 1}")
         await self._ask_round("more", tile)
 
     async def back(self) -> None:

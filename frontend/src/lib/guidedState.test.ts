@@ -71,7 +71,7 @@ describe("guided state", () => {
   });
 
   it("gives each tile its reason's badge and sentence (the badge when there is no sentence)", () => {
-    expect(tileReason(tiles[0])).toEqual({ reason: "near-saved", badge: "Near a saved one", detail: "close to your “Zig Zag” (0)" });
+    expect(tileReason(tiles[0])).toEqual({ reason: "near-saved", badge: "Near the one you chose", detail: "close to your “Zig Zag” (0)" });
     expect(tileReason(tiles[5])).toEqual({ reason: "unexplored", badge: "Unexplored region", detail: "Unexplored region" });
     expect(tileReason({ ...tiles[5], reason: null } as Tile)).toEqual({ reason: "none", badge: "", detail: "" });
   });

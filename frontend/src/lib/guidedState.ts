@@ -25,7 +25,7 @@ export type Reason = NonNullable<Tile["reason"]>;
 /** The badge each reason shows on its tile (the sentence, ``reason_detail``, is the detail). */
 export const REASON_BADGES: Record<Reason, string> = {
   unexplored: "Unexplored region",
-  "near-saved": "Near a saved one",
+  "near-saved": "Near the one you chose",
   interest: "You may like it",
 };
 
