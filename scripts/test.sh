@@ -4,7 +4,7 @@
 # run of the kernels and the frontend unit tests.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-SWARMATLAS_EXTRAS=dev,torch,dask bash scripts/setup.sh
+SWARMATLAS_EXTRAS=dev,torch,dask,video,notebook,swarmsim,docs bash scripts/setup.sh
 
 if ! command -v chromium >/dev/null 2>&1; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
