@@ -24,6 +24,7 @@ LAYERS: list[set[str]] = [
     {"clustering", "workers"},
     {"sessions"},
     {"experiments", "studies"},
+    {"pyapi"},  # import swarmatlas as sa: may use any layer below; nothing imports it
     {"api"},
     {"cli"},
 ]
