@@ -77,7 +77,7 @@ def embed(batch: SimulationBatch, representation: str) -> np.ndarray:
     return check_vectors(rep, rep.embed(batch), len(batch))
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, repr=False)
 class Run:
     """One simulated swarm: every tick, the features, the behaviour vectors, the animation.
 
@@ -173,6 +173,9 @@ class Run:
         what = self.name or format_genome(self.genome)
         return f"{what} · seed {self.seed} · {self.agents} agents · {self.steps} steps"
 
+    def __repr__(self) -> str:
+        return f"Run({self.caption()})"
+
     def _repr_html_(self) -> str:
         from swarmatlas.pyapi.html import gif_figure
 
@@ -216,6 +219,9 @@ class Runs(Sequence[Run]):
     def behaviours(self, representation: str = DEFAULT_REPRESENTATION) -> np.ndarray:
         """Every run's behaviour vector, one batch call: ``(B, D) float64``."""
         return embed(self._batch, representation)
+
+    def __repr__(self) -> str:
+        return f"Runs({len(self)} runs, {self._batch.steps} steps, {self._batch.n_agents} agents)"
 
     def _repr_html_(self) -> str:
         from swarmatlas.pyapi.html import gif_grid
