@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from swarmatlas.defaults import PAPER
 from swarmatlas.pyapi.inputs import check_seed
 from swarmatlas.pyapi.search import Archive
 
@@ -50,7 +51,7 @@ class Clusters:
         return self.archive.runs(self.medoids)
 
     def _repr_html_(self) -> str:
-        from swarmatlas.pyapi.html import behaviour_map_svg, gif_grid
+        from swarmatlas.pyapi.html import behaviour_map_svg, cluster_colour, gif_grid
 
         title = f"{self.method}, k = {self.k}: the archive coloured by cluster, medoids ringed"
         svg = behaviour_map_svg(
@@ -64,10 +65,13 @@ class Clusters:
             (run.gif(size=140, frame_every=20), f"cluster {c} · {int(n)} members · seed {run.seed}")
             for c, (run, n) in enumerate(zip(self.runs(), self.sizes, strict=True))
         ]
-        return f"<div>{svg}</div>{gif_grid(items)}"
+        colours = [cluster_colour(int(self.labels[i])) for i in self.medoids]
+        return f"<div>{svg}</div>{gif_grid(items, colours=colours)}"
 
 
-def cluster(archive: Archive, *, k: int = 20, method: str = "kmedoids", seed: int = 0) -> Clusters:
+def cluster(
+    archive: Archive, *, k: int = PAPER.clusters, method: str = PAPER.clustering, seed: int = 0
+) -> Clusters:
     """Cluster an archive's behaviour vectors and pick one representative per cluster.
 
     Args:

@@ -36,18 +36,29 @@ def gif_img(data: bytes, alt: str) -> str:
     return f'<img src="{src}" alt="{html.escape(alt)}" style="image-rendering:pixelated">'
 
 
-def gif_figure(data: bytes, caption: str) -> str:
-    """One GIF with its caption under it."""
+def gif_figure(data: bytes, caption: str, colour: str | None = None) -> str:
+    """One GIF with its caption under it (after a dot of ``colour``: its cluster's on a map)."""
+    dot = f'<span style="color:{colour}">&#9679;</span> ' if colour else ""
     return (
         '<figure style="display:inline-block;margin:4px;text-align:center">'
         f"{gif_img(data, caption)}"
-        f'<figcaption style="font-size:11px">{html.escape(caption)}</figcaption></figure>'
+        f'<figcaption style="font-size:11px">{dot}{html.escape(caption)}</figcaption></figure>'
     )
 
 
-def gif_grid(items: Sequence[tuple[bytes, str]], *, note: str = "") -> str:
-    """GIFs side by side, wrapping: ``items`` are (GIF bytes, caption)."""
-    figures = "".join(gif_figure(data, caption) for data, caption in items)
+def cluster_colour(cluster: int) -> str:
+    """The colour of a cluster on the behaviour map."""
+    return CLUSTER_COLOURS[cluster % len(CLUSTER_COLOURS)]
+
+
+def gif_grid(
+    items: Sequence[tuple[bytes, str]], *, note: str = "", colours: Sequence[str] = ()
+) -> str:
+    """GIFs side by side, wrapping: ``items`` are (GIF bytes, caption), ``colours`` one each."""
+    figures = "".join(
+        gif_figure(data, caption, colours[i] if i < len(colours) else None)
+        for i, (data, caption) in enumerate(items)
+    )
     tail = f"<p>{html.escape(note)}</p>" if note else ""
     return f'<div style="display:flex;flex-wrap:wrap">{figures}</div>{tail}'
 
@@ -82,7 +93,7 @@ def pca_2d(vectors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def _colours(values: np.ndarray, categorical: bool) -> list[str]:
     if categorical:
-        return [CLUSTER_COLOURS[int(v) % len(CLUSTER_COLOURS)] for v in values]
+        return [cluster_colour(int(v)) for v in values]
     lo, hi = float(values.min()), float(values.max())
     t = np.zeros_like(values, dtype=np.float64) if hi == lo else (values - lo) / (hi - lo)
     # from blue (early) to orange (late)

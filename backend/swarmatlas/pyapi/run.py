@@ -186,7 +186,9 @@ class Runs(Sequence[Run]):
     """The runs of :func:`simulate_many`, in the order asked; a sequence of :class:`Run`.
 
     Attributes:
-        genomes: ``(B, 9) float64``; seeds: ``(B,) int64``; features: ``(B, 15) float64``.
+        genomes: ``(B, 9) float64`` the runs' genomes.
+        seeds: ``(B,) int64`` their seeds.
+        features: ``(B, 15) float64`` their features, named by :attr:`feature_names`.
     """
 
     def __init__(self, batch: SimulationBatch, names: Sequence[str | None]) -> None:
@@ -309,7 +311,8 @@ def simulate_many(
         genomes: B genomes (each as :func:`simulate` takes it, ``(B, 9)`` numbers included),
             or one genome run over every seed of ``seeds``.
         seeds: one seed for every genome, or ``(B,)`` seeds.
-        steps, agents: as for :func:`simulate`, shared by every run.
+        steps: ticks of every run, in [1, 20000].
+        agents: swarm size N of every run, in [2, 200].
         threads: numba threads for the batch (None: numba's setting).
 
     Returns:

@@ -29,7 +29,8 @@ class Generation:
 
     Attributes:
         generation: its index, 0-based.
-        genomes: ``(P, 9) float64``; seeds: ``(P,) int64``.
+        genomes: ``(P, 9) float64`` the generation's genomes.
+        seeds: ``(P,) int64`` their evaluation seeds.
         vectors: ``(P, D) float64`` behaviour vectors in the search's representation.
         novelty: ``(P,) float64`` each member's novelty (None for a random archive).
         indices: ``(P,) int64`` the members' indices in the archive.
@@ -50,10 +51,14 @@ class Archive:
 
     Attributes:
         representation: the representation the vectors are in.
-        steps, agents: the simulation size every member was evaluated with.
-        genomes: ``(n, 9) float64``; seeds: ``(n,) int64``; vectors: ``(n, D) float64``;
-        generations: ``(n,) int64`` the generation (block) of each member;
+        steps: ticks every member was simulated for.
+        agents: swarm size N of every member.
+        genomes: ``(n, 9) float64`` the members' genomes.
+        seeds: ``(n,) int64`` their evaluation seeds.
+        vectors: ``(n, D) float64`` their behaviour vectors.
+        generations: ``(n,) int64`` the generation (block) of each member.
         novelty: ``(n,) float64`` novelty when it was added (NaN in a random archive).
+        raw: the search package's :class:`swarmatlas.search.archive.Archive` (JSON lines).
     """
 
     def __init__(
@@ -103,7 +108,9 @@ class Search:
     """A running search: iterate it for each finished :class:`Generation`, or :meth:`run` it.
 
     Attributes:
-        total: generations (blocks) of the whole search; generation: the next one's index.
+        representation: the representation the vectors are in.
+        steps: ticks of every evaluation.
+        agents: swarm size N of every evaluation.
     """
 
     def __init__(
@@ -116,14 +123,17 @@ class Search:
 
     @property
     def total(self) -> int:
+        """Generations (blocks of a random archive) of the whole search."""
         return self._search.total
 
     @property
     def generation(self) -> int:
+        """Index of the next generation (= generations finished)."""
         return self._search.generation
 
     @property
     def done(self) -> bool:
+        """Whether every generation has run."""
         return self._search.done
 
     def __iter__(self) -> Iterator[Generation]:
@@ -188,9 +198,10 @@ def novelty_search(
     Args:
         seed: the search's seed (an integer >= 0): same seed, same archive.
         population: genomes per generation (>= 2; the paper: 100).
-        generations: generations (>= 1; the paper: 100).
+        generations: generations (>= 1; the paper: 50).
         representation: the behaviour space novelty is measured in.
-        steps, agents: the simulation size of every evaluation.
+        steps: ticks of every evaluation, in [1, 20000] (the paper: 1200).
+        agents: swarm size N of every evaluation, in [2, 200] (the paper: 24).
         k: neighbours of the novelty score.
 
     Returns:
@@ -230,7 +241,9 @@ def random_archive(
     Args:
         samples: archive size, an integer in [1, 100000] (the paper: 5000).
         seed: its seed; any prefix of an archive is the same for every ``samples``.
-        representation, steps, agents: as for :func:`novelty_search`.
+        representation: the behaviour space of the vectors.
+        steps: ticks of every evaluation.
+        agents: swarm size N of every evaluation.
 
     Returns:
         A :class:`Search` over blocks of 100 genomes.

@@ -41,11 +41,18 @@ class TaxonomyRecord:
 
     Attributes:
         id: the discovery's id in its data folder.
-        label: its label (``""`` when unlabelled); note: the researcher's note.
-        genome: 9 floats ``[vA_l0, ..., eta]``; seed; n_agents (N); n_a, n_b: agents per type;
+        label: its label (``""`` when unlabelled).
+        note: the researcher's note.
+        genome: 9 floats ``[vA_l0, ..., eta]``.
+        seed: the seed of the saved run.
+        n_agents: its swarm size N.
+        n_a: its type-A agents.
+        n_b: its type-B agents.
         steps: ticks of the saved run.
-        mode: the session mode it was saved from (None: the playground or an import);
-        session_id, generation, tile: where in that session (None when not from one).
+        mode: the session mode it was saved from (None: the playground or an import).
+        session_id: the session (None when not from one).
+        generation: the generation (page) it was shown in.
+        tile: the tile it was shown on.
         created_at: ISO 8601 time it was saved.
     """
 
@@ -76,8 +83,11 @@ class Taxonomy:
     """A taxonomy: its labels and its discoveries as :class:`TaxonomyRecord` values.
 
     Attributes:
-        id: its id where it came from; name; labels: every label, used or not;
-        records: the discoveries in the export's order; source: where it was read from.
+        id: its id where it came from.
+        name: its name.
+        labels: every label, used or not.
+        records: the discoveries in the export's order.
+        source: where it was read from.
     """
 
     id: int | None
