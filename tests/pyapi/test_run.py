@@ -83,6 +83,9 @@ def test_one_genome_over_several_seeds() -> None:
         np.testing.assert_array_equal(vectors[b], run.behaviour("handcrafted"))
         np.testing.assert_array_equal(run.behaviour("handcrafted"), run.features[10:])
     assert runs.behaviours("ssl").shape == (3, 32)
+    once = sa.simulate_many("Snake", seeds=2, steps=STEPS)
+    assert len(once) == 1
+    np.testing.assert_array_equal(once[0].positions, runs[2].positions)
 
 
 def test_a_run_shows_as_an_inline_animation() -> None:

@@ -105,15 +105,14 @@ def check_seeds(seeds: object, n: int | None) -> np.ndarray:
     """``(B,) int64`` seeds from one int (broadcast to ``n``) or a sequence of ints.
 
     Args:
-        n: how many genomes there are (None: as many as seeds).
+        seeds: one seed or a sequence of seeds, each an integer in ``[0, 2**31)``.
+        n: how many genomes there are (None: one genome, run once per seed).
 
     Raises:
         TypeError, ValueError: a seed that is not an allowed integer, or a length mismatch.
     """
     if isinstance(seeds, int | np.integer) and not isinstance(seeds, bool):
-        if n is None:
-            raise InvalidInputError("seeds must be a sequence when one genome is given")
-        return np.full(n, check_seed(seeds, argument="seeds"), dtype=np.int64)
+        return np.full(1 if n is None else n, check_seed(seeds, argument="seeds"), dtype=np.int64)
     if isinstance(seeds, str) or not isinstance(seeds, Iterable):
         raise TypeError(f"seeds must be an integer or a sequence of integers, got {seeds!r}")
     out = np.array(
