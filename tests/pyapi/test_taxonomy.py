@@ -8,7 +8,6 @@ import sys
 from collections.abc import Iterator
 from pathlib import Path
 
-import httpx
 import pytest
 
 import swarmatlas as sa
@@ -16,6 +15,8 @@ from swarmatlas.gallery import find_behaviour
 from tests.e2e_server.support import Server, free_port
 
 pytestmark = pytest.mark.slow
+
+TOKEN = "notebook-test-admin-token"
 
 EXPORT = {
     "format": "swarmatlas-taxonomy",
@@ -56,7 +57,8 @@ EXPORT = {
 @pytest.fixture(scope="module")
 def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
     data = tmp_path_factory.mktemp("pyapi") / "data"
-    srv = Server(data, workers=0).start()
+    # with an admin token, as a shared server has: the URL source must send it
+    srv = Server(data, workers=0, env={"SWARMATLAS_ADMIN_TOKEN": TOKEN}, token=TOKEN).start()
     try:
         yield srv
     finally:
@@ -72,10 +74,9 @@ def test_the_three_sources_give_the_same_records(
     server: Server, imported: int, tmp_path: Path
 ) -> None:
     export = tmp_path / "taxonomy.json"
-    response = httpx.get(f"{server.url}/api/taxonomies/{imported}/export", timeout=60)
-    export.write_bytes(response.content)
+    export.write_bytes(server.fetch(f"/api/taxonomies/{imported}/export"))
 
-    from_url = sa.open_taxonomy(server.url, taxonomy=imported)
+    from_url = sa.open_taxonomy(server.url, taxonomy=imported, token=TOKEN)
     from_folder = sa.open_taxonomy(server.data_dir, taxonomy="Notebook test")
     from_db_file = sa.open_taxonomy(server.data_dir / "swarmatlas.db", taxonomy=imported)
     from_file = sa.open_taxonomy(export)
@@ -98,7 +99,7 @@ def test_the_three_sources_give_the_same_records(
 
 
 def test_a_record_simulates_its_saved_run(server: Server, imported: int) -> None:
-    record = sa.open_taxonomy(server.url, taxonomy=imported).records[1]
+    record = sa.open_taxonomy(server.url, taxonomy=imported, token=TOKEN).records[1]
     run = record.simulate()
     assert run.positions.shape == (91, 12, 2) and run.seed == 11
     assert run.genome.tolist() == list(record.genome)
@@ -128,7 +129,7 @@ def test_records_as_a_dataframe(server: Server, imported: int) -> None:
 def test_without_pandas_the_message_names_the_notebook_extra(
     server: Server, imported: int, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    tax = sa.open_taxonomy(server.url, taxonomy=imported)
+    tax = sa.open_taxonomy(server.url, taxonomy=imported, token=TOKEN)
     monkeypatch.setitem(sys.modules, "pandas", None)  # import pandas raises ImportError
     with pytest.raises(ImportError, match=r"needs pandas.*swarmatlas\[notebook\]"):
         tax.to_dataframe()
@@ -141,9 +142,16 @@ def test_several_taxonomies_need_a_choice_and_the_message_lists_them(
     assert len(listed) >= 2  # the default taxonomy and the imported one
     for source in (server.url, server.data_dir):
         with pytest.raises(ValueError, match=r"taxonomies: pass taxonomy=.*'Notebook test'"):
-            sa.open_taxonomy(source)
+            sa.open_taxonomy(source, token=TOKEN)
         with pytest.raises(ValueError, match=r"taxonomy 'Nope' is not in .*'Notebook test'"):
-            sa.open_taxonomy(source, taxonomy="Nope")
+            sa.open_taxonomy(source, taxonomy="Nope", token=TOKEN)
+
+
+def test_a_server_with_a_token_needs_it(server: Server, imported: int) -> None:
+    with pytest.raises(ValueError, match=r"answered 401 .*pass token="):
+        sa.open_taxonomy(server.url, taxonomy=imported)
+    with pytest.raises(ValueError, match=r"answered 401"):
+        sa.open_taxonomy(server.url, taxonomy=imported, token="not-the-admin-token")
 
 
 def test_bad_sources_say_what_is_allowed(tmp_path: Path) -> None:
