@@ -22,7 +22,9 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
     SWARMATLAS_HOST=0.0.0.0 \
     SWARMATLAS_PORT=8000
 WORKDIR /app
-COPY pyproject.toml README.md ./
+COPY pyproject.toml README.md MANIFEST.in ./
+# the build backend (pyproject.toml: backend-path), which refuses a wheel without the frontend
+COPY scripts/wheel_backend.py ./scripts/
 COPY backend ./backend
 COPY --from=frontend /src/backend/swarmatlas/static ./backend/swarmatlas/static
 RUN pip install --no-cache-dir ".[dask]" \

@@ -4,6 +4,7 @@ worker service can be scaled."""
 
 from __future__ import annotations
 
+import tomllib
 from pathlib import Path
 
 import yaml
@@ -40,3 +41,14 @@ def test_the_image_installs_the_dask_extra() -> None:
     pyproject = (ROOT / "pyproject.toml").read_text()
     assert 'dask = ["dask==2026.11.0", "distributed==2026.11.0"]' in pyproject
     assert "SWARMATLAS_EXTRAS=dev,torch,dask" in (ROOT / "scripts" / "test.sh").read_text()
+
+
+def test_the_image_copies_the_build_backend_before_it_installs() -> None:
+    build = tomllib.loads((ROOT / "pyproject.toml").read_text())["build-system"]
+    module = build["build-backend"].split(":")[0].replace(".", "/") + ".py"
+    dockerfile = (ROOT / "Dockerfile").read_text()
+    install = dockerfile.index("pip install")
+    for folder in build.get("backend-path", []):
+        copied = f"COPY {folder}/{module} ./{folder}/"
+        assert copied in dockerfile and dockerfile.index(copied) < install
+        assert (ROOT / folder / module).is_file()
