@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Quickstart 2: set up (first run only) and run every test: lint, type checks, the Python suite
 # (unit, slow, real server, Dask scheduler and worker processes, end-to-end in Chromium), a JIT-off
-# run of the kernels and the frontend unit tests.
+# run of the kernels, the frontend unit tests and the documentation site, built in strict mode.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 SWARMATLAS_EXTRAS=dev,torch,dask,video,notebook,swarmsim,docs bash scripts/setup.sh
@@ -28,5 +28,7 @@ echo "==> kernels with the JIT off (NUMBA_DISABLE_JIT=1), with their line covera
 NUMBA_DISABLE_JIT=1 coverage run --data-file=.coverage.nojit --source=swarmatlas.sim \
   -m pytest -q -p no:cacheprovider tests/sim/test_simulate.py -k "naive or by_hand or sensor or walls"
 coverage report --data-file=.coverage.nojit --include="*/sim/kernels.py"
+echo "==> documentation site (mkdocs build --strict: a broken link, anchor or reference fails it)"
+NO_MKDOCS_2_WARNING=1 mkdocs build --strict --site-dir site 2>&1 | { grep -v "^INFO" || true; }
 echo "==> Python test suite"
 python -m pytest -q "$@"

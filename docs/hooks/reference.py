@@ -1,0 +1,50 @@
+"""mkdocs hook: the reference pages written from the program itself at every build.
+
+- ``<!-- swarmatlas-cli-reference -->`` becomes every command and flag, read from the argparse
+  parsers (``swarmatlas.cli.reference``);
+- ``<!-- swarmatlas-rest-routes -->`` becomes every route of the committed OpenAPI schema
+  (``frontend/src/api/openapi.json``, which a test keeps equal to the served one).
+
+So neither list can drift from the code. The hook imports this checkout's ``backend/``.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[2]
+OPENAPI = ROOT / "frontend" / "src" / "api" / "openapi.json"
+ROUTES_MARKER = "<!-- swarmatlas-rest-routes -->"
+sys.path.insert(0, str(ROOT / "backend"))
+
+from swarmatlas.cli.reference import MARKER, cli_markdown  # noqa: E402
+
+
+def _first_sentence(text: str) -> str:
+    text = " ".join(text.split())
+    end = text.find(". ")
+    return text if end < 0 else text[: end + 1]
+
+
+def routes_markdown(schema: dict[str, Any]) -> str:
+    """A table of every operation of an OpenAPI ``schema``: method, path, what it does."""
+    rows = ["| method | path | what |", "|---|---|---|"]
+    for path, operations in schema["paths"].items():
+        for method, op in operations.items():
+            what = _first_sentence(op.get("description") or op.get("summary") or "")
+            what = html.escape(what, quote=False).replace("|", "\\|")
+            rows.append(f"| `{method.upper()}` | `{path}` | {what} |")
+    return "\n".join(rows) + "\n"
+
+
+def on_page_markdown(markdown: str, page: Any, config: Any, files: Any) -> str:
+    if MARKER in markdown:
+        markdown = markdown.replace(MARKER, cli_markdown())
+    if ROUTES_MARKER in markdown:
+        schema = json.loads(OPENAPI.read_text(encoding="utf-8"))
+        markdown = markdown.replace(ROUTES_MARKER, routes_markdown(schema))
+    return markdown
