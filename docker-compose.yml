@@ -5,7 +5,7 @@
 # The sweep can use the same cluster from the host or the app container:
 #   docker compose exec swarmatlas swarmatlas experiment automated --out /data/sweep \
 #     --data-dir /data --scheduler tcp://scheduler:8786
-# (untested here: the development machines have no Docker engine; see README, "Docker")
+# (untested here: the development machines have no Docker engine; see docs/install.md, "Docker")
 x-image: &image # one image for the app, the scheduler and the workers (built once, cached)
   build: .
   image: swarmatlas:latest

@@ -26,7 +26,7 @@ if TYPE_CHECKING:
 
 @dataclass(frozen=True)
 class Limits:
-    """Every bound the API enforces, in one place (documented in the README and OpenAPI)."""
+    """Every bound the API enforces, in one place (docs/reference/rest-api.md and OpenAPI)."""
 
     population: tuple[int, int] = (2, 1000)
     generations: tuple[int, int] = (1, 500)

@@ -311,7 +311,7 @@ def _fmt(v: np.ndarray) -> str:
 
 
 def result_json(res) -> dict:
-    """The documented JSON object of one run (see README, CLI)."""
+    """The documented JSON object of one run (docs/reference/cli.md, "What simulate prints")."""
     return {
         "genome": [float(x) for x in res.genome],
         "seed": int(res.seed),
