@@ -27,7 +27,7 @@ from numba import njit, prange
 IMAGE_SIZE = 50
 EMBED_DIM = 5
 #: Captures (0..255) are multiplied by this before the first convolution. The reference fed raw
-#: 0..255 values; we retrain, and unit-range inputs train stably (documented in docs/tasks/train.md).
+#: 0..255 values; we retrain, and unit-range inputs train stably (docs/tasks/train.md).
 INPUT_SCALE = 1.0 / 255.0
 LEAKY_SLOPE = 0.01
 HIDDEN = (256, 64)
