@@ -61,3 +61,16 @@ def test_the_hook_fills_the_cli_page_and_the_rest_page() -> None:
     for path, operations in schema["paths"].items():
         for method in operations:
             assert f"| `{method.upper()}` | `{path}` |" in filled
+
+
+def test_every_mode_page_lists_every_option_its_sessions_take() -> None:
+    from swarmatlas.sessions.mode_options import MODE_OPTIONS
+
+    hook = _hook()
+    for mode, model in MODE_OPTIONS.items():
+        page = DOCS / "modes" / f"{mode.value}.md"
+        text = page.read_text()
+        assert f"<!-- swarmatlas-session-options {mode.value} -->" in text, page
+        filled = hook.on_page_markdown(text, None, None, None)
+        for name, field in model.model_fields.items():
+            assert f"| `{name}` | `{json.dumps(field.default)}` |" in filled, (mode, name)
