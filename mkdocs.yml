@@ -53,6 +53,8 @@ plugins:
         python:
           paths: [backend]
           options:
+            extensions:
+              - docs/hooks/rst_roles.py:RstRoles
             docstring_style: google
             show_source: false
             show_root_heading: true
