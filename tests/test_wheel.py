@@ -96,15 +96,17 @@ def _build_wheel(out: Path) -> Path:
 
 def _install(wheel: Path, venv: Path) -> Path:
     """A fresh venv holding the wheel and its dependencies at the versions this run tests with
-    (so pip reuses what it has cached instead of resolving anew); its ``swarmatlas`` script."""
+    (so pip takes them from its cache or the local index instead of resolving anew); its
+    ``swarmatlas`` script."""
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True)
     freeze = _pip("freeze", "--exclude-editable", cwd=venv.parent).stdout.splitlines()
     pins = [line for line in freeze if "==" in line and not line.startswith("swarmatlas")]
     constraints = venv.parent / "constraints.txt"
     constraints.write_text("\n".join(pins) + "\n")
     python = venv / "bin" / "python"
-    run = _pip("--python", str(python), "install", "-c", str(constraints), str(wheel),
-               cwd=venv.parent, timeout=900)  # fmt: skip
+    # --no-compile: byte-compiling numpy, scipy and numba's files would double the install time
+    args = ("--python", str(python), "install", "--no-compile", "-c", str(constraints), str(wheel))
+    run = _pip(*args, cwd=venv.parent, timeout=900)
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
     return venv / "bin" / "swarmatlas"
 
@@ -116,23 +118,40 @@ def test_the_wheel_installed_in_a_fresh_venv_serves_the_app_and_its_api(tmp_path
     wheel = _build_wheel(tmp_path / "dist")
     with zipfile.ZipFile(wheel) as zf:
         names = set(zf.namelist())
-    shipped = {p.relative_to(STATIC.parent.parent).as_posix() for p in STATIC.rglob("*")}
-    assert {n for n in shipped if "." in Path(n).name} <= names  # every built file, no less
+    built = {p.relative_to(STATIC.parents[1]).as_posix() for p in STATIC.rglob("*") if p.is_file()}
+    assert built and built <= names  # every file of the frontend build
 
     script = _install(wheel, tmp_path / "venv")
     where = subprocess.run(
         [str(tmp_path / "venv/bin/python"), "-c", "import swarmatlas; print(swarmatlas.__file__)"],
-        cwd=tmp_path, env=_clean_env(), capture_output=True, text=True, check=True,
-    )  # fmt: skip
+        cwd=tmp_path,
+        env=_clean_env(),
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert where.stdout.startswith(str(tmp_path / "venv")), where.stdout  # the wheel, not ROOT
 
     port, log = free_port(), tmp_path / "serve.log"
     with open(log, "wb") as out:
         proc = subprocess.Popen(
-            [str(script), "serve", "--port", str(port), "--data-dir", str(tmp_path / "data"),
-             "--workers", "0", "--log-level", "warning"],
-            cwd=tmp_path, env=_clean_env(), stdout=out, stderr=subprocess.STDOUT,
-        )  # fmt: skip
+            [
+                str(script),
+                "serve",
+                "--port",
+                str(port),
+                "--data-dir",
+                str(tmp_path / "data"),
+                "--workers",
+                "1",
+                "--log-level",
+                "warning",
+            ],
+            cwd=tmp_path,
+            env=_clean_env(),
+            stdout=out,
+            stderr=subprocess.STDOUT,
+        )
     url = f"http://127.0.0.1:{port}"
     try:
 
