@@ -27,6 +27,16 @@ def commands(
                 yield from commands(sub, (*path, name))
 
 
+#: Usage lines wrap at this width, whatever terminal builds the site ($COLUMNS would change it).
+WIDTH = 88
+
+
+def _usage(parser: argparse.ArgumentParser) -> str:
+    formatter = argparse.HelpFormatter(prog=parser.prog, width=WIDTH)
+    formatter.add_usage(parser.usage, parser._actions, parser._mutually_exclusive_groups, "")
+    return formatter.format_help().strip()
+
+
 def _cell(text: str) -> str:
     """Text safe inside a Markdown table cell (no HTML, no column breaks, one line)."""
     return html.escape(" ".join(text.split()), quote=False).replace("|", "\\|")
@@ -68,7 +78,7 @@ def _default(action: argparse.Action) -> str:
 
 def command_markdown(words: tuple[str, ...], parser: argparse.ArgumentParser) -> str:
     """One command's section: heading, usage, description and a table of its arguments."""
-    usage = parser.format_usage().removeprefix("usage: ").strip()
+    usage = _usage(parser)
     lines = [f"## {' '.join(words)}", "", "```text", usage, "```", ""]
     if parser.description:
         lines += [" ".join(parser.description.split()), ""]
