@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from swarmatlas.genome import GenomeError
 from swarmatlas.gallery import gallery
+from swarmatlas.genome import GenomeError
 from swarmatlas.sim.perturbed import Perturbation, simulate_perturbed_batch, wheel_gains
 from swarmatlas.sim.simulate import simulate_batch
 

@@ -34,6 +34,7 @@ from swarmatlas.api.fields import (
     Steps,
     Strict,
 )
+from swarmatlas.api.robustness_schemas import RobustnessLimitsPublic
 from swarmatlas.config import LIMITS
 from swarmatlas.defaults import PAPER
 from swarmatlas.sessions.guided_options import TILES
@@ -377,6 +378,9 @@ class OptionsPublic(BaseModel):
     shows: list[str] = Field(description="what a HIL-NS generation shows (option show)")
     suggestion_modes: list[str] = Field(description="the suggestions option of every mode")
     limits: LimitsPublic
+    robustness: RobustnessLimitsPublic = Field(
+        default_factory=RobustnessLimitsPublic, description="limits of a robustness request"
+    )
     defaults: dict[str, dict[str, Any]] = Field(
         description='mode -> the default value of each of its options; "simulation" -> the '
         "playground's run size"

@@ -12,6 +12,7 @@ import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
+from typing import Any
 
 from swarmatlas.errors import InvalidInputError
 from swarmatlas.genome import MAX_AGENTS
@@ -106,18 +107,18 @@ class RobustnessRequest:
         }
 
     @classmethod
-    def from_json(cls, data: dict[str, object]) -> RobustnessRequest:
+    def from_json(cls, data: dict[str, Any]) -> RobustnessRequest:
         """The inverse of :meth:`to_json` (checked)."""
         noise = data.get("noise", [asdict(n) for n in cls.noise_default()])
         if not isinstance(noise, list) or not all(isinstance(n, dict) for n in noise):
             raise InvalidInputError("noise must be a list of {false_positive, false_negative}",
                                     field="noise")  # fmt: skip
         return cls(
-            seeds=tuple(data.get("seeds", range(10))),  # type: ignore[call-overload]
-            sizes=tuple(data.get("sizes", (12, 24, 48))),  # type: ignore[call-overload]
+            seeds=tuple(data.get("seeds", range(10))),
+            sizes=tuple(data.get("sizes", (12, 24, 48))),
             noise=tuple(NoiseLevel(**n) for n in noise),
-            gain_spreads=tuple(data.get("gain_spreads", (0.0, 0.1))),  # type: ignore[call-overload]
-            delays=tuple(data.get("delays", (0, 2))),  # type: ignore[call-overload]
+            gain_spreads=tuple(data.get("gain_spreads", (0.0, 0.1))),
+            delays=tuple(data.get("delays", (0, 2))),
         )
 
     @staticmethod
@@ -176,4 +177,7 @@ def wilson_interval(successes: int, n: int, z: float = 1.959963984540054) -> tup
     denom = 1.0 + z * z / n
     centre = (p + z * z / (2 * n)) / denom
     half = z * math.sqrt(p * (1.0 - p) / n + z * z / (4 * n * n)) / denom
-    return max(0.0, centre - half), min(1.0, centre + half)
+    # the ends are exact where the share is (rounding would leave 1e-17 above 0)
+    low = 0.0 if successes == 0 else max(0.0, centre - half)
+    high = 1.0 if successes == n else min(1.0, centre + half)
+    return low, high

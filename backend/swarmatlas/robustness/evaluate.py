@@ -44,7 +44,9 @@ class LabelledRun:
     label: str
 
 
-def taxonomy_runs(source: str | Path | Mapping[str, Any] | Sequence[LabelledRun]) -> list[LabelledRun]:
+def taxonomy_runs(
+    source: str | Path | Mapping[str, Any] | Sequence[LabelledRun],
+) -> list[LabelledRun]:
     """The labelled runs of a taxonomy export (a JSON file's path or its parsed payload, the
     ``swarmatlas-taxonomy`` format of ``GET /api/taxonomies/{id}/export``), or runs as given.
 
@@ -60,8 +62,12 @@ def taxonomy_runs(source: str | Path | Mapping[str, Any] | Sequence[LabelledRun]
                                     field="taxonomy") from None  # fmt: skip
     if not isinstance(source, Mapping):
         return [r if isinstance(r, LabelledRun) else LabelledRun(*r) for r in source]
-    if source.get("format") != "swarmatlas-taxonomy" or not isinstance(source.get("discoveries"), list):
-        raise InvalidInputError("taxonomy must be a swarmatlas-taxonomy export (JSON)", field="taxonomy")
+    if source.get("format") != "swarmatlas-taxonomy" or not isinstance(
+        source.get("discoveries"), list
+    ):
+        raise InvalidInputError(
+            "taxonomy must be a swarmatlas-taxonomy export (JSON)", field="taxonomy"
+        )
     runs = []
     for i, rec in enumerate(source["discoveries"]):
         try:
@@ -69,7 +75,9 @@ def taxonomy_runs(source: str | Path | Mapping[str, Any] | Sequence[LabelledRun]
             run = LabelledRun(genome, int(rec["seed"]), int(rec["n_agents"]), int(rec["steps"]),
                               str(rec.get("label") or ""))  # fmt: skip
         except (KeyError, TypeError, ValueError) as exc:
-            raise InvalidInputError(f"taxonomy: discoveries[{i}]: {exc}", field="taxonomy") from None
+            raise InvalidInputError(
+                f"taxonomy: discoveries[{i}]: {exc}", field="taxonomy"
+            ) from None
         runs.append(run)
     return [r for r in runs if r.label]
 

@@ -22,7 +22,7 @@ from swarmatlas.workers.scheduler import Priority
 
 
 def condition_vectors(
-    genome: Sequence[float],
+    genome: Sequence[float] | np.ndarray,
     seeds: Sequence[int],
     condition: dict[str, Any],
     steps: int,
@@ -48,7 +48,7 @@ def condition_vectors(
 
 def submit_grid(
     pool: Any,
-    genome: Sequence[float],
+    genome: Sequence[float] | np.ndarray,
     request: RobustnessRequest,
     *,
     steps: int,
@@ -75,7 +75,7 @@ def submit_grid(
 
 
 def run_grid(
-    genome: Sequence[float],
+    genome: Sequence[float] | np.ndarray,
     request: RobustnessRequest,
     *,
     steps: int,

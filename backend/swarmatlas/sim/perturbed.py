@@ -16,7 +16,7 @@ perturbation lives entirely between ticks.
   gains, drawn uniformly in ``[1 - spread, 1 + spread]``. The kernel indexes
   ``controllers[types[i]]``, so each agent gets its own controller row.
 
-All draws come from ``numpy.random.default_rng([seed, purpose])`` outside the kernel, so the
+All draws come from ``rng.derive_rng(seed, purpose)`` outside the kernel, so the
 same (genome, seed, swarm size, steps, perturbation) gives the same bytes, alone or in a batch.
 The features are the paper's (``features.add_swarm_features`` over the last 100 ticks).
 """
@@ -31,6 +31,7 @@ import numpy as np
 from numba import njit, prange
 
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, GenomeError
+from swarmatlas.rng import Purpose, derive_rng
 from swarmatlas.sim import kernels
 from swarmatlas.sim.features import add_swarm_features
 from swarmatlas.sim.prefilter import LANES, thresholds
@@ -45,9 +46,6 @@ from swarmatlas.sim.simulate import (
     simulate_batch,
 )
 
-#: Purposes of the seeded generators (``default_rng([seed, purpose])``): independent streams.
-NOISE_PURPOSE = 7_301
-GAIN_PURPOSE = 7_302
 #: Largest actuation delay in ticks the kernel accepts (its ring buffer is delay + 1 rows).
 MAX_DELAY = 1000
 
@@ -98,7 +96,7 @@ def wheel_gains(seed: int, n_agents: int, spread: float) -> np.ndarray:
     (exactly 1.0 when ``spread`` is 0)."""
     if spread == 0.0:
         return np.ones((n_agents, 2))
-    rng = np.random.default_rng([int(seed), GAIN_PURPOSE])
+    rng = derive_rng(seed, Purpose.SIM_WHEEL_GAINS)
     return rng.uniform(1.0 - spread, 1.0 + spread, (n_agents, 2))
 
 
@@ -107,7 +105,7 @@ def noise_draws(seed: int, n_agents: int, steps: int, noisy: bool) -> np.ndarray
     row t is the reading taken after tick t + 1."""
     if not noisy:
         return np.zeros((0, n_agents))
-    return np.random.default_rng([int(seed), NOISE_PURPOSE]).random((steps, n_agents))
+    return derive_rng(seed, Purpose.SIM_SENSOR_NOISE).random((steps, n_agents))
 
 
 def agent_controllers(controllers: np.ndarray, types: np.ndarray, gains: np.ndarray) -> np.ndarray:
@@ -220,6 +218,19 @@ def run_perturbed_batch(
         )  # fmt: skip
 
 
+def _agent_controllers_batch(
+    g: np.ndarray, types: np.ndarray, seeds: np.ndarray, spread: float
+) -> np.ndarray:
+    """``(B, N, 4)`` per-agent controllers of genomes ``(B, 9)`` with types ``(B, N)``."""
+    rows = [
+        agent_controllers(
+            g[b, :8].reshape(2, 4), types[b], wheel_gains(seeds[b], types.shape[1], spread)
+        )
+        for b in range(g.shape[0])
+    ]
+    return np.stack(rows) if rows else np.zeros((0, types.shape[1], 4))
+
+
 def simulate_perturbed_batch(
     genomes: Sequence[Sequence[float] | np.ndarray] | np.ndarray,
     seeds: Sequence[int] | np.ndarray,
@@ -254,14 +265,7 @@ def simulate_perturbed_batch(
     counts = agent_counts_batch(g[:, 8], n_agents)
     n_a = np.ascontiguousarray(counts[:, 0])
     types = (np.arange(n_agents)[None, :] >= n_a[:, None]).astype(np.int8)
-    controllers = np.stack(
-        [
-            agent_controllers(
-                g[b, :8].reshape(2, 4), types[b], wheel_gains(s[b], n_agents, perturbation.gain_spread)
-            )
-            for b in range(batch)
-        ]
-    ) if batch else np.zeros((0, n_agents, 4))  # fmt: skip
+    controllers = _agent_controllers_batch(g, types, s, perturbation.gain_spread)
     noise = np.stack(
         [noise_draws(s[b], n_agents, steps, perturbation.noisy) for b in range(batch)]
     ) if batch else np.zeros((0, 0, n_agents))  # fmt: skip

@@ -14,7 +14,7 @@ from sqlalchemy import event
 from sqlalchemy.engine import Engine
 from sqlmodel import Session, SQLModel, create_engine
 
-from swarmatlas.store import migrations, models  # noqa: F401  (models registers the tables)
+from swarmatlas.store import migrations, models, robustness  # noqa: F401  (they register the tables)
 
 
 def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
