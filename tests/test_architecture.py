@@ -90,7 +90,7 @@ def test_nothing_imports_the_api_and_sessions_never_do() -> None:
 
 
 def test_the_simulator_imports_nothing_else_of_ours() -> None:
-    allowed = {"sim", "genome", "defaults", "errors", "__init__"}
+    allowed = {"sim", "genome", "defaults", "errors", "rng", "__init__"}
     for name, path in modules():
         if package_of(name) != "sim":
             continue
@@ -179,6 +179,8 @@ def test_purpose_codes_are_unique_and_never_renumbered() -> None:
         "CLUSTER_LANCZOS": 41,
         "CLUSTER_PROBE_DATA": 42,
         "GUIDED_DENSITY_REFERENCE": 55,
+        "SIM_SENSOR_NOISE": 60,
+        "SIM_WHEEL_GAINS": 61,
         "TRAINING_DATASET": 9100,
         "TRAINING_TRIPLETS": 9200,
         "TRAINING_SSL_DATASET": 9300,
