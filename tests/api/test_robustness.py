@@ -17,8 +17,13 @@ from tests.api.support import running_client
 
 SPIRAL = next(b for b in gallery() if b.name == "Spiral")
 MILLING = next(b for b in gallery() if b.name == "Milling")
-SMALL = {"seeds": [0, 1], "sizes": [12, 24], "noise": [{"false_positive": 0.0,
-         "false_negative": 0.0}], "gain_spreads": [0.0], "delays": [0, 1]}  # fmt: skip
+SMALL = {
+    "seeds": [0, 1],
+    "sizes": [12, 24],
+    "noise": [{"false_positive": 0.0, "false_negative": 0.0}],
+    "gain_spreads": [0.0],
+    "delays": [0, 1],
+}
 
 
 def _save(client: TestClient, genome: tuple[float, ...], label: str, seed: int = 0) -> int:
@@ -43,10 +48,15 @@ def test_a_report_is_computed_once_and_survives_a_restart(tmp_path: Path) -> Non
         assert first["judge"]["rule"] == "classifier" and first["judge"]["label"] == "Spiral"
         assert sorted(first["judge"]["labels"]) == ["Milling", "Spiral"]
         assert [(c["n_agents"], c["delay"]) for c in first["conditions"]] == [
-            (12, 0), (24, 0), (12, 1), (24, 1)
-        ]  # fmt: skip
-        assert all(c["runs"] == 2 and 0 <= c["low"] <= c["share"] <= c["high"] <= 1
-                   for c in first["conditions"])  # fmt: skip
+            (12, 0),
+            (24, 0),
+            (12, 1),
+            (24, 1),
+        ]
+        assert all(
+            c["runs"] == 2 and 0 <= c["low"] <= c["share"] <= c["high"] <= 1
+            for c in first["conditions"]
+        )
         again = client.post(f"/api/discoveries/{spiral}/robustness", json=SMALL).json()
         assert again["id"] == first["id"]  # read, not computed again
     engine = make_engine(f"sqlite:///{data / 'swarmatlas.db'}")

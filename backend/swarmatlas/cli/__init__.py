@@ -13,6 +13,7 @@ from swarmatlas import __version__
 def build_parser() -> argparse.ArgumentParser:
     from swarmatlas.cli import experiment as experiment_cmd
     from swarmatlas.cli import gallery as gallery_cmd
+    from swarmatlas.cli import robustness as robustness_cmd
     from swarmatlas.cli import search as search_cmd
     from swarmatlas.cli import serve as serve_cmd
     from swarmatlas.cli import simulate as simulate_cmd
@@ -33,11 +34,12 @@ def build_parser() -> argparse.ArgumentParser:
     train_cmd.add_train_parser(sub)
     experiment_cmd.add_experiment_parser(sub)
     study_cmd.add_study_parser(sub)
+    robustness_cmd.add_robustness_parser(sub)
     return parser
 
 
 #: Options whose value may start with "-" (a genome such as "-0.7,0.3,...").
-_GENOME_OPTIONS = ("--genome",)
+_GENOME_OPTIONS = ("--genome",)  # robustness takes one too
 
 
 def _join_negative_values(argv: Sequence[str]) -> list[str]:

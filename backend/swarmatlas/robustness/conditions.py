@@ -111,8 +111,9 @@ class RobustnessRequest:
         """The inverse of :meth:`to_json` (checked)."""
         noise = data.get("noise", [asdict(n) for n in cls.noise_default()])
         if not isinstance(noise, list) or not all(isinstance(n, dict) for n in noise):
-            raise InvalidInputError("noise must be a list of {false_positive, false_negative}",
-                                    field="noise")  # fmt: skip
+            raise InvalidInputError(
+                "noise must be a list of {false_positive, false_negative}", field="noise"
+            )
         return cls(
             seeds=tuple(data.get("seeds", range(10))),
             sizes=tuple(data.get("sizes", (12, 24, 48))),

@@ -58,8 +58,9 @@ def taxonomy_runs(
         try:
             source = json.loads(path.read_text())
         except (OSError, ValueError) as exc:
-            raise InvalidInputError(f"taxonomy: cannot read {str(path)!r}: {exc}",
-                                    field="taxonomy") from None  # fmt: skip
+            raise InvalidInputError(
+                f"taxonomy: cannot read {str(path)!r}: {exc}", field="taxonomy"
+            ) from None
     if not isinstance(source, Mapping):
         return [r if isinstance(r, LabelledRun) else LabelledRun(*r) for r in source]
     if source.get("format") != "swarmatlas-taxonomy" or not isinstance(
@@ -72,8 +73,13 @@ def taxonomy_runs(
     for i, rec in enumerate(source["discoveries"]):
         try:
             genome = tuple(float(x) for x in validate_genome(rec["genome"]))
-            run = LabelledRun(genome, int(rec["seed"]), int(rec["n_agents"]), int(rec["steps"]),
-                              str(rec.get("label") or ""))  # fmt: skip
+            run = LabelledRun(
+                genome,
+                int(rec["seed"]),
+                int(rec["n_agents"]),
+                int(rec["steps"]),
+                str(rec.get("label") or ""),
+            )
         except (KeyError, TypeError, ValueError) as exc:
             raise InvalidInputError(
                 f"taxonomy: discoveries[{i}]: {exc}", field="taxonomy"
@@ -160,17 +166,35 @@ def robustness(
     runs = taxonomy_runs(taxonomy)
     scale, gap = gallery_reference(representation, pool=pool, weights=weights)
     own = (tuple(g), int(seed), int(n_agents), int(steps))
-    found = vectors_of([*[(r.genome, r.seed, r.n_agents, r.steps) for r in runs], own],
-                       representation, pool=pool, weights=weights)  # fmt: skip
+    found = vectors_of(
+        [*[(r.genome, r.seed, r.n_agents, r.steps) for r in runs], own],
+        representation,
+        pool=pool,
+        weights=weights,
+    )
     examples, nominal = found[:-1], found[-1]
     labels = [r.label for r in runs]
     if label and label not in labels:  # the discovery itself is a labelled example
         examples, labels = np.vstack([examples, nominal[None, :]]), [*labels, label]
-    judge = make_judge(scale=scale, vectors=examples, labels=labels, nominal=nominal,
-                       label=label, gap=gap)  # fmt: skip
-    vectors = run_grid(g, request, steps=steps, representation=representation, pool=pool,
-                       weights=weights)  # fmt: skip
-    disc = {"id": None, "genome": g.tolist(), "seed": int(seed), "n_agents": int(n_agents),
-            "steps": int(steps), "label": label or ""}  # fmt: skip
-    return summarise(judge, request, vectors, discovery=disc, representation=representation,
-                     seconds=time.perf_counter() - t0)  # fmt: skip
+    judge = make_judge(
+        scale=scale, vectors=examples, labels=labels, nominal=nominal, label=label, gap=gap
+    )
+    vectors = run_grid(
+        g, request, steps=steps, representation=representation, pool=pool, weights=weights
+    )
+    disc = {
+        "id": None,
+        "genome": g.tolist(),
+        "seed": int(seed),
+        "n_agents": int(n_agents),
+        "steps": int(steps),
+        "label": label or "",
+    }
+    return summarise(
+        judge,
+        request,
+        vectors,
+        discovery=disc,
+        representation=representation,
+        seconds=time.perf_counter() - t0,
+    )

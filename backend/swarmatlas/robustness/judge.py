@@ -115,5 +115,6 @@ def make_judge(
         f"is within {gap:.3f} (half the typical gap between neighbouring gallery behaviours, "
         "standardised) of the discovery's own run"
     )
-    return Judge("distance", label or (distinct[0] if distinct else ""), reason, scale, None,
-                 nominal, gap)  # fmt: skip
+    return Judge(
+        "distance", label or (distinct[0] if distinct else ""), reason, scale, None, nominal, gap
+    )

@@ -58,8 +58,14 @@ class ConditionResult:
     high: float
 
     def to_json(self) -> dict[str, Any]:
-        return {**self.condition.to_json(), "runs": self.runs, "same": self.same,
-                "share": self.share, "low": self.low, "high": self.high}  # fmt: skip
+        return {
+            **self.condition.to_json(),
+            "runs": self.runs,
+            "same": self.same,
+            "share": self.share,
+            "low": self.low,
+            "high": self.high,
+        }
 
 
 @dataclass(frozen=True)
@@ -111,8 +117,10 @@ class RobustnessReport:
 
     def table(self) -> str:
         """A plain-text table for the terminal."""
-        lines = [f"judge: {self.judge['reason']}", "    N    fp    fn  gain delay  same/runs"
-                 "  share  95% CI"]  # fmt: skip
+        lines = [
+            f"judge: {self.judge['reason']}",
+            "    N    fp    fn  gain delay  same/runs  share  95% CI",
+        ]
         for r in self.results:
             c = r.condition
             lines.append(
@@ -153,8 +161,13 @@ def summarise(
 
 def rejudge(report: RobustnessReport, judge: Judge) -> RobustnessReport:
     """The same runs judged by another judge (the taxonomy changed); nothing is simulated."""
-    again = summarise(judge, report.request, report.vectors, discovery=report.discovery,
-                      representation=report.representation)  # fmt: skip
+    again = summarise(
+        judge,
+        report.request,
+        report.vectors,
+        discovery=report.discovery,
+        representation=report.representation,
+    )
     return replace(again, seconds=report.seconds)
 
 
@@ -170,10 +183,16 @@ def report_from_json(data: Any) -> RobustnessReport:
     request = RobustnessRequest.from_json(data["request"])
     keys = {f for f in Condition.__dataclass_fields__}
     results = tuple(
-        ConditionResult(Condition(**{k: c[k] for k in keys}), int(c["runs"]), int(c["same"]),
-                        float(c["share"]), float(c["low"]), float(c["high"]))
+        ConditionResult(
+            Condition(**{k: c[k] for k in keys}),
+            int(c["runs"]),
+            int(c["same"]),
+            float(c["share"]),
+            float(c["low"]),
+            float(c["high"]),
+        )
         for c in data["conditions"]
-    )  # fmt: skip
+    )
     return RobustnessReport(
         discovery=dict(data["discovery"]),
         representation=str(data["representation"]),

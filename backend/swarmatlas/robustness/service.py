@@ -58,8 +58,14 @@ class RobustnessService:
                     rep = params.get("representation") or params.get("space")
                 except LookupError:
                     rep = None
-        run = {"id": disc.id, "genome": list(disc.genome), "seed": disc.seed,
-               "n_agents": disc.n_agents, "steps": disc.steps, "label": disc.label}  # fmt: skip
+        run = {
+            "id": disc.id,
+            "genome": list(disc.genome),
+            "seed": disc.seed,
+            "n_agents": disc.n_agents,
+            "steps": disc.steps,
+            "label": disc.label,
+        }
         return Target(discovery_id, disc.taxonomy_id, run, str(rep or PAPER.representation))
 
     async def report(self, target: Target, request: RobustnessRequest) -> rows.RobustnessRow:
@@ -90,8 +96,14 @@ class RobustnessService:
         own = Run(tuple(run["genome"]), run["seed"], run["n_agents"], run["steps"])
         nominal = (await knowledge.vectors([own], rep))[0]
         gap = gallery_gap(scale, prior.vectors, prior.labels)
-        judge = make_judge(scale=scale, vectors=examples.vectors, labels=examples.labels,
-                           nominal=nominal, label=run["label"] or None, gap=gap)  # fmt: skip
+        judge = make_judge(
+            scale=scale,
+            vectors=examples.vectors,
+            labels=examples.labels,
+            nominal=nominal,
+            label=run["label"] or None,
+            gap=gap,
+        )
         return judge, rows.judge_version([rep, list(examples.version)])
 
     async def _compute(
@@ -99,14 +111,23 @@ class RobustnessService:
     ) -> rows.RobustnessRow:
         t0 = time.perf_counter()
         futures = submit_grid(
-            self.services.compute.pool, target.run["genome"], request,
-            steps=target.run["steps"], representation=target.representation,
-            priority=Priority.SOON, group=("robustness", target.id),
-        )  # fmt: skip
+            self.services.compute.pool,
+            target.run["genome"],
+            request,
+            steps=target.run["steps"],
+            representation=target.representation,
+            priority=Priority.SOON,
+            group=("robustness", target.id),
+        )
         blocks = [await asyncio.wrap_future(f) for f in futures]
-        report = summarise(judge, request, np.stack(blocks), discovery=target.run,
-                           representation=target.representation,
-                           seconds=time.perf_counter() - t0)  # fmt: skip
+        report = summarise(
+            judge,
+            request,
+            np.stack(blocks),
+            discovery=target.run,
+            representation=target.representation,
+            seconds=time.perf_counter() - t0,
+        )
         return await asyncio.to_thread(self._save, target.id, key, version, report.to_json())
 
     def _find(self, discovery_id: int, key: str) -> list[rows.RobustnessRow]:
@@ -115,8 +136,9 @@ class RobustnessService:
 
     def _save(self, discovery_id: int, key: str, version: str, report: dict[str, Any]) -> Any:
         with self.services.db() as db:
-            return rows.save_robustness(db, discovery_id=discovery_id, key=key,
-                                        judge_version=version, report=report)  # fmt: skip
+            return rows.save_robustness(
+                db, discovery_id=discovery_id, key=key, judge_version=version, report=report
+            )
 
     def latest(self, discovery_id: int) -> rows.RobustnessRow | None:
         with self.services.db() as db:

@@ -165,9 +165,14 @@ def run_perturbed(
     scratch = np.zeros(mirror.shape[1] // LANES + n, dtype=np.int64)
     limits = np.zeros(4, dtype=np.float32)
     prefilter = thresholds(
-        x, y, kernels.CLAMP_HI, kernels.COLLISION_REACH, kernels.COLLISION_DIST,
-        kernels.AGENT_RADIUS, limits,
-    )  # fmt: skip
+        x,
+        y,
+        kernels.CLAMP_HI,
+        kernels.COLLISION_REACH,
+        kernels.COLLISION_DIST,
+        kernels.AGENT_RADIUS,
+        limits,
+    )
     sensor = np.zeros(n, dtype=np.int64)
     # history[f % (delay + 1)] = the reading after tick f (frame 0: the initial zeros)
     history = np.zeros((delay + 1, n), dtype=np.int64)
@@ -201,9 +206,23 @@ def run_perturbed(
 
 @njit(cache=True, parallel=True, nogil=True)
 def run_perturbed_batch(
-    controllers, n_a, x, y, theta, steps, window, fp, fn, noise, delay, aware, sensors,
-    traj_pos, traj_head, traj_sens,
-):  # fmt: skip
+    controllers,
+    n_a,
+    x,
+    y,
+    theta,
+    steps,
+    window,
+    fp,
+    fn,
+    noise,
+    delay,
+    aware,
+    sensors,
+    traj_pos,
+    traj_head,
+    traj_sens,
+):
     """:func:`run_perturbed` over a batch, parallel over simulations.
 
     Args:
@@ -213,9 +232,22 @@ def run_perturbed_batch(
     """
     for b in prange(x.shape[0]):
         sensors[b] = run_perturbed(
-            controllers[b], n_a[b], x[b], y[b], theta[b], steps, window, fp, fn, noise[b],
-            delay, aware[b], traj_pos[b], traj_head[b], traj_sens[b],
-        )  # fmt: skip
+            controllers[b],
+            n_a[b],
+            x[b],
+            y[b],
+            theta[b],
+            steps,
+            window,
+            fp,
+            fn,
+            noise[b],
+            delay,
+            aware[b],
+            traj_pos[b],
+            traj_head[b],
+            traj_sens[b],
+        )
 
 
 def _agent_controllers_batch(
@@ -266,9 +298,11 @@ def simulate_perturbed_batch(
     n_a = np.ascontiguousarray(counts[:, 0])
     types = (np.arange(n_agents)[None, :] >= n_a[:, None]).astype(np.int8)
     controllers = _agent_controllers_batch(g, types, s, perturbation.gain_spread)
-    noise = np.stack(
-        [noise_draws(s[b], n_agents, steps, perturbation.noisy) for b in range(batch)]
-    ) if batch else np.zeros((0, 0, n_agents))  # fmt: skip
+    noise = (
+        np.stack([noise_draws(s[b], n_agents, steps, perturbation.noisy) for b in range(batch)])
+        if batch
+        else np.zeros((0, 0, n_agents))
+    )
     x, y, theta = initial_poses_batch(s, n_agents)
     frames = steps + 1 if trajectory else 0
     traj_pos = np.zeros((batch, frames, n_agents, 2), dtype=np.float32)
@@ -279,11 +313,23 @@ def simulate_perturbed_batch(
     if batch:
         with _threads(threads), numba.parallel_chunksize(1):
             run_perturbed_batch(
-                np.ascontiguousarray(controllers), n_a, x, y, theta, steps,
-                kernels.FEATURE_WINDOW, float(perturbation.false_positive),
-                float(perturbation.false_negative), np.ascontiguousarray(noise),
-                int(perturbation.delay), aware, sensors, traj_pos, traj_head, traj_sens,
-            )  # fmt: skip
+                np.ascontiguousarray(controllers),
+                n_a,
+                x,
+                y,
+                theta,
+                steps,
+                kernels.FEATURE_WINDOW,
+                float(perturbation.false_positive),
+                float(perturbation.false_negative),
+                np.ascontiguousarray(noise),
+                int(perturbation.delay),
+                aware,
+                sensors,
+                traj_pos,
+                traj_head,
+                traj_sens,
+            )
     trajectories = None
     if trajectory:
         trajectories = [

@@ -36,10 +36,16 @@ class RobustnessRow(SQLModel, table=True):
 def robustness_key(run: dict[str, Any], representation: str, request: dict[str, Any]) -> str:
     """Content address (32 hex digits) of a discovery's run, a representation and a grid."""
     blob = json.dumps(
-        [[repr(float(x)) for x in run["genome"]], int(run["seed"]), int(run["n_agents"]),
-         int(run["steps"]), representation, request],
+        [
+            [repr(float(x)) for x in run["genome"]],
+            int(run["seed"]),
+            int(run["n_agents"]),
+            int(run["steps"]),
+            representation,
+            request,
+        ],
         sort_keys=True,
-    )  # fmt: skip
+    )
     return hashlib.sha256(blob.encode()).hexdigest()[:32]
 
 
@@ -52,8 +58,9 @@ def save_robustness(
     db: Session, *, discovery_id: int, key: str, judge_version: str, report: dict[str, Any]
 ) -> RobustnessRow:
     """Store a report (one transaction); returns its row."""
-    row = RobustnessRow(discovery_id=discovery_id, key=key, judge_version=judge_version,
-                        report=report)  # fmt: skip
+    row = RobustnessRow(
+        discovery_id=discovery_id, key=key, judge_version=judge_version, report=report
+    )
     db.add(row)
     db.commit()
     db.refresh(row)

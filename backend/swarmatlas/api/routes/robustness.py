@@ -100,5 +100,6 @@ def export_robustness(
     if format == "csv":
         text = report_from_json(row.report).to_csv()
         return Response(text, media_type="text/csv", headers=headers)
-    return Response(json.dumps(row.report, indent=1), media_type="application/json",
-                    headers=headers)  # fmt: skip
+    return Response(
+        json.dumps(row.report, indent=1), media_type="application/json", headers=headers
+    )
