@@ -32,7 +32,7 @@ class RobustnessLimitsPublic(BaseModel):
     default: dict[str, Any] = Field(default_factory=_DEFAULT.to_json)
 
 
-class NoiseLevelIn(Strict):
+class RobustnessNoiseLevel(Strict):
     false_positive: Rate = 0.0
     false_negative: Rate = 0.0
 
@@ -47,8 +47,8 @@ class RobustnessCreate(Strict):
     sizes: list[Annotated[int, JsonNumber]] = Field(
         default_factory=lambda: list(_DEFAULT.sizes), max_length=LIMITS.sizes
     )
-    noise: list[NoiseLevelIn] = Field(
-        default_factory=lambda: [NoiseLevelIn(**vars(n)) for n in _DEFAULT.noise],
+    noise: list[RobustnessNoiseLevel] = Field(
+        default_factory=lambda: [RobustnessNoiseLevel(**vars(n)) for n in _DEFAULT.noise],
         max_length=LIMITS.noise,
     )
     gain_spreads: list[Annotated[float, JsonNumber]] = Field(
@@ -72,7 +72,7 @@ class RobustnessCreate(Strict):
         )
 
 
-class ConditionPublic(BaseModel):
+class RobustnessConditionPublic(BaseModel):
     n_agents: int
     false_positive: float
     false_negative: float
@@ -85,7 +85,7 @@ class ConditionPublic(BaseModel):
     high: float
 
 
-class JudgePublic(BaseModel):
+class RobustnessJudgePublic(BaseModel):
     rule: Literal["classifier", "distance"]
     label: str
     reason: str
@@ -101,7 +101,7 @@ class RobustnessPublic(BaseModel):
     created_at: datetime
     representation: str
     request: dict[str, Any]
-    judge: JudgePublic
+    judge: RobustnessJudgePublic
     nominal_same: bool
-    conditions: list[ConditionPublic]
+    conditions: list[RobustnessConditionPublic]
     seconds: float

@@ -378,6 +378,51 @@ export interface paths {
         patch: operations["update_discovery"];
         trace?: never;
     };
+    "/api/discoveries/{discovery_id}/robustness": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Robustness
+         * @description The discovery's latest report.
+         */
+        get: operations["read_robustness"];
+        put?: never;
+        /**
+         * Create Robustness
+         * @description Re-run the discovery over the grid and judge each run by the taxonomy's label model;
+         *     a report already computed (this grid, this taxonomy) is read, not computed again.
+         */
+        post: operations["create_robustness"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/discoveries/{discovery_id}/robustness/export": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Export Robustness
+         * @description The latest report: JSON (with every run's behaviour vector) or CSV (a row a condition).
+         */
+        get: operations["export_robustness"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/sessions": {
         parameters: {
             query?: never;
@@ -2313,6 +2358,8 @@ export interface components {
              */
             suggestion_modes: string[];
             limits: components["schemas"]["LimitsPublic"];
+            /** @description limits of a robustness request */
+            robustness?: components["schemas"]["RobustnessLimitsPublic"];
             /**
              * Defaults
              * @description mode -> the default value of each of its options; "simulation" -> the playground's run size
@@ -2587,6 +2634,210 @@ export interface components {
             triplet_accuracy: number;
             /** Date */
             date?: string | null;
+        };
+        /** RobustnessConditionPublic */
+        RobustnessConditionPublic: {
+            /** N Agents */
+            n_agents: number;
+            /** False Positive */
+            false_positive: number;
+            /** False Negative */
+            false_negative: number;
+            /** Gain Spread */
+            gain_spread: number;
+            /** Delay */
+            delay: number;
+            /** Runs */
+            runs: number;
+            /**
+             * Same
+             * @description runs that kept the behaviour
+             */
+            same: number;
+            /** Share */
+            share: number;
+            /**
+             * Low
+             * @description 95 % Wilson interval, lower end
+             */
+            low: number;
+            /** High */
+            high: number;
+        };
+        /**
+         * RobustnessCreate
+         * @description The grid (each list 1 to its limit of distinct values; see ``/api/options``); every
+         *     size x noise x gain spread x delay is one condition, run once per seed.
+         */
+        RobustnessCreate: {
+            /** Seeds */
+            seeds?: number[];
+            /** Sizes */
+            sizes?: number[];
+            /** Noise */
+            noise?: components["schemas"]["RobustnessNoiseLevel"][];
+            /** Gain Spreads */
+            gain_spreads?: number[];
+            /** Delays */
+            delays?: number[];
+            /**
+             * Representation
+             * @description default: the discovery's session's, else the paper's
+             */
+            representation?: ("handcrafted" | "handcrafted-aware" | "learned" | "learned-aware" | "resnet" | "resnet-aware" | "ssl" | "ssl-aware") | null;
+        };
+        /** RobustnessJudgePublic */
+        RobustnessJudgePublic: {
+            /**
+             * Rule
+             * @enum {string}
+             */
+            rule: "classifier" | "distance";
+            /** Label */
+            label: string;
+            /** Reason */
+            reason: string;
+            /** Labels */
+            labels: string[];
+            /** Threshold */
+            threshold: number | null;
+        };
+        /**
+         * RobustnessLimitsPublic
+         * @description What one robustness request may ask: list lengths (at most), value ranges, total runs.
+         */
+        RobustnessLimitsPublic: {
+            /**
+             * Seeds
+             * @default 50
+             */
+            seeds?: number;
+            /**
+             * Seed
+             * @default [
+             *       0,
+             *       4294967295
+             *     ]
+             */
+            seed?: [
+                number,
+                number
+            ];
+            /**
+             * Sizes
+             * @default 6
+             */
+            sizes?: number;
+            /**
+             * Size
+             * @default [
+             *       2,
+             *       200
+             *     ]
+             */
+            size?: [
+                number,
+                number
+            ];
+            /**
+             * Noise
+             * @default 6
+             */
+            noise?: number;
+            /**
+             * Rate
+             * @default [
+             *       0,
+             *       1
+             *     ]
+             */
+            rate?: [
+                number,
+                number
+            ];
+            /**
+             * Gain Spreads
+             * @default 6
+             */
+            gain_spreads?: number;
+            /**
+             * Gain Spread
+             * @default [
+             *       0,
+             *       0.5
+             *     ]
+             */
+            gain_spread?: [
+                number,
+                number
+            ];
+            /**
+             * Delays
+             * @default 6
+             */
+            delays?: number;
+            /**
+             * Delay
+             * @default [
+             *       0,
+             *       100
+             *     ]
+             */
+            delay?: [
+                number,
+                number
+            ];
+            /**
+             * Runs
+             * @description seeds x conditions at most
+             * @default 3000
+             */
+            runs?: number;
+            /** Default */
+            default?: {
+                [key: string]: unknown;
+            };
+        };
+        /** RobustnessNoiseLevel */
+        RobustnessNoiseLevel: {
+            /**
+             * False Positive
+             * @default 0
+             */
+            false_positive?: number;
+            /**
+             * False Negative
+             * @default 0
+             */
+            false_negative?: number;
+        };
+        /**
+         * RobustnessPublic
+         * @description A stored report (its runs' vectors are in the JSON download).
+         */
+        RobustnessPublic: {
+            /** Id */
+            id: number;
+            /** Discovery Id */
+            discovery_id: number;
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Representation */
+            representation: string;
+            /** Request */
+            request: {
+                [key: string]: unknown;
+            };
+            judge: components["schemas"]["RobustnessJudgePublic"];
+            /** Nominal Same */
+            nominal_same: boolean;
+            /** Conditions */
+            conditions: components["schemas"]["RobustnessConditionPublic"][];
+            /** Seconds */
+            seconds: number;
         };
         /**
          * RunDiscoveryCreate
@@ -4901,6 +5152,208 @@ export interface operations {
             };
             /** @description the request body is larger than the server's limit */
             413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    read_robustness: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a discovery id */
+                discovery_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RobustnessPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description no such discovery, or no report yet */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    create_robustness: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a discovery id */
+                discovery_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["RobustnessCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RobustnessPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description no discovery has this id */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    export_robustness: {
+        parameters: {
+            query?: {
+                format?: "json" | "csv";
+            };
+            header?: never;
+            path: {
+                /** @description a discovery id */
+                discovery_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                    "text/csv": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description no such discovery, or no report yet */
+            404: {
                 headers: {
                     [name: string]: unknown;
                 };
