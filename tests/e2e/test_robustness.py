@@ -11,6 +11,7 @@ import pytest
 
 from swarmatlas.gallery import gallery
 from tests.e2e.support import get_json, screenshot
+from tests.e2e.test_accessibility import assert_accessible
 
 pytestmark = pytest.mark.e2e
 
@@ -46,6 +47,7 @@ def test_the_robustness_button_opens_a_heat_map_of_the_saved_discovery(
     assert "of 10 runs kept the behaviour" in title and "95 % CI" in title
     assert "label model (2 labels)" in card.locator(".robustness-judge").inner_text()
     screenshot(page, "robustness-heat-map")
+    assert_accessible(page, "taxonomy with a robustness heat map")
     stored = get_json(f"{base_url}/api/discoveries/{ids['Spiral']}/robustness")
     assert len(stored["conditions"]) == 24 and stored["judge"]["label"] == "Spiral"
     shown = [int(t) for t in cells.all_inner_texts()]
