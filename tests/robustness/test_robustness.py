@@ -127,3 +127,26 @@ def test_the_same_request_gives_the_same_report_and_it_round_trips() -> None:
     back = report_from_json(a.to_json())
     assert back.results == a.results and np.array_equal(back.vectors, a.vectors)
     assert a.to_csv().splitlines()[0].startswith("n_agents,false_positive,false_negative")
+
+
+def test_the_heat_map_svg_has_a_cell_per_condition_with_its_interval_on_hover() -> None:
+    import xml.etree.ElementTree as ET
+
+    from swarmatlas.robustness import heat_map_svg
+
+    milling = next(b for b in gallery() if b.name == "Milling")
+    req = RobustnessRequest(
+        seeds=(0, 1),
+        sizes=(12, 24),
+        noise=(NoiseLevel(), NoiseLevel(0.2)),
+        gain_spreads=(0.0,),
+        delays=(0,),
+    )
+    report = robustness(milling.genome, gallery_taxonomy(), label="Milling", steps=200, request=req)
+    root = ET.fromstring(heat_map_svg(report))
+    ns = "{http://www.w3.org/2000/svg}"
+    titles = [t.text or "" for t in root.iter(f"{ns}title")]
+    assert len(titles) == 4 and all("95 % CI" in t and "of 2 runs" in t for t in titles)
+    assert titles[0].startswith("N = 12, no noise") and "noise 20 % / 0 %" in titles[2]
+    shown = [int(t.text or "") for g in root.iter(f"{ns}g") for t in g.iter(f"{ns}text")]
+    assert shown == [round(100 * r.share) for r in report.results]

@@ -11,6 +11,7 @@ from swarmatlas.robustness.conditions import (
     wilson_interval,
 )
 from swarmatlas.robustness.evaluate import LabelledRun, gallery_taxonomy, robustness, taxonomy_runs
+from swarmatlas.robustness.figure import heat_map_svg
 from swarmatlas.robustness.judge import Judge, make_judge
 from swarmatlas.robustness.report import ConditionResult, RobustnessReport, report_from_json
 
@@ -26,6 +27,7 @@ __all__ = [
     "RobustnessRequest",
     "check_request",
     "gallery_taxonomy",
+    "heat_map_svg",
     "make_judge",
     "report_from_json",
     "robustness",
