@@ -150,3 +150,23 @@ def test_the_heat_map_svg_has_a_cell_per_condition_with_its_interval_on_hover() 
     assert titles[0].startswith("N = 12, no noise") and "noise 20 % / 0 %" in titles[2]
     shown = [int(t.text or "") for g in root.iter(f"{ns}g") for t in g.iter(f"{ns}text")]
     assert shown == [round(100 * r.share) for r in report.results]
+
+
+def test_grid_fields_may_be_given_to_the_function_directly() -> None:
+    milling = next(b for b in gallery() if b.name == "Milling")
+    report = robustness(
+        milling.genome,
+        gallery_taxonomy(),
+        label="Milling",
+        steps=100,
+        seeds=range(3),
+        sizes=(12,),
+        noise=[(0.1, 0.2)],
+        gain_spreads=(0.0,),
+        delays=(1,),
+    )
+    (only,) = report.results
+    assert (only.condition.false_positive, only.condition.false_negative) == (0.1, 0.2)
+    assert only.condition.delay == 1 and only.runs == 3
+    with pytest.raises(InvalidInputError, match="colour"):
+        robustness(milling.genome, gallery_taxonomy(), steps=100, colour="red")

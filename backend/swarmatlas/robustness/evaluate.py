@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -23,7 +23,7 @@ from swarmatlas.gallery import gallery
 from swarmatlas.genome import validate_genome
 from swarmatlas.learning import Scale
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
-from swarmatlas.robustness.conditions import RobustnessRequest
+from swarmatlas.robustness.conditions import NoiseLevel, RobustnessRequest
 from swarmatlas.robustness.judge import gallery_gap, make_judge
 from swarmatlas.robustness.report import RobustnessReport, summarise
 from swarmatlas.robustness.runs import run_grid
@@ -133,6 +133,19 @@ def gallery_reference(
     return scale, gallery_gap(scale, v, names)
 
 
+def _with_grid(request: RobustnessRequest, grid: dict[str, Any]) -> RobustnessRequest:
+    """``request`` with the fields of ``grid`` replaced (noise levels as NoiseLevel or pairs)."""
+    unknown = set(grid) - {"seeds", "sizes", "noise", "gain_spreads", "delays"}
+    if unknown:
+        raise InvalidInputError(f"unknown grid fields {sorted(unknown)}", field=sorted(unknown)[0])
+    fields = {k: tuple(v) for k, v in grid.items()}
+    if "noise" in fields:
+        fields["noise"] = tuple(
+            n if isinstance(n, NoiseLevel) else NoiseLevel(*n) for n in fields["noise"]
+        )
+    return replace(request, **fields) if fields else request
+
+
 def robustness(
     genome: Sequence[float] | np.ndarray,
     taxonomy: str | Path | Mapping[str, Any] | Sequence[LabelledRun],
@@ -145,6 +158,7 @@ def robustness(
     request: RobustnessRequest | None = None,
     pool: Any = None,
     weights: WeightFiles = DEFAULT_WEIGHTS,
+    **grid: Any,
 ) -> RobustnessReport:
     """Will this behaviour survive? Re-run ``genome (9,)`` over a grid of conditions.
 
@@ -156,13 +170,15 @@ def robustness(
         request: the grid (default :class:`RobustnessRequest()`: seeds 0-9, N = 12, 24, 48,
             noise 0 and 5 %, gain spread 0 and 0.1, delay 0 and 2 ticks).
         pool: an evaluation pool to run on (None: this process, all cores).
+        **grid: fields of the request to change instead (``seeds=range(20), sizes=(12, 24),
+            noise=[(0.0, 0.1)], gain_spreads=(0.2,), delays=(0, 5)``).
 
     Returns:
         a :class:`RobustnessReport`; ``report.results[c].share`` of ``request.conditions[c]``.
     """
     t0 = time.perf_counter()
     g = validate_genome(genome)
-    request = request or RobustnessRequest()
+    request = _with_grid(request or RobustnessRequest(), grid)
     runs = taxonomy_runs(taxonomy)
     scale, gap = gallery_reference(representation, pool=pool, weights=weights)
     own = (tuple(g), int(seed), int(n_agents), int(steps))
