@@ -34,7 +34,7 @@ class Judge:
     Attributes:
         rule: ``"classifier"`` (the taxonomy's label model) or ``"distance"`` (the fallback).
         label: the behaviour a run must keep (the discovery's label, or the model's label of
-            the nominal run when the discovery has none).
+            the nominal run when the discovery has none; "" under the distance rule then).
         reason: a sentence saying which rule decides and why.
         threshold: the fallback's distance (standardised units), None for the classifier.
     """
@@ -115,6 +115,5 @@ def make_judge(
         f"is within {gap:.3f} (half the typical gap between neighbouring gallery behaviours, "
         "standardised) of the discovery's own run"
     )
-    return Judge(
-        "distance", label or (distinct[0] if distinct else ""), reason, scale, None, nominal, gap
-    )
+    # (an unlabelled discovery keeps "" as its label: the distance rule needs none)
+    return Judge("distance", label or "", reason, scale, None, nominal, gap)
