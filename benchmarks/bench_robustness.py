@@ -28,11 +28,14 @@ import numpy as np
 
 from swarmatlas.defaults import PAPER
 from swarmatlas.gallery import gallery
+from swarmatlas.genome import random_genomes
 from swarmatlas.robustness import NoiseLevel, RobustnessRequest, gallery_taxonomy, robustness
 from swarmatlas.robustness.evaluate import gallery_reference, vectors_of
 from swarmatlas.robustness.judge import make_judge
 from swarmatlas.robustness.report import summarise
 from swarmatlas.robustness.runs import run_grid
+from swarmatlas.sim.perturbed import Perturbation, simulate_perturbed_batch
+from swarmatlas.sim.simulate import simulate_batch
 
 EXAMPLE_SEEDS = tuple(range(5))
 
@@ -82,6 +85,24 @@ def gallery_table(seeds: int) -> tuple[list[str], list[list[float]], float, str]
     return names, rows, time.perf_counter() - t0, reason
 
 
+def perturbed_cost(n: int) -> tuple[float, float]:
+    """CPU ms per simulation (24 agents, 1200 ticks, 1 thread) of the paper's kernel and of
+    the perturbed path (5 % noise, gain spread 0.1, delay 2) on ``n`` random genomes."""
+    genomes = random_genomes(np.random.default_rng(0), n)
+    seeds = np.arange(n)
+    p = Perturbation(0.05, 0.05, 0.1, 2)
+    simulate_perturbed_batch(genomes[:2], seeds[:2], p, threads=1)  # compile / load the cache
+    out = []
+    for run in (
+        lambda: simulate_batch(genomes, seeds, threads=1),
+        lambda: simulate_perturbed_batch(genomes, seeds, p, threads=1),
+    ):
+        c0 = time.process_time()
+        run()
+        out.append(1000 * (time.process_time() - c0) / n)
+    return out[0], out[1]
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=10)
@@ -95,6 +116,11 @@ def main() -> None:
     print(
         f"(a) one discovery's default report ({runs} runs, Spiral, judged by the 23-label "
         f"gallery taxonomy): first {first:.2f} s, best of {args.repeats} {best:.2f} s"
+    )
+    paper, perturbed = perturbed_cost(300)
+    print(
+        f"    per simulation (24 agents, 1200 ticks, CPU time, 1 thread): paper's kernel "
+        f"{paper:.2f} ms, perturbed path (noise 5 %, gains 0.1, delay 2) {perturbed:.2f} ms"
     )
     names, rows, seconds, reason = gallery_table(args.seeds)
     n_runs = len(names) * 6 * args.seeds
