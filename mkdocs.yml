@@ -88,7 +88,7 @@ nav:
       - Train a representation: tasks/train.md
       - Search and cluster from the command line: tasks/search.md
       - Export and import a taxonomy: tasks/taxonomy.md
-      # - Robustness: robustness.md
+      - Robustness: robustness.md
       # - Exports: exports.md
       # - Open in swarmsim: swarmsim.md
       # - Share results: sharing.md

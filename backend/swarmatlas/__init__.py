@@ -6,6 +6,7 @@ The Python API, for notebooks and scripts (see ``docs/python-api.md``)::
     run = sa.simulate("Snake", seed=0)          # a Run; shows as its animation in Jupyter
     archive = sa.novelty_search(population=20, generations=3, steps=300).run()
     clusters = sa.cluster(archive, k=5)
+    report = sa.robustness_report("Snake")      # seeds x sizes x noise x gains x delay
 
 The names below are imported on first use, so ``import swarmatlas`` stays cheap (no numpy,
 numba, torch or pandas until something needs them).
@@ -35,6 +36,7 @@ _API = {
     "novelty_search": "search",
     "open_taxonomy": "taxonomy",
     "random_archive": "search",
+    "robustness_report": "robust",
     "simulate": "run",
     "simulate_many": "run",
 }
@@ -59,6 +61,7 @@ if TYPE_CHECKING:
         novelty_search,
         open_taxonomy,
         random_archive,
+        robustness_report,
         simulate,
         simulate_many,
     )

@@ -6,6 +6,7 @@ numpy, numba or the store until one of them is used.
 
 from swarmatlas.pyapi.clusters import Clusters, cluster
 from swarmatlas.pyapi.inputs import behaviour, behaviours
+from swarmatlas.pyapi.robust import robustness_report
 from swarmatlas.pyapi.run import FEATURE_NAMES, Run, Runs, simulate, simulate_many
 from swarmatlas.pyapi.search import Archive, Generation, Search, novelty_search, random_archive
 from swarmatlas.pyapi.taxonomy import Taxonomy, TaxonomyRecord, open_taxonomy
@@ -26,6 +27,7 @@ __all__ = [
     "novelty_search",
     "open_taxonomy",
     "random_archive",
+    "robustness_report",
     "simulate",
     "simulate_many",
 ]
