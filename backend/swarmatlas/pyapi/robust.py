@@ -53,7 +53,9 @@ def robustness_report(
             behaviours (one run each).
         label: the behaviour's label in the taxonomy (None: what the taxonomy's nearest-label
             classifier calls the nominal run; a gallery name is its own label).
-        seed, agents, steps: the nominal run (ignored for a :class:`Run`).
+        seed: the nominal run's seed (a :class:`Run` brings its own, and its size).
+        agents: the nominal run's swarm size N.
+        steps: the nominal run's ticks.
         representation: the space the classifier judges in.
         **grid: the conditions (``seeds=range(10), sizes=(12, 24, 48),
             noise=[(0.0, 0.0), (0.05, 0.05)], gain_spreads=(0.0, 0.1), delays=(0, 2)``).
