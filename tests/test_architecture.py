@@ -18,7 +18,7 @@ LAYERS: list[set[str]] = [
     {"defaults", "errors", "rng", "__init__"},
     {"genome"},
     {"config", "gallery", "sim"},
-    {"render", "store"},
+    {"render", "store", "swarmsim_export"},
     {"representations", "learning"},
     {"search", "training"},
     {"clustering", "workers"},

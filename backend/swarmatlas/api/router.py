@@ -21,6 +21,7 @@ from swarmatlas.api.routes import (
     sessions,
     simulations,
     studies,
+    swarmsim,
     taxonomies,
 )
 
@@ -40,6 +41,7 @@ for module in (
     experiments,
     studies,
     me,
+    swarmsim,
 ):
     api_router.include_router(module.router, dependencies=[Depends(authorize)])
 api_router.include_router(events.router)

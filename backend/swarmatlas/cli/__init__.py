@@ -17,6 +17,7 @@ def build_parser() -> argparse.ArgumentParser:
     from swarmatlas.cli import serve as serve_cmd
     from swarmatlas.cli import simulate as simulate_cmd
     from swarmatlas.cli import study as study_cmd
+    from swarmatlas.cli import swarmsim as swarmsim_cmd
     from swarmatlas.cli import train as train_cmd
 
     parser = argparse.ArgumentParser(
@@ -33,6 +34,7 @@ def build_parser() -> argparse.ArgumentParser:
     train_cmd.add_train_parser(sub)
     experiment_cmd.add_experiment_parser(sub)
     study_cmd.add_study_parser(sub)
+    swarmsim_cmd.add_swarmsim_parser(sub)
     return parser
 
 
