@@ -923,6 +923,47 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/discoveries/{discovery_id}/swarmsim": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Discovery Swarmsim
+         * @description The discovery (its genome, seed, swarm size and steps) as a swarmsim world file: the
+         *     same agents, types, controllers and starting poses (docs/swarmsim.md).
+         */
+        get: operations["read_discovery_swarmsim"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/swarmsim/worlds": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Create Swarmsim World
+         * @description Any run (genome, seed, swarm size, steps) as a swarmsim world file; nothing is saved.
+         */
+        post: operations["create_swarmsim_world"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -3007,6 +3048,63 @@ export interface components {
              * @enum {string}
              */
             suggestions?: "prior" | "own" | "off";
+        };
+        /**
+         * SwarmsimWorldCreate
+         * @description A run to write as a swarmsim world: genome, seed, swarm size, steps, file format.
+         */
+        SwarmsimWorldCreate: {
+            /**
+             * Genome
+             * @description 9 numbers [vA_l0, vA_r0, vA_l1, vA_r1, vB_l0, vB_r0, vB_l1, vB_r1, eta]: velocities in [-1, 1], eta in (0, 1)
+             * @example [
+             *       -0.7,
+             *       0.3,
+             *       1,
+             *       1,
+             *       -0.7,
+             *       0.3,
+             *       1,
+             *       1,
+             *       0.5
+             *     ]
+             */
+            genome: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ];
+            /**
+             * Seed
+             * @description random seed
+             * @default 0
+             */
+            seed?: number;
+            /**
+             * N Agents
+             * @description swarm size
+             * @default 24
+             */
+            n_agents?: number;
+            /**
+             * Steps
+             * @description ticks per run
+             * @default 1200
+             */
+            steps?: number;
+            /**
+             * Format
+             * @description yaml or json
+             * @default yaml
+             * @enum {string}
+             */
+            format?: "yaml" | "json";
         };
         /**
          * SweepCellPublic
@@ -6928,6 +7026,139 @@ export interface operations {
                 };
             };
             /** @description an unknown item, a required one missing, or a value the item does not allow */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    read_discovery_swarmsim: {
+        parameters: {
+            query?: {
+                /** @description yaml (swarmsim's config_from_yaml) or json */
+                format?: "yaml" | "json";
+            };
+            header?: never;
+            path: {
+                /** @description a discovery id */
+                discovery_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/yaml": unknown;
+                    "application/json": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    create_swarmsim_world: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SwarmsimWorldCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/yaml": unknown;
+                    "application/json": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
             422: {
                 headers: {
                     [name: string]: unknown;

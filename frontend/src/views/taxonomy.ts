@@ -14,6 +14,7 @@ import { h } from "../ui/dom";
 import { confirmDialog, promptText } from "../ui/dialogs";
 import { pickLabel } from "../ui/labelPicker";
 import { sweepTablePanel } from "../ui/sweepTable";
+import { swarmsimLink } from "../ui/swarmsimLink";
 import { gif } from "../ui/tile";
 
 const COMPARED = ["hil-ns", "swarm-chemistry", "hil-rand", "automated", "guided"] as const;
@@ -160,7 +161,7 @@ class TaxonomyScreen implements View {
         <p class="small">${sourceText(d)}<span class="muted"> · ${formatDate(d.created_at)}</span></p>
         <textarea class="note" rows="2" placeholder="Add a note…" aria-label="Note on discovery ${d.id}" .value=${edited ?? d.note} @input=${typed}></textarea>
         ${this.button(`note:${d.id}`, "Save note", "subtle", saveNote, edited === undefined)}
-        <div class="disc-actions">${this.button(`relabel:${d.id}`, "Relabel", "subtle", relabel)}${this.button(`delete:${d.id}`, "Delete", "subtle danger-text", del)}<a class="button subtle" href=${routePath("playground", null, q)}>Playground</a></div>
+        <div class="disc-actions">${this.button(`relabel:${d.id}`, "Relabel", "subtle", relabel)}${this.button(`delete:${d.id}`, "Delete", "subtle danger-text", del)}<a class="button subtle" href=${routePath("playground", null, q)}>Playground</a>${swarmsimLink(d)}</div>
       </div>
     </article>`;
   }
