@@ -5,6 +5,7 @@ Skipped only when swarmsim cannot be imported (the test command installs the ext
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -14,7 +15,12 @@ from swarmatlas.gallery import find_behaviour
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, agent_counts
 from swarmatlas.sim.simulate import initial_poses
 from swarmatlas.swarmsim_export import dump_world, world_config
-from swarmatlas.swarmsim_export.run import SwarmsimMissingError, import_swarmsim, run_world
+from swarmatlas.swarmsim_export.run import (
+    SwarmsimMissingError,
+    import_swarmsim,
+    open_world,
+    run_world,
+)
 from swarmatlas.swarmsim_export.world import SENSOR_RANGE, unicycle_controller
 
 try:
@@ -69,3 +75,13 @@ def test_swarmsim_loads_the_json_form_as_the_same_world(tmp_path: Path) -> None:
     assert a.steps == b.steps == 5
     np.testing.assert_array_equal(a.positions, b.positions)
     np.testing.assert_array_equal(a.controllers, b.controllers)
+
+
+def test_swarmsim_window_opens_the_world_and_runs_it_to_the_end(tmp_path: Path) -> None:
+    """``--open``: swarmsim's own GUI loop (drawn into SDL's dummy video driver here)."""
+    assert os.environ.get("SDL_VIDEODRIVER") == "dummy"  # set by import_swarmsim above
+    path = tmp_path / "w.yaml"
+    path.write_text(
+        dump_world(world_config(find_behaviour("spiral").genome, 0, n_agents=24, steps=8))
+    )
+    assert open_world(path) == 8

@@ -51,6 +51,11 @@ def add_swarmsim_parser(sub: argparse._SubParsersAction) -> None:
         action="store_true",
         help="also run the file in swarmsim (headless) and print both runs' features",
     )
+    p.add_argument(
+        "--open",
+        action="store_true",
+        help="then open the file in swarmsim's window (needs the swarmsim extra and a display)",
+    )
     p.set_defaults(func=run_export_swarmsim)
 
 
@@ -74,8 +79,8 @@ def run_export_swarmsim(args: argparse.Namespace) -> int:
 
     suffix = args.out.suffix.lower() if args.out is not None else ""
     fmt = args.format or ("json" if suffix == ".json" else "yaml")
-    if args.run and args.out is None:
-        return fail("--run needs --out PATH (the file swarmsim loads)")
+    if (args.run or args.open) and args.out is None:
+        return fail("--run and --open need --out PATH (the file swarmsim loads)")
     try:
         genome = _genome(args)
         config = world_config(genome, args.seed, n_agents=args.agents, steps=args.steps)
@@ -93,7 +98,19 @@ def run_export_swarmsim(args: argparse.Namespace) -> int:
     print(
         f"wrote {args.out}: {args.agents} agents ({counts[0]} A, {counts[1]} B), {args.steps} steps"
     )
-    return _run_in_swarmsim(args, genome) if args.run else 0
+    code = _run_in_swarmsim(args, genome) if args.run else 0
+    return _open_in_swarmsim(args.out) if args.open and code == 0 else code
+
+
+def _open_in_swarmsim(path: Path) -> int:
+    from swarmatlas.swarmsim_export.run import open_world
+
+    try:
+        steps = open_world(path)
+    except InvalidInputError as exc:
+        return fail(str(exc))
+    print(f"swarmsim's window closed after {steps} steps")
+    return 0
 
 
 def _run_in_swarmsim(args: argparse.Namespace, genome: list[float]) -> int:

@@ -21,6 +21,9 @@ import numpy as np
 from swarmatlas.errors import InvalidInputError
 from swarmatlas.swarmsim_export import compat
 
+#: Pixels per world unit in swarmsim's window (its default, 100, is for worlds in metres; ours
+#: is 500 units wide: a 750-pixel arena).
+VIEWPORT_ZOOM = 1.5
 EXTRA_HINT = "install the swarmsim extra: pip install 'swarmatlas[swarmsim]'"
 
 
@@ -62,10 +65,13 @@ class SwarmsimRun:
     version: str
 
 
-def import_swarmsim() -> Any:
+def import_swarmsim(*, headless: bool = True) -> Any:
     """swarmsim's world modules ``(World_from_config, config_from_dict, config_from_yaml,
-    main)``; :class:`SwarmsimMissingError` naming the extra when it cannot be imported."""
-    os.environ.setdefault("SDL_VIDEODRIVER", "dummy")  # never open a window
+    main)``; :class:`SwarmsimMissingError` naming the extra when it cannot be imported.
+    ``headless``: SDL's dummy video driver, so no window can open (unless one is set)."""
+    if headless:
+        os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+    os.environ.setdefault("SDL_AUDIODRIVER", "dummy")  # swarmsim plays no sound
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
     compat.install()
     try:
@@ -125,6 +131,15 @@ def run_world(path: Path) -> SwarmsimRun:
     recorder = _Recorder(world, steps + 1)
     main(world, show_gui=False, subscribers=[recorder])
     return _read_back(world, recorder)
+
+
+def open_world(path: Path) -> int:
+    """Open the world file in swarmsim's own window (its GUI: pause with space, step with the
+    right arrow); returns the steps run when the window is closed or ``stop_at`` is reached."""
+    World_from_config, _, _, main = import_swarmsim(headless=False)
+    world = World_from_config(load_config(Path(path)))
+    main(world, show_gui=True, viewport_zoom=VIEWPORT_ZOOM)
+    return int(world.total_steps)
 
 
 def _read_back(world: Any, rec: _Recorder) -> SwarmsimRun:

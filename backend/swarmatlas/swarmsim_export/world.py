@@ -148,10 +148,12 @@ def _header(config: dict[str, Any]) -> str:
         f"# genome {meta['genome_text']}: {genes}\n"
         f"# seed {meta['seed']}, {meta['n_agents']} agents ({meta['counts'][0]} of type A, "
         f"{meta['counts'][1]} of type B), {meta['steps']} steps of one time unit each.\n"
-        '# Open it: python -c "from swarmsim.world.World import config_from_yaml; '
-        "from swarmsim.world.simulate import main; main(config_from_yaml('THIS.yaml'))\"\n"
-        "# (show_gui=False runs it headless). Our arena's walls are not in it: swarmsim's world\n"
-        "# files cannot hold walls. See SwarmAtlas's docs/swarmsim.md for every mapping.\n"
+        '# Open it with Python 3.12+ and swarmsim: python -c "from swarmsim.world.World import\n'
+        "#   config_from_yaml; from swarmsim.world.simulate import main;\n"
+        "#   main(config_from_yaml('THIS.yaml'), viewport_zoom=1.5)\"  (show_gui=False: headless)\n"
+        "# or, on any Python: swarmatlas export-swarmsim ... --out THIS.yaml --open (or --run).\n"
+        "# Our arena's walls are not in it: a swarmsim world file cannot hold walls. SwarmAtlas's\n"
+        "# docs/swarmsim.md has every mapping and where the two simulators differ.\n"
     )
 
 
