@@ -20,6 +20,7 @@ Run: ``python benchmarks/bench_swarmsim.py [--behaviours a,b,c | --all] [--seed 
 from __future__ import annotations
 
 import argparse
+import os
 import platform
 import time
 
@@ -57,7 +58,7 @@ def main() -> None:
     print(
         f"swarmsim {swarmsim_version()} against SwarmAtlas; {n} agents, {steps} steps, seed {seed}"
     )
-    print(f"{platform.platform()}, Python {platform.python_version()}, {platform.processor()}")
+    print(f"{platform.platform()}, Python {platform.python_version()}, {os.cpu_count()} cores")
     every = gallery()
     refs = simulate_batch([b.genome for b in every], [seed] * len(every), n_agents=n, steps=steps)
     widths = [22, 41, 41, 6, 8, 22, 4, 6]
