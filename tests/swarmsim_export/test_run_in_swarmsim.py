@@ -85,3 +85,15 @@ def test_swarmsim_window_opens_the_world_and_runs_it_to_the_end(tmp_path: Path) 
         dump_world(world_config(find_behaviour("spiral").genome, 0, n_agents=24, steps=8))
     )
     assert open_world(path) == 8
+
+
+def test_the_walls_diagnostic_starts_inside_our_arena_and_keeps_the_file_as_it_is(
+    tmp_path: Path,
+) -> None:
+    path = tmp_path / "w.yaml"
+    config = world_config(find_behaviour("dispersal").genome, 2, n_agents=40, steps=5)
+    path.write_text(dump_world(config))
+    plain, walled = run_world(path), run_world(path, walls=True)
+    assert ((walled.positions[0] >= 20.0) & (walled.positions[0] <= 480.0)).all()
+    np.testing.assert_array_equal(walled.positions[0], np.clip(plain.positions[0], 20.0, 480.0))
+    assert not ((plain.positions[0] >= 20.0) & (plain.positions[0] <= 480.0)).all()

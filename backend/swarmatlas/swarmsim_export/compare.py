@@ -74,9 +74,15 @@ class Comparison:
 
 
 def compare(
-    genome: Sequence[float] | np.ndarray, seed: int, *, n_agents: int, steps: int
+    genome: Sequence[float] | np.ndarray,
+    seed: int,
+    *,
+    n_agents: int,
+    steps: int,
+    walls: bool = False,
 ) -> Comparison:
-    """Run ``(genome, seed)`` here and in swarmsim (needs the ``swarmsim`` extra)."""
+    """Run ``(genome, seed)`` here and in swarmsim (needs the ``swarmsim`` extra); ``walls``:
+    swarmsim with its ``Wall`` added around our arena (``run.add_walls``), beyond the file."""
     from swarmatlas.swarmsim_export.run import run_world
 
     config = world_config(genome, seed, n_agents=n_agents, steps=steps)
@@ -84,7 +90,7 @@ def compare(
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "world.yaml"
         path.write_text(dump_world(config), encoding="utf-8")
-        run = run_world(path)
+        run = run_world(path, walls=walls)
     n_a = int(config["metadata"]["counts"][0])
     final = run.positions[-1]
     escaped = int(np.sum(np.any((final < CLAMP_LO) | (final > CLAMP_HI), axis=1)))

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from swarmatlas.errors import InvalidInputError
+from swarmatlas.sim.kernels import AGENT_RADIUS, CLAMP_HI, CLAMP_LO
 from swarmatlas.swarmsim_export import compat
 
 #: Pixels per world unit in swarmsim's window (its default, 100, is for worlds in metres; ours
@@ -121,16 +122,36 @@ def load_config(path: Path) -> Any:
     return config_from_yaml(path)
 
 
-def run_world(path: Path) -> SwarmsimRun:
-    """Load and run the world file at ``path`` in swarmsim, headless, for its ``stop_at``."""
+def run_world(path: Path, *, walls: bool = False) -> SwarmsimRun:
+    """Load and run the world file at ``path`` in swarmsim, headless, for its ``stop_at``.
+
+    ``walls``: a diagnostic beyond the file (which cannot hold walls): add swarmsim's own
+    ``Wall`` around our arena in Python first (see :func:`add_walls`).
+    """
     World_from_config, _, _, main = import_swarmsim()
     config = load_config(Path(path))
     world = World_from_config(config)
     world.setup()
+    if walls:
+        add_walls(world)
     steps = int(config.stop_at) + 1  # swarmsim's loop stops after step stop_at + 1
     recorder = _Recorder(world, steps + 1)
     main(world, show_gui=False, subscribers=[recorder])
     return _read_back(world, recorder)
+
+
+def add_walls(world: Any) -> None:
+    """Our arena's walls, as near as swarmsim comes: its ``Wall`` rectangle from 15 to 485 (each
+    edge pushes a centre nearer than the radius to radius + 1 away, so centres stay in about
+    [21, 479]; ours are clamped to [20, 480]), and every starting centre clamped to [20, 480] as
+    our first tick does (a centre outside the rectangle would stay outside)."""
+    from swarmsim.world.objects.Wall import Wall
+
+    lo = CLAMP_LO - AGENT_RADIUS
+    side = CLAMP_HI + AGENT_RADIUS - lo
+    world.objects.append(Wall(world, lo, lo, side, side))
+    for agent in world.population:
+        agent.pos = np.clip(np.asarray(agent.pos, dtype=float), CLAMP_LO, CLAMP_HI)
 
 
 def open_world(path: Path) -> int:
