@@ -10,7 +10,8 @@ last 100 ticks, ``sim/features.py``) on both runs. Printed per behaviour:
   between our own runs of the same genome at seed s and seed s + 1 (what another placement
   changes);
 - ``nearest``: the gallery behaviour whose run of ours (seed s, 15 type-aware features) is
-  nearest swarmsim's run, Euclidean; ``out``: swarmsim's agents ending outside our walls;
+  nearest swarmsim's run, Euclidean; ``out``: swarmsim's agents ending past our walls
+  (a centre outside [15, 485]);
 - ``s``: seconds swarmsim took (ours takes milliseconds);
 - with ``--walls``, three more columns for a diagnostic beyond the file: swarmsim with its own
   ``Wall`` added around our arena in Python (``run.add_walls``; a world file cannot hold one):

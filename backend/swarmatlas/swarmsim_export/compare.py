@@ -17,7 +17,13 @@ from pathlib import Path
 import numpy as np
 
 from swarmatlas.sim.features import add_swarm_features
-from swarmatlas.sim.kernels import CLAMP_HI, CLAMP_LO, FEATURE_WINDOW, N_AWARE_FEATURES
+from swarmatlas.sim.kernels import (
+    AGENT_RADIUS,
+    CLAMP_HI,
+    CLAMP_LO,
+    FEATURE_WINDOW,
+    N_AWARE_FEATURES,
+)
 from swarmatlas.sim.simulate import simulate
 from swarmatlas.swarmsim_export.world import dump_world, world_config
 
@@ -60,7 +66,8 @@ class Comparison:
     Attributes:
         ours: ``(15,)`` our run's features (``SimulationResult.aware``).
         swarmsim: ``(15,)`` the same features of swarmsim's run of the exported world.
-        escaped: agents of swarmsim's run whose last position is outside our arena's walls.
+        escaped: agents of swarmsim's run whose last centre is past where our walls stand
+            (outside [15, 485]: the clamp range [20, 480] widened by one radius).
     """
 
     ours: np.ndarray
@@ -93,5 +100,6 @@ def compare(
         run = run_world(path, walls=walls)
     n_a = int(config["metadata"]["counts"][0])
     final = run.positions[-1]
-    escaped = int(np.sum(np.any((final < CLAMP_LO) | (final > CLAMP_HI), axis=1)))
+    lo, hi = CLAMP_LO - AGENT_RADIUS, CLAMP_HI + AGENT_RADIUS
+    escaped = int(np.sum(np.any((final < lo) | (final > hi), axis=1)))
     return Comparison(ours.aware.copy(), trajectory_features(run.positions, n_a), escaped)
