@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -52,3 +54,26 @@ def test_bad_input_exits_2_saying_what_is_wrong(
         code = int(exc.code or 0)
     assert code == 2
     assert says in capsys.readouterr().err
+
+
+def _without_swarmsim(tmp_path: Path, *args: str) -> subprocess.CompletedProcess[str]:
+    """The CLI in a fresh interpreter where ``import swarmsim`` fails (the default install)."""
+    code = (
+        "import sys; sys.modules['swarmsim'] = None; from swarmatlas.cli import main; "
+        f"sys.exit(main({['export-swarmsim', *args]!r}))"
+    )
+    return subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=300, cwd=tmp_path
+    )
+
+
+def test_exporting_needs_no_swarmsim_and_running_names_the_extra(tmp_path: Path) -> None:
+    out = tmp_path / "w.yaml"
+    done = _without_swarmsim(tmp_path, "--behaviour", "milling", "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    assert out.read_text() == dump_world(
+        world_config(find_behaviour("milling").genome, 0, n_agents=24, steps=1200)
+    )
+    ran = _without_swarmsim(tmp_path, "--behaviour", "milling", "--out", str(out), "--run")
+    assert ran.returncode == 2
+    assert "pip install 'swarmatlas[swarmsim]'" in ran.stderr
