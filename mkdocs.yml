@@ -90,7 +90,7 @@ nav:
       - Export and import a taxonomy: tasks/taxonomy.md
       - Robustness: robustness.md
       # - Exports: exports.md
-      # - Open in swarmsim: swarmsim.md
+      - Open in swarmsim: swarmsim.md
       # - Share results: sharing.md
   - Reference:
       - Python API in ten lines: python-api.md

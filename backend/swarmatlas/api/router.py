@@ -22,6 +22,7 @@ from swarmatlas.api.routes import (
     sessions,
     simulations,
     studies,
+    swarmsim,
     taxonomies,
 )
 
@@ -42,6 +43,7 @@ for module in (
     experiments,
     studies,
     me,
+    swarmsim,
 ):
     api_router.include_router(module.router, dependencies=[Depends(authorize)])
 api_router.include_router(events.router)

@@ -18,6 +18,7 @@ def build_parser() -> argparse.ArgumentParser:
     from swarmatlas.cli import serve as serve_cmd
     from swarmatlas.cli import simulate as simulate_cmd
     from swarmatlas.cli import study as study_cmd
+    from swarmatlas.cli import swarmsim as swarmsim_cmd
     from swarmatlas.cli import train as train_cmd
 
     parser = argparse.ArgumentParser(
@@ -35,6 +36,7 @@ def build_parser() -> argparse.ArgumentParser:
     experiment_cmd.add_experiment_parser(sub)
     study_cmd.add_study_parser(sub)
     robustness_cmd.add_robustness_parser(sub)
+    swarmsim_cmd.add_swarmsim_parser(sub)
     return parser
 
 
