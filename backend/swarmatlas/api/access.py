@@ -74,8 +74,11 @@ PARTICIPANT_RULES: dict[str, Rule] = {
     "read_discovery": Rule("discovery"),
     "update_discovery": Rule("discovery", "save"),
     "delete_discovery": Rule("discovery", "save"),
+    "read_discovery_controllers": Rule("discovery"),
+    "read_discovery_start_poses": Rule("discovery"),
     # what their sessions show; the behaviour map's simulations; the gallery if the study says
     "read_render": Rule("render"),
+    "read_animation": Rule("render"),
     "create_simulation": Rule("none", "simulate"),
     "list_gallery": Rule("gallery"),
 }

@@ -10,6 +10,7 @@ from swarmatlas.api import events
 from swarmatlas.api.access import authorize
 from swarmatlas.api.routes import (
     auth,
+    controllers,
     discoveries,
     experiments,
     gallery,
@@ -35,6 +36,7 @@ for module in (
     renders,
     taxonomies,
     discoveries,
+    controllers,
     sessions,
     session_data,
     experiments,

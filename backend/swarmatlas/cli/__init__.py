@@ -12,6 +12,7 @@ from swarmatlas import __version__
 
 def build_parser() -> argparse.ArgumentParser:
     from swarmatlas.cli import experiment as experiment_cmd
+    from swarmatlas.cli import exports as exports_cmd
     from swarmatlas.cli import gallery as gallery_cmd
     from swarmatlas.cli import search as search_cmd
     from swarmatlas.cli import serve as serve_cmd
@@ -33,6 +34,7 @@ def build_parser() -> argparse.ArgumentParser:
     train_cmd.add_train_parser(sub)
     experiment_cmd.add_experiment_parser(sub)
     study_cmd.add_study_parser(sub)
+    exports_cmd.add_export_controllers_parser(sub)
     return parser
 
 

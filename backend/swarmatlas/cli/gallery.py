@@ -7,7 +7,8 @@ import html
 import json
 from pathlib import Path
 
-from swarmatlas.cli.common import parse_seeds, positive_int, render_default
+from swarmatlas.cli.animation import add_animation_options, animation_check, write_animation
+from swarmatlas.cli.common import fail, parse_seeds, positive_int, render_default
 from swarmatlas.genome import DEFAULT_STEPS, MAX_STEPS, format_genome
 
 
@@ -32,14 +33,17 @@ def add_gallery_parser(sub: argparse._SubParsersAction) -> None:
         default=render_default("render_size"),
         help="picture size in pixels (default: %(default)s)",
     )
+    add_animation_options(p, size=False)
     p.set_defaults(func=run_gallery)
 
 
 def run_gallery(args: argparse.Namespace) -> int:
     from swarmatlas.gallery import gallery
-    from swarmatlas.render.gif import render_gif, render_png
+    from swarmatlas.render.gif import render_png
     from swarmatlas.sim.simulate import simulate_batch
 
+    if (problem := animation_check(args)) is not None:
+        return fail(problem)
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     behaviours = gallery()
@@ -52,7 +56,7 @@ def run_gallery(args: argparse.Namespace) -> int:
         b = behaviours[k // len(args.seed)]
         stem = f"{b.slug}-s{seed}"
         traj = batch.trajectories[k]
-        render_gif(traj, out / f"{stem}.gif", size=args.size)
+        write_animation(traj, out / f"{stem}.{args.format}", args)
         render_png(traj, out / f"{stem}.png", size=args.size)
         entries.append(
             {
@@ -62,7 +66,7 @@ def run_gallery(args: argparse.Namespace) -> int:
                 "seed": seed,
                 "genome": list(genome),
                 "counts": [int(c) for c in batch.counts[k]],
-                "gif": f"{stem}.gif",
+                args.format: f"{stem}.{args.format}",
                 "png": f"{stem}.png",
                 "aware": [round(float(x), 5) for x in batch.aware[k]],
             }
@@ -76,9 +80,14 @@ def run_gallery(args: argparse.Namespace) -> int:
 def _index_html(entries: list[dict], steps: int) -> str:
     cards = []
     for e in entries:
+        picture = (
+            f'<img src="{e["gif"]}" width="300" height="300" alt="{html.escape(e["name"])}">'
+            if "gif" in e
+            else f'<video src="{e.get("mp4") or e.get("webm")}" width="300" height="300" '
+            f'autoplay loop muted playsinline aria-label="{html.escape(e["name"])}"></video>'
+        )
         cards.append(
-            f'<figure><img src="{e["gif"]}" width="300" height="300" '
-            f'alt="{html.escape(e["name"])}">'
+            f"<figure>{picture}"
             f"<figcaption><b>{html.escape(e['name'])}</b> <small>seed {e['seed']}, "
             f"{e['counts'][0]} A + {e['counts'][1]} B</small><br>"
             f"<code>{html.escape(format_genome(e['genome']))}</code>"

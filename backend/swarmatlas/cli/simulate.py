@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from swarmatlas.cli.animation import add_animation_options, animation_check, write_animation
 from swarmatlas.cli.common import fail, parse_seeds, positive_int
 from swarmatlas.genome import (
     DEFAULT_AGENTS,
@@ -53,10 +54,14 @@ def add_simulate_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--agents", type=positive_int("--agents", 2, MAX_AGENTS), default=DEFAULT_AGENTS)
     p.add_argument(
         "--gif",
+        "--animation",
+        dest="gif",
         type=Path,
         metavar="PATH",
-        help="write an animated GIF (with several runs: PATH-<run>.gif)",
+        help="write an animation, a GIF unless --format says otherwise (with several runs: "
+        "PATH-<run>.<suffix>)",
     )
+    add_animation_options(p)
     p.add_argument(
         "--png",
         type=Path,
@@ -145,6 +150,8 @@ def run_simulate(args: argparse.Namespace) -> int:
     if not genomes:
         return fail("give at least one --genome or a --genomes FILE.csv")
     pairs = [(g, s) for g in genomes for s in args.seed]
+    if args.gif is not None and (problem := animation_check(args)) is not None:
+        return fail(problem)
     want_traj = args.gif is not None or args.png is not None
     try:
         reps = _representations(args.representation)
@@ -178,12 +185,12 @@ def run_simulate(args: argparse.Namespace) -> int:
         return fail(str(exc))
     many = len(pairs) > 1
     if args.gif is not None or args.png is not None:
-        from swarmatlas.render.gif import render_gif, render_png
+        from swarmatlas.render.gif import render_png
 
         assert batch.trajectories is not None
         for b, traj in enumerate(batch.trajectories):
             if args.gif is not None:
-                render_gif(traj, _numbered(args.gif, b, many))
+                write_animation(traj, _numbered(args.gif, b, many), args)
             if args.png is not None:
                 render_png(traj, _numbered(args.png, b, many))
     _write_batch(batch, extra, args.json)
