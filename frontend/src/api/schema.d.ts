@@ -171,6 +171,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/renders/{key}/animation": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Animation
+         * @description The render's run as an animation: the GIF by default (the render's own file for the
+         *     default options), MP4 or WebM (the ``video`` extra); made once per options, kept.
+         */
+        get: operations["read_animation"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/taxonomies": {
         parameters: {
             query?: never;
@@ -376,6 +397,106 @@ export interface paths {
          * @description Change the label (logged as "labelled" or "relabelled") and/or the note.
          */
         patch: operations["update_discovery"];
+        trace?: never;
+    };
+    "/api/robots": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * List Robots
+         * @description The robot presets (illustrative figures; see docs/exports.md).
+         */
+        get: operations["list_robots"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/controllers": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Controllers
+         * @description A raw genome's controllers on the robot as (v, omega) per type and sensor state.
+         */
+        get: operations["read_controllers"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/discoveries/{discovery_id}/controllers": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Discovery Controllers
+         * @description A saved discovery's controllers on the robot as (v, omega) per type and sensor state.
+         */
+        get: operations["read_discovery_controllers"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/start-poses": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Start Poses
+         * @description The starting poses of a run (world units, y down; heading in radians) as CSV.
+         */
+        get: operations["read_start_poses"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/discoveries/{discovery_id}/start-poses": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Discovery Start Poses
+         * @description A saved discovery's starting poses (its seed and swarm size) as CSV.
+         */
+        get: operations["read_discovery_start_poses"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
         trace?: never;
     };
     "/api/sessions": {
@@ -1350,6 +1471,89 @@ export interface components {
             answered: boolean;
             /** Has Questionnaire */
             has_questionnaire: boolean;
+        };
+        /**
+         * ControllerEntryPublic
+         * @description One type's wheel command for one sensor state, on the robot.
+         */
+        ControllerEntryPublic: {
+            /**
+             * Type
+             * @description A or B
+             */
+            type: string;
+            /**
+             * Sensor
+             * @description 0: the sensor sees nothing; 1: it sees an agent
+             */
+            sensor: number;
+            /**
+             * Genes
+             * @description the genome's genes of the left and right wheel
+             */
+            genes: string[];
+            /**
+             * Command Left
+             * @description the gene, a normalised wheel speed in [-1, 1]
+             */
+            command_left: number;
+            /** Command Right */
+            command_right: number;
+            /**
+             * Wheel Left
+             * @description commanded wheel speed, rad/s
+             */
+            wheel_left: number;
+            /** Wheel Right */
+            wheel_right: number;
+            /**
+             * Realised Left
+             * @description after saturation and the dead zone, rad/s
+             */
+            realised_left: number;
+            /** Realised Right */
+            realised_right: number;
+            /**
+             * V
+             * @description forward speed, m/s
+             */
+            v: number;
+            /**
+             * Omega
+             * @description turn rate, rad/s, counter-clockwise positive
+             */
+            omega: number;
+            /**
+             * Sim V
+             * @description the simulator's speed, px per tick
+             */
+            sim_v: number;
+            /**
+             * Sim Omega
+             * @description the simulator's turn rate, rad per tick, clockwise
+             */
+            sim_omega: number;
+            /**
+             * Warnings
+             * @description dead zone or speed limit, one sentence each
+             */
+            warnings: string[];
+        };
+        /**
+         * ControllersPublic
+         * @description Both types' controllers of a genome on a robot (entries: A off, A on, B off, B on).
+         */
+        ControllersPublic: {
+            /** Genome */
+            genome: number[];
+            robot: components["schemas"]["RobotPublic"];
+            /** Entries */
+            entries: components["schemas"]["ControllerEntryPublic"][];
+            /**
+             * Warning Count
+             * @description how many warnings the entries carry in all
+             */
+            warning_count: number;
         };
         /**
          * DiscoveryImport
@@ -2587,6 +2791,42 @@ export interface components {
             triplet_accuracy: number;
             /** Date */
             date?: string | null;
+        };
+        /**
+         * RobotPublic
+         * @description A differential-drive robot's limits: lengths in metres, wheel speeds in rad/s.
+         */
+        RobotPublic: {
+            /**
+             * Name
+             * @description a preset's name, or 'custom'
+             */
+            name: string;
+            /**
+             * Wheel Radius
+             * @description metres
+             */
+            wheel_radius: number;
+            /**
+             * Wheel Base
+             * @description metres between the two wheels
+             */
+            wheel_base: number;
+            /**
+             * Max Wheel Speed
+             * @description rad/s of a wheel; faster commands saturate
+             */
+            max_wheel_speed: number;
+            /**
+             * Dead Zone
+             * @description rad/s; smaller wheel speeds do not turn the wheel
+             */
+            dead_zone: number;
+            /**
+             * Speed Scale
+             * @description rad/s a controller value of 1.0 commands
+             */
+            speed_scale: number;
         };
         /**
          * RunDiscoveryCreate
@@ -3876,6 +4116,74 @@ export interface operations {
             };
         };
     };
+    read_animation: {
+        parameters: {
+            query?: {
+                /** @description gif (the default), mp4 (H.264) or webm (VP9) */
+                format?: "gif" | "mp4" | "webm";
+                /** @description frames per second (gif: up to 50) */
+                fps?: number;
+                /** @description pixels (default: the render's) */
+                size?: number | null;
+            };
+            header?: never;
+            path: {
+                /** @description 32 lowercase hex digits */
+                key: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/gif": unknown;
+                    "video/mp4": unknown;
+                    "video/webm": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description no render has this key */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a bad format, fps or size, or mp4/webm on an install without the video extra */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
     list_taxonomies: {
         parameters: {
             query?: never;
@@ -4901,6 +5209,293 @@ export interface operations {
             };
             /** @description the request body is larger than the server's limit */
             413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    list_robots: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RobotPublic"][];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    read_controllers: {
+        parameters: {
+            query: {
+                /** @description 9 numbers g0,...,g8 (or the paper's notation) */
+                genome: string;
+                format?: "json" | "csv";
+                /** @description a preset: e-puck, turtlebot3-burger, thymio-ii */
+                robot?: string | null;
+                /** @description metres (> 0) */
+                wheel_radius?: number | null;
+                /** @description metres between the wheels (> 0) */
+                wheel_base?: number | null;
+                /** @description rad/s of a wheel (> 0) */
+                max_wheel_speed?: number | null;
+                /** @description rad/s, in [0, max_wheel_speed) */
+                dead_zone?: number | null;
+                /** @description rad/s a controller value of 1.0 commands (default max_wheel_speed) */
+                speed_scale?: number | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description JSON (ControllersPublic) or, with format=csv, one CSV row per entry */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ControllersPublic"];
+                    "text/csv": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a genome or robot limit that is not allowed, or limits that cannot realise a controller */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    read_discovery_controllers: {
+        parameters: {
+            query?: {
+                format?: "json" | "csv";
+                /** @description a preset: e-puck, turtlebot3-burger, thymio-ii */
+                robot?: string | null;
+                /** @description metres (> 0) */
+                wheel_radius?: number | null;
+                /** @description metres between the wheels (> 0) */
+                wheel_base?: number | null;
+                /** @description rad/s of a wheel (> 0) */
+                max_wheel_speed?: number | null;
+                /** @description rad/s, in [0, max_wheel_speed) */
+                dead_zone?: number | null;
+                /** @description rad/s a controller value of 1.0 commands (default max_wheel_speed) */
+                speed_scale?: number | null;
+            };
+            header?: never;
+            path: {
+                /** @description a discovery id */
+                discovery_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description JSON (ControllersPublic) or, with format=csv, one CSV row per entry */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ControllersPublic"];
+                    "text/csv": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a genome or robot limit that is not allowed, or limits that cannot realise a controller */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    read_start_poses: {
+        parameters: {
+            query: {
+                /** @description 9 numbers (eta sets the types) */
+                genome: string;
+                seed?: number;
+                n_agents?: number;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description agent,type,x,y,heading per agent */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "text/csv": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    read_discovery_start_poses: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a discovery id */
+                discovery_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description agent,type,x,y,heading per agent */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "text/csv": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
                 headers: {
                     [name: string]: unknown;
                 };

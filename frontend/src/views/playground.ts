@@ -10,6 +10,7 @@ import { countsText, editor, sliderValue, slid, typed, withServerRunSize, type E
 import { routePath } from "../lib/router";
 import type { ServerOptions } from "../lib/sessionOptions";
 import { shortcutBar, type AppContext, type View } from "../ui/context";
+import { animationExport } from "../ui/exports";
 import { h } from "../ui/dom";
 import { pickLabel } from "../ui/labelPicker";
 import { serverOptions } from "../ui/sessionStart";
@@ -131,7 +132,7 @@ class Playground implements View {
     if (r.kind === "running") return html`<div class="gif placeholder"><span class="spinner"></span><span>Simulating…</span></div>`;
     if (r.kind === "failed") return html`<p class="error-text">The simulation did not run; see the message.</p>`;
     const res = r.res;
-    return html`${gif(res.gif_url, "Animated simulation of this genome", 300)}
+    return html`${gif(res.gif_url, "Animated simulation of this genome", 300)}${animationExport(res.gif_url)}
       <p class="muted">${res.counts[0]} type A, ${res.counts[1]} type B · seed ${res.seed} · ${res.steps} steps</p>
       <h2 class="sub">Behaviour vectors</h2>
       ${vectorTable(res)}

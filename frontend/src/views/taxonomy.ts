@@ -12,6 +12,7 @@ import { countsByMode, groupByLabel, UNLABELLED, type LabelGroup } from "../lib/
 import type { AppContext, View } from "../ui/context";
 import { h } from "../ui/dom";
 import { confirmDialog, promptText } from "../ui/dialogs";
+import { robotExport } from "../ui/exports";
 import { pickLabel } from "../ui/labelPicker";
 import { sweepTablePanel } from "../ui/sweepTable";
 import { gif } from "../ui/tile";
@@ -161,6 +162,7 @@ class TaxonomyScreen implements View {
         <textarea class="note" rows="2" placeholder="Add a note…" aria-label="Note on discovery ${d.id}" .value=${edited ?? d.note} @input=${typed}></textarea>
         ${this.button(`note:${d.id}`, "Save note", "subtle", saveNote, edited === undefined)}
         <div class="disc-actions">${this.button(`relabel:${d.id}`, "Relabel", "subtle", relabel)}${this.button(`delete:${d.id}`, "Delete", "subtle danger-text", del)}<a class="button subtle" href=${routePath("playground", null, q)}>Playground</a></div>
+        ${robotExport(d.id)}
       </div>
     </article>`;
   }
