@@ -78,18 +78,18 @@ class AnimationStore:
         if running is not None:
             await asyncio.shield(running)
             return target
-        fut: asyncio.Future[None] = asyncio.get_running_loop().create_future()
-        self._inflight[key] = fut
-        try:
-            await self._render(job, options, target)
-            fut.set_result(None)
-        except BaseException as exc:
-            fut.set_exception(exc)
-            fut.exception()  # mark retrieved; waiters re-raise it
-            raise
-        finally:
-            self._inflight.pop(key, None)
+        # A task of its own, shielded: a request that goes away does not stop the render, so
+        # its file still lands (and no worker writes a temporary file nobody removes).
+        task = asyncio.ensure_future(self._render(job, options, target))
+        self._inflight[key] = task
+        task.add_done_callback(lambda t: self._done(key, t))
+        await asyncio.shield(task)
         return target
+
+    def _done(self, key: str, task: asyncio.Future[None]) -> None:
+        self._inflight.pop(key, None)
+        if not task.cancelled():
+            task.exception()  # retrieved: the waiters (if any) re-raise it
 
     async def _render(self, job: RenderJob, options: AnimationOptions, target: Path) -> None:
         self.root.mkdir(parents=True, exist_ok=True)
