@@ -13,7 +13,7 @@ describe("export links", () => {
     expect(animationProblem({ format: "webm", fps: 25, size: 20 })).toMatch(/Size/);
   });
   it("leaves empty robot fields to the preset", () => {
-    const form = { robot: "e-puck", wheel_radius: "", wheel_base: " 0.06 ", max_wheel_speed: "", dead_zone: "0.5" };
+    const form = { robot: "e-puck", wheel_radius: "", wheel_base: " 0.06 ", max_wheel_speed: "", dead_zone: "0.5", speed_scale: "" };
     expect(robotQuery(form)).toEqual({ robot: "e-puck", wheel_base: "0.06", dead_zone: "0.5" });
     expect(controllersUrl(7, { ...form, robot: "custom" }, "csv")).toBe("/api/discoveries/7/controllers?wheel_base=0.06&dead_zone=0.5&format=csv");
   });

@@ -33,12 +33,13 @@ export interface RobotForm {
   wheel_base: string;
   max_wheel_speed: string;
   dead_zone: string;
+  speed_scale: string;
 }
 
 export function robotQuery(f: RobotForm): Record<string, string> {
   const q: Record<string, string> = {};
   if (f.robot && f.robot !== "custom") q.robot = f.robot;
-  for (const k of ["wheel_radius", "wheel_base", "max_wheel_speed", "dead_zone"] as const) if (f[k].trim()) q[k] = f[k].trim();
+  for (const k of ["wheel_radius", "wheel_base", "max_wheel_speed", "dead_zone", "speed_scale"] as const) if (f[k].trim()) q[k] = f[k].trim();
   return q;
 }
 

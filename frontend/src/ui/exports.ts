@@ -83,7 +83,7 @@ export function robotExport(discoveryId: number): HTMLElement {
   const known = robots.get(String(discoveryId));
   if (known) return known;
   const el = remember(robots, String(discoveryId), h("details", { class: "robot-export" }));
-  const form: RobotForm = { robot: "e-puck", wheel_radius: "", wheel_base: "", max_wheel_speed: "", dead_zone: "" };
+  const form: RobotForm = { robot: "e-puck", wheel_radius: "", wheel_base: "", max_wheel_speed: "", dead_zone: "", speed_scale: "" };
   let list: RobotPreset[] = [];
   let checked: Checked = { kind: "idle" };
   const field = (k: keyof RobotForm, label: string) => {
@@ -119,7 +119,7 @@ export function robotExport(discoveryId: number): HTMLElement {
           checked = { kind: "idle" };
           draw();
         }}>${[...list.map((p) => p.name), "custom"].map((n) => html`<option value=${n} ?selected=${form.robot === n}>${n}</option>`)}</select></label>
-        ${field("wheel_radius", "Wheel radius (m)")}${field("wheel_base", "Wheel base (m)")}${field("max_wheel_speed", "Max wheel speed (rad/s)")}${field("dead_zone", "Dead zone (rad/s)")}
+        ${field("wheel_radius", "Wheel radius (m)")}${field("wheel_base", "Wheel base (m)")}${field("max_wheel_speed", "Max wheel speed (rad/s)")}${field("dead_zone", "Dead zone (rad/s)")}${field("speed_scale", "Speed of 1.0 (rad/s)")}
         <div class="disc-actions"><button type="button" class="subtle" @click=${() => void check()}>Check</button>
           <a class="button subtle" href=${controllersUrl(discoveryId, form, "json")} download="discovery-${discoveryId}-controllers.json">Controllers JSON</a>
           <a class="button subtle" href=${controllersUrl(discoveryId, form, "csv")} download="discovery-${discoveryId}-controllers.csv">Controllers CSV</a>
