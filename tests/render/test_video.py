@@ -67,7 +67,7 @@ def test_video_is_written_to_the_path(tmp_path: Path) -> None:
     [
         ({"format": "avi"}, "format"),
         ({"format": "mp4", "fps": 61}, "fps"),
-        ({"format": "webm", "fps": 0}, "fps"),
+        ({"format": "webm", "fps": 0.5}, "fps"),
         ({"format": "mp4", "size": 65}, "size"),
         ({"format": "mp4", "size": 16}, "size"),
     ],

@@ -73,8 +73,8 @@ def ffmpeg_module() -> Any:
 def check_animation_options(fmt: str, fps: float, size: int) -> tuple[str, float, int]:
     """Validate an animation request's ``format``, ``fps`` and ``size``.
 
-    GIF: fps in (0, 50] (browsers slow faster GIFs), any size in [32, 2000]. MP4/WebM: fps in
-    (0, 60], an even size in [32, 2000] (the encoders' 4:2:0 colour needs even sides).
+    GIF: fps in [1, 50] (browsers slow faster GIFs), any size in [32, 2000]. MP4/WebM: fps in
+    [1, 60], an even size in [32, 2000] (the encoders' 4:2:0 colour needs even sides).
 
     Raises:
         InvalidInputError: the message names the field and what is allowed.
@@ -84,8 +84,8 @@ def check_animation_options(fmt: str, fps: float, size: int) -> tuple[str, float
             f"format must be one of {', '.join(ANIMATION_FORMATS)}, got {fmt!r}", field="format"
         )
     top = 50 if fmt == "gif" else MAX_VIDEO_FPS
-    if isinstance(fps, bool) or not isinstance(fps, int | float) or not 0 < float(fps) <= top:
-        raise InvalidInputError(f"fps must be in (0, {top}] for {fmt}, got {fps!r}", field="fps")
+    if isinstance(fps, bool) or not isinstance(fps, int | float) or not 1 <= float(fps) <= top:
+        raise InvalidInputError(f"fps must be in [1, {top}] for {fmt}, got {fps!r}", field="fps")
     if isinstance(size, bool) or not isinstance(size, int | np.integer):
         raise InvalidInputError(f"size must be an integer, got {size!r}", field="size")
     if not MIN_SIZE <= size <= MAX_SIZE:
@@ -145,7 +145,7 @@ def render_video(
         size: side of the square picture in pixels, even, in [32, 2000].
         frame_every: ticks between frames; ticks 0, k, 2k, ... and the last tick are drawn.
         trail_ticks: length of each agent's fading trail in ticks, >= 0.
-        fps: frames per second, in (0, 60].
+        fps: frames per second, in [1, 60].
         hold_last: seconds the last frame stays (repeated frames), in [0, 60].
         theme: ``"light"`` or ``"dark"`` background.
 

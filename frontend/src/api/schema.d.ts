@@ -5273,15 +5273,15 @@ export interface operations {
                 format?: "json" | "csv";
                 /** @description a preset: e-puck, turtlebot3-burger, thymio-ii */
                 robot?: string | null;
-                /** @description metres (> 0) */
+                /** @description metres */
                 wheel_radius?: number | null;
-                /** @description metres between the wheels (> 0) */
+                /** @description metres between the wheels */
                 wheel_base?: number | null;
-                /** @description rad/s of a wheel (> 0) */
+                /** @description rad/s of a wheel */
                 max_wheel_speed?: number | null;
-                /** @description rad/s, in [0, max_wheel_speed) */
+                /** @description rad/s, below max_wheel_speed (default 0) */
                 dead_zone?: number | null;
-                /** @description rad/s a controller value of 1.0 commands (default max_wheel_speed) */
+                /** @description rad/s a controller value of 1.0 commands (max_wheel_speed) */
                 speed_scale?: number | null;
             };
             header?: never;
@@ -5335,15 +5335,15 @@ export interface operations {
                 format?: "json" | "csv";
                 /** @description a preset: e-puck, turtlebot3-burger, thymio-ii */
                 robot?: string | null;
-                /** @description metres (> 0) */
+                /** @description metres */
                 wheel_radius?: number | null;
-                /** @description metres between the wheels (> 0) */
+                /** @description metres between the wheels */
                 wheel_base?: number | null;
-                /** @description rad/s of a wheel (> 0) */
+                /** @description rad/s of a wheel */
                 max_wheel_speed?: number | null;
-                /** @description rad/s, in [0, max_wheel_speed) */
+                /** @description rad/s, below max_wheel_speed (default 0) */
                 dead_zone?: number | null;
-                /** @description rad/s a controller value of 1.0 commands (default max_wheel_speed) */
+                /** @description rad/s a controller value of 1.0 commands (max_wheel_speed) */
                 speed_scale?: number | null;
             };
             header?: never;

@@ -20,7 +20,7 @@ export function animationUrl(gifUrl: string, o: AnimationOptions): string {
 /** What is wrong with the options (the server says the same with a 422), or "". */
 export function animationProblem(o: AnimationOptions): string {
   const top = o.format === "gif" ? 50 : 60;
-  if (!(o.fps > 0 && o.fps <= top)) return `Frame rate must be in (0, ${top}] for ${o.format}.`;
+  if (!(o.fps >= 1 && o.fps <= top)) return `Frame rate must be in [1, ${top}] for ${o.format}.`;
   if (!Number.isInteger(o.size) || o.size < 32 || o.size > 1000) return "Size must be a whole number of pixels in [32, 1000].";
   if (o.format !== "gif" && o.size % 2) return `Size must be even for ${o.format}.`;
   return "";

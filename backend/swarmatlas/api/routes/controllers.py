@@ -13,6 +13,7 @@ from swarmatlas.api.errors import responses
 from swarmatlas.api.export_schemas import ControllerEntryPublic, ControllersPublic, RobotPublic
 from swarmatlas.errors import InvalidInputError
 from swarmatlas.genome import DEFAULT_AGENTS, GenomeError, parse_genome
+from swarmatlas.sessions.fields import LIMITS
 from swarmatlas.sim.robot import (
     PRESETS,
     Robot,
@@ -30,14 +31,19 @@ _E422 = "a genome or robot limit that is not allowed, or limits that cannot real
 
 
 def robot_query(
-    robot: str | None = Query(None, description=f"a preset: {', '.join(PRESETS)}"),
-    wheel_radius: float | None = Query(None, description="metres (> 0)"),
-    wheel_base: float | None = Query(None, description="metres between the wheels (> 0)"),
-    max_wheel_speed: float | None = Query(None, description="rad/s of a wheel (> 0)"),
-    dead_zone: float | None = Query(None, description="rad/s, in [0, max_wheel_speed)"),
-    speed_scale: float | None = Query(
-        None, description="rad/s a controller value of 1.0 commands (default max_wheel_speed)"
-    ),
+    robot: Annotated[str | None, Query(description=f"a preset: {', '.join(PRESETS)}")] = None,
+    wheel_radius: Annotated[float | None, Query(gt=0, description="metres")] = None,
+    wheel_base: Annotated[
+        float | None, Query(gt=0, description="metres between the wheels")
+    ] = None,
+    max_wheel_speed: Annotated[float | None, Query(gt=0, description="rad/s of a wheel")] = None,
+    dead_zone: Annotated[
+        float | None, Query(ge=0, description="rad/s, below max_wheel_speed (default 0)")
+    ] = None,
+    speed_scale: Annotated[
+        float | None,
+        Query(gt=0, description="rad/s a controller value of 1.0 commands (max_wheel_speed)"),
+    ] = None,
 ) -> Robot:
     """The robot of a request: a preset and/or explicit limits (explicit ones win)."""
     return robot_from(
@@ -135,8 +141,8 @@ _POSES: dict[int | str, dict[str, Any]] = {
 @router.get("/start-poses", response_class=Response, responses={**_POSES, **responses(422)})
 def read_start_poses(
     genome: str = Query(description="9 numbers (eta sets the types)"),
-    seed: int = Query(0, ge=0),
-    n_agents: int = Query(DEFAULT_AGENTS, ge=2),
+    seed: int = Query(0, ge=LIMITS.seed[0], le=LIMITS.seed[1]),
+    n_agents: int = Query(DEFAULT_AGENTS, ge=LIMITS.agents[0], le=LIMITS.agents[1]),
 ) -> Response:
     """The starting poses of a run (world units, y down; heading in radians) as CSV."""
     return _poses(_genome(genome), seed, n_agents, f"seed-{seed}")

@@ -72,7 +72,7 @@ async def read_animation(
         AnimationFormat, Query(description="gif (the default), mp4 (H.264) or webm (VP9)")
     ] = "gif",
     fps: Annotated[
-        float, Query(gt=0, le=MAX_VIDEO_FPS, description="frames per second (gif: up to 50)")
+        float, Query(ge=1, le=MAX_VIDEO_FPS, description="frames per second (gif: up to 50)")
     ] = DEFAULT_FPS,
     size: Annotated[
         int | None, Query(ge=MIN_SIZE, le=1000, description="pixels (default: the render's)")
