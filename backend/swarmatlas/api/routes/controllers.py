@@ -27,6 +27,7 @@ from swarmatlas.store import taxonomies
 router = APIRouter(tags=["exports"])
 
 ExportFormat = Literal["json", "csv"]
+EXAMPLE_GENOME = "-0.7,0.3,1.0,1.0,-0.7,0.3,1.0,1.0,0.5"
 _E422 = "a genome or robot limit that is not allowed, or limits that cannot realise a controller"
 
 
@@ -108,7 +109,9 @@ def list_robots() -> list[RobotPublic]:
 )
 def read_controllers(
     robot: RobotDep,
-    genome: str = Query(description="9 numbers g0,...,g8 (or the paper's notation)"),
+    genome: str = Query(
+        description="9 numbers g0,...,g8 (or the paper's notation)", examples=[EXAMPLE_GENOME]
+    ),
     format: ExportFormat = "json",
 ) -> Response:
     """A raw genome's controllers on the robot as (v, omega) per type and sensor state."""
@@ -140,7 +143,7 @@ _POSES: dict[int | str, dict[str, Any]] = {
 
 @router.get("/start-poses", response_class=Response, responses={**_POSES, **responses(422)})
 def read_start_poses(
-    genome: str = Query(description="9 numbers (eta sets the types)"),
+    genome: str = Query(description="9 numbers (eta sets the types)", examples=[EXAMPLE_GENOME]),
     seed: int = Query(0, ge=LIMITS.seed[0], le=LIMITS.seed[1]),
     n_agents: int = Query(DEFAULT_AGENTS, ge=LIMITS.agents[0], le=LIMITS.agents[1]),
 ) -> Response:
