@@ -89,7 +89,7 @@ nav:
       - Search and cluster from the command line: tasks/search.md
       - Export and import a taxonomy: tasks/taxonomy.md
       - Robustness: robustness.md
-      # - Exports: exports.md
+      - Exports: exports.md
       - Open in swarmsim: swarmsim.md
       # - Share results: sharing.md
   - Reference:

@@ -10,6 +10,7 @@ from swarmatlas.api import events
 from swarmatlas.api.access import authorize
 from swarmatlas.api.routes import (
     auth,
+    controllers,
     discoveries,
     experiments,
     gallery,
@@ -38,6 +39,7 @@ for module in (
     taxonomies,
     discoveries,
     robustness,
+    controllers,
     sessions,
     session_data,
     experiments,

@@ -12,6 +12,7 @@ from swarmatlas import __version__
 
 def build_parser() -> argparse.ArgumentParser:
     from swarmatlas.cli import experiment as experiment_cmd
+    from swarmatlas.cli import exports as exports_cmd
     from swarmatlas.cli import gallery as gallery_cmd
     from swarmatlas.cli import robustness as robustness_cmd
     from swarmatlas.cli import search as search_cmd
@@ -37,6 +38,7 @@ def build_parser() -> argparse.ArgumentParser:
     study_cmd.add_study_parser(sub)
     robustness_cmd.add_robustness_parser(sub)
     swarmsim_cmd.add_swarmsim_parser(sub)
+    exports_cmd.add_export_controllers_parser(sub)
     return parser
 
 
