@@ -23,7 +23,7 @@ LAYERS: list[set[str]] = [
     {"search", "training"},
     {"clustering", "workers"},
     {"sessions"},
-    {"experiments", "studies"},
+    {"experiments", "studies", "share"},
     {"api"},
     {"cli"},
 ]

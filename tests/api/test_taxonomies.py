@@ -94,11 +94,15 @@ def test_import_round_trips_the_json_export(client: TestClient) -> None:
     def strip(doc: dict) -> tuple:
         return (
             doc["taxonomy"]["labels"],
-            [{k: v for k, v in d.items() if k != "id"} for d in doc["discoveries"]],
+            [{k: v for k, v in d.items() if k not in ("id", "lineage")} for d in doc["discoveries"]],
         )
 
     assert strip(again) == strip(exported)
     assert again["taxonomy"]["name"] == "copy"
+    # each discovery now says where it came from (test_sharing.py checks the lineage itself)
+    assert [d["lineage"][0]["original_id"] for d in again["discoveries"]] == [
+        d["id"] for d in exported["discoveries"]
+    ]
 
 
 def test_import_refuses_bad_payloads_before_writing(client: TestClient) -> None:

@@ -15,14 +15,13 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag
+from pydantic import BaseModel, Discriminator, Field, Tag
 
 from swarmatlas.api.fields import (
     MAX_INT,
     Agents,
     Genome,
     Index,
-    IsoTime,
     JsonNumber,
     Label,
     Name,
@@ -49,7 +48,7 @@ from swarmatlas.sessions.mode_options import (
     SuggestionOption,
 )
 from swarmatlas.sessions.vocabulary import Mode, RenderLinks, Suggestion
-from swarmatlas.store.exchange import EXPORT_FORMAT, EXPORT_VERSION
+from swarmatlas.store.lineage import LineageStep
 
 __all__ = ["MAX_INT", "Genome", "ShowOption", "Strict", "SuggestionOption"]
 
@@ -79,6 +78,9 @@ class TaxonomyPublic(BaseModel):
     labels: list[str]
     created_at: datetime
     discovery_count: int
+    lineage: list[LineageStep] = Field(
+        default_factory=list, description="where it was imported from, newest first; [] = made here"
+    )
 
 
 class LabelCreate(Strict):
@@ -146,44 +148,13 @@ class DiscoveryPublic(RenderLinks):
     generation: int | None
     tile: int | None
     created_at: datetime
+    lineage: list[LineageStep] = Field(
+        default_factory=list, description="where it was imported from, newest first; [] = made here"
+    )
 
 
 class TaxonomyDetail(TaxonomyPublic):
     discoveries: list[DiscoveryPublic]
-
-
-class TaxonomyImportLabels(Strict):
-    id: Index | None = None
-    name: Name
-    labels: Annotated[list[Label], Field(max_length=LIMITS.labels_per_taxonomy)]
-
-
-class DiscoveryImport(BaseModel):
-    """One discovery of an export (its id, counts and times may be there; they are not read)."""
-
-    model_config = ConfigDict(extra="allow")
-
-    label: OptionalLabel = ""
-    note: Note = ""
-    genome: Genome
-    seed: Seed
-    n_agents: Agents
-    steps: Steps
-    mode: Mode | None = None
-    session_id: Index | None = None
-    generation: Index | None = None
-    tile: Index | None = None
-    created_at: IsoTime = None
-
-
-class TaxonomyImport(Strict):
-    """A JSON taxonomy export (``GET /api/taxonomies/{id}/export?format=json``)."""
-
-    format: Literal[EXPORT_FORMAT]  # type: ignore[valid-type]
-    version: Literal[EXPORT_VERSION]  # type: ignore[valid-type]
-    taxonomy: TaxonomyImportLabels
-    discoveries: list[DiscoveryImport]
-    name: Name | None = Field(default=None, description="name for the new taxonomy")
 
 
 # --- playground and gallery ------------------------------------------------------------------

@@ -1,5 +1,5 @@
 """The ``swarmatlas`` command line: simulate, gallery, search, cluster, serve, train,
-experiment, study."""
+experiment, study, report."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ from swarmatlas import __version__
 def build_parser() -> argparse.ArgumentParser:
     from swarmatlas.cli import experiment as experiment_cmd
     from swarmatlas.cli import gallery as gallery_cmd
+    from swarmatlas.cli import report as report_cmd
     from swarmatlas.cli import search as search_cmd
     from swarmatlas.cli import serve as serve_cmd
     from swarmatlas.cli import simulate as simulate_cmd
@@ -33,6 +34,7 @@ def build_parser() -> argparse.ArgumentParser:
     train_cmd.add_train_parser(sub)
     experiment_cmd.add_experiment_parser(sub)
     study_cmd.add_study_parser(sub)
+    report_cmd.add_report_parser(sub)
     return parser
 
 

@@ -1,11 +1,19 @@
-"""Taxonomy export (JSON, CSV) and import (the JSON export round-trips).
+"""Taxonomy and discovery export (JSON, CSV) and import, with lineage (the JSON round-trips).
 
-JSON layout::
+JSON layout (format version 2)::
 
-    {"format": "swarmatlas-taxonomy", "version": 1,
-     "taxonomy": {"name": str, "labels": [str, ...]},
-     "discoveries": [{"label", "note", "genome": [9 floats], "seed", "n_agents", "n_a", "n_b",
-                      "steps", "mode", "session_id", "generation", "tile", "created_at"}, ...]}
+    {"format": "swarmatlas-taxonomy", "version": 2,
+     "provenance": {"app", "app_version", "host", "exported_at", "taxonomy_id", "taxonomy_name"},
+     "taxonomy": {"id", "name": str, "labels": [str, ...], "lineage": [step, ...]},
+     "discoveries": [{"id", "label", "note", "genome": [9 floats], "seed", "n_agents", "n_a",
+                      "n_b", "steps", "mode", "session_id", "generation", "tile", "created_at",
+                      "lineage": [step, ...]}, ...]}
+
+One discovery's file is ``{"format": "swarmatlas-discovery", "version": 2, "provenance",
+"discovery": {...one record as above...}}``. Version 1 (and an old export with no version) is
+the taxonomy layout without provenance and lineage; it still imports. A version newer than
+:data:`EXPORT_VERSION` is refused, naming both. A lineage step is
+:class:`swarmatlas.store.lineage.LineageStep`.
 
 The CSV has one row per discovery, the genome spread over the columns ``vA_l0 .. eta``.
 """
@@ -14,18 +22,23 @@ from __future__ import annotations
 
 import csv
 import io
+import socket
 from datetime import datetime
 from typing import Any
 
 from sqlmodel import Session
 
+from swarmatlas import __version__
 from swarmatlas.config import LIMITS
 from swarmatlas.genome import GENE_NAMES, GenomeError, agent_counts, validate_genome
+from swarmatlas.store import lineage
 from swarmatlas.store import taxonomies as repo
-from swarmatlas.store.models import Discovery, Taxonomy
+from swarmatlas.store.models import Discovery, Taxonomy, utcnow
 
 EXPORT_FORMAT = "swarmatlas-taxonomy"
-EXPORT_VERSION = 1
+DISCOVERY_FORMAT = "swarmatlas-discovery"
+#: The format version written; every version up to it is read (a file without one is 1).
+EXPORT_VERSION = 2
 CSV_COLUMNS: tuple[str, ...] = (
     "id",
     "label",
@@ -44,8 +57,8 @@ CSV_COLUMNS: tuple[str, ...] = (
 )
 
 
-def discovery_record(disc: Discovery) -> dict[str, Any]:
-    """One discovery as a flat, JSON-ready dict (the export's row)."""
+def discovery_record(disc: Discovery, steps: list[Any] | None = None) -> dict[str, Any]:
+    """One discovery as a flat, JSON-ready dict (the export's row); ``steps`` its lineage."""
     n_a, n_b = agent_counts(disc.genome[8], disc.n_agents)
     return {
         "id": disc.id,
@@ -62,28 +75,65 @@ def discovery_record(disc: Discovery) -> dict[str, Any]:
         "generation": disc.generation,
         "tile": disc.tile,
         "created_at": disc.created_at.isoformat(),
+        "lineage": list(steps or []),
     }
 
 
+def provenance(tax: Taxonomy) -> dict[str, Any]:
+    """Where an export is made: this taxonomy, this host and app version, now (UTC)."""
+    return lineage.Provenance(
+        app="swarmatlas",
+        app_version=__version__,
+        host=socket.gethostname()[:200] or None,
+        exported_at=utcnow(),
+        taxonomy_id=tax.id,
+        taxonomy_name=tax.name,
+    ).model_dump(mode="json")
+
+
 def export_json(db: Session, *, taxonomy_id: int) -> dict[str, Any]:
+    """The taxonomy, its discoveries and their lineage (format :data:`EXPORT_VERSION`)."""
     tax = repo.get_taxonomy(db, taxonomy_id=taxonomy_id)
+    discs = repo.list_discoveries(db, taxonomy_id=taxonomy_id)
+    steps = lineage.discovery_lineages(db, discovery_ids=[d.id for d in discs if d.id])
     return {
         "format": EXPORT_FORMAT,
         "version": EXPORT_VERSION,
-        "taxonomy": {"id": tax.id, "name": tax.name, "labels": list(tax.labels)},
-        "discoveries": [
-            discovery_record(d) for d in repo.list_discoveries(db, taxonomy_id=taxonomy_id)
-        ],
+        "provenance": provenance(tax),
+        "taxonomy": {
+            "id": tax.id,
+            "name": tax.name,
+            "labels": list(tax.labels),
+            "lineage": lineage.taxonomy_lineage(db, taxonomy_id=taxonomy_id),
+        },
+        "discoveries": [discovery_record(d, steps.get(d.id or -1)) for d in discs],
+    }
+
+
+def export_discovery(db: Session, *, discovery_id: int) -> dict[str, Any]:
+    """One discovery as a file another taxonomy can import."""
+    disc = repo.get_discovery(db, discovery_id=discovery_id)
+    tax = repo.get_taxonomy(db, taxonomy_id=disc.taxonomy_id)
+    steps = lineage.discovery_lineages(db, discovery_ids=[discovery_id])
+    return {
+        "format": DISCOVERY_FORMAT,
+        "version": EXPORT_VERSION,
+        "provenance": provenance(tax),
+        "discovery": discovery_record(disc, steps.get(discovery_id)),
     }
 
 
 def export_csv(db: Session, *, taxonomy_id: int) -> str:
-    data = export_json(db, taxonomy_id=taxonomy_id)
+    return csv_from_export(export_json(db, taxonomy_id=taxonomy_id))
+
+
+def csv_from_export(data: dict[str, Any]) -> str:
+    """The CSV of a JSON export: one row per discovery, the genome over ``vA_l0 .. eta``."""
     out = io.StringIO()
     writer = csv.DictWriter(out, fieldnames=list(CSV_COLUMNS), lineterminator="\n")
     writer.writeheader()
     for rec in data["discoveries"]:
-        row = {k: v for k, v in rec.items() if k != "genome"}
+        row = {k: v for k, v in rec.items() if k not in ("genome", "lineage")}
         row.update(
             {name: repr(float(v)) for name, v in zip(GENE_NAMES, rec["genome"], strict=True)}
         )
@@ -108,7 +158,7 @@ def _optional_int(rec: dict[str, Any], name: str, where: str) -> int | None:
 
 
 def _check_discovery(rec: Any, i: int) -> dict[str, Any]:
-    where = f"discoveries[{i}]"
+    where = f"discoveries[{i}]" if i >= 0 else "discovery"
     if not isinstance(rec, dict):
         raise repo.StoreError(f"{where} must be an object")
     try:
@@ -124,7 +174,7 @@ def _check_discovery(rec: Any, i: int) -> dict[str, Any]:
     if not isinstance(label, str) or not isinstance(note, str):
         raise repo.StoreError(f"{where}.label and .note must be texts")
     mode = rec.get("mode")
-    return {
+    checked = {
         "genome": genome.tolist(),
         "seed": _int_field(rec, "seed", where, *LIMITS.seed),
         "n_agents": _int_field(rec, "n_agents", where, *LIMITS.agents),
@@ -137,14 +187,101 @@ def _check_discovery(rec: Any, i: int) -> dict[str, Any]:
         "tile": _optional_int(rec, "tile", where),
         "created_at": created_at,
     }
+    return checked | {
+        "original_id": _optional_int(rec, "id", where),
+        "lineage": lineage.check_steps(rec.get("lineage"), where=f"{where}.lineage"),
+    }
 
 
-def import_json(db: Session, *, payload: Any, name: str | None = None) -> Taxonomy:
-    """Create a new taxonomy from an export; everything is checked before anything is written."""
+class NewerFormatError(repo.StoreError):
+    """A file written by a newer SwarmAtlas, in a format version this one cannot read."""
+
+
+def file_version(payload: dict[str, Any]) -> int:
+    """The format version of an export (none: 1, the first); a newer one than this SwarmAtlas
+    reads is a :class:`NewerFormatError` naming both."""
+    version = payload.get("version", 1)
+    if version is None:
+        return 1
+    if not isinstance(version, int) or isinstance(version, bool) or version < 1:
+        raise repo.StoreError(
+            f"version must be a format version 1..{EXPORT_VERSION}, got {version!r}",
+            field="version",
+        )
+    if version > EXPORT_VERSION:
+        raise NewerFormatError(
+            f"version: the file is export format version {version}, made by a newer "
+            f"SwarmAtlas; this one reads versions 1 to {EXPORT_VERSION}: update SwarmAtlas "
+            "to import it",
+            field="version",
+        )
+    return version
+
+
+def _source(payload: dict[str, Any], tax_in: dict[str, Any] | None) -> lineage.Provenance:
+    """The file's provenance; an old export's is its taxonomy's id and name."""
+    raw = payload.get("provenance")
+    if raw is not None:
+        try:
+            return lineage.Provenance.model_validate(raw)
+        except ValueError as exc:
+            raise repo.StoreError(f"provenance: {exc}", field="provenance") from None
+    tax_in = tax_in or {}
+    tax_id, tax_name = tax_in.get("id"), tax_in.get("name")
+    return lineage.Provenance(
+        taxonomy_id=tax_id if isinstance(tax_id, int) and not isinstance(tax_id, bool) else None,
+        taxonomy_name=str(tax_name)[:200] if tax_name is not None else None,
+    )
+
+
+def _write_discoveries(
+    db: Session,
+    *,
+    taxonomy_id: int,
+    checked: list[dict[str, Any]],
+    step: lineage.LineageStep,
+) -> list[Discovery]:
+    """Add checked records with their lineage (no commit)."""
+    out = []
+    for rec in checked:
+        fields: dict[str, Any] = {
+            k: v for k, v in rec.items() if k not in ("original_id", "lineage", "session_id")
+        }
+        here = step.model_copy(
+            update={"original_id": rec["original_id"], "original_session_id": rec["session_id"]}
+        )
+        # a session id names a session of the source's data folder: it lives in the lineage
+        disc = repo.create_discovery(
+            db, taxonomy_id=taxonomy_id, session_id=None, commit=False, **fields
+        )
+        assert disc.id is not None
+        steps = lineage.new_steps(here, rec["lineage"])
+        lineage.add_lineage(db, taxonomy_id=taxonomy_id, discovery_id=disc.id, steps=steps)
+        out.append(disc)
+    return out
+
+
+def _one_transaction(db: Session, work: Any) -> Any:
+    """Run ``work()`` and commit once; any failure rolls everything back (nothing half
+    imported, nothing saved before lost)."""
+    try:
+        result = work()
+        db.commit()
+    except BaseException:
+        db.rollback()
+        raise
+    return result
+
+
+def import_json(
+    db: Session, *, payload: Any, name: str | None = None, file: str | None = None
+) -> Taxonomy:
+    """Create a new taxonomy from a taxonomy export (any version up to :data:`EXPORT_VERSION`),
+    with its lineage and each discovery's; everything is checked before anything is written,
+    and everything is written in one transaction. ``file``: the file's name, when known."""
     if not isinstance(payload, dict) or payload.get("format") != EXPORT_FORMAT:
         raise repo.StoreError(f"format must be {EXPORT_FORMAT!r} (a JSON taxonomy export)")
-    if payload.get("version") != EXPORT_VERSION:
-        raise repo.StoreError(f"version must be {EXPORT_VERSION}, got {payload.get('version')!r}")
+    version = file_version(payload)
     tax_in = payload.get("taxonomy")
     if not isinstance(tax_in, dict) or not isinstance(tax_in.get("labels"), list):
         raise repo.StoreError("taxonomy must be an object with a name and a list of labels")
@@ -152,10 +289,70 @@ def import_json(db: Session, *, payload: Any, name: str | None = None) -> Taxono
     if not isinstance(discoveries, list):
         raise repo.StoreError("discoveries must be a list")
     checked = [_check_discovery(rec, i) for i, rec in enumerate(discoveries)]
+    earlier = lineage.check_steps(tax_in.get("lineage"), where="taxonomy.lineage")
+    step = lineage.LineageStep(
+        imported_at=utcnow(), format_version=version, file=file, source=_source(payload, tax_in)
+    )
     tax_name = name or str(tax_in.get("name") or "Imported taxonomy")
-    tax = repo.create_taxonomy(db, name=tax_name, labels=[str(x) for x in tax_in["labels"]])
-    assert tax.id is not None
-    for rec in checked:
-        repo.create_discovery(db, taxonomy_id=tax.id, **rec)
+
+    def work() -> Taxonomy:
+        labels = [str(x) for x in tax_in["labels"]]
+        tax = repo.create_taxonomy(db, name=tax_name, labels=labels, commit=False)
+        assert tax.id is not None
+        steps = lineage.new_steps(step, earlier)
+        lineage.add_lineage(db, taxonomy_id=tax.id, discovery_id=None, steps=steps)
+        _write_discoveries(db, taxonomy_id=tax.id, checked=checked, step=step)
+        return tax
+
+    tax = _one_transaction(db, work)
     db.refresh(tax)
     return tax
+
+
+def import_discovery(
+    db: Session, *, taxonomy_id: int, payload: Any, file: str | None = None
+) -> Discovery:
+    """Add one discovery file's discovery to an existing taxonomy (its label joins the label
+    set), with its lineage; one transaction."""
+    repo.get_taxonomy(db, taxonomy_id=taxonomy_id)
+    if not isinstance(payload, dict) or payload.get("format") != DISCOVERY_FORMAT:
+        raise repo.StoreError(
+            f"format must be {DISCOVERY_FORMAT!r} (one discovery's file)", field="format"
+        )
+    version = file_version(payload)
+    checked = [_check_discovery(payload.get("discovery"), -1)]
+    step = lineage.LineageStep(
+        imported_at=utcnow(), format_version=version, file=file, source=_source(payload, None)
+    )
+
+    def work() -> list[Discovery]:
+        return _write_discoveries(db, taxonomy_id=taxonomy_id, checked=checked, step=step)
+
+    (disc,) = _one_transaction(db, work)
+    db.refresh(disc)
+    return disc
+
+
+def check_export(payload: Any) -> dict[str, Any]:
+    """A taxonomy export read from a file, checked as an import checks it (format, version,
+    every discovery), as the export layout: what a report is made from."""
+    if not isinstance(payload, dict) or payload.get("format") != EXPORT_FORMAT:
+        raise repo.StoreError(f"format must be {EXPORT_FORMAT!r} (a JSON taxonomy export)")
+    file_version(payload)
+    tax_in = payload.get("taxonomy")
+    discoveries = payload.get("discoveries")
+    if not isinstance(tax_in, dict) or not isinstance(discoveries, list):
+        raise repo.StoreError("an export has a taxonomy object and a list of discoveries")
+    records = []
+    for i, rec in enumerate(discoveries):
+        checked = _check_discovery(rec, i)
+        created = checked["created_at"]
+        n_a, n_b = agent_counts(checked["genome"][8], checked["n_agents"])
+        records.append(
+            {k: v for k, v in checked.items() if k != "original_id"}
+            | {"id": checked["original_id"], "n_a": n_a, "n_b": n_b}
+            | {"created_at": created.isoformat() if created else None}
+        )
+    labels = [str(x) for x in tax_in.get("labels") or []]
+    taxonomy = {"id": tax_in.get("id"), "name": str(tax_in.get("name") or ""), "labels": labels}
+    return {**payload, "taxonomy": {**tax_in, **taxonomy}, "discoveries": records}

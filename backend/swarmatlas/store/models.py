@@ -1,5 +1,6 @@
 """SQLModel tables: taxonomies, discoveries, sessions, their records, decision events, renders,
-and the studies (studies, participants, their participations, which session used which render).
+and the studies (studies, participants, their participations, which session used which render),
+and the lineage of imported taxonomies and discoveries.
 
 Only the API process writes these tables; worker processes never open the database.
 Timestamps are UTC ``datetime`` values; genomes are stored as JSON lists of 9 floats.
@@ -10,7 +11,7 @@ from __future__ import annotations
 from datetime import UTC, datetime
 from typing import Any
 
-from sqlalchemy import JSON, Column, UniqueConstraint
+from sqlalchemy import JSON, Column, ForeignKey, Integer, UniqueConstraint
 from sqlmodel import Field, SQLModel
 
 
@@ -198,3 +199,29 @@ class Participation(SQLModel, table=True):
     end_reason: str | None = None
     answers: dict[str, Any] = Field(default_factory=dict, sa_column=Column(JSON, nullable=False))
     answered_at: datetime | None = None
+
+
+class LineageRecord(SQLModel, table=True):
+    """Where an imported taxonomy or discovery came from (``discovery_id`` None: the taxonomy's
+    own). ``steps`` is a list of :class:`swarmatlas.store.lineage.LineageStep` dicts, the most
+    recent import first (an import of an import keeps the earlier steps). A new table, so
+    ``init_db`` creates it in an older data folder; rows go with their taxonomy or discovery."""
+
+    __tablename__ = "lineage"
+
+    id: int | None = Field(default=None, primary_key=True)
+    taxonomy_id: int = Field(
+        sa_column=Column(
+            Integer, ForeignKey("taxonomy.id", ondelete="CASCADE"), index=True, nullable=False
+        )
+    )
+    discovery_id: int | None = Field(
+        default=None,
+        sa_column=Column(
+            Integer, ForeignKey("discovery.id", ondelete="CASCADE"), index=True, unique=True
+        ),
+    )
+    steps: list[dict[str, Any]] = Field(
+        default_factory=list, sa_column=Column(JSON, nullable=False)
+    )
+    created_at: datetime = Field(default_factory=utcnow)

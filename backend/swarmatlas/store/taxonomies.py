@@ -206,8 +206,12 @@ def create_discovery(
     generation: int | None = None,
     tile: int | None = None,
     created_at: datetime | None = None,
+    commit: bool = True,
 ) -> Discovery:
-    """Save a behaviour; a new label is appended to the taxonomy's label set."""
+    """Save a behaviour; a new label is appended to the taxonomy's label set.
+
+    ``commit=False`` only flushes (the id is set): the caller commits a batch at once.
+    """
     tax = get_taxonomy(db, taxonomy_id=taxonomy_id)
     text = clean_label(label) if label.strip() else ""
     if text and text not in tax.labels:
@@ -228,6 +232,9 @@ def create_discovery(
         created_at=created_at or utcnow(),
     )
     db.add(disc)
+    if not commit:
+        db.flush()
+        return disc
     db.commit()
     db.refresh(disc)
     return disc

@@ -16,7 +16,7 @@ router = APIRouter(prefix="/discoveries", tags=["discoveries"])
 @router.get("/{discovery_id:int}", response_model=DiscoveryPublic, responses=responses(404, 422))
 def read_discovery(discovery_id: DiscoveryId, services: ServicesDep, db: DbDep) -> DiscoveryPublic:
     disc = taxonomies.get_discovery(db, discovery_id=discovery_id)
-    return discovery_public(services.renders, disc)
+    return discovery_public(services.renders, disc, db=db)
 
 
 @router.patch(
@@ -35,7 +35,7 @@ async def update_discovery(
 ) -> DiscoveryPublic:
     """Change the label (logged as "labelled" or "relabelled") and/or the note."""
     disc = discoveries.update(db, discovery_id=discovery_id, label=body.label, note=body.note)
-    return discovery_public(services.renders, disc)
+    return discovery_public(services.renders, disc, db=db)
 
 
 @router.delete(

@@ -22,10 +22,10 @@ from swarmatlas.api.schemas import (
     SuggestionCreate,
     TaxonomyCreate,
     TaxonomyDetail,
-    TaxonomyImport,
     TaxonomyPublic,
     TileDiscoveryCreate,
 )
+from swarmatlas.api.share_schemas import TaxonomyImport
 from swarmatlas.config import LIMITS
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.discoveries import RunSource, TileSource
@@ -33,7 +33,8 @@ from swarmatlas.sessions.knowledge import Run
 from swarmatlas.sessions.manager import check_representation
 from swarmatlas.sessions.renders import RenderStore
 from swarmatlas.sessions.vocabulary import Suggestion
-from swarmatlas.store import exchange, taxonomies
+from swarmatlas.store import exchange, lineage, taxonomies
+from swarmatlas.store.lineage import LineageStep
 from swarmatlas.store.models import Discovery, Taxonomy
 
 router = APIRouter(prefix="/taxonomies", tags=["taxonomies"])
@@ -50,15 +51,24 @@ def taxonomy_public(db: Session, tax: Taxonomy) -> TaxonomyPublic:
         labels=list(tax.labels),
         created_at=tax.created_at,
         discovery_count=count,
+        lineage=[
+            LineageStep.model_validate(x) for x in lineage.taxonomy_lineage(db, taxonomy_id=tax.id)
+        ],
     )
 
 
-def discovery_public(renders: RenderStore, disc: Discovery) -> DiscoveryPublic:
-    """A discovery with its render links (registered when it was saved)."""
+def discovery_public(
+    renders: RenderStore, disc: Discovery, *, db: Session, steps: list[Any] | None = None
+) -> DiscoveryPublic:
+    """A discovery with its render links (registered when it was saved) and its lineage
+    (``steps``; None: read here)."""
     key = renders.job(disc.genome, disc.seed, disc.n_agents, disc.steps).key
     # attribute access (not model_dump) reloads a row expired by an earlier commit
     data: dict[str, Any] = {name: getattr(disc, name) for name in Discovery.model_fields}
-    return DiscoveryPublic(**{**data, **renders.links(key).model_dump()})
+    if steps is None:
+        found = lineage.discovery_lineages(db, discovery_ids=[disc.id] if disc.id else [])
+        steps = found.get(disc.id or -1, [])
+    return DiscoveryPublic(**{**data, **renders.links(key).model_dump()}, lineage=steps)
 
 
 @router.post("", response_model=TaxonomyPublic, status_code=201, responses=responses(422))
@@ -76,9 +86,11 @@ def list_taxonomies(db: DbDep) -> list[TaxonomyPublic]:
 async def import_taxonomy(
     body: TaxonomyImport, db: DbDep, discoveries: DiscoveriesDep
 ) -> TaxonomyPublic:
-    """Create a taxonomy from a JSON export (the export round-trips)."""
-    payload = body.model_dump(mode="json", exclude={"name"})
-    tax = exchange.import_json(db, payload=payload, name=body.name)
+    """Create a taxonomy from a JSON export (any format version up to this server's; the export
+    round-trips), recording where it came from on the taxonomy and each discovery (one
+    transaction: a failed import leaves nothing behind)."""
+    payload = body.model_dump(mode="json", exclude={"name", "file"})
+    tax = exchange.import_json(db, payload=payload, name=body.name, file=body.file)
     assert tax.id is not None
     discoveries.register_imported(db, taxonomy_id=tax.id)
     return taxonomy_public(db, tax)
@@ -87,9 +99,10 @@ async def import_taxonomy(
 @router.get("/{taxonomy_id:int}", response_model=TaxonomyDetail, responses=responses(404, 422))
 def read_taxonomy(taxonomy_id: TaxonomyId, services: ServicesDep, db: DbDep) -> TaxonomyDetail:
     tax = taxonomies.get_taxonomy(db, taxonomy_id=taxonomy_id)
+    rows = taxonomies.list_discoveries(db, taxonomy_id=taxonomy_id)
+    steps = lineage.discovery_lineages(db, discovery_ids=[d.id for d in rows if d.id])
     discs = [
-        discovery_public(services.renders, d)
-        for d in taxonomies.list_discoveries(db, taxonomy_id=taxonomy_id)
+        discovery_public(services.renders, d, db=db, steps=steps.get(d.id or -1, [])) for d in rows
     ]
     return TaxonomyDetail(**taxonomy_public(db, tax).model_dump(), discoveries=discs)
 
@@ -183,7 +196,7 @@ async def create_taxonomy_discovery(
     disc = await discoveries.save(
         db, taxonomy_id=taxonomy_id, source=source, label=body.label, note=body.note
     )
-    return discovery_public(services.renders, disc)
+    return discovery_public(services.renders, disc, db=db)
 
 
 @router.post(

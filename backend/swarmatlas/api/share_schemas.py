@@ -1,0 +1,122 @@
+"""The files people share: a taxonomy export and one discovery's file, as import requests.
+
+Every format version up to :data:`~swarmatlas.store.exchange.EXPORT_VERSION` is read (an old
+export without ``version`` is version 1); a newer version is refused before any other field is
+looked at, with a message naming the version found and the ones read here (a newer file's
+fields may mean something else).
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic_core import InitErrorDetails, PydanticCustomError
+
+from swarmatlas.api.fields import (
+    Agents,
+    Genome,
+    Index,
+    IsoTime,
+    Label,
+    Name,
+    Note,
+    OptionalLabel,
+    Seed,
+    Steps,
+    Strict,
+)
+from swarmatlas.config import LIMITS
+from swarmatlas.sessions.vocabulary import Mode
+from swarmatlas.store.exchange import (
+    DISCOVERY_FORMAT,
+    EXPORT_FORMAT,
+    EXPORT_VERSION,
+    file_version,
+)
+from swarmatlas.store.lineage import LineageStep, Provenance
+
+FormatVersion = Annotated[
+    int | None,
+    Field(
+        default=None,
+        ge=1,
+        le=EXPORT_VERSION,
+        description=f"the file's format version, 1 to {EXPORT_VERSION} (missing: 1)",
+    ),
+]
+
+
+class _VersionFirst(Strict):
+    @model_validator(mode="before")
+    @classmethod
+    def _newer_format_first(cls, data: Any) -> Any:
+        if isinstance(data, dict):
+            try:
+                file_version(data)
+            except ValueError as exc:
+                # reported on ``version`` alone: the other fields may mean something else there
+                error = InitErrorDetails(
+                    type=PydanticCustomError(
+                        "format_version",
+                        str(exc).removeprefix("version: ").removeprefix("version "),
+                    ),
+                    loc=("version",),
+                    input=data.get("version"),
+                )
+                raise ValidationError.from_exception_data(cls.__name__, [error]) from None
+        return data
+
+
+class TaxonomyImportLabels(Strict):
+    id: Index | None = None
+    name: Name
+    labels: Annotated[list[Label], Field(max_length=LIMITS.labels_per_taxonomy)]
+    lineage: list[LineageStep] | None = None
+
+
+class DiscoveryImport(BaseModel):
+    """One discovery of an export (its id is kept in the lineage as the original id; its counts
+    are not read)."""
+
+    model_config = ConfigDict(extra="allow")
+
+    id: Index | None = None
+    label: OptionalLabel = ""
+    note: Note = ""
+    genome: Genome
+    seed: Seed
+    n_agents: Agents
+    steps: Steps
+    mode: Mode | None = None
+    session_id: Index | None = None
+    generation: Index | None = None
+    tile: Index | None = None
+    created_at: IsoTime = None
+    lineage: list[LineageStep] | None = None
+
+
+class TaxonomyImport(_VersionFirst):
+    """A JSON taxonomy export (``GET /api/taxonomies/{id}/export?format=json``), any version."""
+
+    format: Literal[EXPORT_FORMAT]  # type: ignore[valid-type]
+    version: FormatVersion
+    provenance: Provenance | None = None
+    taxonomy: TaxonomyImportLabels
+    discoveries: list[DiscoveryImport]
+    name: Name | None = Field(default=None, description="name for the new taxonomy")
+    file: str | None = Field(
+        default=None, max_length=200, description="the file's name, kept in the lineage"
+    )
+
+
+class DiscoveryFile(_VersionFirst):
+    """One discovery's file (``GET /api/discoveries/{id}/export``)."""
+
+    format: Literal[DISCOVERY_FORMAT]  # type: ignore[valid-type]
+    version: FormatVersion
+    provenance: Provenance | None = None
+    discovery: DiscoveryImport
+    file: str | None = Field(
+        default=None, max_length=200, description="the file's name, kept in the lineage"
+    )

@@ -1,0 +1,1 @@
+"""Sharing results: playground links, the self-contained report folder and its extras."""
