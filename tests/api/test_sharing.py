@@ -92,7 +92,7 @@ def test_a_file_of_a_newer_format_is_refused_naming_both_versions(client: TestCl
     r = client.post("/api/taxonomies/import", json=future)
     assert r.status_code == 422
     detail = r.json()["detail"]
-    assert f"version {newer}" in detail and f"1 to {EXPORT_VERSION}" in detail, detail
+    assert f"version {newer}" in detail and f"reads 1 to {EXPORT_VERSION}" in detail, detail
     assert r.json()["field"] == "version"
     disc_file = client.get("/api/discoveries/1/export").json()
     r = client.post("/api/taxonomies/1/import", json={**disc_file, "version": newer})

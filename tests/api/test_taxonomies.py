@@ -94,7 +94,10 @@ def test_import_round_trips_the_json_export(client: TestClient) -> None:
     def strip(doc: dict) -> tuple:
         return (
             doc["taxonomy"]["labels"],
-            [{k: v for k, v in d.items() if k not in ("id", "lineage")} for d in doc["discoveries"]],
+            [
+                {k: v for k, v in d.items() if k not in ("id", "lineage")}
+                for d in doc["discoveries"]
+            ],
         )
 
     assert strip(again) == strip(exported)

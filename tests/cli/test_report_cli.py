@@ -106,7 +106,7 @@ def test_an_export_file_by_path_with_another_link_base(tmp_path: Path) -> None:
         (["Nope"], "no taxonomy 'Nope' in this data folder (an id or a name: 'Lab shapes')"),
         (["missing.json"], "missing.json: no such export file"),
         (["1", "--link-base", "atlas.org"], "--link-base must be an http:// or https:// URL"),
-        (["@newer"], "the file is export format version 3, made by a newer SwarmAtlas; this one reads versions 1 to 2"),
+        (["@newer"], "export format version 3, made by a newer SwarmAtlas; this one reads 1 to 2"),
     ],
 )  # fmt: skip
 def test_bad_arguments_are_one_line_naming_what_is_wrong(

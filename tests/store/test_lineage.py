@@ -24,7 +24,8 @@ def test_an_old_data_folder_gains_lineage_and_keeps_its_rows(tmp_path: Path) -> 
     make_old_folder(path)
     with sqlite3.connect(path) as conn:
         conn.execute(
-            "INSERT INTO taxonomy (id, name, labels, created_at) VALUES (1, 'T', '[\"Eye\"]', '2026-01-01 00:00:00')"
+            "INSERT INTO taxonomy (id, name, labels, created_at) "
+            "VALUES (1, 'T', '[\"Eye\"]', '2026-01-01 00:00:00')"
         )
         conn.execute(
             "INSERT INTO discovery (id, taxonomy_id, genome, seed, n_agents, steps, label, note, "

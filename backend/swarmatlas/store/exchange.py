@@ -211,7 +211,7 @@ def file_version(payload: dict[str, Any]) -> int:
     if version > EXPORT_VERSION:
         raise NewerFormatError(
             f"version: the file is export format version {version}, made by a newer "
-            f"SwarmAtlas; this one reads versions 1 to {EXPORT_VERSION}: update SwarmAtlas "
+            f"SwarmAtlas; this one reads 1 to {EXPORT_VERSION}: update SwarmAtlas "
             "to import it",
             field="version",
         )
