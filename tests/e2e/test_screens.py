@@ -96,7 +96,7 @@ def test_gallery_lists_23_behaviours_and_opens_one_in_the_playground(page: Any) 
     )
     screenshot(page, "gallery")
     eye.get_by_role("link", name="Open Eye in playground").click()
-    page.wait_for_url(re.compile(r"/playground\?genome="))
+    page.wait_for_url(re.compile(r"/playground\?(model=paper&)?genome="))
     assert (
         page.get_by_label("Genome").input_value()
         == "[0.9, 1.0, 0.7, 0.7, 0.9, -0.7, 1.0, 0.8, 8/24]"

@@ -51,6 +51,9 @@ export type QuestionnairePublic = Schemas["QuestionnairePublic"];
 export type StudyResults = Schemas["StudyResults"];
 export type ConditionResults = Schemas["ConditionResults"];
 export type Stat = Schemas["Stat"];
+export type LineageStep = Schemas["LineageStep"];
+export type TaxonomyImport = Schemas["TaxonomyImport"];
+export type DiscoveryFile = Schemas["DiscoveryFile"];
 
 /** An error the server (or the network) gave; ``message`` is a sentence a person can act on. */
 export class ApiError extends Error {
@@ -260,6 +263,20 @@ export class Api {
   /** The URL of a taxonomy export (the browser downloads it). */
   exportUrl(taxonomyId: number, format: "json" | "csv"): string {
     return `${fillPath("/api/taxonomies/{taxonomy_id}/export", { taxonomy_id: taxonomyId })}?format=${format}`;
+  }
+  /** One discovery's file (another taxonomy can import it). */
+  discoveryExportUrl(discoveryId: number): string {
+    return fillPath("/api/discoveries/{discovery_id}/export", { discovery_id: discoveryId });
+  }
+  /** The taxonomy's static report folder as a zip; its links open ``linkBase``'s playground. */
+  reportUrl(taxonomyId: number, linkBase: string): string {
+    return `${fillPath("/api/taxonomies/{taxonomy_id}/report", { taxonomy_id: taxonomyId })}?${new URLSearchParams({ link_base: linkBase }).toString()}`;
+  }
+  importTaxonomy(body: TaxonomyImport) {
+    return ok("POST /api/taxonomies/import", this.client.POST("/api/taxonomies/import", { body }));
+  }
+  importDiscovery(taxonomyId: number, body: DiscoveryFile) {
+    return ok(`POST /api/taxonomies/${taxonomyId}/import`, this.client.POST("/api/taxonomies/{taxonomy_id}/import", { params: { path: { taxonomy_id: taxonomyId } }, body }));
   }
 }
 

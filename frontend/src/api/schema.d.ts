@@ -203,7 +203,9 @@ export interface paths {
         put?: never;
         /**
          * Import Taxonomy
-         * @description Create a taxonomy from a JSON export (the export round-trips).
+         * @description Create a taxonomy from a JSON export (any format version up to this server's; the export
+         *     round-trips), recording where it came from on the taxonomy and each discovery (one
+         *     transaction: a failed import leaves nothing behind).
          */
         post: operations["import_taxonomy"];
         delete?: never;
@@ -376,6 +378,69 @@ export interface paths {
          * @description Change the label (logged as "labelled" or "relabelled") and/or the note.
          */
         patch: operations["update_discovery"];
+        trace?: never;
+    };
+    "/api/discoveries/{discovery_id}/export": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Export Discovery
+         * @description One discovery as a file (format ``swarmatlas-discovery``) another taxonomy can import,
+         *     with its provenance and lineage.
+         */
+        get: operations["export_discovery"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/taxonomies/{taxonomy_id}/import": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Import Discovery
+         * @description Add one discovery's file to this taxonomy, recording where it came from.
+         */
+        post: operations["import_discovery"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/taxonomies/{taxonomy_id}/report": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Taxonomy Report
+         * @description The taxonomy as a self-contained static folder (index.html, a GIF per discovery, genome
+         *     files, the JSON and CSV export, robustness files if computed), zipped. GIFs missing from
+         *     the render cache are rendered first.
+         */
+        get: operations["taxonomy_report"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
         trace?: never;
     };
     "/api/sessions": {
@@ -1352,10 +1417,36 @@ export interface components {
             has_questionnaire: boolean;
         };
         /**
+         * DiscoveryFile
+         * @description One discovery's file (``GET /api/discoveries/{id}/export``).
+         */
+        DiscoveryFile: {
+            /**
+             * Format
+             * @constant
+             */
+            format: "swarmatlas-discovery";
+            /**
+             * Version
+             * @description the file's format version, 1 to 2 (missing: 1)
+             */
+            version?: number | null;
+            provenance?: components["schemas"]["Provenance"] | null;
+            discovery: components["schemas"]["DiscoveryImport"];
+            /**
+             * File
+             * @description the file's name, kept in the lineage
+             */
+            file?: string | null;
+        };
+        /**
          * DiscoveryImport
-         * @description One discovery of an export (its id, counts and times may be there; they are not read).
+         * @description One discovery of an export (its id is kept in the lineage as the original id; its counts
+         *     are not read).
          */
         DiscoveryImport: {
+            /** Id */
+            id?: number | null;
             /**
              * Label
              * @description "" for none
@@ -1417,6 +1508,8 @@ export interface components {
             tile?: number | null;
             /** Created At */
             created_at?: string | null;
+            /** Lineage */
+            lineage?: components["schemas"]["LineageStep"][] | null;
         } & {
             [key: string]: unknown;
         };
@@ -1459,6 +1552,11 @@ export interface components {
              * Format: date-time
              */
             created_at: string;
+            /**
+             * Lineage
+             * @description where it was imported from, newest first; [] = made here
+             */
+            lineage?: components["schemas"]["LineageStep"][];
         };
         /** DiscoveryUpdate */
         DiscoveryUpdate: {
@@ -2261,6 +2359,29 @@ export interface components {
             /** Labels Per Taxonomy */
             labels_per_taxonomy: number;
         };
+        /**
+         * LineageStep
+         * @description One import: when (``imported_at``, UTC), the ``format_version`` of the file read, its
+         *     ``file`` name when known, the ``source`` it named and the ``original_id`` of the discovery
+         *     there (None for a taxonomy's own step) and the ``original_session_id`` it was saved from
+         *     there (a session of the source's data folder, not of this one).
+         */
+        LineageStep: {
+            /**
+             * Imported At
+             * Format: date-time
+             */
+            imported_at: string;
+            /** Format Version */
+            format_version: number;
+            /** File */
+            file?: string | null;
+            source: components["schemas"]["Provenance"];
+            /** Original Id */
+            original_id?: number | null;
+            /** Original Session Id */
+            original_session_id?: number | null;
+        };
         /** LoginRequest */
         LoginRequest: {
             /**
@@ -2534,6 +2655,26 @@ export interface components {
              * @description phase queued: how many background searches wait before this one (0 = next)
              */
             queue_position?: number | null;
+        };
+        /**
+         * Provenance
+         * @description Where an export was made: ``taxonomy_id`` / ``taxonomy_name`` of the source taxonomy,
+         *     the exporting ``host`` and ``app_version``, ``exported_at`` (UTC). Old exports (format 1)
+         *     have only the taxonomy's id and name; any field may be missing.
+         */
+        Provenance: {
+            /** App */
+            app?: string | null;
+            /** App Version */
+            app_version?: string | null;
+            /** Host */
+            host?: string | null;
+            /** Exported At */
+            exported_at?: string | null;
+            /** Taxonomy Id */
+            taxonomy_id?: number | null;
+            /** Taxonomy Name */
+            taxonomy_name?: string | null;
         };
         /**
          * QuestionnaireCreate
@@ -3156,12 +3297,17 @@ export interface components {
             created_at: string;
             /** Discovery Count */
             discovery_count: number;
+            /**
+             * Lineage
+             * @description where it was imported from, newest first; [] = made here
+             */
+            lineage?: components["schemas"]["LineageStep"][];
             /** Discoveries */
             discoveries: components["schemas"]["DiscoveryPublic"][];
         };
         /**
          * TaxonomyImport
-         * @description A JSON taxonomy export (``GET /api/taxonomies/{id}/export?format=json``).
+         * @description A JSON taxonomy export (``GET /api/taxonomies/{id}/export?format=json``), any version.
          */
         TaxonomyImport: {
             /**
@@ -3171,9 +3317,10 @@ export interface components {
             format: "swarmatlas-taxonomy";
             /**
              * Version
-             * @constant
+             * @description the file's format version, 1 to 2 (missing: 1)
              */
-            version: 1;
+            version?: number | null;
+            provenance?: components["schemas"]["Provenance"] | null;
             taxonomy: components["schemas"]["TaxonomyImportLabels"];
             /** Discoveries */
             discoveries: components["schemas"]["DiscoveryImport"][];
@@ -3182,6 +3329,11 @@ export interface components {
              * @description name for the new taxonomy
              */
             name?: string | null;
+            /**
+             * File
+             * @description the file's name, kept in the lineage
+             */
+            file?: string | null;
         };
         /** TaxonomyImportLabels */
         TaxonomyImportLabels: {
@@ -3191,6 +3343,8 @@ export interface components {
             name: string;
             /** Labels */
             labels: string[];
+            /** Lineage */
+            lineage?: components["schemas"]["LineageStep"][] | null;
         };
         /** TaxonomyPublic */
         TaxonomyPublic: {
@@ -3207,6 +3361,11 @@ export interface components {
             created_at: string;
             /** Discovery Count */
             discovery_count: number;
+            /**
+             * Lineage
+             * @description where it was imported from, newest first; [] = made here
+             */
+            lineage?: components["schemas"]["LineageStep"][];
         };
         /**
          * Tile
@@ -4901,6 +5060,218 @@ export interface operations {
             };
             /** @description the request body is larger than the server's limit */
             413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    export_discovery: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a discovery id */
+                discovery_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a value is not allowed (detail names the field and what is allowed) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    import_discovery: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description a taxonomy id */
+                taxonomy_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["DiscoveryFile"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DiscoveryPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request came from another site's page (Origin), which may not change things here */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the discovery's label is new and the taxonomy holds as many labels as it may */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description the request body is larger than the server's limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description not a discovery file, a newer format version than this server reads, or a bad value (detail names it) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    taxonomy_report: {
+        parameters: {
+            query?: {
+                /** @description the server the report's playground links open (default: this one) */
+                link_base?: string | null;
+            };
+            header?: never;
+            path: {
+                /** @description a taxonomy id */
+                taxonomy_id: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                    "application/zip": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
                 headers: {
                     [name: string]: unknown;
                 };

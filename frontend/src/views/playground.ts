@@ -1,24 +1,29 @@
 // Playground: edit the 9 genes (sliders, or the paper's notation), seed, agents and steps;
 // simulate; see the GIF and behaviour vectors; save to a taxonomy. One state object (the editor's
-// in lib/playgroundState.ts), one lit-html template.
+// in lib/playgroundState.ts), one lit-html template. The URL is the run's link (lib/shareLink.ts):
+// a link opens the run as it was, and the URL follows every edit (replaced, not pushed).
 
 import { html, nothing, render, type TemplateResult } from "lit-html";
 import type { SimulationPublic } from "../api/client";
 import { AGNOSTIC_NAMES, formatNumber } from "../lib/format";
-import { EXAMPLE_GENOME, GENE_NAMES, geneDescription, genomeParam, parseGenome, toGenome } from "../lib/genome";
+import { EXAMPLE_GENOME, GENE_NAMES, geneDescription, parseGenome, toGenome } from "../lib/genome";
 import { countsText, editor, sliderValue, slid, typed, withServerRunSize, type EditorState } from "../lib/playgroundState";
-import { routePath } from "../lib/router";
 import type { ServerOptions } from "../lib/sessionOptions";
+import { formLink, linkPath, readLink, type LinkProblem, type LinkRules, type RunLink } from "../lib/shareLink";
 import { shortcutBar, type AppContext, type View } from "../ui/context";
 import { h } from "../ui/dom";
 import { pickLabel } from "../ui/labelPicker";
+import { copyLinkButton, linkProblems } from "../ui/share";
 import { serverOptions } from "../ui/sessionStart";
 import { gif } from "../ui/tile";
 
 const INTRO = "Each controller is the left and right wheel speeds when the sensor sees nothing (0) and when it sees an agent (1); eta is the fraction of type-A agents.";
 
-function intParam(text: string | undefined, fallback: number): number {
-  return text !== undefined && /^\d+$/.test(text) ? Number(text) : fallback;
+/** What a link may hold on this server: its limits and its playground defaults. */
+function linkRules(o: ServerOptions): LinkRules {
+  const sim = o.defaults.simulation ?? {};
+  const num = (v: unknown, fallback: number) => (typeof v === "number" ? v : fallback);
+  return { seed: o.limits.seed, agents: o.limits.agents, steps: o.limits.steps, defaults: { agents: num(sim.n_agents, 24), steps: num(sim.steps, 1200) } };
 }
 
 /** The behaviour vectors as a table: agnostic (5) beside type-aware (A, B, all). */
@@ -34,6 +39,10 @@ interface PlaygroundState {
   editor: EditorState;
   result: Result;
   saving: boolean;
+  /** What was wrong with the link that opened the screen. */
+  problems: readonly LinkProblem[];
+  /** The server's rules for links (null until its options arrive). */
+  rules: LinkRules | null;
 }
 
 class Playground implements View {
@@ -47,13 +56,34 @@ class Playground implements View {
     private readonly query: Record<string, string>,
   ) {
     // the run size's defaults and limits are the server's (GET /api/options); a link may set them
-    this.state = { editor: editor(this.initialGenome(), String(intParam(query.seed, 0)), query.agents ?? "", query.steps ?? ""), result: { kind: "idle" }, saving: false };
+    this.state = { editor: editor(this.initialGenome(), query.seed ?? "0", query.agents ?? "", query.steps ?? ""), result: { kind: "idle" }, saving: false, problems: [], rules: null };
     this.options = serverOptions(ctx.api);
-    this.options
-      .then((o) => this.edit((st) => withServerRunSize(st, o.defaults.simulation ?? {}, o.limits.agents, o.limits.steps)))
-      .catch((e: unknown) => ctx.notify.error(e, "Loading the server's options"));
+    this.options.then((o) => this.openLink(o)).catch((e: unknown) => ctx.notify.error(e, "Loading the server's options"));
     this.draw();
-    if (query.genome && !this.state.editor.textError) void this.run();
+  }
+
+  /** Read the link against the server's limits: a valid run, each bad parameter named. */
+  private openLink(o: ServerOptions): void {
+    const rules = linkRules(o);
+    const { link, problems } = readLink(this.query, rules);
+    const st = editor(link.genome, String(link.seed), String(link.agents), String(link.steps));
+    this.update({ rules, problems, editor: withServerRunSize(st, o.defaults.simulation ?? {}, o.limits.agents, o.limits.steps) });
+    this.followUrl();
+    if (this.query.genome && !problems.some((p) => p.param === "genome")) void this.run();
+  }
+
+  /** The run the form shows as a link, or null while a value is not valid. */
+  private runLink(): RunLink | null {
+    const { editor: st, rules } = this.state;
+    return rules ? formLink(st.genome, st.seed, st.agents, st.steps, this.query.name ?? "", rules) : null;
+  }
+
+  /** The URL follows the form: replaced (one history entry however many edits). */
+  private followUrl(): void {
+    const link = this.runLink();
+    if (!link) return;
+    const path = linkPath(link);
+    if (location.pathname + location.search !== path) history.replaceState(history.state, "", path);
   }
 
   private update(patch: Partial<PlaygroundState>): void {
@@ -63,16 +93,15 @@ class Playground implements View {
 
   private edit(step: (st: EditorState) => EditorState): void {
     this.update({ editor: step(this.state.editor) });
+    this.followUrl();
   }
 
   private initialGenome(): number[] {
     if (!this.query.genome) return [...EXAMPLE_GENOME];
     try {
       return parseGenome(this.query.genome);
-    } catch (e) {
-      this.ctx.notify.show(`The link's genome is not valid: ${(e as Error).message}`, "error");
-      delete this.query.genome;
-      return [...EXAMPLE_GENOME];
+    } catch {
+      return [...EXAMPLE_GENOME]; // said once the server's limits are known (openLink)
     }
   }
 
@@ -80,6 +109,7 @@ class Playground implements View {
     const title = this.query.name ? `Playground: ${this.query.name}` : "Playground";
     render(
       html`<div class="screen-head"><h1>${title}</h1><p class="intro">${INTRO}</p></div>
+        ${linkProblems(this.state.problems, () => this.update({ problems: [] }))}
         <div class="pg-layout">${this.editor(this.state.editor)}<section class="panel"><div class="pg-result">${this.result(this.state.result)}</div></section></div>`,
       this.el,
     );
@@ -112,6 +142,7 @@ class Playground implements View {
       <div class="actions">
         <button type="button" class="primary" ?disabled=${running} @click=${() => void this.run()}>Simulate</button>
         <button type="button" ?disabled=${running || this.state.saving || this.state.result.kind !== "done"} @click=${() => void this.saveResult()}>Save to taxonomy</button>
+        ${copyLinkButton(this.ctx, this.runLink())}
       </div>
       ${this.keys}
     </section>`;
@@ -156,9 +187,8 @@ class Playground implements View {
       this.update({ result: { kind: "failed" } });
       return;
     }
-    const q = { genome: genomeParam(res.genome), seed: String(res.seed), agents: String(res.n_agents), steps: String(res.steps) };
-    history.replaceState(null, "", routePath("playground", null, this.query.name ? { ...q, name: this.query.name } : q));
     this.update({ result: { kind: "done", res } });
+    this.followUrl();
   }
 
   private async saveResult(): Promise<void> {

@@ -6,13 +6,14 @@ import { html, nothing, render, type TemplateResult } from "lit-html";
 import { repeat } from "lit-html/directives/repeat.js";
 import type { DiscoveryPublic, SessionState, TaxonomyDetail } from "../api/client";
 import { formatDate, plural, sourceText } from "../lib/format";
-import { formatGenome, genomeParam } from "../lib/genome";
+import { formatGenome } from "../lib/genome";
 import { routePath, screenTitle, type Route, type SessionMode } from "../lib/router";
 import { countsByMode, groupByLabel, UNLABELLED, type LabelGroup } from "../lib/taxonomy";
 import type { AppContext, View } from "../ui/context";
 import { h } from "../ui/dom";
 import { confirmDialog, promptText } from "../ui/dialogs";
 import { pickLabel } from "../ui/labelPicker";
+import { discoveryShare, taxonomyShare } from "../ui/share";
 import { sweepTablePanel } from "../ui/sweepTable";
 import { gif } from "../ui/tile";
 
@@ -104,6 +105,7 @@ class TaxonomyScreen implements View {
         ${this.button("add-label", "Add label", "", () => this.addLabel(t))}
         <a class="button" href=${this.ctx.api.exportUrl(t.id, "json")} download="taxonomy-${t.id}.json">Export JSON</a>
         <a class="button" href=${this.ctx.api.exportUrl(t.id, "csv")} download="taxonomy-${t.id}.csv">Export CSV</a>
+        ${taxonomyShare(this.ctx, t, () => this.load())}
       </div>
       ${groups.length ? groups.map((g) => this.labelSection(t, g)) : html`<p class="muted panel">Nothing saved yet. Save behaviours from a discovery session or the playground.</p>`}
       ${this.unusedLabels(t, empty)}`;
@@ -151,7 +153,6 @@ class TaxonomyScreen implements View {
       const text = `Discovery ${d.id}${d.label ? ` (“${d.label}”)` : ""} will be removed from the taxonomy.`;
       if (await confirmDialog("Delete this discovery?", text)) await this.run(`delete:${d.id}`, "Could not delete", () => this.ctx.api.deleteDiscovery(d.id));
     };
-    const q = { genome: genomeParam(d.genome), seed: String(d.seed), agents: String(d.n_agents), steps: String(d.steps), ...(d.label ? { name: d.label } : {}) };
     return html`<article class="disc" data-discovery=${d.id}>
       ${gif(d.gif_url, d.label || "unlabelled discovery", 200, true)}
       <div class="disc-body">
@@ -160,7 +161,7 @@ class TaxonomyScreen implements View {
         <p class="small">${sourceText(d)}<span class="muted"> · ${formatDate(d.created_at)}</span></p>
         <textarea class="note" rows="2" placeholder="Add a note…" aria-label="Note on discovery ${d.id}" .value=${edited ?? d.note} @input=${typed}></textarea>
         ${this.button(`note:${d.id}`, "Save note", "subtle", saveNote, edited === undefined)}
-        <div class="disc-actions">${this.button(`relabel:${d.id}`, "Relabel", "subtle", relabel)}${this.button(`delete:${d.id}`, "Delete", "subtle danger-text", del)}<a class="button subtle" href=${routePath("playground", null, q)}>Playground</a></div>
+        <div class="disc-actions">${this.button(`relabel:${d.id}`, "Relabel", "subtle", relabel)}${this.button(`delete:${d.id}`, "Delete", "subtle danger-text", del)}${discoveryShare(this.ctx, d)}</div>
       </div>
     </article>`;
   }
