@@ -124,6 +124,10 @@ def test_export_import_round_trip_in_the_store(db: Session) -> None:
     new = exchange.import_json(db, payload=doc)
     assert new.id is not None
     again = exchange.export_json(db, taxonomy_id=new.id)
-    strip = [{k: v for k, v in d.items() if k != "id"} for d in doc["discoveries"]]
-    assert [{k: v for k, v in d.items() if k != "id"} for d in again["discoveries"]] == strip
+    # the session id names a session of the exporting data folder: the lineage keeps it
+    drop = ("id", "lineage", "session_id")
+    strip = [{k: v for k, v in d.items() if k not in drop} for d in doc["discoveries"]]
+    assert [{k: v for k, v in d.items() if k not in drop} for d in again["discoveries"]] == strip
     assert again["discoveries"][0]["n_a"] == 15
+    assert again["discoveries"][0]["session_id"] is None
+    assert again["discoveries"][0]["lineage"][0]["original_session_id"] == 4
