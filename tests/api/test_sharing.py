@@ -12,7 +12,11 @@ from fastapi.testclient import TestClient
 
 from swarmatlas.config import LIMITS
 from swarmatlas.store.exchange import EXPORT_VERSION
+from swarmatlas.share.sources import render_gif_bytes
 from tests.api.support import GOOD_GENOME
+
+#: the test server's picture settings (tests/api/support.py)
+PICTURE = {"size": 64, "frame_every": 20}
 
 
 def _save(client: TestClient, label: str, seed: int, tax: int = 1) -> dict[str, Any]:
@@ -154,7 +158,9 @@ def test_the_report_is_a_zip_of_the_static_folder(client: TestClient) -> None:
     root = "Paper-behaviours-report"
     for d in (a, b):
         assert f"{root}/gifs/discovery-{d['id']}.gif" in names
-        assert zf.read(f"{root}/gifs/discovery-{d['id']}.gif")[:6] == b"GIF89a"
+        gif = zf.read(f"{root}/gifs/discovery-{d['id']}.gif")
+        # the server's render (its cache), the very picture `swarmatlas report` renders
+        assert gif == render_gif_bytes(GOOD_GENOME, d["seed"], 24, 100, PICTURE)
         run = json.loads(zf.read(f"{root}/genomes/discovery-{d['id']}.json"))
         assert run["genome"] == GOOD_GENOME and run["seed"] == d["seed"]
         assert run["link"].startswith(f"{base}/playground?model=paper&genome=")
