@@ -11,8 +11,8 @@ from typing import Any
 from fastapi.testclient import TestClient
 
 from swarmatlas.config import LIMITS
-from swarmatlas.store.exchange import EXPORT_VERSION
 from swarmatlas.share.sources import render_gif_bytes
+from swarmatlas.store.exchange import EXPORT_VERSION
 from tests.api.support import GOOD_GENOME
 
 #: the test server's picture settings (tests/api/support.py)
@@ -170,3 +170,24 @@ def test_the_report_is_a_zip_of_the_static_folder(client: TestClient) -> None:
     r = client.get("/api/taxonomies/1/report", params={"link_base": "ftp://x"})
     assert r.status_code == 422 and "link_base" in r.json()["detail"]
     assert client.get("/api/taxonomies/77/report").status_code == 404
+
+
+def test_a_files_provenance_and_lineage_are_checked_like_every_field(client: TestClient) -> None:
+    _save(client, "Milling", 7)
+    exported = client.get("/api/taxonomies/1/export").json()
+    step = {"imported_at": "2026-01-01T00:00:00Z", "format_version": 2, "source": {}}
+    rec = exported["discoveries"][0]
+    cases = {
+        "discoveries[0].lineage[0].original_id": [{**step, "original_id": "5"}],
+        "discoveries[0].lineage[0].imported_at": [{**step, "imported_at": 1700000000}],
+        "discoveries[0].lineage[0].format_version": [{**step, "format_version": 0}],
+    }
+    for field, steps in cases.items():
+        body = {**exported, "discoveries": [{**rec, "lineage": steps}]}
+        r = client.post("/api/taxonomies/import", json=body)
+        assert r.status_code == 422 and r.json()["field"] == field, r.text
+    bad_host = {**exported, "provenance": {**exported["provenance"], "host": "\ud800"}}
+    headers = {"Content-Type": "application/json"}  # json.dumps writes the lone surrogate as \ud800
+    r = client.post("/api/taxonomies/import", content=json.dumps(bad_host), headers=headers)
+    assert r.status_code == 422 and r.json()["field"] == "provenance.host", r.text
+    assert _counts(client) == [(1, 1)]

@@ -8,16 +8,27 @@ fields may mean something else).
 
 from __future__ import annotations
 
+from datetime import datetime
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    ValidationError,
+    model_validator,
+)
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from swarmatlas.api.fields import (
+    MAX_INT,
     Agents,
     Genome,
     Index,
     IsoTime,
+    JsonNumber,
     Label,
     Name,
     Note,
@@ -34,7 +45,7 @@ from swarmatlas.store.exchange import (
     EXPORT_VERSION,
     file_version,
 )
-from swarmatlas.store.lineage import LineageStep, Provenance
+from swarmatlas.store.lineage import MAX_STEPS
 
 FormatVersion = Annotated[
     int | None,
@@ -44,7 +55,52 @@ FormatVersion = Annotated[
         le=EXPORT_VERSION,
         description=f"the file's format version, 1 to {EXPORT_VERSION} (missing: 1)",
     ),
+    JsonNumber,
 ]
+
+
+def _text(value: str) -> str:
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError:
+        raise ValueError("must be valid Unicode text (no lone surrogates)") from None
+    return value
+
+
+def _iso(value: Any) -> Any:
+    if not isinstance(value, str):
+        raise ValueError(f"must be an ISO 8601 date-time string, got {value!r}")
+    return value
+
+
+Text = Annotated[str, Field(max_length=200), AfterValidator(_text)]
+Time = Annotated[datetime, BeforeValidator(_iso)]
+AnyId = Annotated[int, Field(ge=-MAX_INT, le=MAX_INT), JsonNumber]
+
+
+class ProvenanceIn(BaseModel):
+    """A file's provenance (:class:`swarmatlas.store.lineage.Provenance`)."""
+
+    app: Text | None = None
+    app_version: Text | None = None
+    host: Text | None = None
+    exported_at: IsoTime = None
+    taxonomy_id: AnyId | None = None
+    taxonomy_name: Text | None = None
+
+
+class LineageStepIn(BaseModel):
+    """One earlier import a file carries (:class:`swarmatlas.store.lineage.LineageStep`)."""
+
+    imported_at: Time
+    format_version: Annotated[int, Field(ge=1, le=MAX_INT), JsonNumber]
+    file: Text | None = None
+    source: ProvenanceIn
+    original_id: AnyId | None = None
+    original_session_id: AnyId | None = None
+
+
+Lineage = Annotated[list[LineageStepIn], Field(max_length=MAX_STEPS)]
 
 
 class _VersionFirst(Strict):
@@ -72,7 +128,7 @@ class TaxonomyImportLabels(Strict):
     id: Index | None = None
     name: Name
     labels: Annotated[list[Label], Field(max_length=LIMITS.labels_per_taxonomy)]
-    lineage: list[LineageStep] | None = None
+    lineage: Lineage | None = None
 
 
 class DiscoveryImport(BaseModel):
@@ -93,7 +149,7 @@ class DiscoveryImport(BaseModel):
     generation: Index | None = None
     tile: Index | None = None
     created_at: IsoTime = None
-    lineage: list[LineageStep] | None = None
+    lineage: Lineage | None = None
 
 
 class TaxonomyImport(_VersionFirst):
@@ -101,13 +157,11 @@ class TaxonomyImport(_VersionFirst):
 
     format: Literal[EXPORT_FORMAT]  # type: ignore[valid-type]
     version: FormatVersion
-    provenance: Provenance | None = None
+    provenance: ProvenanceIn | None = None
     taxonomy: TaxonomyImportLabels
     discoveries: list[DiscoveryImport]
     name: Name | None = Field(default=None, description="name for the new taxonomy")
-    file: str | None = Field(
-        default=None, max_length=200, description="the file's name, kept in the lineage"
-    )
+    file: Text | None = Field(default=None, description="the file's name, kept in the lineage")
 
 
 class DiscoveryFile(_VersionFirst):
@@ -115,8 +169,6 @@ class DiscoveryFile(_VersionFirst):
 
     format: Literal[DISCOVERY_FORMAT]  # type: ignore[valid-type]
     version: FormatVersion
-    provenance: Provenance | None = None
+    provenance: ProvenanceIn | None = None
     discovery: DiscoveryImport
-    file: str | None = Field(
-        default=None, max_length=200, description="the file's name, kept in the lineage"
-    )
+    file: Text | None = Field(default=None, description="the file's name, kept in the lineage")

@@ -203,6 +203,8 @@ def file_version(payload: dict[str, Any]) -> int:
     version = payload.get("version", 1)
     if version is None:
         return 1
+    if isinstance(version, float) and version.is_integer():
+        version = int(version)  # JSON has one kind of number: 2.0 is 2
     if not isinstance(version, int) or isinstance(version, bool) or version < 1:
         raise repo.StoreError(
             f"version must be a format version 1..{EXPORT_VERSION}, got {version!r}",

@@ -1431,7 +1431,7 @@ export interface components {
              * @description the file's format version, 1 to 2 (missing: 1)
              */
             version?: number | null;
-            provenance?: components["schemas"]["Provenance"] | null;
+            provenance?: components["schemas"]["ProvenanceIn"] | null;
             discovery: components["schemas"]["DiscoveryImport"];
             /**
              * File
@@ -1509,7 +1509,7 @@ export interface components {
             /** Created At */
             created_at?: string | null;
             /** Lineage */
-            lineage?: components["schemas"]["LineageStep"][] | null;
+            lineage?: components["schemas"]["LineageStepIn"][] | null;
         } & {
             [key: string]: unknown;
         };
@@ -2382,6 +2382,26 @@ export interface components {
             /** Original Session Id */
             original_session_id?: number | null;
         };
+        /**
+         * LineageStepIn
+         * @description One earlier import a file carries (:class:`swarmatlas.store.lineage.LineageStep`).
+         */
+        LineageStepIn: {
+            /**
+             * Imported At
+             * Format: date-time
+             */
+            imported_at: string;
+            /** Format Version */
+            format_version: number;
+            /** File */
+            file?: string | null;
+            source: components["schemas"]["ProvenanceIn"];
+            /** Original Id */
+            original_id?: number | null;
+            /** Original Session Id */
+            original_session_id?: number | null;
+        };
         /** LoginRequest */
         LoginRequest: {
             /**
@@ -2663,6 +2683,24 @@ export interface components {
          *     have only the taxonomy's id and name; any field may be missing.
          */
         Provenance: {
+            /** App */
+            app?: string | null;
+            /** App Version */
+            app_version?: string | null;
+            /** Host */
+            host?: string | null;
+            /** Exported At */
+            exported_at?: string | null;
+            /** Taxonomy Id */
+            taxonomy_id?: number | null;
+            /** Taxonomy Name */
+            taxonomy_name?: string | null;
+        };
+        /**
+         * ProvenanceIn
+         * @description A file's provenance (:class:`swarmatlas.store.lineage.Provenance`).
+         */
+        ProvenanceIn: {
             /** App */
             app?: string | null;
             /** App Version */
@@ -3320,7 +3358,7 @@ export interface components {
              * @description the file's format version, 1 to 2 (missing: 1)
              */
             version?: number | null;
-            provenance?: components["schemas"]["Provenance"] | null;
+            provenance?: components["schemas"]["ProvenanceIn"] | null;
             taxonomy: components["schemas"]["TaxonomyImportLabels"];
             /** Discoveries */
             discoveries: components["schemas"]["DiscoveryImport"][];
@@ -3344,7 +3382,7 @@ export interface components {
             /** Labels */
             labels: string[];
             /** Lineage */
-            lineage?: components["schemas"]["LineageStep"][] | null;
+            lineage?: components["schemas"]["LineageStepIn"][] | null;
         };
         /** TaxonomyPublic */
         TaxonomyPublic: {

@@ -31,7 +31,7 @@ LinkBase = Annotated[
     str | None,
     Query(
         max_length=500,
-        pattern=r"^https?://[^\s]+$",
+        pattern=r"^https?://[!-~]+$",
         description="the server the report's playground links open (default: this one)",
     ),
 ]
