@@ -91,7 +91,7 @@ nav:
       - Robustness: robustness.md
       - Exports: exports.md
       - Open in swarmsim: swarmsim.md
-      # - Share results: sharing.md
+      - Share results: sharing.md
   - Reference:
       - Python API in ten lines: python-api.md
       - Command line: reference/cli.md

@@ -24,6 +24,7 @@ LAYERS: list[set[str]] = [
     {"clustering", "workers"},
     {"sessions"},
     {"experiments", "studies", "robustness"},
+    {"share"},  # a report holds the robustness figures computed for its discoveries
     {"pyapi"},  # import swarmatlas as sa: may use any layer below; nothing imports it
     {"api"},
     {"cli"},

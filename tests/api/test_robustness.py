@@ -128,3 +128,31 @@ def test_options_state_the_limits_and_a_missing_discovery_is_a_404(client: TestC
     assert limits["default"]["sizes"] == [12, 24, 48]
     assert client.post("/api/discoveries/999/robustness", json=SMALL).status_code == 404
     assert client.get("/api/discoveries/999/robustness/export").status_code == 404
+
+
+def test_a_taxonomy_report_carries_the_robustness_computed_for_its_discoveries(
+    client: TestClient,
+) -> None:
+    import json
+    import zipfile
+
+    spiral = _save(client, SPIRAL.genome, "Spiral")
+    milling = _save(client, MILLING.genome, "Milling")
+    computed = client.post(f"/api/discoveries/{spiral}/robustness", json=SMALL).json()
+    tax = client.get("/api/taxonomies").json()[0]
+    r = client.get(f"/api/taxonomies/{tax['id']}/report")
+    assert r.status_code == 200, r.text
+    zf = zipfile.ZipFile(io.BytesIO(r.content))
+    names = zf.namelist()
+    here = [n for n in names if f"/robustness/discovery-{spiral}/" in n]
+    assert sorted(n.rsplit("/", 1)[1] for n in here) == [
+        "robustness.csv",
+        "robustness.json",
+        "robustness.svg",
+    ]
+    assert not [n for n in names if f"/robustness/discovery-{milling}/" in n]  # never computed
+    doc = json.loads(zf.read(next(n for n in here if n.endswith(".json"))))
+    assert doc["conditions"] == computed["conditions"]
+    assert zf.read(next(n for n in here if n.endswith(".svg"))).startswith(b"<svg")
+    page = zf.read(next(n for n in names if n.endswith("/index.html"))).decode()
+    assert f"robustness/discovery-{spiral}/robustness.svg" in page

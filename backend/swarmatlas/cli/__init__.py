@@ -1,5 +1,5 @@
 """The ``swarmatlas`` command line: simulate, gallery, search, cluster, serve, train,
-experiment, study."""
+experiment, study, report."""
 
 from __future__ import annotations
 
@@ -14,6 +14,7 @@ def build_parser() -> argparse.ArgumentParser:
     from swarmatlas.cli import experiment as experiment_cmd
     from swarmatlas.cli import exports as exports_cmd
     from swarmatlas.cli import gallery as gallery_cmd
+    from swarmatlas.cli import report as report_cmd
     from swarmatlas.cli import robustness as robustness_cmd
     from swarmatlas.cli import search as search_cmd
     from swarmatlas.cli import serve as serve_cmd
@@ -39,6 +40,7 @@ def build_parser() -> argparse.ArgumentParser:
     robustness_cmd.add_robustness_parser(sub)
     swarmsim_cmd.add_swarmsim_parser(sub)
     exports_cmd.add_export_controllers_parser(sub)
+    report_cmd.add_report_parser(sub)
     return parser
 
 
