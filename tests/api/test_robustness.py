@@ -93,11 +93,12 @@ def test_a_changed_taxonomy_judges_the_stored_runs_again(client: TestClient) -> 
     [
         ({"seeds": list(range(51))}, "seeds"),
         ({"seeds": [0, 0]}, "seeds"),
-        ({"sizes": [1, 24]}, "sizes"),
+        ({"sizes": [1, 24]}, "sizes[0]"),
+        ({"sizes": []}, "sizes"),
         ({"sizes": [12, 24, 36, 48, 60, 72, 84]}, "sizes"),
         ({"noise": [{"false_positive": 1.5, "false_negative": 0.0}]}, "noise[0].false_positive"),
-        ({"gain_spreads": [0.7]}, "gain_spreads"),
-        ({"delays": [101]}, "delays"),
+        ({"gain_spreads": [0.7]}, "gain_spreads[0]"),
+        ({"delays": [101]}, "delays[0]"),
         ({"delays": [0.5]}, "delays[0]"),
         (
             {
@@ -108,6 +109,10 @@ def test_a_changed_taxonomy_judges_the_stored_runs_again(client: TestClient) -> 
             },
             "seeds",
         ),  # 3600 runs
+        (
+            {"seeds": list(range(50)), "sizes": [190, 200], "delays": [0, 1, 2, 3]},
+            "sizes",
+        ),  # 800 runs of 78,000 agents in all
         ({"representation": "no-such-representation"}, "representation"),
         ({"colour": "red"}, "colour"),
     ],
@@ -125,6 +130,7 @@ def test_a_request_beyond_the_limits_is_a_422_naming_the_field(
 def test_options_state_the_limits_and_a_missing_discovery_is_a_404(client: TestClient) -> None:
     limits = client.get("/api/options").json()["robustness"]
     assert limits["seeds"] == 50 and limits["delay"] == [0, 100] and limits["runs"] == 3000
+    assert limits["agent_runs"] == 72_000
     assert limits["default"]["sizes"] == [12, 24, 48]
     assert client.post("/api/discoveries/999/robustness", json=SMALL).status_code == 404
     assert client.get("/api/discoveries/999/robustness/export").status_code == 404

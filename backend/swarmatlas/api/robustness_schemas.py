@@ -13,6 +13,12 @@ from swarmatlas.robustness.conditions import LIMITS, NoiseLevel, RobustnessReque
 
 _DEFAULT = RobustnessRequest()
 Rate = Annotated[float, Field(ge=LIMITS.rate[0], le=LIMITS.rate[1]), JsonNumber]
+Seed = Annotated[int, Field(ge=LIMITS.seed[0], le=LIMITS.seed[1]), JsonNumber]
+Size = Annotated[int, Field(ge=LIMITS.size[0], le=LIMITS.size[1]), JsonNumber]
+Spread = Annotated[float, Field(ge=LIMITS.gain_spread[0], le=LIMITS.gain_spread[1]), JsonNumber]
+Delay = Annotated[int, Field(ge=LIMITS.delay[0], le=LIMITS.delay[1]), JsonNumber]
+#: what the schema states of every list (distinct values; the length bounds go beside it)
+DISTINCT = {"uniqueItems": True}
 
 
 class RobustnessLimitsPublic(BaseModel):
@@ -29,6 +35,9 @@ class RobustnessLimitsPublic(BaseModel):
     delays: int = LIMITS.delays
     delay: tuple[int, int] = LIMITS.delay
     runs: int = Field(default=LIMITS.runs, description="seeds x conditions at most")
+    agent_runs: int = Field(
+        default=LIMITS.agent_runs, description="seeds x conditions x N (summed) at most"
+    )
     default: dict[str, Any] = Field(default_factory=_DEFAULT.to_json)
 
 
@@ -41,21 +50,35 @@ class RobustnessCreate(Strict):
     """The grid (each list 1 to its limit of distinct values; see ``/api/options``); every
     size x noise x gain spread x delay is one condition, run once per seed."""
 
-    seeds: list[Annotated[int, JsonNumber]] = Field(
-        default_factory=lambda: list(_DEFAULT.seeds), max_length=LIMITS.seeds
+    seeds: list[Seed] = Field(
+        default_factory=lambda: list(_DEFAULT.seeds),
+        min_length=1,
+        max_length=LIMITS.seeds,
+        json_schema_extra=DISTINCT,
     )
-    sizes: list[Annotated[int, JsonNumber]] = Field(
-        default_factory=lambda: list(_DEFAULT.sizes), max_length=LIMITS.sizes
+    sizes: list[Size] = Field(
+        default_factory=lambda: list(_DEFAULT.sizes),
+        min_length=1,
+        max_length=LIMITS.sizes,
+        json_schema_extra=DISTINCT,
     )
     noise: list[RobustnessNoiseLevel] = Field(
         default_factory=lambda: [RobustnessNoiseLevel(**vars(n)) for n in _DEFAULT.noise],
+        min_length=1,
         max_length=LIMITS.noise,
+        json_schema_extra=DISTINCT,
     )
-    gain_spreads: list[Annotated[float, JsonNumber]] = Field(
-        default_factory=lambda: list(_DEFAULT.gain_spreads), max_length=LIMITS.gain_spreads
+    gain_spreads: list[Spread] = Field(
+        default_factory=lambda: list(_DEFAULT.gain_spreads),
+        min_length=1,
+        max_length=LIMITS.gain_spreads,
+        json_schema_extra=DISTINCT,
     )
-    delays: list[Annotated[int, JsonNumber]] = Field(
-        default_factory=lambda: list(_DEFAULT.delays), max_length=LIMITS.delays
+    delays: list[Delay] = Field(
+        default_factory=lambda: list(_DEFAULT.delays),
+        min_length=1,
+        max_length=LIMITS.delays,
+        json_schema_extra=DISTINCT,
     )
     representation: Representation | None = Field(
         default=None, description="default: the discovery's session's, else the paper's"

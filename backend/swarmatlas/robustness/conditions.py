@@ -34,6 +34,9 @@ class RobustnessLimits:
     delays: int = 6
     delay: tuple[int, int] = (0, 100)
     runs: int = 3000  # seeds x conditions
+    #: the agents of every run summed (seeds x conditions x N): the cost of a run grows with N,
+    #: so 3,000 runs of the paper's 24 agents are allowed but not 3,000 of 200
+    agent_runs: int = 72_000
 
 
 LIMITS = RobustnessLimits()
@@ -167,6 +170,14 @@ def check_request(req: RobustnessRequest, limits: RobustnessLimits = LIMITS) -> 
             f"seeds: {len(req.seeds)} seeds x {cells} conditions is {len(req.seeds) * cells} "
             f"runs; at most {limits.runs} are allowed",
             field="seeds",
+        )
+    agents = len(req.seeds) * len(req.noise) * len(req.gain_spreads) * len(req.delays)
+    agents *= sum(req.sizes)
+    if agents > limits.agent_runs:
+        raise InvalidInputError(
+            f"sizes: the runs hold {agents} agents in all (seeds x conditions x N); at most "
+            f"{limits.agent_runs} are allowed: fewer or smaller sizes, or fewer seeds",
+            field="sizes",
         )
 
 

@@ -3253,6 +3253,12 @@ export interface components {
              * @default 3000
              */
             runs?: number;
+            /**
+             * Agent Runs
+             * @description seeds x conditions x N (summed) at most
+             * @default 72000
+             */
+            agent_runs?: number;
             /** Default */
             default?: {
                 [key: string]: unknown;
