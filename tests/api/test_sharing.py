@@ -191,3 +191,27 @@ def test_a_files_provenance_and_lineage_are_checked_like_every_field(client: Tes
     r = client.post("/api/taxonomies/import", content=json.dumps(bad_host), headers=headers)
     assert r.status_code == 422 and r.json()["field"] == "provenance.host", r.text
     assert _counts(client) == [(1, 1)]
+
+
+def test_a_time_without_a_zone_is_read_as_utc_and_a_bad_time_is_a_422(client: TestClient) -> None:
+    def body(created_at: object) -> dict[str, Any]:
+        return {
+            "format": "swarmatlas-taxonomy",
+            "taxonomy": {"name": "Zoneless", "labels": ["Snake"]},
+            "discoveries": [
+                {"label": "Snake", "genome": GOOD_GENOME, "seed": 2, "n_agents": 24,
+                 "steps": 100, "created_at": created_at}
+            ],
+        }  # fmt: skip
+
+    before = _counts(client)
+    r = client.post("/api/taxonomies/import", json=body("2026-12-01T10:00:00"))
+    assert r.status_code == 201, r.text
+    disc = client.get(f"/api/taxonomies/{r.json()['id']}").json()["discoveries"][0]
+    assert disc["created_at"].startswith("2026-12-01T10:00:00") and disc["created_at"].endswith(
+        ("Z", "+00:00")
+    )
+    after = _counts(client)
+    r = client.post("/api/taxonomies/import", json=body("yesterday"))
+    assert r.status_code == 422 and "created_at" in r.json()["detail"], r.text
+    assert _counts(client) == after and len(after) == len(before) + 1

@@ -23,7 +23,7 @@ from __future__ import annotations
 import csv
 import io
 import socket
-from datetime import datetime
+from datetime import UTC, datetime
 from typing import Any
 
 from sqlmodel import Session
@@ -170,6 +170,8 @@ def _check_discovery(rec: Any, i: int) -> dict[str, Any]:
         created_at = datetime.fromisoformat(created) if isinstance(created, str) else None
     except ValueError:
         raise repo.StoreError(f"{where}.created_at must be an ISO 8601 time") from None
+    if created_at is not None and created_at.tzinfo is None:
+        created_at = created_at.replace(tzinfo=UTC)  # a time without a zone is read as UTC
     label, note = rec.get("label") or "", rec.get("note") or ""
     if not isinstance(label, str) or not isinstance(note, str):
         raise repo.StoreError(f"{where}.label and .note must be texts")
