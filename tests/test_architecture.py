@@ -17,6 +17,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "backend" / "swarmatlas"
 LAYERS: list[set[str]] = [
     {"defaults", "errors", "rng", "__init__"},
     {"genome"},
+    {"capability"},  # capability models: numpy, defaults, errors and genome only
     {"config", "gallery", "sim"},
     {"render", "store", "swarmsim_export"},
     {"representations", "learning"},
@@ -91,7 +92,7 @@ def test_nothing_imports_the_api_and_sessions_never_do() -> None:
 
 
 def test_the_simulator_imports_nothing_else_of_ours() -> None:
-    allowed = {"sim", "genome", "defaults", "errors", "rng", "__init__"}
+    allowed = {"sim", "capability", "genome", "defaults", "errors", "rng", "__init__"}
     for name, path in modules():
         if package_of(name) != "sim":
             continue
