@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from swarmatlas import genome as G
+from swarmatlas import genome as today
 from swarmatlas.capability import PAPER_MODEL, PRESETS, CapabilityModel, get_model
 from swarmatlas.errors import InvalidInputError
 from swarmatlas.genome import GenomeError
@@ -25,7 +25,7 @@ def _outcome(fn, g):
 def _candidate_genomes() -> list[object]:
     """Good genomes, and every way validate_genome rejects one."""
     rng = np.random.default_rng(7)
-    good = [list(row) for row in G.random_genomes(rng, 40)]
+    good = [list(row) for row in today.random_genomes(rng, 40)]
     cont = [list(row) for row in rng.uniform(-1, 1, size=(40, 9))]
     for row in cont:
         row[8] = abs(row[8]) % 1 or 0.5
@@ -53,21 +53,21 @@ def _candidate_genomes() -> list[object]:
 
 
 def test_gene_names_and_length_are_todays():
-    assert PAPER.gene_names == G.GENE_NAMES
-    assert PAPER.genome_length == G.GENOME_LENGTH == 9
-    assert PAPER.n_wheel_genes == G.N_VELOCITY_GENES
+    assert PAPER.gene_names == today.GENE_NAMES
+    assert PAPER.genome_length == today.GENOME_LENGTH == 9
+    assert PAPER.n_wheel_genes == today.N_VELOCITY_GENES
 
 
 def test_domains_are_todays():
-    assert np.array(PAPER.wheel_values).tobytes() == G.VELOCITY_DOMAIN.tobytes()
+    assert np.array(PAPER.wheel_values).tobytes() == today.VELOCITY_DOMAIN.tobytes()
     fractions = np.array([s[0] for s in PAPER.splits], dtype=np.float64) / PAPER.n_agents
-    assert fractions.tobytes() == G.ETA_DOMAIN.tobytes()
-    assert PAPER.n_agents == G.DEFAULT_AGENTS and PAPER.world == 500.0
+    assert fractions.tobytes() == today.ETA_DOMAIN.tobytes()
+    assert PAPER.n_agents == today.DEFAULT_AGENTS and PAPER.world == 500.0
 
 
 def test_validate_accepts_and_rejects_exactly_as_today():
     for g in _candidate_genomes():
-        assert _outcome(PAPER.validate_genome, g) == _outcome(G.validate_genome, g), g
+        assert _outcome(PAPER.validate_genome, g) == _outcome(today.validate_genome, g), g
 
 
 def test_validate_many_names_the_genome_as_today():
@@ -75,7 +75,7 @@ def test_validate_many_names_the_genome_as_today():
     with pytest.raises(GenomeError) as new:
         PAPER.validate_genomes(rows)
     with pytest.raises(GenomeError) as old:
-        G.validate_genomes(rows)
+        today.validate_genomes(rows)
     assert str(new.value) == str(old.value)
     assert "genome 1" in str(new.value) and "eta" in str(new.value)
 
@@ -83,7 +83,7 @@ def test_validate_many_names_the_genome_as_today():
 def test_counts_and_types_are_todays_for_every_eta():
     for g in _candidate_genomes():
         try:
-            valid = G.validate_genome(g)
+            valid = today.validate_genome(g)
         except GenomeError:
             continue
         for n in (2, 3, 24, 25, 96, 200):
@@ -92,8 +92,8 @@ def test_counts_and_types_are_todays_for_every_eta():
                 if n == 24
                 else CapabilityModel(name="p", n_types=2, n_agents=n, splits=((1, n - 1),))
             )
-            assert tuple(model.counts(valid)) == G.agent_counts(valid[8], n)
-            assert model.types(valid).tobytes() == G.agent_types(valid[8], n).tobytes()
+            assert tuple(model.counts(valid)) == today.agent_counts(valid[8], n)
+            assert model.types(valid).tobytes() == today.agent_types(valid[8], n).tobytes()
             assert model.types(valid).dtype == np.int8
 
 
@@ -110,7 +110,7 @@ def test_controllers_are_the_kernels_layout():
 @pytest.mark.parametrize("n", [0, 1, 7, 100])
 def test_random_genomes_are_byte_identical(seed, n):
     new = PAPER.random_genomes(np.random.default_rng(seed), n)
-    old = G.random_genomes(np.random.default_rng(seed), n)
+    old = today.random_genomes(np.random.default_rng(seed), n)
     assert new.shape == old.shape == (n, 9)
     assert new.tobytes() == old.tobytes()
 
@@ -118,7 +118,7 @@ def test_random_genomes_are_byte_identical(seed, n):
 def test_the_generator_is_left_where_today_leaves_it():
     a, b = np.random.default_rng(3), np.random.default_rng(3)
     PAPER.random_genomes(a, 5)
-    G.random_genomes(b, 5)
+    today.random_genomes(b, 5)
     assert a.integers(0, 2**62) == b.integers(0, 2**62)
 
 
