@@ -29,7 +29,7 @@ def _with(path: str, value: object) -> dict:
     last = tokens[-1]
     key: object = int(last) if last.isdigit() else last
     if value is ...:
-        del node[key]  # type: ignore[arg-type,attr-defined]
+        del node[key]  # type: ignore[attr-defined]
     else:
         node[key] = value  # type: ignore[index]
     return data

@@ -179,3 +179,15 @@ def test_a_model_may_be_as_large_as_the_simulator_allows():
     assert big.counts(big.random_genomes(np.random.default_rng(0), 1)[0]).sum() == MAX_AGENTS
     one = SensorSpec(kind="fov", half_angle=math.pi, sees=0)
     assert CapabilityModel(name="s", n_types=1, n_agents=2, splits=((2,),), sensors=(one,))
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_batch_helpers_equal_the_single_genome_ones(name):
+    m = PRESETS[name]
+    g = m.random_genomes(np.random.default_rng(9), 20)
+    c, a = m.controllers_batch(g), m.sensor_angles_batch(g)
+    assert c.shape == (20, m.n_types, m.n_sensor_states, 2)
+    assert a.shape == (20, len(m.sensors))
+    for b in range(20):
+        assert c[b].tobytes() == m.controllers(g[b]).tobytes()
+        assert a[b].tobytes() == m.sensor_angles(g[b]).tobytes()

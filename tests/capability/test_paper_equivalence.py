@@ -83,7 +83,7 @@ def test_validate_many_names_the_genome_as_today():
 def test_counts_and_types_are_todays_for_every_eta():
     for g in _candidate_genomes():
         try:
-            valid = today.validate_genome(g)
+            valid = today.validate_genome(g)  # type: ignore[arg-type]
         except GenomeError:
             continue
         for n in (2, 3, 24, 25, 96, 200):

@@ -119,6 +119,23 @@ def controllers(model: CapabilityModel, genome: Any) -> np.ndarray:
     return np.ascontiguousarray(g[: model.n_wheel_genes].reshape(shape))
 
 
+def controllers_batch(model: CapabilityModel, genomes: np.ndarray) -> np.ndarray:
+    """``(B, M, S, 2) float64`` controllers of ``(B, L)`` already validated genomes."""
+    g = np.asarray(genomes, dtype=np.float64).reshape(-1, model.genome_length)
+    shape = (g.shape[0], model.n_types, model.n_sensor_states, 2)
+    return np.ascontiguousarray(g[:, : model.n_wheel_genes].reshape(shape))
+
+
+def sensor_angles_batch(model: CapabilityModel, genomes: np.ndarray) -> np.ndarray:
+    """``(B, K) float64`` sensor angles of ``(B, L)`` already validated genomes."""
+    g = np.asarray(genomes, dtype=np.float64).reshape(-1, model.genome_length)
+    angles = np.tile(np.array([s.angle for s in model.sensors], dtype=np.float64), (g.shape[0], 1))
+    start = model.n_wheel_genes + model.n_split_genes
+    for j, k in enumerate(model.angle_genes):
+        angles[:, k] = g[:, start + j]
+    return angles
+
+
 def counts_batch(model: CapabilityModel, genomes: np.ndarray) -> np.ndarray:
     """``(B, M) int64`` counts of ``(B, L)`` validated genomes.
 

@@ -121,6 +121,14 @@ class CapabilityModel:
         """``(M, S, 2) float64``: ``[t, s] = (left, right)`` wheel speed of type t in state s."""
         return genes.controllers(self, genome)
 
+    def controllers_batch(self, genomes: np.ndarray) -> np.ndarray:
+        """``(B, M, S, 2) float64`` of ``(B, L)`` already validated genomes (no copy checks)."""
+        return genes.controllers_batch(self, genomes)
+
+    def sensor_angles_batch(self, genomes: np.ndarray) -> np.ndarray:
+        """``(B, K) float64`` :meth:`sensor_angles` of ``(B, L)`` already validated genomes."""
+        return genes.sensor_angles_batch(self, genomes)
+
     def counts(self, genome: Any) -> np.ndarray:
         """``(M,) int64`` whole agent counts, each >= 1, adding up to N (rule: module docs)."""
         return genes.counts(self, genome)
