@@ -105,6 +105,7 @@ def test_a_fov_sensor_needs_its_half_angle():
 
 
 def test_a_model_is_a_json_object():
+    bad: object
     for bad in ([], "paper", None):
         with pytest.raises(InvalidInputError, match="a JSON object"):
             CapabilityModel.from_json(bad)
