@@ -191,3 +191,12 @@ def test_batch_helpers_equal_the_single_genome_ones(name):
     for b in range(20):
         assert c[b].tobytes() == m.controllers(g[b]).tobytes()
         assert a[b].tobytes() == m.sensor_angles(g[b]).tobytes()
+
+
+def test_lists_given_in_python_become_tuples():
+    m = CapabilityModel(
+        name="lists", n_types=2, n_agents=24, splits=[[12, 12], [8, 16]],  # type: ignore[arg-type]
+        wheel_values=[-1.0, 0.0, 1.0],  # type: ignore[arg-type]
+    )  # fmt: skip
+    assert m.splits == ((12, 12), (8, 16)) and m.wheel_values == (-1.0, 0.0, 1.0)
+    assert hash(m) == hash(CapabilityModel.from_json(m.to_json()))

@@ -67,6 +67,14 @@ class CapabilityModel:
     angle_values: tuple[float, ...] = field(default=())
 
     def __post_init__(self) -> None:
+        # lists from Python callers become tuples, so the value stays immutable and hashable
+        for name in ("sensors", "wheel_values", "angle_genes", "angle_values"):
+            value = getattr(self, name)
+            if isinstance(value, list):
+                object.__setattr__(self, name, tuple(value))
+        if isinstance(self.splits, list | tuple):
+            splits = tuple(tuple(s) if isinstance(s, list) else s for s in self.splits)
+            object.__setattr__(self, "splits", splits)
         check_model(self)
 
     # -- layout -------------------------------------------------------------------------------
