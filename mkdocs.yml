@@ -97,6 +97,7 @@ nav:
       - Command line: reference/cli.md
       - REST API: reference/rest-api.md
       - Representations: reference/representations.md
+      - Capability models: capability-models.md
       - The simulator: reference/simulator.md
       - Python API reference:
           - swarmatlas.sim.simulate: reference/python/simulate.md
