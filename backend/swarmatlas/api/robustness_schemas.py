@@ -7,6 +7,7 @@ from datetime import datetime
 from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, Field
+from pydantic.json_schema import JsonDict
 
 from swarmatlas.api.fields import JsonNumber, Representation, Strict
 from swarmatlas.robustness.conditions import LIMITS, NoiseLevel, RobustnessRequest
@@ -18,7 +19,7 @@ Size = Annotated[int, Field(ge=LIMITS.size[0], le=LIMITS.size[1]), JsonNumber]
 Spread = Annotated[float, Field(ge=LIMITS.gain_spread[0], le=LIMITS.gain_spread[1]), JsonNumber]
 Delay = Annotated[int, Field(ge=LIMITS.delay[0], le=LIMITS.delay[1]), JsonNumber]
 #: what the schema states of every list (distinct values; the length bounds go beside it)
-DISTINCT = {"uniqueItems": True}
+DISTINCT: JsonDict = {"uniqueItems": True}
 
 
 class RobustnessLimitsPublic(BaseModel):
