@@ -157,6 +157,7 @@ def simulate_general(
     trajectory: bool = False,
     threads: int | None = None,
     force_all_pairs: bool = False,
+    force_grid: bool = False,
 ) -> GeneralResult:
     """Simulate B swarms of N agents of ``n_types`` = M types with K sensors.
 
@@ -171,7 +172,8 @@ def simulate_general(
             type only), false_positive, false_negative] (``general_sensors``).
         seeds: ``(B,) int64`` each run's seed, from which its sensor noise is drawn.
         trajectory: also record every tick. threads: numba threads for this call.
-        force_all_pairs: all-pair scans even above ``GRID_MIN_AGENTS`` (same results).
+        force_all_pairs: all-pair scans even above ``GRID_MIN_AGENTS``; force_grid: the grid
+            even below it (the same results either way; for tests and benchmarks).
 
     Raises:
         InvalidInputError: a bad shape or value; ``field`` names the argument.
@@ -186,7 +188,10 @@ def simulate_general(
     traj_sens = np.zeros((batch, frames, n), dtype=np.uint8)
     features = np.zeros((batch, N_FEATURES * (n_types + 1)))
     states = np.zeros((batch, n), dtype=np.int64)
-    use_grid = n >= GRID_MIN_AGENTS and not force_all_pairs
+    if force_all_pairs and force_grid:
+        raise InvalidInputError("force_all_pairs and force_grid exclude each other",
+                                field="force_grid")  # fmt: skip
+    use_grid = force_grid or (n >= GRID_MIN_AGENTS and not force_all_pairs)
     if batch:
         with _threads(threads), numba.parallel_chunksize(1):
             general_kernel.run_general_batch(c, t, int(n_types), px, py, ph, sd, s, int(steps),
