@@ -82,7 +82,7 @@ def test_grid_and_all_pairs_give_identical_trajectories(n, m, sensors):
     assert grid.headings.tobytes() == pairs.headings.tobytes()  # type: ignore[union-attr]
     assert grid.sensors.tobytes() == pairs.sensors.tobytes()  # type: ignore[union-attr]
     assert grid.features.tobytes() == pairs.features.tobytes()
-    assert 0 < pairs.sensors.mean()  # type: ignore[union-attr]  # the sensors did fire
+    assert pairs.sensors.mean() > 0  # type: ignore[union-attr]  # the sensors did fire
 
 
 def test_one_type_and_four_types():

@@ -45,21 +45,25 @@ from swarmatlas.sim.trig import cos_sin
 COLLISION_PASSES = 10
 
 
+@njit(cache=True, inline="always")
+def _visible(i, j, sees, types):
+    """Whether agent i's sensor may see agent j: another agent, of the type it sees (or any)."""
+    return j != i and (sees < 0 or types[j] == sees)
+
+
 @njit(cache=True)
 def _ray_pairs(i, px, py, cx, cy, reach, sees, x, y, types):
     for j in range(x.shape[0]):
-        if j != i and (sees < 0 or types[j] == sees):
-            if ray_sees(x[j] - px, y[j] - py, cx, cy, reach):
-                return True
+        if _visible(i, j, sees, types) and ray_sees(x[j] - px, y[j] - py, cx, cy, reach):
+            return True
     return False
 
 
 @njit(cache=True)
 def _fov_pairs(i, px, py, cx, cy, half, reach, sees, x, y, types):
     for j in range(x.shape[0]):
-        if j != i and (sees < 0 or types[j] == sees):
-            if fov_sees(x[j] - px, y[j] - py, cx, cy, half, reach):
-                return True
+        if _visible(i, j, sees, types) and fov_sees(x[j] - px, y[j] - py, cx, cy, half, reach):
+            return True
     return False
 
 
@@ -78,9 +82,8 @@ def _ray_grid(i, px, py, cx, cy, reach, sees, x, y, types, head, nxt):
         for v in range(r0, r1 + 1):
             j = head[u * grid.SIDE + v if x_major else v * grid.SIDE + u]
             while j >= 0:
-                if j != i and (sees < 0 or types[j] == sees):
-                    if ray_sees(x[j] - px, y[j] - py, cx, cy, reach):
-                        return True
+                if _visible(i, j, sees, types) and ray_sees(x[j] - px, y[j] - py, cx, cy, reach):
+                    return True
                 j = nxt[j]
         if u == last:
             return False
@@ -97,9 +100,9 @@ def _fov_grid(i, px, py, cx, cy, half, reach, sees, x, y, types, head, nxt):
         for v in range(grid.cell_index(py - e), grid.cell_index(py + e) + 1):
             j = head[u * grid.SIDE + v]
             while j >= 0:
-                if j != i and (sees < 0 or types[j] == sees):
-                    if fov_sees(x[j] - px, y[j] - py, cx, cy, half, reach):
-                        return True
+                seen = fov_sees(x[j] - px, y[j] - py, cx, cy, half, reach)
+                if seen and _visible(i, j, sees, types):
+                    return True
                 j = nxt[j]
     return False
 
