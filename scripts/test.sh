@@ -28,6 +28,8 @@ echo "==> kernels with the JIT off (NUMBA_DISABLE_JIT=1), with their line covera
 NUMBA_DISABLE_JIT=1 coverage run --data-file=.coverage.nojit --source=swarmatlas.sim \
   -m pytest -q -p no:cacheprovider tests/sim/test_simulate.py -k "naive or by_hand or sensor or walls"
 coverage report --data-file=.coverage.nojit --include="*/sim/kernels.py"
+NUMBA_DISABLE_JIT=1 python -m pytest -q -p no:cacheprovider -W "ignore:overflow encountered" \
+  tests/sim/test_general.py -k "by_hand or bad_input"
 echo "==> documentation site (mkdocs build --strict: a broken link, anchor or reference fails it)"
 NO_MKDOCS_2_WARNING=1 mkdocs build --strict --site-dir site 2>&1 | { grep -v "^INFO" || true; }
 echo "==> Python test suite"

@@ -10,7 +10,9 @@ import pytest
 
 from swarmatlas.errors import InvalidInputError
 from swarmatlas.genome import random_genomes
+from swarmatlas.sim import general_kernel, grid
 from swarmatlas.sim.general import simulate_general
+from swarmatlas.sim.general_sensors import uniform
 from swarmatlas.sim.simulate import initial_poses_batch, simulate_batch
 
 INF = math.inf
@@ -106,7 +108,7 @@ def _two_agents(sensor_row, heading=0.0):
     ).final_sensors[0, 0]  # fmt: skip
 
 
-def test_the_mounting_angle_turns_the_ray_y_down():
+def test_by_hand_the_mounting_angle_turns_the_ray_y_down():
     # y is down: heading 0 looks along +x, +pi/2 looks at larger y, where agent 1 is
     assert _two_agents([0, math.pi / 2, 0, INF, -1, 0, 0]) == 1
     assert _two_agents([0, 0.0, 0, INF, -1, 0, 0]) == 0
@@ -117,7 +119,7 @@ def test_the_mounting_angle_turns_the_ray_y_down():
     assert _two_agents([0, math.pi / 2, 0, 99.0, -1, 0, 0]) == 0
 
 
-def test_field_of_view_edge_is_the_disc_touching_the_cone():
+def test_by_hand_field_of_view_edge_is_the_disc_touching_the_cone():
     # agent 1 sits at 90 degrees from heading 0, 100 away: its disc spans asin(5/100) either
     # side, so a cone sees it from half-angle pi/2 - asin(0.05) on, and not just below
     edge = math.pi / 2 - math.asin(0.05)
@@ -222,3 +224,42 @@ def test_bad_input_names_the_argument(name, value):
     with pytest.raises(InvalidInputError) as err:
         simulate_general(**kw)
     assert err.value.field == name and name in str(err.value)
+
+
+def test_by_hand_grid_lookups_equal_the_all_pair_scans():
+    # clumps and spread agents, rays in every direction (axis-aligned ones included), from
+    # inside and outside the arena, of finite and infinite range
+    rng = np.random.default_rng(9)
+    n = 60
+    x = np.concatenate([rng.uniform(-80, 580, n // 2), rng.normal(250, 15, n // 2)])
+    y = np.concatenate([rng.uniform(-80, 580, n // 2), rng.normal(250, 15, n // 2)])
+    types = rng.integers(0, 2, n).astype(np.int8)
+    head, nxt, where = grid.new_grid(n)
+    for j in range(n):
+        grid.place(head, nxt, where, j, x[j], y[j])
+    cand = np.empty(n, dtype=np.int64)
+    hits = 0
+    for trial in range(400):
+        i = int(rng.integers(n))
+        angle = trial * math.pi / 4 if trial < 8 else rng.uniform(-math.pi, math.pi)
+        cx, cy = math.cos(angle), math.sin(angle)
+        reach = INF if trial % 2 else rng.uniform(5, 300)
+        sees = int(rng.integers(-1, 2))
+        want = general_kernel._ray_pairs(i, x[i], y[i], cx, cy, reach, sees, x, y, types)
+        got = general_kernel._ray_grid(i, x[i], y[i], cx, cy, reach, sees, x, y, types, head, nxt)
+        assert got == want
+        half = rng.uniform(0, 1)
+        args = (i, x[i], y[i], cx, cy, half, reach, sees, x, y, types)
+        assert general_kernel._fov_grid(*args, head, nxt) == general_kernel._fov_pairs(*args)
+        hits += want
+        k = grid.box_candidates(head, nxt, i, x[i], y[i], x, y, 20.0, cand)
+        near = [j for j in range(n) if j != i and abs(y[j] - y[i]) < 20 and abs(x[j] - x[i]) < 20]
+        assert list(cand[:k]) == near
+    assert 50 < hits < 350  # both outcomes were tested
+
+
+def test_by_hand_noise_draws_are_uniform_and_depend_on_every_counter():
+    draws = np.array([uniform(7, a, t, k) for a in range(10) for t in range(50) for k in range(2)])
+    assert ((draws >= 0) & (draws < 1)).all() and abs(draws.mean() - 0.5) < 0.03
+    assert len(set(draws.tolist())) == draws.size
+    assert uniform(7, 1, 2, 0) == uniform(7, 1, 2, 0) != uniform(8, 1, 2, 0)
