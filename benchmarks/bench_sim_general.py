@@ -62,7 +62,7 @@ def main() -> None:
     simulate_batch(genomes[:2], seeds[:2], steps=5)
     paper = _cpu(lambda: simulate_batch(genomes, seeds, steps=args.steps, threads=1), args.repeats)
     print(f"{args.runs} runs x {args.steps} ticks, 1 thread, process CPU time, median of "
-          f"{args.repeats}; grid above {GRID_MIN_AGENTS - 1} agents")  # fmt: skip
+          f"{args.repeats}; grid from {GRID_MIN_AGENTS} agents on")  # fmt: skip
     per = paper * 1e9 / (args.runs * args.steps * 24)
     print(f"paper kernel (simulate_batch), N = 24: {per:.1f} ns per agent-tick")
     print(" M    N   default ns/agent-tick   all-pair ns/agent-tick   default / default(N=24)")

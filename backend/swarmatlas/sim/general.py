@@ -32,9 +32,10 @@ from swarmatlas.sim.general_sensors import (
 from swarmatlas.sim.kernels import FEATURE_WINDOW, N_FEATURES
 from swarmatlas.sim.simulate import _threads
 
-#: Swarms of more than this many agents use the grid broad phases (bench_sim_general: at 24
-#: agents the all-pair scans are cheaper, from 48 on the grid is).
-GRID_MIN_AGENTS = 33
+#: Swarms of at least this many agents use the grid broad phases (bench_sim_general.py: up to
+#: 96 agents the all-pair scans cost less per agent-tick, at 192 the grid does; see
+#: docs/general-simulator.md). Either gives the same bits.
+GRID_MIN_AGENTS = 128
 MAX_TYPES = 4
 MAX_SENSORS = 2
 #: The starts must lie in the arena: the grid holds every position reachable from there.

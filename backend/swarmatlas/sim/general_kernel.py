@@ -108,18 +108,17 @@ def _fov_grid(i, px, py, cx, cy, half, reach, sees, x, y, types, head, nxt):
 
 
 @njit(cache=True)
-def _sense(i, px, py, cx, cy, row, x, y, types, use_grid, head, nxt):
-    """True reading of the sensor ``row`` ((7,), see ``general_sensors``) of agent i at
-    (px, py) looking along (cx, cy)."""
-    sees = np.int64(row[SEES])
-    if row[KIND] == FIELD_OF_VIEW:
+def _sense(i, px, py, cx, cy, kind, half, reach, sees, x, y, types, use_grid, head, nxt):
+    """True reading of a sensor (kind, half-angle, range, sees: ``general_sensors``) of agent
+    i at (px, py) looking along (cx, cy). Scalars, not the sensor's row: a view per call costs
+    reference counting."""
+    if kind == FIELD_OF_VIEW:
         if use_grid:
-            return _fov_grid(i, px, py, cx, cy, row[HALF_ANGLE], row[RANGE], sees, x, y, types,
-                             head, nxt)  # fmt: skip
-        return _fov_pairs(i, px, py, cx, cy, row[HALF_ANGLE], row[RANGE], sees, x, y, types)
+            return _fov_grid(i, px, py, cx, cy, half, reach, sees, x, y, types, head, nxt)
+        return _fov_pairs(i, px, py, cx, cy, half, reach, sees, x, y, types)
     if use_grid:
-        return _ray_grid(i, px, py, cx, cy, row[RANGE], sees, x, y, types, head, nxt)
-    return _ray_pairs(i, px, py, cx, cy, row[RANGE], sees, x, y, types)
+        return _ray_grid(i, px, py, cx, cy, reach, sees, x, y, types, head, nxt)
+    return _ray_pairs(i, px, py, cx, cy, reach, sees, x, y, types)
 
 
 @njit(cache=True)
@@ -203,13 +202,15 @@ def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, gri
             grid.place(p_head, p_nxt, p_where, i, px, py)
         state = 0
         for kk in range(sensors.shape[0]):
-            row = sensors[kk]
-            if row[ANGLE] == 0.0:
+            angle = sensors[kk, ANGLE]
+            if angle == 0.0:
                 cx, cy = motion[1, i], motion[2, i]
             else:
-                cx, cy = cos_sin(theta[i] + row[ANGLE])
-            hit = _sense(i, px, py, cx, cy, row, x, y, types, use_grid, p_head, p_nxt)
-            if noisy(hit, seed, i, t, kk, row[FALSE_POSITIVE], row[FALSE_NEGATIVE]):
+                cx, cy = cos_sin(theta[i] + angle)
+            hit = _sense(i, px, py, cx, cy, sensors[kk, KIND], sensors[kk, HALF_ANGLE],
+                         sensors[kk, RANGE], np.int64(sensors[kk, SEES]), x, y, types, use_grid,
+                         p_head, p_nxt)  # fmt: skip
+            if noisy(hit, seed, i, t, kk, sensors[kk, FALSE_POSITIVE], sensors[kk, FALSE_NEGATIVE]):
                 state |= 1 << kk
         sensor[i] = state
         cos[i] = motion[1, i]
