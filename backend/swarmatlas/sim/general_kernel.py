@@ -51,7 +51,7 @@ def _visible(i, j, sees, types):
     return j != i and (sees < 0 or types[j] == sees)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _ray_pairs(i, px, py, cx, cy, reach, sees, x, y, types):
     for j in range(x.shape[0]):
         if _visible(i, j, sees, types) and ray_sees(x[j] - px, y[j] - py, cx, cy, reach):
@@ -59,7 +59,7 @@ def _ray_pairs(i, px, py, cx, cy, reach, sees, x, y, types):
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _fov_pairs(i, px, py, cx, cy, half, reach, sees, x, y, types):
     for j in range(x.shape[0]):
         if _visible(i, j, sees, types) and fov_sees(x[j] - px, y[j] - py, cx, cy, half, reach):
@@ -67,7 +67,7 @@ def _fov_pairs(i, px, py, cx, cy, half, reach, sees, x, y, types):
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _ray_grid(i, px, py, cx, cy, reach, sees, x, y, types, head, nxt):
     """The line-of-sight test on the agents of the cells its half-strip (the centres within r
     of the ray) can reach, walked column by column along the ray's major axis from its start."""
@@ -90,7 +90,7 @@ def _ray_grid(i, px, py, cx, cy, reach, sees, x, y, types, head, nxt):
         u += s
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _fov_grid(i, px, py, cx, cy, half, reach, sees, x, y, types, head, nxt):
     """The field-of-view test on the agents of the cells within range + r of (px, py)."""
     if reach == math.inf:
@@ -107,7 +107,7 @@ def _fov_grid(i, px, py, cx, cy, half, reach, sees, x, y, types, head, nxt):
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _sense(i, px, py, cx, cy, kind, half, reach, sees, x, y, types, use_grid, head, nxt):
     """True reading of a sensor (kind, half-angle, range, sees: ``general_sensors``) of agent
     i at (px, py) looking along (cx, cy). Scalars, not the sensor's row: a view per call costs
@@ -121,7 +121,7 @@ def _sense(i, px, py, cx, cy, kind, half, reach, sees, x, y, types, use_grid, he
     return _ray_pairs(i, px, py, cx, cy, reach, sees, x, y, types)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _pair_candidates(i, nx, ny, bx, by, out):
     """All-pair broad phase: agents j != i whose box overlaps (nx, ny)'s, in increasing j."""
     k = 0
@@ -132,7 +132,7 @@ def _pair_candidates(i, nx, ny, bx, by, out):
     return k
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _collide(px, py, x, y, cand, k):
     """The collision passes (spec §2.3): push (px, py) off the first candidate in contact."""
     for _ in range(COLLISION_PASSES if k > 0 else 0):
@@ -183,16 +183,17 @@ def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, gri
     cells = grid.SIDE * grid.SIDE
     b_head, b_nxt, b_where = grids[0, :cells], grids[0, cells : cells + n], grids[0, cells + n :]
     p_head, p_nxt, p_where = grids[1, :cells], grids[1, cells : cells + n], grids[1, cells + n :]
+    bx, by = box[0], box[1]  # views made once: each costs reference counting
     for i in range(n):
         nx = min(max(x[i] + motion[0, i] * cos[i], CLAMP_LO), CLAMP_HI)
         ny = min(max(y[i] + motion[0, i] * sin[i], CLAMP_LO), CLAMP_HI)
-        box[0, i] = nx
-        box[1, i] = ny
+        bx[i] = nx
+        by[i] = ny
         if use_grid:
             grid.place(b_head, b_nxt, b_where, i, nx, ny)
-            k = grid.box_candidates(b_head, b_nxt, i, nx, ny, box[0], box[1], COLLISION_DIST, cand)
+            k = grid.box_candidates(b_head, b_nxt, i, nx, ny, bx, by, COLLISION_DIST, cand)
         else:
-            k = _pair_candidates(i, nx, ny, box[0], box[1], cand)
+            k = _pair_candidates(i, nx, ny, bx, by, cand)
         px, py = _collide(nx, ny, x, y, cand, k)
         vel[0, i] = px - x[i]
         vel[1, i] = py - y[i]

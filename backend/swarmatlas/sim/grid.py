@@ -43,7 +43,7 @@ def new_grid(n):
     )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def place(head, nxt, where, j, px, py):
     """Put agent j at (px, py): moves it between cells only when its cell changes."""
     c = cell_index(px) * SIDE + cell_index(py)
@@ -63,7 +63,7 @@ def place(head, nxt, where, j, px, py):
     where[j] = c
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def box_candidates(head, nxt, i, nx, ny, bx, by, reach, out):
     """Agents j != i with |by[j] - ny| < reach and |bx[j] - nx| < reach (reach <= CELL), in
     increasing j, written to ``out``; returns their count. The 3 x 3 cells around (nx, ny)."""
