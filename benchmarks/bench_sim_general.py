@@ -2,8 +2,9 @@
 
 Usage: python benchmarks/bench_sim_general.py [--runs 40] [--steps 1200] [--repeats 3]
 Prints, for N = 24, 48, 96, 192 and M = 2, 3 (random controllers from the paper's 21-value gene
-domain, random types, the paper's sensor), the process CPU time per agent-tick (median of the
-repeats, 1 thread: the machine is shared, and CPU time is disturbed less than wall time), with
+domain, random types, the paper's sensor), the process CPU time per agent-tick (the least of the
+repeats, 1 thread: the machine is shared; CPU time is disturbed less than wall time, and the
+least of several repeats least of all), with
 the grid (the default above ``GRID_MIN_AGENTS``) and with the all-pair scans; and the paper's
 kernel (``simulate_batch``) at N = 24 for reference. Issue 19's goal: at N = 192 no more than 3x
 the cost per agent-tick at N = 24.
@@ -12,7 +13,6 @@ the cost per agent-tick at N = 24.
 from __future__ import annotations
 
 import argparse
-import statistics
 import time
 
 import numpy as np
@@ -30,11 +30,11 @@ def _cpu(fn, repeats: int) -> float:
         c0 = time.process_time()
         fn()
         times.append(time.process_time() - c0)
-    return statistics.median(times)
+    return min(times)
 
 
 def general_cost(n: int, m: int, args, force_all_pairs: bool) -> float:
-    """Median CPU nanoseconds per agent-tick of ``args.runs`` runs of n agents, m types."""
+    """Least CPU nanoseconds per agent-tick of ``args.runs`` runs of n agents, m types."""
     rng = np.random.default_rng(n * 10 + m)
     ctrl = VELOCITY_DOMAIN[rng.integers(0, VELOCITY_DOMAIN.size, (args.runs, m, 2, 2))]
     types = np.sort(rng.integers(0, m, (args.runs, n)), axis=1).astype(np.int8)
@@ -55,13 +55,13 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", type=int, default=40)
     ap.add_argument("--steps", type=int, default=1200)
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--repeats", type=int, default=5)
     args = ap.parse_args()
     genomes = random_genomes(np.random.default_rng(0), args.runs)
     seeds = np.arange(args.runs)
     simulate_batch(genomes[:2], seeds[:2], steps=5)
     paper = _cpu(lambda: simulate_batch(genomes, seeds, steps=args.steps, threads=1), args.repeats)
-    print(f"{args.runs} runs x {args.steps} ticks, 1 thread, process CPU time, median of "
+    print(f"{args.runs} runs x {args.steps} ticks, 1 thread, process CPU time, least of "
           f"{args.repeats}; grid from {GRID_MIN_AGENTS} agents on")  # fmt: skip
     per = paper * 1e9 / (args.runs * args.steps * 24)
     print(f"paper kernel (simulate_batch), N = 24: {per:.1f} ns per agent-tick")
