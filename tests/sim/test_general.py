@@ -238,6 +238,9 @@ def test_by_hand_grid_lookups_equal_the_all_pair_scans():
     for j in range(n):
         grid.place(head, nxt, where, j, x[j], y[j])
     cand = np.empty(n, dtype=np.int64)
+    occ = np.zeros(4, dtype=np.int64)
+    general_kernel._occupied(x, y, occ)
+    assert list(occ) == [grid.cell_index(v) for v in (x.min(), x.max(), y.min(), y.max())]
     hits = 0
     for trial in range(400):
         i = int(rng.integers(n))
@@ -246,7 +249,9 @@ def test_by_hand_grid_lookups_equal_the_all_pair_scans():
         reach = INF if trial % 2 else rng.uniform(5, 300)
         sees = int(rng.integers(-1, 2))
         want = general_kernel._ray_pairs(i, x[i], y[i], cx, cy, reach, sees, x, y, types)
-        got = general_kernel._ray_grid(i, x[i], y[i], cx, cy, reach, sees, x, y, types, head, nxt)
+        got = general_kernel._ray_grid(
+            i, x[i], y[i], cx, cy, reach, sees, x, y, types, head, nxt, occ
+        )
         assert got == want
         half = rng.uniform(0, 1)
         args = (i, x[i], y[i], cx, cy, half, reach, sees, x, y, types)

@@ -80,18 +80,32 @@ def _fov_pairs(i, px, py, cx, cy, half, reach, sees, x, y, types):
 
 
 @njit(cache=True, inline="always")
-def _ray_grid(i, px, py, cx, cy, reach, sees, x, y, types, head, nxt):
+def _ray_grid(i, px, py, cx, cy, reach, sees, x, y, types, head, nxt, occ):
     """The line-of-sight test on the agents of the cells its half-strip (the centres within r
-    of the ray) can reach, walked column by column along the ray's major axis from its start."""
+    of the ray) can reach, walked column by column along the ray's major axis from its start,
+    within the cells ``occ`` that hold every agent (first/last column, first/last row)."""
     x_major = abs(cx) >= abs(cy)
     p_major, p_minor, d_major, d_minor = (px, py, cx, cy) if x_major else (py, px, cy, cx)
     first, last, s, lo, hi = grid.strip_columns(p_major, d_major, reach, AGENT_RADIUS)
+    c0, c1, v0, v1 = (
+        (occ[0], occ[1], occ[2], occ[3]) if x_major else (occ[2], occ[3], occ[0], occ[1])
+    )
+    if s > 0:
+        first = max(first, c0)
+        last = min(last, c1)
+        if first > last:
+            return False
+    else:
+        first = min(first, c1)
+        last = max(last, c0)
+        if first < last:
+            return False
     slope = d_minor / d_major
     width = AGENT_RADIUS / abs(d_major) + grid.MARGIN
     u = first
     while True:
         r0, r1 = grid.column_rows(u, lo, hi, p_major, p_minor, slope, width)
-        for v in range(r0, r1 + 1):
+        for v in range(max(r0, v0), min(r1, v1) + 1):
             j = head[u * grid.SIDE + v if x_major else v * grid.SIDE + u]
             while j >= 0:
                 if _visible(i, j, sees, types) and ray_sees(x[j] - px, y[j] - py, cx, cy, reach):
@@ -120,7 +134,7 @@ def _fov_grid(i, px, py, cx, cy, half, reach, sees, x, y, types, head, nxt):
 
 
 @njit(cache=True, inline="always")
-def _sense(i, px, py, cx, cy, kind, half, reach, sees, x, y, types, use_grid, head, nxt):
+def _sense(i, px, py, cx, cy, kind, half, reach, sees, x, y, types, use_grid, head, nxt, occ):
     """True reading of a sensor (kind, half-angle, range, sees: ``general_sensors``) of agent
     i at (px, py) looking along (cx, cy). Scalars, not the sensor's row: a view per call costs
     reference counting."""
@@ -129,7 +143,7 @@ def _sense(i, px, py, cx, cy, kind, half, reach, sees, x, y, types, use_grid, he
             return _fov_grid(i, px, py, cx, cy, half, reach, sees, x, y, types, head, nxt)
         return _fov_pairs(i, px, py, cx, cy, half, reach, sees, x, y, types)
     if use_grid:
-        return _ray_grid(i, px, py, cx, cy, reach, sees, x, y, types, head, nxt)
+        return _ray_grid(i, px, py, cx, cy, reach, sees, x, y, types, head, nxt, occ)
     return _ray_pairs(i, px, py, cx, cy, reach, sees, x, y, types)
 
 
@@ -167,6 +181,27 @@ def _collide(px, py, x, y, cand, k):
 
 
 @njit(cache=True)
+def _occupied(x, y, occ):
+    """``occ``: the first and last column and row of the cells holding the agents (x, y)."""
+    occ[0] = occ[2] = grid.SIDE
+    occ[1] = occ[3] = -1
+    for j in range(x.shape[0]):
+        _widen(occ, x[j], y[j])
+
+
+@njit(cache=True, inline="always")
+def _widen(occ, px, py):
+    """Widen ``occ`` to hold (px, py): during a tick it only grows, so it holds the agents that
+    moved and those still where the tick found them."""
+    u = grid.cell_index(px)
+    v = grid.cell_index(py)
+    occ[0] = min(occ[0], u)
+    occ[1] = max(occ[1], u)
+    occ[2] = min(occ[2], v)
+    occ[3] = max(occ[3], v)
+
+
+@njit(cache=True)
 def _turn(sensor, speed, turn, theta, cos, sin, ncos, nsin, v):
     """Every agent's speed of this tick and new heading (its own sensor state only)."""
     for i in range(sensor.shape[0]):
@@ -182,7 +217,7 @@ def _turn(sensor, speed, turn, theta, cos, sin, ncos, nsin, v):
 
 
 @njit(cache=True)
-def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, grids, cand):
+def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, grids, cand, occ):
     """One tick of every agent in list order (module docstring), in place.
 
     ``pose``: ``(5, N)`` x, y, theta, cos, sin; ``box``: ``(2, N)`` box x, y; ``vel``: ``(2, N)``
@@ -196,6 +231,8 @@ def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, gri
     b_head, b_nxt, b_where = grids[0, :cells], grids[0, cells : cells + n], grids[0, cells + n :]
     p_head, p_nxt, p_where = grids[1, :cells], grids[1, cells : cells + n], grids[1, cells + n :]
     bx, by = box[0], box[1]  # views made once: each costs reference counting
+    if use_grid:
+        _occupied(x, y, occ)
     for i in range(n):
         nx = min(max(x[i] + motion[0, i] * cos[i], CLAMP_LO), CLAMP_HI)
         ny = min(max(y[i] + motion[0, i] * sin[i], CLAMP_LO), CLAMP_HI)
@@ -213,6 +250,7 @@ def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, gri
         y[i] = py
         if use_grid:
             grid.place(p_head, p_nxt, p_where, i, px, py)
+            _widen(occ, px, py)
         state = 0
         for kk in range(sensors.shape[0]):
             angle = sensors[kk, ANGLE]
@@ -222,7 +260,7 @@ def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, gri
                 cx, cy = cos_sin(theta[i] + angle)
             hit = _sense(i, px, py, cx, cy, sensors[kk, KIND], sensors[kk, HALF_ANGLE],
                          sensors[kk, RANGE], np.int64(sensors[kk, SEES]), x, y, types, use_grid,
-                         p_head, p_nxt)  # fmt: skip
+                         p_head, p_nxt, occ)  # fmt: skip
             if noisy(hit, seed, i, t, kk, sensors[kk, FALSE_POSITIVE], sensors[kk, FALSE_NEGATIVE]):
                 state |= 1 << kk
         sensor[i] = state
@@ -273,6 +311,7 @@ def run_general(controllers, types, n_types, x, y, theta, seed, sensors, steps, 
             grid.place(grids[1, :cells], grids[1, cells : cells + n], grids[1, cells + n :], i,
                        x[i], y[i])  # fmt: skip
     cand = np.empty(n, dtype=np.int64)
+    occ = np.zeros(4, dtype=np.int64)
     record = traj_pos.shape[0] > 0
     if record:
         _record(traj_pos, traj_head, traj_sens, 0, pose, sensor)
@@ -280,7 +319,7 @@ def run_general(controllers, types, n_types, x, y, theta, seed, sensors, steps, 
     first = max(steps - window, 0)
     for t in range(steps):
         _turn(sensor, speed, turn, pose[2], pose[3], pose[4], motion[1], motion[2], motion[0])
-        _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, grids, cand)
+        _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, grids, cand, occ)
         if t >= first:
             add_type_features(pose[0], pose[1], vel[0], vel[1], types, n_types, features)
         if record:
