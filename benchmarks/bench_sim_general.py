@@ -5,7 +5,7 @@ Prints, for N = 24, 48, 96, 192 and M = 2, 3 (random controllers from the paper'
 domain, random types, the paper's sensor), the process CPU time per agent-tick (the least of the
 repeats, 1 thread: the machine is shared; CPU time is disturbed less than wall time, and the
 least of several repeats least of all), with
-the grid (the default above ``GRID_MIN_AGENTS``) and with the all-pair scans; and the paper's
+by default, with the all-pair scans and with the grid for collisions and rays; and the paper's
 kernel (``simulate_batch``) at N = 24 for reference. Issue 19's goal: at N = 192 no more than 3x
 the cost per agent-tick at N = 24.
 """
@@ -33,7 +33,7 @@ def _cpu(fn, repeats: int) -> float:
     return min(times)
 
 
-def general_cost(n: int, m: int, args, force_all_pairs: bool) -> float:
+def general_cost(n: int, m: int, args, **force: bool) -> float:
     """Least CPU nanoseconds per agent-tick of ``args.runs`` runs of n agents, m types."""
     rng = np.random.default_rng(n * 10 + m)
     ctrl = VELOCITY_DOMAIN[rng.integers(0, VELOCITY_DOMAIN.size, (args.runs, m, 2, 2))]
@@ -43,11 +43,10 @@ def general_cost(n: int, m: int, args, force_all_pairs: bool) -> float:
 
     def go() -> None:
         simulate_general(ctrl, types, x, y, th, steps=args.steps, sensors=PAPER_SENSOR,
-                         seeds=seeds, n_types=m, threads=1,
-                         force_all_pairs=force_all_pairs)  # fmt: skip
+                         seeds=seeds, n_types=m, threads=1, **force)  # fmt: skip
 
     simulate_general(ctrl[:1], types[:1], x[:1], y[:1], th[:1], steps=5, sensors=PAPER_SENSOR,
-                     seeds=seeds[:1], n_types=m, force_all_pairs=force_all_pairs)  # fmt: skip
+                     seeds=seeds[:1], n_types=m, **force)  # fmt: skip
     return _cpu(go, args.repeats) * 1e9 / (args.runs * args.steps * n)
 
 
@@ -65,14 +64,17 @@ def main() -> None:
           f"{args.repeats}; grid from {GRID_MIN_AGENTS} agents on")  # fmt: skip
     per = paper * 1e9 / (args.runs * args.steps * 24)
     print(f"paper kernel (simulate_batch), N = 24: {per:.1f} ns per agent-tick")
-    print(" M    N   default ns/agent-tick   all-pair ns/agent-tick   default / default(N=24)")
+    print("ns per agent-tick: default (all pairs below 128 agents, then the collision grid), all")
+    print("pairs, the grid for collisions and rays (force_grid); the default's ratio to N = 24")
+    print(" M    N   default   all-pair   full grid   default / default(N=24)")
     for m in (2, 3):
         base = None
         for n in (24, 48, 96, 192):
-            cost = general_cost(n, m, args, False)
-            pairs = general_cost(n, m, args, True)
+            cost = general_cost(n, m, args)
+            pairs = general_cost(n, m, args, force_all_pairs=True)
+            full = general_cost(n, m, args, force_grid=True)
             base = base or cost
-            print(f"{m:2d} {n:4d} {cost:21.1f} {pairs:24.1f} {cost / base:25.2f}")
+            print(f"{m:2d} {n:4d} {cost:9.1f} {pairs:10.1f} {full:11.1f} {cost / base:25.2f}")
 
 
 if __name__ == "__main__":

@@ -79,6 +79,8 @@ def test_grid_and_all_pairs_give_identical_trajectories(n, m, sensors):
     args = _random_run(np.random.default_rng(n + m), 4, n, m, sensors)
     grid = _run(args, sensors, 400, trajectory=True, force_grid=True)
     pairs = _run(args, sensors, 400, trajectory=True, force_all_pairs=True)
+    default = _run(args, sensors, 400, trajectory=True)  # from 128 agents: the collision grid
+    assert default.positions.tobytes() == pairs.positions.tobytes()  # type: ignore[union-attr]
     assert grid.positions is not None and pairs.positions is not None
     assert grid.positions.tobytes() == pairs.positions.tobytes()
     assert grid.headings.tobytes() == pairs.headings.tobytes()  # type: ignore[union-attr]

@@ -32,10 +32,12 @@ from swarmatlas.sim.general_sensors import (
 from swarmatlas.sim.kernels import FEATURE_WINDOW, N_FEATURES
 from swarmatlas.sim.simulate import _threads
 
-#: Swarms of at least this many agents use the grid broad phases (bench_sim_general.py: up to
-#: 96 agents the all-pair scans cost less per agent-tick, at 192 the grid does; see
-#: docs/general-simulator.md). Either gives the same bits.
+#: Swarms of at least this many agents use the grid for the collision broad phase, and of at
+#: least ``RAY_GRID_MIN_AGENTS`` for the sensors too (docs/general-simulator.md: the vectorised
+#: all-agent ray scan costs less than the grid walk for every N up to MAX_AGENTS = 200, so by
+#: default the walk is not used; ``force_grid`` uses it). Every choice gives the same bits.
 GRID_MIN_AGENTS = 128
+RAY_GRID_MIN_AGENTS = 400
 MAX_TYPES = 4
 MAX_SENSORS = 2
 #: The starts must lie in the arena: the grid holds every position reachable from there.
@@ -174,7 +176,7 @@ def simulate_general(
         seeds: ``(B,) int64`` each run's seed, from which its sensor noise is drawn.
         trajectory: also record every tick. threads: numba threads for this call.
         force_all_pairs: all-pair scans even above ``GRID_MIN_AGENTS``; force_grid: the grid
-            even below it (the same results either way; for tests and benchmarks).
+            for collisions and sensors at any N (the same results; for tests and benchmarks).
 
     Raises:
         InvalidInputError: a bad shape or value; ``field`` names the argument.
@@ -192,11 +194,13 @@ def simulate_general(
     if force_all_pairs and force_grid:
         raise InvalidInputError("force_all_pairs and force_grid exclude each other",
                                 field="force_grid")  # fmt: skip
-    use_grid = force_grid or (n >= GRID_MIN_AGENTS and not force_all_pairs)
+    mode = 0 if force_all_pairs or n < GRID_MIN_AGENTS else general_kernel.COLLISION_GRID
+    if force_grid or (mode and n >= RAY_GRID_MIN_AGENTS):
+        mode = general_kernel.SENSOR_GRID
     if batch:
         with _threads(threads), numba.parallel_chunksize(1):
             general_kernel.run_general_batch(c, t, int(n_types), px, py, ph, sd, s, int(steps),
-                                             FEATURE_WINDOW, use_grid, features, states, traj_pos,
+                                             FEATURE_WINDOW, mode, features, states, traj_pos,
                                              traj_head, traj_sens)  # fmt: skip
     return GeneralResult(
         features=features,

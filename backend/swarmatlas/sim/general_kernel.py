@@ -44,6 +44,9 @@ from swarmatlas.sim.kernels import AXLE, CLAMP_HI, CLAMP_LO, COLLISION_DIST, CON
 from swarmatlas.sim.trig import cos_sin
 
 COLLISION_PASSES = 10
+#: ``grid_mode`` values: the collision broad phase on the grid, and the sensors too.
+COLLISION_GRID = 1
+SENSOR_GRID = 2
 
 
 @njit(cache=True, inline="always")
@@ -217,7 +220,7 @@ def _turn(sensor, speed, turn, theta, cos, sin, ncos, nsin, v):
 
 
 @njit(cache=True)
-def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, grids, cand, occ):
+def _tick(t, seed, sensors, types, grid_mode, pose, box, vel, motion, sensor, grids, cand, occ):
     """One tick of every agent in list order (module docstring), in place.
 
     ``pose``: ``(5, N)`` x, y, theta, cos, sin; ``box``: ``(2, N)`` box x, y; ``vel``: ``(2, N)``
@@ -231,14 +234,14 @@ def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, gri
     b_head, b_nxt, b_where = grids[0, :cells], grids[0, cells : cells + n], grids[0, cells + n :]
     p_head, p_nxt, p_where = grids[1, :cells], grids[1, cells : cells + n], grids[1, cells + n :]
     bx, by = box[0], box[1]  # views made once: each costs reference counting
-    if use_grid:
+    if grid_mode == SENSOR_GRID:
         _occupied(x, y, occ)
     for i in range(n):
         nx = min(max(x[i] + motion[0, i] * cos[i], CLAMP_LO), CLAMP_HI)
         ny = min(max(y[i] + motion[0, i] * sin[i], CLAMP_LO), CLAMP_HI)
         bx[i] = nx
         by[i] = ny
-        if use_grid:
+        if grid_mode >= COLLISION_GRID:
             grid.place(b_head, b_nxt, b_where, i, nx, ny)
             k = grid.box_candidates(b_head, b_nxt, i, nx, ny, bx, by, COLLISION_DIST, cand)
         else:
@@ -248,7 +251,7 @@ def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, gri
         vel[1, i] = py - y[i]
         x[i] = px
         y[i] = py
-        if use_grid:
+        if grid_mode == SENSOR_GRID:
             grid.place(p_head, p_nxt, p_where, i, px, py)
             _widen(occ, px, py)
         state = 0
@@ -259,8 +262,8 @@ def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, gri
             else:
                 cx, cy = cos_sin(theta[i] + angle)
             hit = _sense(i, px, py, cx, cy, sensors[kk, KIND], sensors[kk, HALF_ANGLE],
-                         sensors[kk, RANGE], np.int64(sensors[kk, SEES]), x, y, types, use_grid,
-                         p_head, p_nxt, occ)  # fmt: skip
+                         sensors[kk, RANGE], np.int64(sensors[kk, SEES]), x, y, types,
+                         grid_mode == SENSOR_GRID, p_head, p_nxt, occ)  # fmt: skip
             if noisy(hit, seed, i, t, kk, sensors[kk, FALSE_POSITIVE], sensors[kk, FALSE_NEGATIVE]):
                 state |= 1 << kk
         sensor[i] = state
@@ -269,7 +272,7 @@ def _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, gri
 
 
 @njit(cache=True)
-def run_general(controllers, types, n_types, x, y, theta, seed, sensors, steps, window, use_grid,
+def run_general(controllers, types, n_types, x, y, theta, seed, sensors, steps, window, grid_mode,
                 features, traj_pos, traj_head, traj_sens):  # fmt: skip
     """Simulate one swarm for ``steps`` ticks from the given poses (final poses on return).
 
@@ -277,7 +280,7 @@ def run_general(controllers, types, n_types, x, y, theta, seed, sensors, steps, 
         controllers: ``(M, S, 2) float64`` wheel speeds per type and sensor state;
         types: ``(N,) int8``; x, y, theta: ``(N,) float64``; seed: the run's seed (noise);
         sensors: ``(K, 7) float64``; window: features average the last ``window`` ticks;
-        use_grid: the grid broad phases (else all-pair scans), same results;
+        grid_mode: 0 all-pair scans, 1 the collision grid, 2 also the sensor grid (same results);
         features: ``(5 (M + 1),) float64`` output; traj_*: ``(steps + 1, N, ...)`` or
         ``(0, N, ...)`` to skip recording (frame 0 the start, frame t after tick t).
 
@@ -304,7 +307,7 @@ def run_general(controllers, types, n_types, x, y, theta, seed, sensors, steps, 
     sensor = np.zeros(n, dtype=np.int64)
     cells = grid.SIDE * grid.SIDE
     grids = np.full((2, cells + 2 * n), -1, dtype=np.int64)
-    if use_grid:
+    if grid_mode >= COLLISION_GRID:
         for i in range(n):
             grid.place(grids[0, :cells], grids[0, cells : cells + n], grids[0, cells + n :], i,
                        x[i], y[i])  # fmt: skip
@@ -319,7 +322,7 @@ def run_general(controllers, types, n_types, x, y, theta, seed, sensors, steps, 
     first = max(steps - window, 0)
     for t in range(steps):
         _turn(sensor, speed, turn, pose[2], pose[3], pose[4], motion[1], motion[2], motion[0])
-        _tick(t, seed, sensors, types, use_grid, pose, box, vel, motion, sensor, grids, cand, occ)
+        _tick(t, seed, sensors, types, grid_mode, pose, box, vel, motion, sensor, grids, cand, occ)
         if t >= first:
             add_type_features(pose[0], pose[1], vel[0], vel[1], types, n_types, features)
         if record:
@@ -345,11 +348,11 @@ def _record(traj_pos, traj_head, traj_sens, frame, pose, sensor):
 
 @njit(cache=True, parallel=True, nogil=True)
 def run_general_batch(controllers, types, n_types, x, y, theta, seeds, sensors, steps, window,
-                      use_grid, features, states, traj_pos, traj_head, traj_sens):  # fmt: skip
+                      grid_mode, features, states, traj_pos, traj_head, traj_sens):  # fmt: skip
     """:func:`run_general` over a batch, in parallel over simulations: ``controllers (B, M, S,
     2)``, types/x/y/theta ``(B, N)``, seeds ``(B,)``, features ``(B, 5 (M + 1))`` and states
     ``(B, N)`` outputs, traj_* ``(B, frames, N, ...)``. Each run touches only its own rows."""
     for b in prange(x.shape[0]):
         states[b] = run_general(controllers[b], types[b], n_types, x[b], y[b], theta[b], seeds[b],
-                                sensors, steps, window, use_grid, features[b], traj_pos[b],
+                                sensors, steps, window, grid_mode, features[b], traj_pos[b],
                                 traj_head[b], traj_sens[b])  # fmt: skip
