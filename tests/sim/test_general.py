@@ -203,6 +203,8 @@ BAD = [
     ("y", np.full((2, 5), 600.0)),
     ("theta", np.full((2, 5), np.nan)),
     ("sensors", np.zeros((3, 7))),
+    ("sensors", np.zeros((3, 1, 7))),  # (B, K, 7) with the wrong B
+    ("sensors", np.array([PAPER_SENSOR, [[0.0, 0, 0, INF, -1, 0, 2.0]]])),  # run 1's is bad
     ("sensors", np.array([[2.0, 0, 0, INF, -1, 0, 0]])),
     ("sensors", np.array([[0.0, 0, 0, INF, 5, 0, 0]])),
     ("sensors", np.array([[0.0, 0, 0, INF, -1, 1.5, 0]])),
@@ -270,3 +272,15 @@ def test_by_hand_noise_draws_are_uniform_and_depend_on_every_counter():
     assert ((draws >= 0) & (draws < 1)).all() and abs(draws.mean() - 0.5) < 0.03
     assert len(set(draws.tolist())) == draws.size
     assert uniform(7, 1, 2, 0) == uniform(7, 1, 2, 0) != uniform(8, 1, 2, 0)
+
+
+def test_one_sensor_set_per_run_is_each_run_alone():
+    # a model whose sensor angle is a gene: each run of the batch its own angle
+    args = _random_run(np.random.default_rng(10), 3, 24, 2, PAPER_SENSOR)
+    per_run = np.array([[[0.0, a, 0.0, INF, -1.0, 0.0, 0.0]] for a in (0.0, 0.5, -1.2)])
+    batch = _run(args, per_run, 200)
+    for b in range(3):
+        alone = {k: (v[b : b + 1] if isinstance(v, np.ndarray) else v) for k, v in args.items()}
+        one = _run(alone, per_run[b], 200)
+        assert one.features.tobytes() == batch.features[b : b + 1].tobytes()
+    assert batch.features[1].tobytes() != _run(args, PAPER_SENSOR, 200).features[1].tobytes()

@@ -85,10 +85,9 @@ def _array(name: str, value, dtype, ndim: int) -> np.ndarray:
 
 
 def _check_sensors(sensors: np.ndarray, n_types: int) -> None:
-    if not 1 <= sensors.shape[0] <= MAX_SENSORS or sensors.shape[1] != N_SENSOR_COLUMNS:
-        raise InvalidInputError(f"sensors must have shape (K, 7) with K in 1..{MAX_SENSORS}, got "
-                                f"{sensors.shape}", field="sensors")  # fmt: skip
-    for k, row in enumerate(sensors):
+    """Check every row of ``(B, K, 7)`` sensors."""
+    for b, k in np.ndindex(sensors.shape[:2]):
+        row = sensors[b, k]
         problems = []
         if row[KIND] not in (0.0, 1.0):
             problems.append("kind must be 0 (line of sight) or 1 (field of view)")
@@ -104,7 +103,28 @@ def _check_sensors(sensors: np.ndarray, n_types: int) -> None:
             if not 0.0 <= row[col] <= 1.0:
                 problems.append(f"{label} must be in [0, 1]")
         if problems:
-            raise InvalidInputError(f"sensors[{k}]: " + "; ".join(problems), field="sensors")
+            where = f"sensors[{k}]" if b == 0 or sensors.shape[0] == 1 else f"sensors[{b}, {k}]"
+            raise InvalidInputError(f"{where}: " + "; ".join(problems), field="sensors")
+
+
+def _batch_sensors(sensors, batch: int) -> np.ndarray:
+    """``(B, K, 7)`` sensors from ``(K, 7)`` (every run) or ``(B, K, 7)`` (one set per run)."""
+    try:
+        a = np.asarray(sensors, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise InvalidInputError("sensors must be a numeric array", field="sensors") from exc
+    if a.ndim == 2:
+        a = np.broadcast_to(a, (batch, *a.shape))
+    if (
+        a.ndim != 3
+        or a.shape[0] != batch
+        or not 1 <= a.shape[1] <= MAX_SENSORS
+        or a.shape[2] != N_SENSOR_COLUMNS
+    ):
+        raise InvalidInputError(f"sensors must have shape (K, 7) or (B, K, 7) = ({batch}, K, 7) "
+                                f"with K in 1..{MAX_SENSORS}, got {np.shape(sensors)}",
+                                field="sensors")  # fmt: skip
+    return np.ascontiguousarray(a)
 
 
 def _validated(controllers, types, x, y, theta, sensors, seeds, n_types, steps):
@@ -112,11 +132,11 @@ def _validated(controllers, types, x, y, theta, sensors, seeds, n_types, steps):
         raise InvalidInputError(f"n_types must be an integer in 1..{MAX_TYPES}", field="n_types")
     if not isinstance(steps, int | np.integer) or not 1 <= steps <= MAX_STEPS:
         raise InvalidInputError(f"steps must be an integer in [1, {MAX_STEPS}]", field="steps")
-    s = _array("sensors", sensors, np.float64, 2)
-    _check_sensors(s, int(n_types))
     c = _array("controllers", controllers, np.float64, 4)
     batch = c.shape[0]
-    want = (batch, n_types, 1 << s.shape[0], 2)
+    s = _batch_sensors(sensors, batch)
+    _check_sensors(s, int(n_types))
+    want = (batch, n_types, 1 << s.shape[1], 2)
     if c.shape != want:
         raise InvalidInputError(f"controllers must have shape (B, M, 2^K, 2) = {want}, got "
                                 f"{c.shape}", field="controllers")  # fmt: skip
@@ -170,7 +190,8 @@ def simulate_general(
         types: ``(B, N) int8`` type of each agent, agents in list order (N in 2..MAX_AGENTS).
         x, y, theta: ``(B, N) float64`` initial poses (x, y in [0, 500]; not modified).
         steps: ticks per run; features average the last min(100, steps) ticks.
-        sensors: ``(K, 7) float64``, K in {1, 2}, rows [kind (0 line of sight, 1 field of
+        sensors: ``(K, 7) float64`` for every run, or ``(B, K, 7)`` one set per run (a model
+            whose sensor angle is a gene), K in {1, 2}, rows [kind (0 line of sight, 1 field of
             view), angle, half_angle, range (inf: unlimited), sees (-1: every agent, else that
             type only), false_positive, false_negative] (``general_sensors``).
         seeds: ``(B,) int64`` each run's seed, from which its sensor noise is drawn.

@@ -350,9 +350,10 @@ def _record(traj_pos, traj_head, traj_sens, frame, pose, sensor):
 def run_general_batch(controllers, types, n_types, x, y, theta, seeds, sensors, steps, window,
                       grid_mode, features, states, traj_pos, traj_head, traj_sens):  # fmt: skip
     """:func:`run_general` over a batch, in parallel over simulations: ``controllers (B, M, S,
-    2)``, types/x/y/theta ``(B, N)``, seeds ``(B,)``, features ``(B, 5 (M + 1))`` and states
-    ``(B, N)`` outputs, traj_* ``(B, frames, N, ...)``. Each run touches only its own rows."""
+    2)``, types/x/y/theta ``(B, N)``, seeds ``(B,)``, sensors ``(B, K, 7)``, features
+    ``(B, 5 (M + 1))`` and states ``(B, N)`` outputs, traj_* ``(B, frames, N, ...)``. Each run
+    touches only its own rows."""
     for b in prange(x.shape[0]):
         states[b] = run_general(controllers[b], types[b], n_types, x[b], y[b], theta[b], seeds[b],
-                                sensors, steps, window, grid_mode, features[b], traj_pos[b],
+                                sensors[b], steps, window, grid_mode, features[b], traj_pos[b],
                                 traj_head[b], traj_sens[b])  # fmt: skip
