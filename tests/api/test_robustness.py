@@ -162,3 +162,15 @@ def test_a_taxonomy_report_carries_the_robustness_computed_for_its_discoveries(
     assert zf.read(next(n for n in here if n.endswith(".svg"))).startswith(b"<svg")
     page = zf.read(next(n for n in names if n.endswith("/index.html"))).decode()
     assert f"robustness/discovery-{spiral}/robustness.svg" in page
+
+
+def test_a_representation_this_server_cannot_run_is_a_documented_409(client: TestClient) -> None:
+    spiral = _save(client, SPIRAL.genome, "Spiral")
+    r = client.post(
+        f"/api/discoveries/{spiral}/robustness", json={**SMALL, "representation": "resnet-aware"}
+    )
+    assert r.status_code == 409 and "resnet" in r.json()["detail"], r.text
+    documented = client.get("/openapi.json").json()["paths"][
+        "/api/discoveries/{discovery_id}/robustness"
+    ]["post"]["responses"]
+    assert "409" in documented

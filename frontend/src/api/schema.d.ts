@@ -5899,6 +5899,15 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorPublic"];
                 };
             };
+            /** @description the representation cannot run on this server (e.g. resnet without its weights) */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
             /** @description the request body is larger than the server's limit */
             413: {
                 headers: {

@@ -49,7 +49,13 @@ def public(row: RobustnessRow) -> RobustnessPublic:
 @router.post(
     "/{discovery_id:int}/robustness",
     response_model=RobustnessPublic,
-    responses=responses(404, 422, e404="no discovery has this id"),
+    responses=responses(
+        404,
+        409,
+        422,
+        e404="no discovery has this id",
+        e409="the representation cannot run on this server (e.g. resnet without its weights)",
+    ),
 )
 async def create_robustness(
     discovery_id: DiscoveryId, body: RobustnessCreate, request: Request
