@@ -164,8 +164,8 @@ def test_bad_sources_say_what_is_allowed(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match=r"is not a taxonomy export"):
         sa.open_taxonomy(other)
     newer = tmp_path / "newer.json"
-    newer.write_text(json.dumps({**EXPORT, "version": 2}))
-    with pytest.raises(ValueError, match=r"version 2; this SwarmAtlas reads version 1"):
+    newer.write_text(json.dumps({**EXPORT, "version": 3}))
+    with pytest.raises(ValueError, match=r"version 3; this SwarmAtlas reads versions 1 to 2"):
         sa.open_taxonomy(newer)
     with pytest.raises(TypeError, match=r"source must be a data folder"):
         sa.open_taxonomy(42)  # type: ignore[arg-type]
@@ -175,3 +175,16 @@ def test_an_unreachable_server_is_named() -> None:
     url = f"http://127.0.0.1:{free_port()}"  # nothing listens there
     with pytest.raises(ValueError, match=rf"cannot reach {url}/api/taxonomies"):
         sa.open_taxonomy(url)
+
+
+def test_it_reads_every_version_the_store_writes() -> None:
+    from swarmatlas.pyapi import taxonomy
+    from swarmatlas.store import exchange
+
+    assert taxonomy.EXPORT_VERSION == exchange.EXPORT_VERSION
+    rec = {**EXPORT["discoveries"][0], "n_a": 12, "n_b": 12, "mode": None, "session_id": None}
+    rec |= {"generation": None, "tile": None}
+    for version in ({}, {"version": 1}, {"version": 2}):
+        old = {"format": "swarmatlas-taxonomy", "taxonomy": EXPORT["taxonomy"], **version}
+        got = taxonomy.from_export({**old, "discoveries": [rec]}, source="file")
+        assert got.records[0].seed == 3 and got.records[0].lineage == ()

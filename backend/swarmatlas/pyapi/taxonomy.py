@@ -1,7 +1,8 @@
 """``open_taxonomy``: a taxonomy's discoveries as records, from wherever it lives.
 
 Three sources give the same records, because all three are the one export format of
-:mod:`swarmatlas.store.exchange` (``{"format": "swarmatlas-taxonomy", "version": 1, ...}``):
+:mod:`swarmatlas.store.exchange` (``{"format": "swarmatlas-taxonomy", "version": 2, ...}``;
+versions 1 and 2 are read):
 
 - a data folder (or its ``swarmatlas.db``): the SQLite file opened read-only, so a running
   server's file is never written;
@@ -29,7 +30,9 @@ if TYPE_CHECKING:
     from swarmatlas.pyapi.run import Run
 
 EXPORT_FORMAT = "swarmatlas-taxonomy"
-EXPORT_VERSION = 1
+#: the newest export version read: ``store.exchange.EXPORT_VERSION`` (a test keeps them equal;
+#: importing the store here would load sqlmodel with ``import swarmatlas.pyapi``)
+EXPORT_VERSION = 2
 DB_FILE = "swarmatlas.db"
 SQLITE_HEADER = b"SQLite format 3\x00"
 URL_TIMEOUT = 60.0
@@ -54,6 +57,8 @@ class TaxonomyRecord:
         generation: the generation (page) it was shown in.
         tile: the tile it was shown on.
         created_at: ISO 8601 time it was saved.
+        lineage: where it was imported from, newest step first (version 2 exports; empty for a
+            discovery made where it is stored).
     """
 
     id: int | None
@@ -70,6 +75,7 @@ class TaxonomyRecord:
     generation: int | None
     tile: int | None
     created_at: str | None
+    lineage: tuple[dict[str, Any], ...] = ()
 
     def simulate(self) -> Run:
         """The saved run simulated again (its genome, seed, agents and steps)."""
@@ -149,13 +155,14 @@ class Taxonomy:
 
 def _record(rec: dict[str, Any], i: int) -> TaxonomyRecord:
     names = [f.name for f in fields(TaxonomyRecord)]
-    missing = [n for n in names if n not in rec and n not in ("id", "created_at")]
+    missing = [n for n in names if n not in rec and n not in ("id", "created_at", "lineage")]
     if missing:
         raise InvalidInputError(f"discoveries[{i}] lacks {', '.join(missing)}")
     values: dict[str, Any] = {n: rec.get(n) for n in names}
     values["genome"] = tuple(float(x) for x in rec["genome"])
     values["note"] = rec.get("note") or ""
     values["label"] = rec.get("label") or ""
+    values["lineage"] = tuple(dict(step) for step in rec.get("lineage") or ())
     return TaxonomyRecord(**values)
 
 
@@ -167,10 +174,15 @@ def from_export(payload: Any, *, source: str) -> Taxonomy:
     """
     if not isinstance(payload, dict) or payload.get("format") != EXPORT_FORMAT:
         raise InvalidInputError(f"{source} is not a taxonomy export (format {EXPORT_FORMAT!r})")
-    if payload.get("version") != EXPORT_VERSION:
+    version = payload.get("version", 1)  # the first exports carried no version
+    if (
+        not isinstance(version, int)
+        or isinstance(version, bool)
+        or not 1 <= version <= (EXPORT_VERSION)
+    ):
         raise InvalidInputError(
-            f"{source} is an export of version {payload.get('version')!r}; "
-            f"this SwarmAtlas reads version {EXPORT_VERSION}"
+            f"{source} is an export of version {version!r}; "
+            f"this SwarmAtlas reads versions 1 to {EXPORT_VERSION}"
         )
     tax = payload.get("taxonomy") or {}
     discoveries = payload.get("discoveries")
