@@ -57,7 +57,7 @@ def test_concurrent_requests_share_one_render_and_the_file_is_kept(tmp_path: Pat
         a = asyncio.ensure_future(store.ensure(job, mp4))
         b = asyncio.ensure_future(store.ensure(job, mp4))
         await eventually(lambda: len(pool.calls) == 1)
-        await asyncio.sleep(0)
+        await asyncio.sleep(0)  # one more turn of the loop for b: no clock involved
         assert len(pool.calls) == 1
         pool.finish(0)
         pa, pb = await asyncio.gather(a, b)
@@ -111,7 +111,7 @@ def test_a_request_that_goes_away_does_not_stop_the_render(tmp_path: Path) -> No
         asker = asyncio.ensure_future(store.ensure(job, gif))
         await eventually(lambda: len(pool.calls) == 1)
         asker.cancel()
-        await asyncio.sleep(0)
+        await asyncio.sleep(0)  # lets the cancellation reach the task (a loop turn, no clock)
         pool.finish(0)
         await eventually(target.is_file)
 
