@@ -82,6 +82,7 @@ nav:
       - Guided: modes/guided.md
       - Playground: modes/playground.md
       - Gallery: modes/gallery.md
+      - Beyond two types: beyond-two-types.md
   - Tasks:
       - Run a study: tasks/study.md
       - Run on a cluster with Dask: tasks/cluster.md

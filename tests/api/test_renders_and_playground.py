@@ -52,3 +52,29 @@ def test_gallery_lists_the_23_behaviours_with_render_urls(client: TestClient) ->
     assert items[0]["name"] == "Nested Cycles"
     assert len({i["key"] for i in items}) == 23
     assert all(i["gif_url"].endswith(".gif") for i in items)
+
+
+def test_gallery_of_a_model_lists_its_behaviours_and_serves_their_gifs(client: TestClient) -> None:
+    body = client.get("/api/gallery", params={"model": "three-types"}).json()
+    assert body["model"]["name"] == "three-types" and body["model"]["n_types"] == 3
+    assert body["note"] is None and body["models"] == ["paper", "three-types", "two-sensor"]
+    assert [e["slug"] for e in body["entries"]][:2] == ["enclosure", "sorted-train"]
+    entry = body["entries"][0]
+    assert len(entry["genome"]) == 14 and entry["other_seeds"]
+    gif = client.get(entry["gif_url"])
+    assert gif.status_code == 200 and gif.headers["content-type"] == "image/gif"
+    assert gif.content[:6] in (b"GIF89a", b"GIF87a")
+    assert client.get("/api/gallery/three-types/flocks.gif").status_code == 404
+    paper = client.get("/api/gallery", params={"model": "paper"}).json()
+    assert len(paper["entries"]) == 23 and paper["model"]["name"] == "paper"
+    assert paper["entries"][0]["gif_url"] == client.get("/api/gallery").json()[0]["gif_url"]
+
+
+def test_gallery_of_a_model_without_one_says_so_and_an_unknown_model_is_422(
+    client: TestClient,
+) -> None:
+    body = client.get("/api/gallery", params={"model": "four-types"}).json()
+    assert body["entries"] == [] and "no behaviours" in body["note"]
+    bad = client.get("/api/gallery", params={"model": "five-types"})
+    assert bad.status_code == 422 and bad.json()["field"] == "model"
+    assert "three-types" in bad.json()["detail"]

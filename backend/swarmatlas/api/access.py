@@ -81,6 +81,7 @@ PARTICIPANT_RULES: dict[str, Rule] = {
     "read_animation": Rule("render"),
     "create_simulation": Rule("none", "simulate"),
     "list_gallery": Rule("gallery"),
+    "read_gallery_gif": Rule("gallery"),
 }
 
 

@@ -17,6 +17,8 @@ export type TaxonomyPublic = Schemas["TaxonomyPublic"];
 export type TaxonomyDetail = Schemas["TaxonomyDetail"];
 export type DiscoveryPublic = Schemas["DiscoveryPublic"];
 export type GalleryItem = Schemas["GalleryItem"];
+export type ModelGalleryPublic = Schemas["ModelGalleryPublic"];
+export type ModelGalleryItem = Schemas["ModelGalleryItem"];
 export type SimulationPublic = Schemas["SimulationPublic"];
 export type SimulationCreate = Schemas["SimulationCreate"];
 export type HealthPublic = Schemas["HealthPublic"];
@@ -116,7 +118,12 @@ export class Api {
     return ok("GET /api/options", this.client.GET("/api/options"));
   }
   gallery() {
-    return ok("GET /api/gallery", this.client.GET("/api/gallery"));
+    // without ``model`` the answer is always the paper's list
+    return ok("GET /api/gallery", this.client.GET("/api/gallery")) as Promise<GalleryItem[]>;
+  }
+  modelGallery(model: string) {
+    const query = { params: { query: { model } } };
+    return ok("GET /api/gallery", this.client.GET("/api/gallery", query)) as Promise<ModelGalleryPublic>;
   }
   simulate(body: SimulationCreate) {
     return ok("POST /api/simulations", this.client.POST("/api/simulations", { body }));

@@ -116,9 +116,30 @@ export interface paths {
         };
         /**
          * List Gallery
-         * @description The 23 behaviours of the paper's appendix (renders are made on first request).
+         * @description The paper's 23 behaviours (renders are made on first request); with ``model``, that
+         *     model's gallery with its summary (the legend's data).
          */
         get: operations["list_gallery"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/gallery/{model}/{slug}.gif": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Gallery Gif
+         * @description The stored GIF of one behaviour of a model's gallery.
+         */
+        get: operations["read_gallery_gif"];
         put?: never;
         post?: never;
         delete?: never;
@@ -2163,6 +2184,11 @@ export interface components {
              */
             mode: "guided";
         };
+        /** HTTPValidationError */
+        HTTPValidationError: {
+            /** Detail */
+            detail?: components["schemas"]["ValidationError"][];
+        };
         /** HealthPublic */
         HealthPublic: {
             /**
@@ -2706,6 +2732,65 @@ export interface components {
          * @enum {string}
          */
         Mode: "hil-ns" | "swarm-chemistry" | "hil-rand" | "automated" | "guided";
+        /**
+         * ModelGalleryItem
+         * @description One behaviour of a model's gallery (the paper's, or one found under another model).
+         */
+        ModelGalleryItem: {
+            /** Slug */
+            slug: string;
+            /** Name */
+            name: string;
+            /** Description */
+            description: string;
+            /** Genome */
+            genome: number[];
+            /** Seed */
+            seed: number;
+            /** N Agents */
+            n_agents: number;
+            /** Steps */
+            steps: number;
+            /** Gif Url */
+            gif_url: string;
+            /**
+             * Png Url
+             * @description the paper's entries only
+             */
+            png_url?: string | null;
+            /**
+             * Other Seeds
+             * @description seeds it was checked on
+             */
+            other_seeds?: number[];
+            /**
+             * Robustness
+             * @description what those seeds showed
+             */
+            robustness?: string | null;
+        };
+        /**
+         * ModelGalleryPublic
+         * @description A model's gallery; a model without one has no entries and a ``note`` that says so.
+         */
+        ModelGalleryPublic: {
+            /**
+             * Model
+             * @description model_summary: name, n_types, type_colours, ...
+             */
+            model: {
+                [key: string]: unknown;
+            };
+            /** Entries */
+            entries: components["schemas"]["ModelGalleryItem"][];
+            /** Note */
+            note?: string | null;
+            /**
+             * Models
+             * @description the models that have a gallery, the paper's first
+             */
+            models: string[];
+        };
         /** MoreRequest */
         MoreRequest: {
             /**
@@ -4104,6 +4189,19 @@ export interface components {
              */
             generation_number: number;
         };
+        /** ValidationError */
+        ValidationError: {
+            /** Location */
+            loc: (string | number)[];
+            /** Message */
+            msg: string;
+            /** Error Type */
+            type: string;
+            /** Input */
+            input?: unknown;
+            /** Context */
+            ctx?: Record<string, never>;
+        };
         /**
          * ValidationErrorPublic
          * @description A 422 body: ``field`` names the field to blame; ``errors`` lists the schema's findings.
@@ -4484,7 +4582,10 @@ export interface operations {
     };
     list_gallery: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description a preset name; without it, the paper's 23 as a plain list */
+                model?: string | null;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -4497,7 +4598,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["GalleryItem"][];
+                    "application/json": components["schemas"]["GalleryItem"][] | components["schemas"]["ModelGalleryPublic"];
                 };
             };
             /** @description the Host header names a host this server does not serve */
@@ -4516,6 +4617,74 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an unknown model (field model) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationErrorPublic"];
+                };
+            };
+        };
+    };
+    read_gallery_gif: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                model: string;
+                slug: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/gif": unknown;
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description an id or a name in the request does not exist */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
                 };
             };
         };
