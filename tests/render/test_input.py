@@ -41,10 +41,12 @@ def _with(**changes: object) -> object:
         (_with(positions=np.full((6, 3, 2), np.nan)), "positions"),
         (_with(headings=np.zeros((5, 3))), "headings"),
         (_with(headings=np.full((6, 3), np.inf)), "headings"),
-        (_with(sensors=np.full((6, 3), 2)), "sensors"),
+        (_with(sensors=np.full((6, 3), 4)), "sensors"),  # states 0..3 (two sensors)
+        (_with(sensors=np.full((6, 3), -1)), "sensors"),
         (_with(sensors=np.zeros((6, 4))), "sensors"),
         (_with(sensors=np.zeros((6, 3), dtype=np.float32)), "sensors"),
-        (_with(types=np.array([0, 1, 2])), "types"),
+        (_with(types=np.array([0, 1, 4])), "types"),  # types A..D are 0..3
+        (_with(types=np.array([0, -1, 2])), "types"),
         (_with(types=np.array([0, 1])), "types"),
         (SimpleNamespace(positions=np.zeros((2, 1, 2))), "headings"),
     ],
@@ -66,3 +68,8 @@ def test_capture_needs_at_least_one_tick() -> None:
     traj = circling(steps=0, n_agents=3)
     with pytest.raises(RenderError, match="at least one tick"):
         capture_grey(traj)
+
+
+def test_capability_models_types_and_two_sensor_states_are_accepted() -> None:
+    arrays = check_trajectory(_with(types=np.array([0, 2, 3]), sensors=np.full((6, 3), 3)))
+    assert arrays.types.tolist() == [0, 2, 3] and int(arrays.sensors.max()) == 3

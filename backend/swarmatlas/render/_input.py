@@ -12,6 +12,10 @@ WORLD_SIZE = 500
 AGENT_RADIUS = 5
 WALL_ORIGIN = 15
 WALL_SIZE = 470
+#: Highest type index and sensor state a trajectory may hold (capability models: M <= 4 types,
+#: K <= 2 sensors, so S = 2**K <= 4 states).
+MAX_TYPE = 3
+MAX_SENSOR_STATE = 3
 
 
 @runtime_checkable
@@ -21,8 +25,9 @@ class TrajectoryLike(Protocol):
     Attributes:
         positions: ``(T+1, N, 2)`` float, world units, y down; frame 0 is the initial placement.
         headings: ``(T+1, N)`` float, radians (any winding).
-        sensors: ``(T+1, N)`` integer, 0 or 1, the sensor state after each tick.
-        types: ``(N,)`` integer, 0 = type A, 1 = type B.
+        sensors: ``(T+1, N)`` integer, the sensor state after each tick: 0 or 1 for one sensor,
+            0..3 for two (bit k = sensor k, the capability models' state).
+        types: ``(N,)`` integer, 0 = type A, 1 = type B, ... up to 3 = type D.
     """
 
     positions: Any
@@ -45,6 +50,16 @@ class Arrays:
     types: np.ndarray  # (N,) int8
 
 
+@dataclass(frozen=True)
+class RunTrajectory:
+    """One run's arrays as a ``TrajectoryLike`` (e.g. run b of ``sim.models.ModelRuns``, which
+    records no sensors: the pictures for people do not draw them)."""
+
+    positions: np.ndarray  # (T+1, N, 2)
+    headings: np.ndarray  # (T+1, N)
+    types: np.ndarray  # (N,)
+
+
 def _field(traj: object, name: str) -> np.ndarray:
     if not hasattr(traj, name):
         raise RenderError(
@@ -57,11 +72,13 @@ def _field(traj: object, name: str) -> np.ndarray:
         raise RenderError(f"trajectory.{name} is not a numeric array: {exc}") from None
 
 
-def _check_01(name: str, arr: np.ndarray, what: str) -> np.ndarray:
+def _check_range(name: str, arr: np.ndarray, top: int, what: str) -> np.ndarray:
     if arr.dtype.kind not in "biu":
-        raise RenderError(f"trajectory.{name} must hold integers 0 or 1, got dtype {arr.dtype}")
-    if arr.size and (arr.min() < 0 or arr.max() > 1):
-        raise RenderError(f"trajectory.{name} must be 0 or 1 ({what}), got values {np.unique(arr)}")
+        raise RenderError(f"trajectory.{name} must hold integers 0 to {top}, got dtype {arr.dtype}")
+    if arr.size and (arr.min() < 0 or arr.max() > top):
+        raise RenderError(
+            f"trajectory.{name} must be 0 to {top} ({what}), got values {np.unique(arr)}"
+        )
     return arr
 
 
@@ -73,7 +90,8 @@ def check_trajectory(traj: object, *, need_sensors: bool = True) -> Arrays:
         need_sensors: when False, ``sensors`` may be missing (zeros are used instead).
 
     Raises:
-        RenderError: a missing field, a wrong shape, non-finite values, or types/sensors not 0/1.
+        RenderError: a missing field, a wrong shape, non-finite values, types not in 0..3 or
+            sensor states not in 0..3.
     """
     positions = _field(traj, "positions")
     if positions.ndim != 3 or positions.shape[2] != 2 or positions.shape[0] < 1:
@@ -102,7 +120,7 @@ def check_trajectory(traj: object, *, need_sensors: bool = True) -> Arrays:
                 f"trajectory.sensors must have shape (T+1, N) = {(frames, n_agents)} to match "
                 f"positions, got {sensors.shape}"
             )
-        _check_01("sensors", sensors, "sensor off / on")
+        _check_range("sensors", sensors, MAX_SENSOR_STATE, "bit k = sensor k on")
     else:
         sensors = np.zeros((frames, n_agents), dtype=np.uint8)
 
@@ -112,7 +130,7 @@ def check_trajectory(traj: object, *, need_sensors: bool = True) -> Arrays:
             f"trajectory.types must have shape (N,) = ({n_agents},) to match positions, "
             f"got {types.shape}"
         )
-    _check_01("types", types, "0 = type A, 1 = type B")
+    _check_range("types", types, MAX_TYPE, "0 = type A, 1 = type B, ..., 3 = type D")
 
     return Arrays(
         positions=np.ascontiguousarray(positions, dtype=np.float64),

@@ -16,10 +16,12 @@ from swarmatlas.render._raster import draw_circle, draw_line, draw_rect
 EMPTY = 0
 WALL = 1
 RAY_OFF = 2  # sensor ray while the sensor reads 0 (drawn red)
-RAY_ON = 3  # sensor ray while the sensor reads 1 (drawn green)
+RAY_ON = 3  # sensor ray while the sensor reads 1 (two sensors: while any reads 1; drawn green)
 BODY_A = 4  # body outline or heading line of a type-A agent
 BODY_B = 5  # ... of a type-B agent
-N_CODES = 6
+BODY_C = 6  # ... of a type-C agent (capability models with 3 or 4 types)
+BODY_D = 7  # ... of a type-D agent
+N_CODES = 8
 
 CANVAS = 500
 RAY_LENGTH = 15  # 3 r
@@ -44,15 +46,16 @@ def draw_overlay(
     """Overlay frames ``first .. T`` onto one black canvas, without clearing between frames.
 
     Per frame: the wall rectangle (1 px, top-left (15, 15), 470 x 470), then per agent in list
-    order its sensor ray (15 px along the heading, code ``RAY_ON`` if its sensor is 1 else
-    ``RAY_OFF``), its body outline (radius 5, 1 px) and its heading line (10 px), both in the
-    body code of its type. Centres and line ends are rounded half up to whole pixels.
+    order its sensor ray (15 px along the heading, code ``RAY_ON`` if its sensor state is not 0,
+    i.e. any of its sensors reads 1, else ``RAY_OFF``), its body outline (radius 5, 1 px) and its
+    heading line (10 px), both in the body code of its type (``BODY_A + type``). Centres and
+    line ends are rounded half up to whole pixels.
 
     Args:
         positions: ``(T+1, N, 2)`` float64 world units (= pixels), y down.
         headings: ``(T+1, N)`` float64 radians.
-        sensors: ``(T+1, N)`` uint8 0/1.
-        types: ``(N,)`` int8, 0 = A, 1 = B.
+        sensors: ``(T+1, N)`` uint8 sensor states (0/1; 0..3 with two sensors).
+        types: ``(N,)`` int8, 0 = A, 1 = B, ..., 3 = D.
         first: first frame drawn, in ``[0, T]``.
 
     Returns:
@@ -69,8 +72,8 @@ def draw_overlay(
             s = np.sin(headings[t, i])
             cx = _round_px(x)
             cy = _round_px(y)
-            ray = RAY_ON if sensors[t, i] == 1 else RAY_OFF
-            body = BODY_B if types[i] == 1 else BODY_A
+            ray = RAY_ON if sensors[t, i] != 0 else RAY_OFF
+            body = BODY_A + types[i]
             rx = _round_px(x + RAY_LENGTH * c)
             ry = _round_px(y + RAY_LENGTH * s)
             draw_line(canvas, cx, cy, rx, ry, ray)

@@ -5,7 +5,9 @@ initial placement) are drawn on top of each other on one black 500 x 500 canvas:
 wall rectangle (200, 200, 200), then per agent in list order its sensor ray (15 px, red
 (255, 0, 0) when the sensor reads 0, green (0, 255, 0) when 1), its 1-px body outline (radius 5)
 and its 10-px heading line in the body colour. Body colour: white for both types in the grey
-variant; A red (255, 0, 0), B green (0, 255, 0) in the colour variant.
+variant; A red (255, 0, 0), B green (0, 255, 0) in the colour variant. Capability models: types
+C blue (0, 0, 255) and D yellow (255, 255, 0); with two sensors the ray is green while any
+sensor reads 1.
 
 - The grey image is the *blue byte* of the grey-variant drawing, as in the reference: bodies 255,
   walls 200, sensor rays 0 (they vanish, and erase what they cross).
@@ -33,13 +35,17 @@ BLOCK = CANVAS // CAPTURE_SIZE
 
 Variant = Literal["grey", "colour"]
 
-# Per drawing code (EMPTY, WALL, RAY_OFF, RAY_ON, BODY_A, BODY_B) -> pixel values.
+# Per drawing code (EMPTY, WALL, RAY_OFF, RAY_ON, BODY_A, BODY_B, BODY_C, BODY_D) -> pixel values.
+# Types C and D (capability models of 3 or 4 types; never drawn for the paper's, whose captures
+# keep their bytes) are white in the grey variant like every body, and blue and yellow in the
+# colour one: the two primaries' mixes left after A's red and B's green.
 _GREY_RGB = np.array(
-    [[0, 0, 0], [200, 200, 200], [255, 0, 0], [0, 255, 0], [255, 255, 255], [255, 255, 255]],
+    [[0, 0, 0], [200, 200, 200], [255, 0, 0], [0, 255, 0]] + [[255, 255, 255]] * 4,
     dtype=np.uint8,
 )
 _COLOUR_RGB = np.array(
-    [[0, 0, 0], [200, 200, 200], [255, 0, 0], [0, 255, 0], [255, 0, 0], [0, 255, 0]],
+    [[0, 0, 0], [200, 200, 200], [255, 0, 0], [0, 255, 0], [255, 0, 0], [0, 255, 0]]
+    + [[0, 0, 255], [255, 255, 0]],
     dtype=np.uint8,
 )
 _GREY_LUT = np.ascontiguousarray(_GREY_RGB[:, 2:3])  # the blue byte

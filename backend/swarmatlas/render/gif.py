@@ -5,19 +5,28 @@ each trailed by a fading curve of its recent path, on a plain background with th
 rectangle drawn faintly. Frames are palette-index buffers with a fixed 22-colour palette, handed
 to Pillow in ``"P"`` mode, so no quantisation runs and the same trajectory always gives the same
 bytes.
+
+Under a capability model other than the paper's (``model=``), or for a trajectory with more than
+two types, each type has its own Okabe-Ito colour and the picture carries a legend (type letter,
+swatch, agent count): :mod:`swarmatlas.render.look`. Sensors are not drawn (as for the paper).
 """
 
 from __future__ import annotations
 
 import io
 import os
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 from PIL import Image
 
-from swarmatlas.render._frames import N_COLOURS, N_SHADES, draw_frames
+from swarmatlas.render._frames import BG, N_COLOURS, N_SHADES, body_index, draw_frames
 from swarmatlas.render._input import AGENT_RADIUS, WORLD_SIZE, RenderError, check_trajectory
+from swarmatlas.render.legend import legend_bitmap, legend_scale, stamp_legend
+from swarmatlas.render.look import PAPER_LOOK, Look, look_for, model_palette
+
+if TYPE_CHECKING:
+    from swarmatlas.capability import CapabilityModel
 
 Theme = Literal["light", "dark"]
 
@@ -52,8 +61,9 @@ _THEMES: dict[str, tuple[tuple[int, int, int], ...]] = {
 }
 
 
-def palette(theme: Theme = "light") -> np.ndarray:
-    """The fixed palette of a theme as ``(N_COLOURS, 3)`` uint8 (layout in ``_frames``).
+def palette(theme: Theme = "light", look: Look = PAPER_LOOK) -> np.ndarray:
+    """The palette of a theme as ``(n_colours, 3)`` uint8 (layout in ``_frames``): the paper's
+    fixed ``(N_COLOURS, 3)`` one, or a model's (``look``, :func:`look.model_palette`).
 
     Trail shades blend linearly from the background to the trail colour: shade ``s`` of
     ``N_SHADES`` has weight ``0.2 + 0.8 s / (N_SHADES - 1)`` on the trail colour (0.2 .. 1).
@@ -63,6 +73,8 @@ def palette(theme: Theme = "light") -> np.ndarray:
     bg, wall, trail_a, trail_b, body_a, body_b, rim_a, rim_b = (
         np.array(c, dtype=np.float64) for c in _THEMES[theme]
     )
+    if not look.is_paper:
+        return model_palette(theme, look, bg, wall)
     w = 0.2 + 0.8 * np.arange(N_SHADES, dtype=np.float64)[:, None] / (N_SHADES - 1)
     shades_a = bg + w * (trail_a - bg)
     shades_b = bg + w * (trail_b - bg)
@@ -109,6 +121,7 @@ def render_frames(
     frame_every: int = 10,
     trail_ticks: int = DEFAULT_TRAIL_TICKS,
     ticks: np.ndarray | None = None,
+    model: CapabilityModel | None = None,
 ) -> np.ndarray:
     """Palette-index frames of a run (see ``palette`` for the colours).
 
@@ -118,11 +131,35 @@ def render_frames(
         frame_every: ticks between frames (the last tick is always included), >= 1.
         trail_ticks: length of each agent's fading trail in ticks, >= 0.
         ticks: explicit ``(F,)`` ticks to draw instead of ``frame_every`` (each in [0, T]).
+        model: the capability model the run is of (None: the paper's look for types 0/1);
+            a non-paper model's frames carry the legend and use :func:`picture_look`'s palette.
 
     Returns:
         ``(F, size, size)`` uint8 palette indices, ``[frame, row = y, col = x]``.
     """
+    return draw_pictures(
+        traj, size=size, frame_every=frame_every, trail_ticks=trail_ticks, ticks=ticks, model=model
+    )[0]
+
+
+def picture_look(traj: object, model: CapabilityModel | None = None) -> Look:
+    """The :class:`~swarmatlas.render.look.Look` (palette) the pictures of ``traj`` use."""
+    return look_for(check_trajectory(traj, need_sensors=False).types, model)
+
+
+def draw_pictures(
+    traj: object,
+    *,
+    size: int = 300,
+    frame_every: int = 10,
+    trail_ticks: int = DEFAULT_TRAIL_TICKS,
+    ticks: np.ndarray | None = None,
+    model: CapabilityModel | None = None,
+) -> tuple[np.ndarray, Look]:
+    """:func:`render_frames` and the look (palette) its indices refer to: ``palette(theme,
+    look)[frames]`` is the RGB pictures."""
     arrays = check_trajectory(traj, need_sensors=False)
+    look = look_for(arrays.types, model)
     size = _positive_int("size", size, MIN_SIZE, MAX_SIZE)
     frame_every = _positive_int("frame_every", frame_every, 1)
     trail_ticks = _positive_int("trail_ticks", trail_ticks, 0)
@@ -134,7 +171,7 @@ def render_frames(
         if ticks.size == 0 or ticks.min() < 0 or ticks.max() > n_ticks:
             raise RenderError(f"ticks must be a non-empty list of ticks in [0, {n_ticks}]")
     trail_width, body_radius, rim_width = _style(size)
-    return draw_frames(
+    frames = draw_frames(
         arrays.positions,
         arrays.types,
         ticks,
@@ -143,7 +180,18 @@ def render_frames(
         trail_width,
         body_radius,
         rim_width,
+        look.n_types,
     )
+    if look.letters:
+        m = look.n_types
+        counts = np.bincount(arrays.types, minlength=m)
+        bodies = [body_index(m, t) for t in range(m)]
+        scale = legend_scale(size)
+        legend = legend_bitmap(
+            look.letters, counts, bodies, ink=look.ink, background=BG, scale=scale
+        )
+        stamp_legend(frames, legend, scale)
+    return frames, look
 
 
 def _to_image(frame: np.ndarray, pal_bytes: bytes) -> Image.Image:
@@ -169,6 +217,7 @@ def render_gif(
     fps: float = DEFAULT_FPS,
     hold_last: float = 1.0,
     theme: Theme = "light",
+    model: CapabilityModel | None = None,
 ) -> bytes:
     """An endlessly looping animated GIF of a whole run.
 
@@ -181,6 +230,7 @@ def render_gif(
         fps: frames per second when played, in (0, 50].
         hold_last: extra seconds the last frame stays up before the loop restarts, >= 0.
         theme: ``"light"`` or ``"dark"`` background.
+        model: the run's capability model (colours and legend; see :func:`render_frames`).
 
     Returns:
         The GIF file's bytes (same trajectory and arguments, same bytes).
@@ -191,8 +241,11 @@ def render_gif(
     hold = float(hold_last)
     if not 0 <= hold <= 60:
         raise RenderError(f"hold_last must be in [0, 60] seconds, got {hold_last!r}")
-    pal_bytes = palette(theme).tobytes()
-    frames = render_frames(traj, size=size, frame_every=frame_every, trail_ticks=trail_ticks)
+    palette(theme)  # a bad theme fails before anything is drawn
+    frames, look = draw_pictures(
+        traj, size=size, frame_every=frame_every, trail_ticks=trail_ticks, model=model
+    )
+    pal_bytes = palette(theme, look).tobytes()
     images = [_to_image(f, pal_bytes) for f in frames]
     frame_ms = round(1000.0 / fps_f)
     durations = [frame_ms] * len(images)
@@ -219,6 +272,7 @@ def render_png(
     trail_ticks: int = DEFAULT_TRAIL_TICKS,
     tick: int | None = None,
     theme: Theme = "light",
+    model: CapabilityModel | None = None,
 ) -> bytes:
     """A still PNG of one tick (by default the last) with its trail.
 
@@ -229,6 +283,7 @@ def render_png(
         trail_ticks: length of each agent's fading trail in ticks, >= 0.
         tick: the tick to draw, in [0, T]; ``None`` = the last tick T.
         theme: ``"light"`` or ``"dark"`` background.
+        model: the run's capability model (colours and legend; see :func:`render_frames`).
 
     Returns:
         The PNG file's bytes (palette PNG; same input, same bytes).
@@ -236,10 +291,10 @@ def render_png(
     arrays = check_trajectory(traj, need_sensors=False)
     n_ticks = arrays.positions.shape[0] - 1
     t = n_ticks if tick is None else _positive_int("tick", tick, 0, n_ticks)
-    pal_bytes = palette(theme).tobytes()
-    frames = render_frames(
-        arrays, size=size, trail_ticks=trail_ticks, ticks=np.array([t], dtype=np.int64)
-    )
+    palette(theme)  # a bad theme fails before anything is drawn
+    one = np.array([t], dtype=np.int64)
+    frames, look = draw_pictures(arrays, size=size, trail_ticks=trail_ticks, ticks=one, model=model)
+    pal_bytes = palette(theme, look).tobytes()
     buf = io.BytesIO()
     _to_image(frames[0], pal_bytes).save(buf, format="PNG", optimize=False, compress_level=6)
     return _finish(buf.getvalue(), path)

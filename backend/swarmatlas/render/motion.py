@@ -207,6 +207,12 @@ def motion_capture(
             raise RenderError(f"trajectory has no '{name}' attribute")
         fields.append(getattr(traj, name))
     pos, typ = _check(*fields)
+    if aware and typ.size and (typ.min() < 0 or typ.max() > 1):
+        # the aware channels are (slice, type A | type B): a third type has no channel of its own
+        raise RenderError(
+            "an aware motion capture has channels for types A and B only (0 and 1), got types "
+            f"{np.unique(typ).tolist()}; use aware=False for a model of other types"
+        )
     frames = pos[window_frames(pos.shape[0])]
     if frames.dtype.kind != "f" or not np.all(np.isfinite(frames)):
         raise RenderError("trajectory.positions must be finite real numbers (world units)")

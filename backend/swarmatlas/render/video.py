@@ -16,7 +16,7 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
@@ -28,9 +28,12 @@ from swarmatlas.render.gif import (
     MAX_SIZE,
     MIN_SIZE,
     Theme,
+    draw_pictures,
     palette,
-    render_frames,
 )
+
+if TYPE_CHECKING:
+    from swarmatlas.capability import CapabilityModel
 
 VideoFormat = Literal["mp4", "webm"]
 #: Every animation format, the GIF first: it is the default everywhere.
@@ -109,19 +112,24 @@ def video_frames(
     fps: float = DEFAULT_FPS,
     hold_last: float = 1.0,
     theme: Theme = "light",
+    model: CapabilityModel | None = None,
 ) -> np.ndarray:
-    """The RGB frames a video shows: the GIF's frames, the last repeated for ``hold_last`` s.
+    """The RGB frames a video shows: the GIF's frames, the last repeated for ``hold_last`` s
+    (``model``: the run's capability model, its colours and legend as in the GIF).
 
     Returns:
         ``(F + round(hold_last * fps), size, size, 3)`` uint8 RGB.
     """
     if not 0 <= float(hold_last) <= 60:
         raise RenderError(f"hold_last must be in [0, 60] seconds, got {hold_last!r}")
-    frames = render_frames(traj, size=size, frame_every=frame_every, trail_ticks=trail_ticks)
+    palette(theme)  # a bad theme fails before anything is drawn
+    frames, look = draw_pictures(
+        traj, size=size, frame_every=frame_every, trail_ticks=trail_ticks, model=model
+    )
     held = round(float(hold_last) * float(fps))
     if held:
         frames = np.concatenate([frames, np.repeat(frames[-1:], held, axis=0)])
-    return palette(theme)[frames]
+    return palette(theme, look)[frames]
 
 
 def render_video(
@@ -135,6 +143,7 @@ def render_video(
     fps: float = DEFAULT_FPS,
     hold_last: float = 1.0,
     theme: Theme = "light",
+    model: CapabilityModel | None = None,
 ) -> bytes:
     """An MP4 (H.264, yuv420p) or WebM (VP9) of a whole run; the same frames as the GIF.
 
@@ -148,6 +157,7 @@ def render_video(
         fps: frames per second, in [1, 60].
         hold_last: seconds the last frame stays (repeated frames), in [0, 60].
         theme: ``"light"`` or ``"dark"`` background.
+        model: the run's capability model (colours and legend as in the GIF).
 
     Returns:
         The file's bytes (same trajectory, options and ffmpeg build: same bytes).
@@ -170,6 +180,7 @@ def render_video(
         fps=fps,
         hold_last=hold_last,
         theme=theme,
+        model=model,
     )
     data = _encode(ffmpeg, rgb, format, float(fps))
     if path is not None:

@@ -3,17 +3,20 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
-from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
+from swarmatlas.genome import DEFAULT_STEPS
+
+if TYPE_CHECKING:
+    from swarmatlas.capability import CapabilityModel
 
 
 def render_animation(
     genome: np.ndarray,
     seed: int,
-    n_agents: int = DEFAULT_AGENTS,
+    n_agents: int | None = None,
     steps: int = DEFAULT_STEPS,
     path: str | None = None,
     *,
@@ -22,19 +25,24 @@ def render_animation(
     size: int = 300,
     frame_every: int = 10,
     theme: Literal["light", "dark"] = "light",
+    model: CapabilityModel | None = None,
 ) -> bytes:
-    """Simulate one (genome, seed) with its trajectory and encode it as ``format``.
+    """Simulate one (genome, seed) with its trajectory and encode it as ``format``
+    (``model``: as :func:`swarmatlas.workers.tasks.render_bytes`; None = the paper's).
 
     Returns:
         The file's bytes; with ``path`` they are also written there.
     """
     from swarmatlas.render.gif import render_gif
     from swarmatlas.render.video import render_video
-    from swarmatlas.sim.simulate import simulate
+    from swarmatlas.workers.tasks import model_trajectory
 
-    traj = simulate(genome, int(seed), n_agents=n_agents, steps=steps, trajectory=True).trajectory
+    traj = model_trajectory(genome, seed, n_agents, steps, model=model)
+    look = None if model is None or model.is_paper else model
     if format == "gif":
-        data = render_gif(traj, size=size, frame_every=frame_every, fps=fps, theme=theme)
+        data = render_gif(
+            traj, size=size, frame_every=frame_every, fps=fps, theme=theme, model=look
+        )
     else:
         data = render_video(
             traj,
@@ -43,6 +51,7 @@ def render_animation(
             frame_every=frame_every,
             fps=fps,
             theme=theme,
+            model=look,
         )
     if path is not None:
         Path(path).write_bytes(data)

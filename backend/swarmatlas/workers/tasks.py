@@ -11,7 +11,7 @@ from __future__ import annotations
 import os
 import threading
 import time
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
@@ -19,6 +19,9 @@ from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, GenomeError
 from swarmatlas.representations.base import Representation, check_vectors, needs_trajectory
 from swarmatlas.representations.registry import get_representation
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
+
+if TYPE_CHECKING:
+    from swarmatlas.capability import CapabilityModel
 
 
 def _resolve(representation: str | Representation, weights: WeightFiles) -> Representation:
@@ -66,7 +69,7 @@ def evaluate(
 def render(
     genome: np.ndarray,
     seed: int,
-    n_agents: int = DEFAULT_AGENTS,
+    n_agents: int | None = None,
     steps: int = DEFAULT_STEPS,
     gif_path: str | None = None,
     png_path: str | None = None,
@@ -74,6 +77,7 @@ def render(
     size: int = 300,
     frame_every: int = 10,
     theme: Literal["light", "dark"] = "light",
+    model: CapabilityModel | None = None,
 ) -> dict[str, Any]:
     """Simulate one (genome, seed) with its trajectory and write a GIF and/or a PNG.
 
@@ -90,14 +94,48 @@ def render(
         size=size,
         frame_every=frame_every,
         theme=theme,
+        model=model,
     )
     return write_render(data, gif_path, png_path)
+
+
+def model_trajectory(
+    genome: np.ndarray,
+    seed: int,
+    n_agents: int | None = None,
+    steps: int = DEFAULT_STEPS,
+    *,
+    model: CapabilityModel | None = None,
+) -> Any:
+    """One run's trajectory under ``model`` (None = the paper's): the paper's model runs
+    ``sim.simulate.simulate`` exactly as before (``n_agents`` default 24); any other model
+    runs ``sim.models.simulate_model`` at its own N (``resolve.run_agents``).
+
+    Raises:
+        InvalidInputError / GenomeError: an ``n_agents`` the model fixes otherwise, a genome
+            not of the model's layout (naming the gene).
+    """
+    from swarmatlas.capability import PAPER_MODEL
+    from swarmatlas.capability.resolve import run_agents
+
+    model = PAPER_MODEL if model is None else model
+    n = run_agents(model, n_agents)
+    if model.is_paper:
+        from swarmatlas.sim.simulate import simulate
+
+        return simulate(genome, int(seed), n_agents=n, steps=steps, trajectory=True).trajectory
+    from swarmatlas.render._input import RunTrajectory
+    from swarmatlas.sim.models import simulate_model
+
+    runs = simulate_model([genome], [int(seed)], model=model, steps=steps, trajectory=True)
+    assert runs.positions is not None and runs.headings is not None
+    return RunTrajectory(runs.positions[0], runs.headings[0], runs.types[0])
 
 
 def render_bytes(
     genome: np.ndarray,
     seed: int,
-    n_agents: int = DEFAULT_AGENTS,
+    n_agents: int | None = None,
     steps: int = DEFAULT_STEPS,
     *,
     gif: bool = True,
@@ -105,29 +143,34 @@ def render_bytes(
     size: int = 300,
     frame_every: int = 10,
     theme: Literal["light", "dark"] = "light",
+    model: CapabilityModel | None = None,
 ) -> dict[str, bytes | None]:
     """The GIF and/or PNG of one (genome, seed) as bytes, written nowhere: for workers on other
-    machines, whose files the caller would never see. ``{"gif": bytes|None, "png": ...}``."""
-    from swarmatlas.render.gif import render_gif, render_png
-    from swarmatlas.sim.simulate import simulate
+    machines, whose files the caller would never see. ``{"gif": bytes|None, "png": ...}``.
 
-    res = simulate(genome, int(seed), n_agents=n_agents, steps=steps, trajectory=True)
+    ``model`` (None = the paper's, whose pictures keep their bytes): a non-paper model's run is
+    simulated at its own N and drawn in its type colours with a legend."""
+    from swarmatlas.render.gif import render_gif, render_png
+
+    traj = model_trajectory(genome, seed, n_agents, steps, model=model)
+    look = None if model is None or model.is_paper else model
     out: dict[str, bytes | None] = {"gif": None, "png": None}
     if gif:
-        out["gif"] = render_gif(res.trajectory, size=size, frame_every=frame_every, theme=theme)
+        out["gif"] = render_gif(traj, size=size, frame_every=frame_every, theme=theme, model=look)
     if png:
-        out["png"] = render_png(res.trajectory, size=size, theme=theme)
+        out["png"] = render_png(traj, size=size, theme=theme, model=look)
     return out
 
 
 def render_many(
     runs: list[tuple[list[float], int]],
-    n_agents: int = DEFAULT_AGENTS,
+    n_agents: int | None = None,
     steps: int = DEFAULT_STEPS,
     **kwargs: Any,
 ) -> list[dict[str, bytes | None]]:
     """:func:`render_bytes` of several ``(genome, seed)`` runs in one task (a sweep's renders:
-    one task per few renders keeps a cluster's per-task cost small)."""
+    one task per few renders keeps a cluster's per-task cost small); ``kwargs`` may hold
+    ``model``."""
     return [render_bytes(np.asarray(g), int(s), n_agents, steps, **kwargs) for g, s in runs]
 
 
@@ -146,9 +189,12 @@ def write_render(
     return out
 
 
-def warm_up(hold: float = 0.0) -> int:
+def warm_up(hold: float = 0.0, models: tuple[str, ...] = ()) -> int:
     """Run a tiny simulation so numba's kernels are loaded/compiled; returns this process id.
 
+    ``models``: capability-model presets whose kernel to warm too (the general kernel, for any
+    model but the paper's). By default only the paper's kernel: a cold numba cache compiles
+    the general kernel for most of a minute, which every new pool worker would pay.
     ``hold`` keeps the worker busy that many seconds, so a round of warm-up tasks spreads over
     all the pool's workers instead of one fast worker taking them all.
     """
@@ -156,6 +202,15 @@ def warm_up(hold: float = 0.0) -> int:
 
     genome = np.array([[0.5, -0.5, 1.0, 0.2, -0.3, 0.4, 0.9, -1.0, 0.5]])
     simulate_batch(genome, np.array([0]), n_agents=4, steps=3, trajectory=True)
+    if models:
+        from swarmatlas.capability import get_model
+        from swarmatlas.sim.models import simulate_model
+
+        rng = np.random.default_rng(0)
+        for name in models:
+            model = get_model(name)
+            genomes = model.random_genomes(rng, 1)
+            simulate_model(genomes, [0], model=model, steps=3, trajectory=True)
     if hold > 0:
         time.sleep(hold)
     return os.getpid()
