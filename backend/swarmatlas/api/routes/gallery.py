@@ -7,6 +7,7 @@ from __future__ import annotations
 from functools import lru_cache
 from typing import Annotated, Any
 
+import numpy as np
 from fastapi import APIRouter, Path, Query
 from fastapi.responses import Response
 from pydantic import BaseModel, Field
@@ -37,23 +38,13 @@ GIF_EVERY = 24  # ticks between frames: 51 frames of a 1200-tick run
 
 def behaviour_gif(b: ModelBehaviour) -> bytes:
     """The GIF of one behaviour of a model's gallery: its run on its seed, drawn in the
-    model's type colours (same behaviour, same bytes)."""
+    model's type colours with the legend (same behaviour, same bytes)."""
     from swarmatlas.render.gif import render_gif
-    from swarmatlas.sim.models import simulate_model
+    from swarmatlas.workers.tasks import model_trajectory
 
     model = get_model(b.model)
-    runs = simulate_model([b.genome], [b.seed], model=model, steps=PAPER.steps, trajectory=True)
-    assert runs.positions is not None and runs.headings is not None
-    traj = RunTrajectory(runs.positions[0], runs.headings[0], runs.types[0])
+    traj = model_trajectory(np.asarray(b.genome), b.seed, steps=PAPER.steps, model=model)
     return render_gif(traj, size=GIF_SIZE, frame_every=GIF_EVERY, model=model)
-
-
-class RunTrajectory:
-    """One run as the renderer reads it: positions ``(T+1, N, 2)``, headings ``(T+1, N)``,
-    types ``(N,)``."""
-
-    def __init__(self, positions: Any, headings: Any, types: Any) -> None:
-        self.positions, self.headings, self.types = positions, headings, types
 
 
 @lru_cache(maxsize=32)
