@@ -44,16 +44,33 @@ function card(b: GalleryItem, found: boolean): TemplateResult {
 
 type ModelEntry = ModelGalleryPublic["entries"][number];
 
+/** A genome of any model's layout, shown: tenths as decimals, a count fraction as n/N,
+ * anything else (an angle) to 4 decimals. formatGenome is the paper's 9-gene notation. */
+export function formatModelGenome(genome: readonly number[], nAgents: number): string {
+  const show = (v: number): string => {
+    if (Math.abs(v * 10 - Math.round(v * 10)) < 1e-9) return v.toFixed(1);
+    const n = v * nAgents;
+    if (Math.abs(n - Math.round(n)) < 1e-9) return `${Math.round(n)}/${nAgents}`;
+    return String(Number(v.toFixed(4)));
+  };
+  return `[${genome.map(show).join(", ")}]`;
+}
+
+/** The genome as a URL query value, every gene at full precision (any model's layout). */
+export function modelGenomeParam(genome: readonly number[]): string {
+  return `[${genome.map((v) => String(v)).join(",")}]`;
+}
+
 function modelCard(b: ModelEntry, model: string): TemplateResult {
   // a genome means something only under its model, so the playground link names it
-  const query = { model, genome: genomeParam(b.genome), seed: String(b.seed), steps: String(b.steps), name: b.name };
+  const query = { model, genome: modelGenomeParam(b.genome), seed: String(b.seed), steps: String(b.steps), name: b.name };
   return html`<article class="card" aria-label=${b.name} data-slug=${b.slug} data-model=${model}>
     ${gif(b.gif_url, `${b.name}: animated simulation`, 240, true)}
     <div class="card-body">
       <h2>${b.name}</h2>
       <p>${b.description}</p>
       <p class="muted">Seed ${b.seed}. ${b.robustness ?? ""}</p>
-      <code class="genome">${formatGenome(b.genome)}</code>
+      <code class="genome">${formatModelGenome(b.genome, b.n_agents)}</code>
       <a class="button" href=${routePath("playground", null, query)}>Open<span class="visually-hidden"> ${b.name}</span> in playground</a>
     </div>
   </article>`;
