@@ -5,7 +5,8 @@ model, k-medoids in its 5 (M + 1) feature space, and the medoids to look at.
         --out /tmp/explore-three-types
 
 writes ``archive.npz`` (genomes ``(S, L)``, seeds ``(S,)``, features ``(S, 5 (M + 1))``) and
-``medoids.json`` (each cluster's medoid: archive index, genome, seed, features, cluster size).
+``medoids.json`` (each cluster's medoid: its row of archive.npz, genome, seed, features, cluster
+size; a run's seed is ``1,000,000 * --seed + row``), and with ``--look`` each medoid's GIF.
 The same arguments give the same bytes. Each medoid is then rendered and looked at by a person;
 the picks of the gallery (``swarmatlas/data/gallery-<model>.json``) are medoids, or archive
 members of a medoid's cluster, that showed a behaviour the paper's 23 do not have.
@@ -16,6 +17,7 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -62,7 +64,7 @@ def random_archive(
     return {"genomes": genomes, "seeds": seeds, "features": runs.features}
 
 
-def medoids(archive: dict[str, np.ndarray], k: int, seed: int) -> list[dict[str, object]]:
+def medoids(archive: dict[str, np.ndarray], k: int, seed: int) -> list[dict[str, Any]]:
     """The k-medoids (FasterPAM) medoids of the archive's features, largest cluster first."""
     clustering = kmedoids_cluster(archive["features"], k, seed=seed)
     assert clustering.medoids is not None
@@ -74,13 +76,13 @@ def medoids(archive: dict[str, np.ndarray], k: int, seed: int) -> list[dict[str,
             {
                 "cluster": c,
                 "size": int(sizes[c]),
-                "index": i,
+                "index": int(archive["index"][i]),
                 "seed": int(archive["seeds"][i]),
                 "genome": [float(v) for v in archive["genomes"][i]],
                 "features": [round(float(v), 6) for v in archive["features"][i]],
             }
         )
-    return sorted(rows, key=lambda r: -int(r["size"]))  # type: ignore[call-overload]
+    return sorted(rows, key=lambda r: -int(r["size"]))
 
 
 def finish_gallery(path: Path, gif_dir: Path | None) -> None:
@@ -117,6 +119,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument(
         "--structured", action="store_true", help="cluster only runs that rotate or gather"
     )
+    parser.add_argument(
+        "--look", action="store_true", help="also write each medoid's GIF (medoid-<cluster>.gif)"
+    )
     parser.add_argument("--out", type=Path)
     args = parser.parse_args(argv)
     if args.finish is not None:
@@ -132,12 +137,20 @@ def main(argv: list[str] | None = None) -> None:
         seeds=archive["seeds"],
         features=archive["features"],
     )
+    archive["index"] = np.arange(args.samples)  # each run's row of archive.npz
     if args.structured:
         keep = structured(archive["features"])
         archive = {k: v[keep] for k, v in archive.items()}
         print(f"{int(keep.sum())} of {args.samples} runs rotate or gather")
     rows = medoids(archive, args.k, args.seed)
     (args.out / "medoids.json").write_text(json.dumps(rows, indent=1) + "\n", encoding="utf-8")
+    if args.look:
+        from swarmatlas.api.routes.gallery import run_gif
+
+        model = get_model(args.model)
+        for r in rows:
+            gif = run_gif(model, r["genome"], int(r["seed"]))
+            (args.out / f"medoid-{r['cluster']}.gif").write_bytes(gif)
     print(f"{args.model}: {args.samples} runs, {args.k} medoids -> {args.out}")
 
 

@@ -4,6 +4,7 @@ the stored GIF of one of a model's behaviours."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from functools import lru_cache
 from typing import Annotated, Any
 
@@ -15,7 +16,7 @@ from pydantic import BaseModel, Field
 from swarmatlas.api.deps import ServicesDep
 from swarmatlas.api.errors import responses
 from swarmatlas.api.schemas import GalleryItem
-from swarmatlas.capability import get_model
+from swarmatlas.capability import CapabilityModel, get_model
 from swarmatlas.capability.resolve import model_summary
 from swarmatlas.defaults import PAPER
 from swarmatlas.errors import NotFoundError
@@ -36,15 +37,19 @@ GIF_SIZE = 240  # small: a gallery shows many at once (and docs/ stores the same
 GIF_EVERY = 24  # ticks between frames: 51 frames of a 1200-tick run
 
 
-def behaviour_gif(b: ModelBehaviour) -> bytes:
-    """The GIF of one behaviour of a model's gallery: its run on its seed, drawn in the
-    model's type colours with the legend (same behaviour, same bytes)."""
+def run_gif(model: CapabilityModel, genome: Sequence[float], seed: int) -> bytes:
+    """The GIF of one run under ``model`` (genome ``(L,)``), in the model's type colours with
+    its legend: 240 px, a frame every 24 ticks (same run, same bytes)."""
     from swarmatlas.render.gif import render_gif
     from swarmatlas.workers.tasks import model_trajectory
 
-    model = get_model(b.model)
-    traj = model_trajectory(np.asarray(b.genome), b.seed, steps=PAPER.steps, model=model)
+    traj = model_trajectory(np.asarray(genome), int(seed), steps=PAPER.steps, model=model)
     return render_gif(traj, size=GIF_SIZE, frame_every=GIF_EVERY, model=model)
+
+
+def behaviour_gif(b: ModelBehaviour) -> bytes:
+    """The GIF of one behaviour of a model's gallery: its run on its seed."""
+    return run_gif(get_model(b.model), b.genome, b.seed)
 
 
 @lru_cache(maxsize=32)
