@@ -48,6 +48,18 @@ def structured(features: np.ndarray) -> np.ndarray:
     return (np.abs(whole[:, 4]) >= 0.3) | (np.abs(whole[:, 1]) >= 0.15) | (whole[:, 3] <= 0.15)
 
 
+def nested_score(features: np.ndarray, n_types: int) -> np.ndarray:
+    """``(S,)`` how much a run looks like nested rings: every type turning (its smallest
+    |angular momentum|, capped at 0.5) times the gaps between the types' sorted scatters,
+    over the largest radial variance (a ring's is small). 0 for fewer than 2 types."""
+    if n_types < 2:
+        return np.zeros(features.shape[0])
+    per = features[:, : 5 * n_types].reshape(-1, n_types, 5)
+    turning = np.minimum(np.abs(per[:, :, 1]).min(axis=1), 0.5)
+    gaps = np.prod(np.diff(np.sort(per[:, :, 3], axis=1), axis=1), axis=1)
+    return turning * gaps / (per[:, :, 2].max(axis=1) + 0.05)
+
+
 def random_archive(
     model_name: str, samples: int, seed: int, source: str = "random"
 ) -> dict[str, np.ndarray]:
@@ -120,6 +132,9 @@ def main(argv: list[str] | None = None) -> None:
         "--structured", action="store_true", help="cluster only runs that rotate or gather"
     )
     parser.add_argument(
+        "--top", type=int, default=0, help="also write top.json: the N runs of highest nested_score"
+    )
+    parser.add_argument(
         "--look", action="store_true", help="also write each medoid's GIF (medoid-<cluster>.gif)"
     )
     parser.add_argument("--out", type=Path)
@@ -144,6 +159,18 @@ def main(argv: list[str] | None = None) -> None:
         print(f"{int(keep.sum())} of {args.samples} runs rotate or gather")
     rows = medoids(archive, args.k, args.seed)
     (args.out / "medoids.json").write_text(json.dumps(rows, indent=1) + "\n", encoding="utf-8")
+    if args.top > 0:
+        score = nested_score(archive["features"], get_model(args.model).n_types)
+        top = [
+            {
+                "index": int(archive["index"][i]),
+                "seed": int(archive["seeds"][i]),
+                "score": round(float(score[i]), 6),
+                "genome": [float(v) for v in archive["genomes"][i]],
+            }
+            for i in np.argsort(-score, kind="stable")[: args.top]
+        ]
+        (args.out / "top.json").write_text(json.dumps(top, indent=1) + "\n", encoding="utf-8")
     if args.look:
         from swarmatlas.api.routes.gallery import run_gif
 

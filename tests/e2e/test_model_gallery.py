@@ -6,6 +6,7 @@ from typing import Any
 
 import pytest
 
+from swarmatlas.gallery import model_gallery
 from tests.e2e.support import screenshot
 
 pytestmark = pytest.mark.e2e
@@ -18,7 +19,7 @@ def test_the_gallery_picks_a_model_and_shows_its_behaviours(page: Any) -> None:
     page.get_by_label("Gallery model").select_option("three-types")
     page.locator("article.card[data-model='three-types']").first.wait_for()
     cards = page.locator("article.card[data-model='three-types']")
-    assert cards.count() == 4
+    assert cards.count() == len(model_gallery("three-types"))
     enclosure = page.get_by_role("article", name="Enclosure")
     assert "4/24, 0.5]" in enclosure.inner_text() and "Seed 1001145" in enclosure.inner_text()
     page.wait_for_function(
