@@ -1,4 +1,4 @@
-"""The ``swarmatlas`` command line: simulate, gallery, search, cluster, serve, train,
+"""The ``swarmatlas`` command line: simulate, gallery, models, search, cluster, serve, train,
 experiment, study, report."""
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ def build_parser() -> argparse.ArgumentParser:
     from swarmatlas.cli import experiment as experiment_cmd
     from swarmatlas.cli import exports as exports_cmd
     from swarmatlas.cli import gallery as gallery_cmd
+    from swarmatlas.cli import models as models_cmd
     from swarmatlas.cli import report as report_cmd
     from swarmatlas.cli import robustness as robustness_cmd
     from swarmatlas.cli import search as search_cmd
@@ -31,6 +32,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     simulate_cmd.add_simulate_parser(sub)
     gallery_cmd.add_gallery_parser(sub)
+    models_cmd.add_models_parser(sub)
     search_cmd.add_search_parser(sub)
     search_cmd.add_cluster_parser(sub)
     serve_cmd.add_serve_parser(sub)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import Any
 
 from swarmatlas.render.gif import DEFAULT_FPS
 
@@ -47,13 +48,16 @@ def animation_check(args: argparse.Namespace) -> str | None:
     return None
 
 
-def write_animation(traj: object, path: Path, args: argparse.Namespace) -> None:
-    """Write ``traj``'s animation to ``path`` as the options say (checked before)."""
+def write_animation(
+    traj: object, path: Path, args: argparse.Namespace, *, model: Any = None
+) -> None:
+    """Write ``traj``'s animation to ``path`` as the options say (checked before); ``model``:
+    the run's capability model (its colours and legend; None = the paper's look)."""
     from swarmatlas.render.gif import render_gif
     from swarmatlas.render.video import render_video
 
     size = 300 if args.size is None else args.size
     if args.format == "gif":
-        render_gif(traj, path, size=size, fps=args.fps)
+        render_gif(traj, path, size=size, fps=args.fps, model=model)
     else:
-        render_video(traj, path, format=args.format, size=size, fps=args.fps)
+        render_video(traj, path, format=args.format, size=size, fps=args.fps, model=model)

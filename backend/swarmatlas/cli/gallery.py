@@ -1,4 +1,5 @@
-"""``swarmatlas gallery``: render the paper's 23 behaviours with an index.html contact sheet."""
+"""``swarmatlas gallery``: render the paper's 23 behaviours with an index.html contact sheet;
+``--model NAME``: the behaviours found under another capability model (``cli/gallery_model``)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,8 @@ from pathlib import Path
 
 from swarmatlas.cli.animation import add_animation_options, animation_check, write_animation
 from swarmatlas.cli.common import fail, parse_seeds, positive_int, render_default
+from swarmatlas.cli.model_args import add_model_option, model_from_args
+from swarmatlas.errors import InvalidInputError
 from swarmatlas.genome import DEFAULT_STEPS, MAX_STEPS, format_genome
 
 
@@ -22,10 +25,12 @@ def add_gallery_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--seed",
         type=parse_seeds,
-        default=[0],
+        default=None,
         metavar="0[,1,...]",
-        help="seeds to render each behaviour with (default 0)",
+        help="seeds to render each behaviour with (default 0; with --model each behaviour's "
+        "own seed)",
     )
+    add_model_option(p, "whose gallery to render")
     p.add_argument("--steps", type=positive_int("--steps", 1, MAX_STEPS), default=DEFAULT_STEPS)
     p.add_argument(
         "--size",
@@ -44,6 +49,15 @@ def run_gallery(args: argparse.Namespace) -> int:
 
     if (problem := animation_check(args)) is not None:
         return fail(problem)
+    try:
+        model = model_from_args(args)
+    except InvalidInputError as exc:
+        return fail(str(exc))
+    if not model.is_paper:
+        from swarmatlas.cli.gallery_model import run_model_gallery
+
+        return run_model_gallery(args, model)
+    args.seed = [0] if args.seed is None else args.seed
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     behaviours = gallery()
@@ -77,15 +91,20 @@ def run_gallery(args: argparse.Namespace) -> int:
     return 0
 
 
+def picture_html(e: dict) -> str:
+    """The entry's animation: an ``<img>`` of its GIF, or a looping ``<video>``."""
+    return (
+        f'<img src="{e["gif"]}" width="300" height="300" alt="{html.escape(e["name"])}">'
+        if "gif" in e
+        else f'<video src="{e.get("mp4") or e.get("webm")}" width="300" height="300" '
+        f'autoplay loop muted playsinline aria-label="{html.escape(e["name"])}"></video>'
+    )
+
+
 def _index_html(entries: list[dict], steps: int) -> str:
     cards = []
     for e in entries:
-        picture = (
-            f'<img src="{e["gif"]}" width="300" height="300" alt="{html.escape(e["name"])}">'
-            if "gif" in e
-            else f'<video src="{e.get("mp4") or e.get("webm")}" width="300" height="300" '
-            f'autoplay loop muted playsinline aria-label="{html.escape(e["name"])}"></video>'
-        )
+        picture = picture_html(e)
         cards.append(
             f"<figure>{picture}"
             f"<figcaption><b>{html.escape(e['name'])}</b> <small>seed {e['seed']}, "

@@ -12,6 +12,8 @@ import numpy as np
 
 from swarmatlas.cli.animation import add_animation_options, animation_check, write_animation
 from swarmatlas.cli.common import fail, parse_seeds, positive_int
+from swarmatlas.cli.model_args import add_model_option, model_from_args
+from swarmatlas.errors import InvalidInputError
 from swarmatlas.genome import (
     DEFAULT_AGENTS,
     DEFAULT_STEPS,
@@ -31,8 +33,17 @@ def add_simulate_parser(sub: argparse._SubParsersAction) -> None:
             "Simulate every (genome, seed) pair (genomes in input order, each with every seed) "
             "and print the behaviour vectors. Genomes are 9 numbers "
             "vA_l0,vA_r0,vA_l1,vA_r1,vB_l0,vB_r0,vB_l1,vB_r1,eta; the paper's notation "
-            "[0.5, -0.7, ..., 8/24] is accepted too."
+            "[0.5, -0.7, ..., 8/24] is accepted too. With --model, genomes are in that model's "
+            "layout (`swarmatlas models show NAME` lists its genes)."
         ),
+    )
+    add_model_option(p, "to simulate under")
+    p.add_argument(
+        "--counts",
+        default=None,
+        metavar="N0,N1,...",
+        help="with --model: whole agents per type (adding up to the model's N); sets every "
+        "genome's split genes",
     )
     p.add_argument(
         "--genome", action="append", default=[], metavar="G0,...,G8", help="a genome (repeatable)"
@@ -51,7 +62,13 @@ def add_simulate_parser(sub: argparse._SubParsersAction) -> None:
         help="seeds of the initial placement (comma list or range a-b; default 0)",
     )
     p.add_argument("--steps", type=positive_int("--steps", 1, MAX_STEPS), default=DEFAULT_STEPS)
-    p.add_argument("--agents", type=positive_int("--agents", 2, MAX_AGENTS), default=DEFAULT_AGENTS)
+    p.add_argument(
+        "--agents",
+        type=positive_int("--agents", 2, MAX_AGENTS),
+        default=None,
+        help=f"agents per swarm (default {DEFAULT_AGENTS}; a model other than the paper's sets "
+        "its own)",
+    )
     p.add_argument(
         "--gif",
         "--animation",
@@ -140,6 +157,18 @@ def _numbered(path: Path, index: int, many: bool) -> Path:
 
 def run_simulate(args: argparse.Namespace) -> int:
     from swarmatlas.sim.simulate import check_run_size, simulate_batch
+
+    try:
+        model = model_from_args(args)
+    except InvalidInputError as exc:
+        return fail(str(exc))
+    if not model.is_paper:
+        from swarmatlas.cli.simulate_model import run_model_simulate
+
+        return run_model_simulate(args, model)
+    if args.counts is not None:
+        return fail("--counts is for --model other than the paper's (the paper's genome has eta)")
+    args.agents = DEFAULT_AGENTS if args.agents is None else args.agents
 
     try:
         genomes = [parse_genome(text) for text in args.genome]
