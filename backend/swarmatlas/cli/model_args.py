@@ -31,7 +31,7 @@ def add_model_option(p: argparse.ArgumentParser, what: str) -> None:
     p.add_argument(
         "--model",
         default=None,
-        metavar="NAME|FILE.json",
+        metavar="MODEL",
         help=f"the capability model {what} (a preset: `swarmatlas models` lists them, or a "
         "JSON file of a model; default: the paper's)",
     )

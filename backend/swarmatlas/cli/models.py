@@ -32,8 +32,21 @@ def add_models_parser(sub: argparse._SubParsersAction) -> None:
         description="List the capability-model presets, or show one model (a preset or a JSON "
         "file): its JSON and its genome layout.",
     )
-    p.add_argument("action", nargs="?", choices=("list", "show"), default="list")
-    p.add_argument("model", nargs="?", default=None, metavar="NAME|FILE.json")
+    p.add_argument(
+        "action",
+        nargs="?",
+        choices=("list", "show"),
+        default="list",
+        metavar="ACTION",
+        help="list (the default): every preset, one line each; show: one model",
+    )
+    p.add_argument(
+        "model",
+        nargs="?",
+        default=None,
+        metavar="MODEL",
+        help="with show: a preset name or a JSON file of a model",
+    )
     p.set_defaults(func=run_models)
 
 
