@@ -198,3 +198,22 @@ def test_an_aware_motion_capture_refuses_a_third_type() -> None:
     with pytest.raises(RenderError, match="types A and B"):
         motion_capture(three, aware=True)
     assert motion_capture(three, aware=False).shape[0] >= 1
+
+
+def test_a_models_video_and_animation_task_carry_its_colours() -> None:
+    pytest.importorskip("imageio_ffmpeg")
+    from swarmatlas.render.video import render_video
+    from swarmatlas.workers.animation import render_animation
+
+    model = get_model("three-types")
+    g = _genome("three-types", 6)
+    traj = tasks.model_trajectory(g, 2, None, 30, model=model)
+    first = render_video(traj, format="mp4", size=96, model=model)
+    assert first == render_video(traj, format="mp4", size=96, model=model)  # deterministic
+    # three types drawn without the model: the same Okabe-Ito look and legend
+    assert first == render_video(traj, format="mp4", size=96)
+    assert first != render_video(traj, format="mp4", size=96, theme="dark", model=model)
+    gif = render_animation(g, 2, None, 30, format="gif", size=96, model=model)
+    assert gif == render_gif(traj, size=96, model=model)
+    paper = render_animation(np.array([0.5, -0.5, 1, 0.2, -0.3, 0.4, 0.9, -1, 0.5]), 2, 24, 30)
+    assert paper[:6] == b"GIF89a"
