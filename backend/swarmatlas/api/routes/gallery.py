@@ -34,12 +34,12 @@ router = APIRouter(tags=["gallery"])
 GALLERY_SEED = 1  # the reference's viewing seed (spec §1.4)
 API_PREFIX = "/api"  # router.py's (importing it here would be circular)
 GIF_SIZE = 240  # small: a gallery shows many at once (and docs/ stores the same files)
-GIF_EVERY = 24  # ticks between frames: 51 frames of a 1200-tick run
+GIF_EVERY = 40  # ticks between frames: 31 frames of a 1200-tick run (small files)
 
 
 def run_gif(model: CapabilityModel, genome: Sequence[float], seed: int) -> bytes:
     """The GIF of one run under ``model`` (genome ``(L,)``), in the model's type colours with
-    its legend: 240 px, a frame every 24 ticks (same run, same bytes)."""
+    its legend: 240 px, a frame every 40 ticks (same run, same bytes)."""
     from swarmatlas.render.gif import render_gif
     from swarmatlas.workers.tasks import model_trajectory
 
