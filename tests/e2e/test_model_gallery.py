@@ -6,6 +6,7 @@ from typing import Any
 
 import pytest
 
+import tests.e2e.test_accessibility as a11y  # its helpers (axe), not its tests
 from swarmatlas.gallery import model_gallery
 from tests.e2e.support import screenshot
 
@@ -27,6 +28,8 @@ def test_the_gallery_picks_a_model_and_shows_its_behaviours(page: Any) -> None:
         " return i && i.complete && i.naturalWidth === 240; }"
     )
     screenshot(page, "gallery-three-types")
+    a11y.wait_drawn(page)
+    a11y.assert_accessible(page, "three-types gallery")
     link = enclosure.get_by_role("link", name="Open Enclosure in playground")
     assert "model=three-types" in (link.get_attribute("href") or "")
     page.get_by_label("Gallery model").select_option("paper")
