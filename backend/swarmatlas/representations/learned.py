@@ -16,7 +16,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field
 from functools import cache
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -109,7 +109,44 @@ def batch_captures(batch: SimulationBatch, *, colour: bool) -> np.ndarray:
     shape = (0, 50, 50, 3) if colour else (0, 50, 50)
     if not batch.trajectories:
         return np.zeros(shape, dtype=np.uint8)
-    return np.stack([grab(t) for t in batch.trajectories])
+    return np.stack([grab(capturable(t, colour=colour)) for t in batch.trajectories])
+
+
+@dataclass(frozen=True)
+class _CaptureView:
+    positions: np.ndarray
+    headings: np.ndarray
+    sensors: np.ndarray
+    types: np.ndarray
+
+
+def capturable(traj: Any, *, colour: bool = False) -> Any:
+    """The trajectory as the capture draws it (two types, one sensor bit).
+
+    The capture draws one sensor ray along the heading, red when off and green when on, and a
+    body per agent (white in the grey capture, whatever the type). A run of another capability
+    model may have sensor states 0..3 (two sensors: the ray shows sensor 0's bit) and, in the
+    grey capture, more than two types (drawn alike, so they are drawn as type A). A paper run
+    (0/1 everywhere) is returned as it is, so its captures keep every byte. The colour capture
+    is only used where the model has 2 types (representations.models).
+    """
+    sensors = np.asarray(traj.sensors)
+    types = np.asarray(traj.types)
+    wide_sensors = sensors.size > 0 and int(sensors.max()) > 1
+    wide_types = types.size > 0 and int(types.max()) > 1
+    if not (wide_sensors or wide_types):
+        return traj
+    if wide_types and colour:
+        raise RepresentationError(
+            "the colour capture draws type A red and type B green: it cannot show a run "
+            f"with {int(types.max()) + 1} types (use a type-agnostic representation)"
+        )
+    return _CaptureView(
+        np.asarray(traj.positions),
+        np.asarray(traj.headings),
+        (sensors & 1).astype(np.uint8) if wide_sensors else sensors,
+        np.zeros_like(types) if wide_types else types,
+    )
 
 
 @dataclass(frozen=True)

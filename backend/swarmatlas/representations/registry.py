@@ -13,11 +13,15 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 from swarmatlas.defaults import PAPER
 from swarmatlas.representations.base import REQUIREMENTS, Representation, RepresentationError
 from swarmatlas.representations.handcrafted import HANDCRAFTED, HANDCRAFTED_AWARE
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
+
+if TYPE_CHECKING:
+    from swarmatlas.capability import CapabilityModel
 
 DEFAULT_REPRESENTATION = PAPER.representation
 
@@ -110,13 +114,24 @@ def _ready(name: str, weights: WeightFiles) -> Representation | None:
     return rep if rep is not None else _built.get((name, weights))
 
 
-def get_representation(name: str, weights: WeightFiles = DEFAULT_WEIGHTS) -> Representation:
+def get_representation(
+    name: str, weights: WeightFiles = DEFAULT_WEIGHTS, *, model: CapabilityModel | None = None
+) -> Representation:
     """The representation called ``name``, built from ``weights`` if it uses weights files.
+
+    ``model`` (None: the paper's) is the capability model of the runs it will embed: another
+    model gets :func:`swarmatlas.representations.models.representation_for` (checked to fit;
+    ``handcrafted-aware`` of width ``5 (M + 1)``).
 
     Raises:
         RepresentationError: unknown name (the message lists the registered names), or it
             cannot be built (e.g. no ResNet18 file in ``weights``).
+        InvalidInputError: it does not fit ``model`` (``field="representation"``).
     """
+    if model is not None and not model.is_paper:
+        from swarmatlas.representations.models import representation_for
+
+        return representation_for(name, model, weights)
     rep = _ready(name, weights)
     if rep is not None:
         return rep

@@ -88,7 +88,29 @@ def batch_inputs(batch: SimulationBatch, *, aware: bool, net: ConvNet | None = N
         )
     slices = int(net.meta.get("slices", SLICES)) if net is not None else SLICES
     grid = net.grid if net is not None else GRID
-    return motion_captures(list(batch.trajectories), aware=aware, slices=slices, grid=grid)
+    trajs = list(batch.trajectories)
+    if aware:
+        m = 2 if net is None else net_types(net)
+        top = max((int(np.max(t.types)) for t in trajs if np.size(t.types)), default=0)
+        if top >= m:
+            raise RepresentationError(
+                f"this ssl-aware network was trained for {m} types; the batch has type index "
+                f"{top}: retrain it for the model (swarmatlas train ssl --model NAME)"
+            )
+        if m != 2:  # the paper's two types stay on render.motion's kernel (same bytes)
+            from swarmatlas.representations.typed_motion import typed_motion_captures
+
+            return typed_motion_captures(trajs, n_types=m, slices=slices, grid=grid)
+    return motion_captures(trajs, aware=aware, slices=slices, grid=grid)
+
+
+def net_types(net: ConvNet) -> int:
+    """The number of types M an ssl-aware network's input holds (``M K`` channels of K slices);
+    1 for an agnostic network (every agent in one channel set)."""
+    slices = int(net.meta.get("slices", 8))
+    if not bool(net.meta.get("aware", False)):
+        return 1
+    return max(1, net.in_channels // max(1, slices))
 
 
 @dataclass(frozen=True)
