@@ -12,15 +12,22 @@ and sensor state, counts per type, sensor angles) and run by
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from swarmatlas.capability import PAPER_MODEL, CapabilityModel, SensorSpec
+from swarmatlas.capability.resolve import run_agents
 from swarmatlas.defaults import PAPER
 from swarmatlas.genome import GenomeError
 from swarmatlas.sim.general import simulate_general
-from swarmatlas.sim.simulate import check_run_size, initial_poses_batch, simulate_batch
+from swarmatlas.sim.simulate import (
+    SimulationBatch,
+    Trajectory,
+    check_run_size,
+    initial_poses_batch,
+    simulate_batch,
+)
 
 
 @dataclass(frozen=True)
@@ -60,6 +67,105 @@ def sensor_rows(sensors: Sequence[SensorSpec], angles: np.ndarray) -> np.ndarray
     return rows
 
 
+def _model_sensor_rows(model: CapabilityModel, genomes: np.ndarray) -> np.ndarray:
+    """``(B, K, 7)`` one set of sensor rows per run (angle genes differ between genomes)."""
+    angles = model.sensor_angles_batch(genomes)
+    return (
+        np.stack([sensor_rows(model.sensors, a) for a in angles])
+        if len(angles)
+        else (np.zeros((0, model.n_sensors, 7)))
+    )
+
+
+def _checked_seeds(seeds: Sequence[int] | np.ndarray, b: int) -> np.ndarray:
+    s = np.asarray(seeds, dtype=np.int64).reshape(-1)
+    if s.shape[0] != b:
+        raise GenomeError(f"got {b} genomes but {s.shape[0]} seeds")
+    if (s < 0).any():
+        raise GenomeError(f"seeds must be non-negative integers, got {int(s[s < 0][0])}")
+    return s
+
+
+def simulate_model_batch(
+    genomes: Sequence[Sequence[float] | np.ndarray] | np.ndarray,
+    seeds: Sequence[int] | np.ndarray,
+    *,
+    model: CapabilityModel = PAPER_MODEL,
+    n_agents: int | None = None,
+    steps: int = PAPER.steps,
+    trajectory: bool = False,
+    threads: int | None = None,
+) -> SimulationBatch:
+    """Simulate B (genome, seed) pairs under ``model`` into a :class:`SimulationBatch`.
+
+    What representations and renderers read, for any model: ``aware (B, 5 (M + 1))`` (the
+    whole swarm's 5 last), ``counts (B, M)``, ``types (B, N)`` and, with ``trajectory``, one
+    :class:`Trajectory` per run (positions, headings, sensor states with bit k = sensor k,
+    types). ``batch.model`` is ``model``.
+
+    Args:
+        genomes: ``(B, L)`` genomes of the model's layout (validated by the model; an error
+            names the genome index and the gene).
+        seeds: ``(B,)`` non-negative integer seeds (placements, and sensor noise draws).
+        model: the capability model (default: the paper's).
+        n_agents: N; for the paper's model any N (default 24, its kernel and layout exactly as
+            ``simulate_batch``); any other model fixes its own N (a different value raises
+            InvalidInputError on ``n_agents``; see ``capability.resolve.run_agents``).
+        steps: ticks per run; trajectory: record every tick; threads: numba threads.
+    """
+    n = run_agents(model, n_agents)
+    if model.is_paper:
+        batch = simulate_batch(
+            genomes, seeds, n_agents=n, steps=steps, trajectory=trajectory, threads=threads
+        )
+        return batch if model is PAPER_MODEL else replace(batch, model=model)
+    check_run_size(n, steps)
+    g = model.validate_genomes(genomes)
+    s = _checked_seeds(seeds, g.shape[0])
+    counts = model.counts_batch(g) if g.shape[0] else np.zeros((0, model.n_types), np.int64)
+    # agents in type order, type 0 first (the paper's order): agent i has type t when
+    # counts[:t].sum() <= i < counts[:t + 1].sum()
+    ends = np.cumsum(counts, axis=1)
+    types = (np.arange(n)[None, :, None] >= ends[:, None, :]).sum(axis=2).astype(np.int8)
+    x, y, theta = initial_poses_batch(s, n)
+    out = simulate_general(
+        np.ascontiguousarray(model.controllers_batch(g))
+        if g.shape[0]
+        else np.zeros((0, model.n_types, model.n_sensor_states, 2)),
+        types,
+        x,
+        y,
+        theta,
+        steps=steps,
+        sensors=_model_sensor_rows(model, g),
+        seeds=s,
+        n_types=model.n_types,
+        trajectory=trajectory,
+        threads=threads,
+    )
+    trajectories = None
+    if trajectory:
+        assert out.positions is not None and out.headings is not None and out.sensors is not None
+        trajectories = [
+            Trajectory(out.positions[b], out.headings[b], out.sensors[b], types[b].copy())
+            for b in range(g.shape[0])
+        ]
+    return SimulationBatch(
+        genomes=g,
+        seeds=s,
+        steps=int(steps),
+        n_agents=int(n),
+        aware=out.features,
+        final_positions=out.final_positions,
+        final_headings=out.final_headings,
+        final_sensors=out.final_sensors,
+        types=types,
+        counts=counts,
+        trajectories=trajectories,
+        model=model,
+    )
+
+
 def simulate_model(
     genomes: Sequence[Sequence[float] | np.ndarray] | np.ndarray,
     seeds: Sequence[int] | np.ndarray,
@@ -69,7 +175,7 @@ def simulate_model(
     trajectory: bool = False,
     threads: int | None = None,
 ) -> ModelRuns:
-    """Simulate B (genome, seed) pairs under ``model``.
+    """Simulate B (genome, seed) pairs under ``model`` (N = ``model.n_agents``).
 
     Args:
         genomes: ``(B, L)`` genomes of the model's layout (validated by the model; an error
@@ -80,60 +186,14 @@ def simulate_model(
 
     The paper's model runs on the paper's kernel: the same bytes as ``simulate_batch``.
     """
-    n = model.n_agents
-    check_run_size(n, steps)
-    s = np.asarray(seeds, dtype=np.int64).reshape(-1)
-    if model.is_paper:
-        batch = simulate_batch(
-            genomes, s, n_agents=n, steps=steps, trajectory=trajectory, threads=threads
-        )
-        trajs = batch.trajectories if batch.trajectories else None
-        return ModelRuns(
-            model,
-            batch.aware,
-            batch.types,
-            None if trajs is None else np.stack([t.positions for t in trajs]),
-            None if trajs is None else np.stack([t.headings for t in trajs]),
-        )
-    g = model.validate_genomes(genomes)
-    if s.shape[0] != g.shape[0]:
-        raise GenomeError(f"got {g.shape[0]} genomes but {s.shape[0]} seeds")
-    if (s < 0).any():
-        raise GenomeError(f"seeds must be non-negative integers, got {int(s[s < 0][0])}")
-    b = g.shape[0]
-    m = model.n_types
-    features = np.zeros((b, 5 * (m + 1)))
-    types = np.zeros((b, n), dtype=np.int8)
-    for i, row in enumerate(g):
-        types[i] = model.types(row)
-    positions = np.zeros((b, steps + 1, n, 2), np.float32) if trajectory else None
-    headings = np.zeros((b, steps + 1, n), np.float32) if trajectory else None
-    if b == 0:
-        return ModelRuns(model, features, types, positions, headings)
-    controllers = model.controllers_batch(g)
-    angles = model.sensor_angles_batch(g)
-    x, y, theta = initial_poses_batch(s, n)
-    # one kernel call per distinct set of sensor angles (angle genes differ between genomes)
-    groups: dict[tuple[float, ...], list[int]] = {}
-    for i, a in enumerate(angles):
-        groups.setdefault(tuple(float(v) for v in a), []).append(i)
-    for key, rows in groups.items():
-        idx = np.asarray(rows)
-        out = simulate_general(
-            np.ascontiguousarray(controllers[idx]),
-            np.ascontiguousarray(types[idx]),
-            np.ascontiguousarray(x[idx]),
-            np.ascontiguousarray(y[idx]),
-            np.ascontiguousarray(theta[idx]),
-            steps=steps,
-            sensors=sensor_rows(model.sensors, np.asarray(key)),
-            seeds=s[idx],
-            n_types=m,
-            trajectory=trajectory,
-            threads=threads,
-        )
-        features[idx] = out.features
-        if positions is not None and headings is not None:
-            positions[idx] = out.positions
-            headings[idx] = out.headings
-    return ModelRuns(model, features, types, positions, headings)
+    batch = simulate_model_batch(
+        genomes, seeds, model=model, steps=steps, trajectory=trajectory, threads=threads
+    )
+    trajs = batch.trajectories
+    return ModelRuns(
+        model,
+        batch.aware,
+        batch.types,
+        None if not trajs else np.stack([t.positions for t in trajs]),
+        None if not trajs else np.stack([t.headings for t in trajs]),
+    )

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
 from swarmatlas.genome import (
     DEFAULT_AGENTS,
     DEFAULT_STEPS,
@@ -40,7 +41,7 @@ class Trajectory:
             placement, frame t the state after tick t.
         headings: ``(steps + 1, N) float32`` radians, never wrapped.
         sensors: ``(steps + 1, N) uint8`` sensor state after that tick (0 at frame 0).
-        types: ``(N,) int8`` 0 = type A, 1 = type B.
+        types: ``(N,) int8`` 0 = type A, 1 = type B (under a capability model: 0..M-1).
     """
 
     positions: np.ndarray
@@ -51,15 +52,19 @@ class Trajectory:
 
 @dataclass(frozen=True)
 class SimulationBatch:
-    """Outputs of :func:`simulate_batch` for B simulations of N agents.
+    """Outputs of :func:`simulate_batch` (or ``sim.models.simulate_model_batch``) for B
+    simulations of N agents of M types under a capability model.
 
     Attributes:
-        genomes: ``(B, 9) float64``; seeds: ``(B,) int64``; steps, n_agents: ints.
-        aware: ``(B, 15) float64`` type-aware features [A(5), B(5), all(5)].
-        agnostic: ``(B, 5) float64`` whole-swarm features (= ``aware[:, 10:]``).
+        genomes: ``(B, L) float64`` (the paper: L = 9); seeds: ``(B,) int64``; steps, n_agents.
+        aware: ``(B, 5 (M + 1)) float64`` type-aware features [type 0 (5), ..., all (5)] (the
+            paper: ``(B, 15)`` [A(5), B(5), all(5)]).
+        agnostic: ``(B, 5) float64`` whole-swarm features (= ``aware[:, -5:]``).
         final_positions: ``(B, N, 2) float64``; final_headings: ``(B, N) float64``;
-        final_sensors: ``(B, N) uint8``; types: ``(B, N) int8``; counts: ``(B, 2) int64``.
+        final_sensors: ``(B, N) uint8`` (bit k = sensor k); types: ``(B, N) int8``;
+        counts: ``(B, M) int64``.
         trajectories: one :class:`Trajectory` per simulation, or None when not requested.
+        model: the capability model they ran under (default: the paper's).
     """
 
     genomes: np.ndarray
@@ -73,10 +78,12 @@ class SimulationBatch:
     types: np.ndarray
     counts: np.ndarray
     trajectories: list[Trajectory] | None
+    model: CapabilityModel = PAPER_MODEL
 
     @property
     def agnostic(self) -> np.ndarray:
-        return self.aware[:, 10:15]
+        # the whole swarm's 5 features are always the last 5 (the paper: columns 10-14)
+        return self.aware[:, -5:]
 
     def __len__(self) -> int:
         return int(self.genomes.shape[0])
@@ -93,8 +100,9 @@ class SimulationBatch:
             final_headings=self.final_headings[b],
             final_sensors=self.final_sensors[b],
             types=self.types[b],
-            counts=(int(self.counts[b, 0]), int(self.counts[b, 1])),
+            counts=tuple(int(c) for c in self.counts[b]),
             trajectory=None if self.trajectories is None else self.trajectories[b],
+            model=self.model,
         )
 
 
@@ -111,12 +119,13 @@ class SimulationResult:
     final_headings: np.ndarray
     final_sensors: np.ndarray
     types: np.ndarray
-    counts: tuple[int, int]
+    counts: tuple[int, ...]
     trajectory: Trajectory | None
+    model: CapabilityModel = PAPER_MODEL
 
     @property
     def agnostic(self) -> np.ndarray:
-        return self.aware[10:15]
+        return self.aware[-5:]
 
 
 def initial_poses(seed: int, n_agents: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -8,6 +8,8 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
+from swarmatlas.capability.resolve import run_agents
 from swarmatlas.genome import GenomeError, validate_genomes
 from swarmatlas.representations.registry import get_representation
 from swarmatlas.representations.weights import WeightFiles
@@ -41,6 +43,7 @@ class EvaluationPool(Protocol):
         steps: int | None = None,
         priority: Priority = Priority.BACKGROUND,
         group: Hashable = None,
+        model: CapabilityModel = PAPER_MODEL,
     ) -> np.ndarray: ...
 
     def submit_evaluate(
@@ -53,6 +56,7 @@ class EvaluationPool(Protocol):
         steps: int | None = None,
         priority: Priority = Priority.BACKGROUND,
         group: Hashable = None,
+        model: CapabilityModel = PAPER_MODEL,
     ) -> Future[np.ndarray]: ...
 
     def render(
@@ -103,6 +107,7 @@ class WaitsForSubmitted:
         steps: int | None = None,
         priority: Priority = Priority.BACKGROUND,
         group: Hashable = None,
+        model: CapabilityModel = PAPER_MODEL,
     ) -> np.ndarray:
         """:meth:`submit_evaluate`, waiting for the result."""
         return self.submit_evaluate(
@@ -113,6 +118,7 @@ class WaitsForSubmitted:
             steps=steps,
             priority=priority,
             group=group,
+            **({} if model.is_paper else {"model": model}),
         ).result()
 
     def render(
@@ -128,21 +134,33 @@ class WaitsForSubmitted:
         return self.submit_render(genome, seed, n_agents=n_agents, steps=steps, **kwargs).result()
 
 
-def call_size(pool: Any, n_agents: int | None, steps: int | None) -> tuple[int, int]:
-    """Per-call swarm size and run length, defaulting to the pool's; validated."""
-    n = pool.n_agents if n_agents is None else n_agents
+def call_size(
+    pool: Any, n_agents: int | None, steps: int | None, model: CapabilityModel = PAPER_MODEL
+) -> tuple[int, int]:
+    """Per-call swarm size and run length, defaulting to the pool's; validated. A model other
+    than the paper's fixes its own N (an explicit other ``n_agents`` is an InvalidInputError
+    on ``n_agents``); the pool's N is the paper's model's."""
+    if model.is_paper:
+        n = pool.n_agents if n_agents is None else n_agents
+    else:
+        n = run_agents(model, n_agents)
     t = pool.steps if steps is None else steps
     check_run_size(n, t)
     return int(n), int(t)
 
 
 def check_batch(
-    genomes: np.ndarray, seeds: np.ndarray, representation: str, weights: WeightFiles
+    genomes: np.ndarray,
+    seeds: np.ndarray,
+    representation: str,
+    weights: WeightFiles,
+    model: CapabilityModel = PAPER_MODEL,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Validate in the caller's process, so bad input fails fast with a clear message
-    (``representation`` is built from ``weights``, as the workers will)."""
+    (``representation`` is built from ``weights``, as the workers will; genomes ``(B, L)`` are
+    checked by ``model``, whose errors name the genome and the gene)."""
     get_representation(representation, weights)
-    g = validate_genomes(genomes)
+    g = validate_genomes(genomes) if model.is_paper else model.validate_genomes(genomes)
     s = np.asarray(seeds)
     if s.shape != (g.shape[0],) or (s.size and not np.issubdtype(s.dtype, np.integer)):
         raise GenomeError(f"need {g.shape[0]} integer seeds, got shape {s.shape} {s.dtype}")

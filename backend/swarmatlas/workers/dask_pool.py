@@ -32,6 +32,7 @@ from typing import Any
 
 import numpy as np
 
+from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.registry import get_representation
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
@@ -192,18 +193,20 @@ class DaskPool(WaitsForSubmitted):
         steps: int | None = None,
         priority: Priority = Priority.BACKGROUND,
         group: Hashable = None,
+        model: CapabilityModel = PAPER_MODEL,
     ) -> Future[np.ndarray]:
         """Vectors ``(B, D) float64`` of ``genomes (B, 9)`` with ``seeds (B,)``, as a Future;
         bad input raises here, in the caller."""
-        n, t = call_size(self, n_agents, steps)
-        g, s = check_batch(genomes, seeds, representation, self.weights)
+        n, t = call_size(self, n_agents, steps, model)
+        g, s = check_batch(genomes, seeds, representation, self.weights, model)
         if g.shape[0] == 0:
             done: Future[np.ndarray] = Future()
             done.set_result(np.zeros((0, get_representation(representation, self.weights).dim)))
             return done
         key = (representation, n, t)
         bounds = self.chunk_bounds(g.shape[0], *key)
-        fn = functools.partial(evaluate_timed, threads=1, weights=self.weights)
+        extra = {} if model.is_paper else {"model": model}
+        fn = functools.partial(evaluate_timed, threads=1, weights=self.weights, **extra)
         calls: list[Chunk] = [
             (fn, (g[a:b], s[a:b], representation, n, t))
             for a, b in zip(bounds[:-1], bounds[1:], strict=True)

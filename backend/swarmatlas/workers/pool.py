@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.registry import get_representation
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
@@ -86,20 +87,24 @@ class _DispatchingPool(WaitsForSubmitted):
         steps: int | None = None,
         priority: Priority = Priority.BACKGROUND,
         group: Hashable = None,
+        model: CapabilityModel = PAPER_MODEL,
     ) -> Future[np.ndarray]:
-        """Vectors ``(B, D) float64`` of ``genomes (B, 9)`` with ``seeds (B,)``, as a Future.
+        """Vectors ``(B, D) float64`` of ``genomes (B, L)`` with ``seeds (B,)``, as a Future.
 
         Bad input raises here, in the caller. ``n_agents``/``steps`` override the pool's sizes
-        for this call; ``priority`` and ``group`` place its chunks in the queue.
+        for this call; ``priority`` and ``group`` place its chunks in the queue; ``model`` is
+        the capability model of the genomes (the workers receive it pickled with each chunk).
         """
-        n, t = call_size(self, n_agents, steps)
-        g, s = check_batch(genomes, seeds, representation, self.weights)
+        n, t = call_size(self, n_agents, steps, model)
+        g, s = check_batch(genomes, seeds, representation, self.weights, model)
         if g.shape[0] == 0:
             done: Future[np.ndarray] = Future()
             done.set_result(np.zeros((0, get_representation(representation, self.weights).dim)))
             return done
         bounds = self._chunks(g.shape[0])
         kwargs = {**self._task_kwargs, "weights": self.weights}
+        if not model.is_paper:  # the paper's calls stay exactly as they were
+            kwargs["model"] = model
         calls: list[Call] = [
             (tasks.evaluate, (g[a:b], s[a:b], representation, n, t), kwargs)
             for a, b in zip(bounds[:-1], bounds[1:], strict=True)

@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
@@ -49,13 +50,16 @@ class SerialPool:
         steps: int | None = None,
         priority: Priority = Priority.BACKGROUND,
         group: Hashable = None,
+        model: CapabilityModel = PAPER_MODEL,
     ) -> np.ndarray:
-        """``(B, 9), (B,) -> (B, D) float64``; n_agents/steps override the pool's for this call
-        (``priority`` and ``group`` are ignored: every call runs at once, here)."""
-        n, t = call_size(self, n_agents, steps)
-        g, s = check_batch(genomes, seeds, representation, self.weights)
+        """``(B, L), (B,) -> (B, D) float64``; n_agents/steps override the pool's for this call
+        (``priority`` and ``group`` are ignored: every call runs at once, here); ``model`` is
+        the genomes' capability model."""
+        n, t = call_size(self, n_agents, steps, model)
+        g, s = check_batch(genomes, seeds, representation, self.weights, model)
+        extra = {} if model.is_paper else {"model": model}
         return tasks.evaluate(
-            g, s, representation, n, t, threads=self.threads, weights=self.weights
+            g, s, representation, n, t, threads=self.threads, weights=self.weights, **extra
         )
 
     def submit_evaluate(
@@ -68,10 +72,13 @@ class SerialPool:
         steps: int | None = None,
         priority: Priority = Priority.BACKGROUND,
         group: Hashable = None,
+        model: CapabilityModel = PAPER_MODEL,
     ) -> Future[np.ndarray]:
-        n, t = call_size(self, n_agents, steps)  # bad input raises here, as with any pool
-        g, s = check_batch(genomes, seeds, representation, self.weights)
-        return _resolved(lambda: self.evaluate(g, s, representation, n_agents=n, steps=t))
+        n, t = call_size(self, n_agents, steps, model)  # bad input raises here, as with any pool
+        g, s = check_batch(genomes, seeds, representation, self.weights, model)
+        return _resolved(
+            lambda: self.evaluate(g, s, representation, n_agents=n, steps=t, model=model)
+        )
 
     def render(
         self,

@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
 from swarmatlas.workers.base import EvaluationPool, WaitsForSubmitted
 from swarmatlas.workers.scheduler import Priority
 
@@ -47,6 +48,7 @@ class SplitPool(WaitsForSubmitted):
         steps: int | None = None,
         priority: Priority = Priority.BACKGROUND,
         group: Hashable = None,
+        model: CapabilityModel = PAPER_MODEL,
     ) -> Future[np.ndarray]:
         return self._for(priority).submit_evaluate(
             genomes,
@@ -56,6 +58,7 @@ class SplitPool(WaitsForSubmitted):
             steps=steps,
             priority=priority,
             group=group,
+            **({} if model.is_paper else {"model": model}),
         )
 
     def submit_render(

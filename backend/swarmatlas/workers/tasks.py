@@ -15,6 +15,7 @@ from typing import Any, Literal
 
 import numpy as np
 
+from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, GenomeError
 from swarmatlas.representations.base import Representation, check_vectors, needs_trajectory
 from swarmatlas.representations.registry import get_representation
@@ -36,30 +37,48 @@ def evaluate(
     *,
     threads: int | None = None,
     weights: WeightFiles = DEFAULT_WEIGHTS,
+    model: CapabilityModel = PAPER_MODEL,
 ) -> np.ndarray:
-    """Simulate B (genome, seed) pairs and embed them: ``(B, 9), (B,) -> (B, D) float64``.
+    """Simulate B (genome, seed) pairs and embed them: ``(B, L), (B,) -> (B, D) float64``.
 
     Args:
         representation: a registered name (what crosses process boundaries) or an object.
+        n_agents: N; for a model other than the paper's, its own N (``n_agents`` is then
+            ignored unless it is None or that N, see ``capability.resolve.run_agents``; the
+            pools pass the model's N).
         threads: numba threads for the batch (None = the process's setting; workers use 1).
         weights: the files a named representation is built from (the caller's settings).
+        model: the capability model the genomes ``(B, L = model.genome_length)`` belong to;
+            the paper's runs exactly as before (``simulate_batch``).
     """
-    from swarmatlas.sim.simulate import simulate_batch
-
     rep = _resolve(representation, weights)
     g = np.asarray(genomes, dtype=np.float64)
     if g.ndim != 2:
-        raise GenomeError(f"genomes must have shape (B, 9), got {g.shape}")
+        raise GenomeError(f"genomes must have shape (B, {model.genome_length}), got {g.shape}")
     if g.shape[0] == 0:
         return np.zeros((0, rep.dim))
-    batch = simulate_batch(
-        g,
-        np.asarray(seeds, dtype=np.int64),
-        n_agents=n_agents,
-        steps=steps,
-        trajectory=needs_trajectory(rep),
-        threads=threads,
-    )
+    if model.is_paper:
+        from swarmatlas.sim.simulate import simulate_batch
+
+        batch = simulate_batch(
+            g,
+            np.asarray(seeds, dtype=np.int64),
+            n_agents=n_agents,
+            steps=steps,
+            trajectory=needs_trajectory(rep),
+            threads=threads,
+        )
+    else:
+        from swarmatlas.sim.models import simulate_model_batch
+
+        batch = simulate_model_batch(
+            g,
+            np.asarray(seeds, dtype=np.int64),
+            model=model,
+            steps=steps,
+            trajectory=needs_trajectory(rep),
+            threads=threads,
+        )
     return check_vectors(rep, rep.embed(batch), g.shape[0])
 
 
