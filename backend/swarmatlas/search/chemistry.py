@@ -6,6 +6,14 @@ eta is one of the ordered ``ETA_DOMAIN`` values. Every generation is a node with
 is exact. The randomness of node j comes from ``default_rng([seed, j, purpose])``; tile seeds
 are drawn the same way, except that parents copied into a child keep their own seed (the person
 sees the very animation they picked).
+
+Under another capability model (``ChemistryTree(..., model=)``) the operators are
+:mod:`swarmatlas.search.chemistry_model`'s, over that model's genome layout; with
+``vary_types=True`` an Advance may also add or remove one type (probability
+:data:`P_ADD_TYPE` / :data:`P_REMOVE_TYPE`, where the model allows it): the whole child
+generation then lives under the sibling model with one type more or fewer (its selected parents
+converted, keeping their seeds), and every node records its model. The paper's tree (the paper's
+model, types fixed) draws and writes exactly what it did before models existed.
 """
 
 from __future__ import annotations
@@ -15,7 +23,10 @@ from typing import Any, Literal
 
 import numpy as np
 
+from swarmatlas.capability import MAX_TYPES, PAPER_MODEL, CapabilityModel
+from swarmatlas.capability.resolve import model_ref, resolve_model, run_agents
 from swarmatlas.defaults import PAPER
+from swarmatlas.errors import InvalidInputError
 from swarmatlas.genome import (
     DEFAULT_AGENTS,
     ETA_DOMAIN,
@@ -28,12 +39,17 @@ from swarmatlas.genome import (
     validate_genomes,
 )
 from swarmatlas.rng import Purpose, derive_rng, derive_seeds
+from swarmatlas.search import chemistry_model as ops
 from swarmatlas.search.base import check_seed
 
 TILES = PAPER.chemistry_tiles
 SIGMA = 0.2
 Origin = Literal["initial", "advance", "skip"]
 ORIGINS: tuple[str, ...] = ("initial", "advance", "skip")
+#: With ``vary_types``, the chance that an Advance adds a type, and that it removes one (Swarm
+#: Chemistry's species duplication and deletion; our choice of rate).
+P_ADD_TYPE = 0.1
+P_REMOVE_TYPE = 0.1
 
 
 class ChemistryError(ValueError):
@@ -101,6 +117,7 @@ class ChemistryNode:
         genomes: ``(8, 9) float64``; seeds: ``(8,) int64`` simulation seeds of the tiles.
         origin: ``"initial"``, ``"advance"`` (bred from the parent) or ``"skip"`` (8 random).
         selected: the parent's tiles it was bred from (empty unless origin is ``"advance"``).
+        model: the capability model of its genomes (``(8, L)`` with L its genome length).
     """
 
     id: int
@@ -109,9 +126,11 @@ class ChemistryNode:
     seeds: np.ndarray
     origin: str
     selected: list[int] = field(default_factory=list)
+    model: CapabilityModel = PAPER_MODEL
 
     def to_json(self) -> dict[str, Any]:
-        return {
+        """The node as JSON; ``"model"`` (resolve.model_ref) only when it is not the paper's."""
+        out: dict[str, Any] = {
             "id": self.id,
             "parent_id": self.parent_id,
             "genomes": [[float(x) for x in row] for row in self.genomes],
@@ -119,11 +138,19 @@ class ChemistryNode:
             "origin": self.origin,
             "selected": list(self.selected),
         }
+        if not self.model.is_paper:
+            out["model"] = model_ref(self.model)
+        return out
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> ChemistryNode:
         try:
-            genomes = validate_genomes(data["genomes"])
+            model = resolve_model(data.get("model"))  # none stored: the paper's
+            genomes = (
+                validate_genomes(data["genomes"])
+                if model.is_paper
+                else model.validate_genomes(data["genomes"])
+            )
             seeds = np.array(data["seeds"], dtype=np.int64)
             node = cls(
                 id=int(data["id"]),
@@ -132,12 +159,13 @@ class ChemistryNode:
                 seeds=seeds,
                 origin=str(data["origin"]),
                 selected=[int(s) for s in data["selected"]],
+                model=model,
             )
         except KeyError as exc:
             raise ChemistryError(f"a chemistry node needs the field {exc.args[0]!r}") from None
         except (TypeError, ValueError) as exc:
             raise ChemistryError(f"bad chemistry node: {exc}") from None
-        if genomes.shape != (TILES, GENOME_LENGTH) or seeds.shape != (TILES,):
+        if genomes.shape != (TILES, model.genome_length) or seeds.shape != (TILES,):
             raise ChemistryError(f"node {node.id}: needs {TILES} genomes and {TILES} seeds")
         if node.origin not in ORIGINS:
             raise ChemistryError(f"node {node.id}: origin must be one of {ORIGINS}")
@@ -151,15 +179,37 @@ class ChemistryTree:
     parent node itself (same genomes, same seeds). Nothing is ever removed.
     """
 
-    def __init__(self, seed: int, *, n_agents: int = DEFAULT_AGENTS) -> None:
+    def __init__(
+        self,
+        seed: int,
+        *,
+        n_agents: int | None = None,
+        model: CapabilityModel = PAPER_MODEL,
+        vary_types: bool = False,
+    ) -> None:
+        """Args:
+        seed: the session's seed (every draw derives from it).
+        n_agents: N of the paper's model (default 24); any other model fixes its own N
+            (a different value is an InvalidInputError on ``n_agents``).
+        model: the capability model of the initial generation.
+        vary_types: let an Advance add or remove a type (where the model allows it;
+            otherwise an InvalidInputError on ``vary_types``).
+        """
         self.seed = check_seed(seed)
+        n_agents = run_agents(model, n_agents)
         if not isinstance(n_agents, int) or not 2 <= n_agents <= MAX_AGENTS:
             raise ChemistryError(f"n_agents must be an integer in [2, {MAX_AGENTS}]")
+        if vary_types:
+            why = ops.types_can_vary(model)
+            if why is not None:
+                raise InvalidInputError(f"vary_types: {why}", field="vary_types")
         self.n_agents = n_agents
+        self.model = model
+        self.vary_types = bool(vary_types)
         self.nodes: dict[int, ChemistryNode] = {}
         rng = derive_rng(self.seed, 0, Purpose.CHEMISTRY_BREED)
-        genomes = np.stack([random_controller(rng) for _ in range(TILES)])
-        self._add(None, genomes, self._fresh_seeds(0), "initial", [])
+        genomes = np.stack([_random(rng, model) for _ in range(TILES)])
+        self._add(None, genomes, self._fresh_seeds(0), "initial", [], model)
 
     @property
     def root(self) -> ChemistryNode:
@@ -194,8 +244,9 @@ class ChemistryTree:
         seeds: np.ndarray,
         origin: str,
         selected: list[int],
+        model: CapabilityModel,
     ) -> ChemistryNode:
-        node = ChemistryNode(len(self.nodes), parent_id, genomes, seeds, origin, selected)
+        node = ChemistryNode(len(self.nodes), parent_id, genomes, seeds, origin, selected, model)
         self.nodes[node.id] = node
         return node
 
@@ -213,23 +264,26 @@ class ChemistryTree:
         rng = derive_rng(self.seed, new_id, Purpose.CHEMISTRY_BREED)
         seeds = self._fresh_seeds(new_id)
         chosen = [parent.genomes[i] for i in sel]
+        model = parent.model
+        if self.vary_types:
+            model, chosen = _maybe_change_types(rng, model, chosen)
         if len(sel) == 1:
-            rows = [mutate_controller(rng, chosen[0]) for _ in range(6)]
+            rows = [_mutate(rng, model, chosen[0]) for _ in range(6)]
         else:
-            rows = [breed_controllers(rng, chosen[0], chosen[1]) for _ in range(5)]
+            rows = [_breed(rng, model, chosen[0], chosen[1]) for _ in range(5)]
         rows += chosen
         for j, tile in enumerate(sel):
             seeds[len(rows) - len(sel) + j] = parent.seeds[tile]
-        rows.append(random_controller(rng))
-        return self._add(parent.id, np.stack(rows), seeds, "advance", sel)
+        rows.append(_random(rng, model))
+        return self._add(parent.id, np.stack(rows), seeds, "advance", sel, model)
 
     def skip(self, node_id: int) -> ChemistryNode:
         """A child of ``node_id`` with 8 fresh random controllers."""
         parent = self.node(node_id)
         new_id = len(self.nodes)
         rng = derive_rng(self.seed, new_id, Purpose.CHEMISTRY_BREED)
-        genomes = np.stack([random_controller(rng) for _ in range(TILES)])
-        return self._add(parent.id, genomes, self._fresh_seeds(new_id), "skip", [])
+        genomes = np.stack([_random(rng, parent.model) for _ in range(TILES)])
+        return self._add(parent.id, genomes, self._fresh_seeds(new_id), "skip", [], parent.model)
 
     def back(self, node_id: int) -> ChemistryNode:
         """The generation ``node_id`` came from, unchanged.
@@ -243,17 +297,30 @@ class ChemistryTree:
         return self.nodes[node.parent_id]
 
     def to_json(self) -> dict[str, Any]:
-        return {
+        """``{"seed", "n_agents", "nodes"}``, plus ``"model"`` (model_ref) for a model other
+        than the paper's and ``"vary_types": true`` when set: the paper's tree is unchanged."""
+        out: dict[str, Any] = {
             "seed": self.seed,
             "n_agents": self.n_agents,
             "nodes": [self.nodes[i].to_json() for i in sorted(self.nodes)],
         }
+        if not self.model.is_paper:
+            out["model"] = model_ref(self.model)
+        if self.vary_types:
+            out["vary_types"] = True
+        return out
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> ChemistryTree:
         """Rebuild a tree saved with :meth:`to_json`; new nodes continue deterministically."""
         try:
-            tree = cls(int(data["seed"]), n_agents=int(data.get("n_agents", DEFAULT_AGENTS)))
+            model = resolve_model(data.get("model"))
+            tree = cls(
+                int(data["seed"]),
+                n_agents=int(data.get("n_agents", DEFAULT_AGENTS)),
+                model=model,
+                vary_types=bool(data.get("vary_types", False)),
+            )
             raw_nodes = list(data["nodes"])
         except (KeyError, TypeError) as exc:
             raise ChemistryError(f"a chemistry tree needs 'seed' and 'nodes': {exc}") from None
@@ -267,6 +334,45 @@ class ChemistryTree:
                 raise ChemistryError(f"node {n.id}: parent_id must point at an earlier node")
         tree.nodes = {n.id: n for n in nodes}
         return tree
+
+
+def _random(rng: np.random.Generator, model: CapabilityModel) -> np.ndarray:
+    return random_controller(rng) if model.is_paper else ops.random_genome(rng, model)
+
+
+def _mutate(rng: np.random.Generator, model: CapabilityModel, genome: np.ndarray) -> np.ndarray:
+    return (
+        mutate_controller(rng, genome) if model.is_paper else ops.mutate_genome(rng, model, genome)
+    )
+
+
+def _breed(
+    rng: np.random.Generator, model: CapabilityModel, a: np.ndarray, b: np.ndarray
+) -> np.ndarray:
+    if model.is_paper:
+        return breed_controllers(rng, a, b)
+    return ops.breed_genomes(rng, model, a, b)
+
+
+def _maybe_change_types(
+    rng: np.random.Generator, model: CapabilityModel, chosen: list[np.ndarray]
+) -> tuple[CapabilityModel, list[np.ndarray]]:
+    """One draw: add a type (P_ADD_TYPE), remove one (P_REMOVE_TYPE) or neither; the chosen
+    parents converted to the sibling model when the count changes."""
+    u = rng.random()
+    m = model.n_types
+    if u < P_ADD_TYPE and m < MAX_TYPES and m < model.n_agents:
+        target = m + 1
+    elif u >= 1.0 - P_REMOVE_TYPE and m > 1:
+        target = m - 1
+    else:
+        return model, chosen
+    out = []
+    sibling = model
+    for genome in chosen:
+        sibling, converted = ops.change_types(rng, model, genome, target)
+        out.append(converted)
+    return sibling, out
 
 
 def _check_selection(selected: list[int]) -> list[int]:
