@@ -4,7 +4,8 @@
 PyTorch needed); ``train embedding`` trains the paper's network on them (PyTorch needed: the
 optional extra ``pip install "swarmatlas[torch]"``) and writes the NumPy weights file plus a
 JSON card. ``train ssl-dataset`` and ``train ssl`` do the same for the self-supervised ``ssl`` /
-``ssl-aware`` embeddings (random heterogeneous genomes, two seeds each; SimCLR).
+``ssl-aware`` embeddings (random heterogeneous genomes, two seeds each; SimCLR); with
+``--model`` under a capability model (:mod:`swarmatlas.cli.train_model`).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from swarmatlas.cli import train_model as tm
 from swarmatlas.cli.common import fail, positive_int
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, MAX_AGENTS, MAX_STEPS
 
@@ -266,6 +268,7 @@ def _add_ssl_parsers(sub: Any) -> None:
     )
     ds.add_argument("--threads", type=positive_int("--threads", 1, 64), default=None)
     ds.add_argument("--no-progress", action="store_true", help="no progress bar")
+    tm.add_dataset_model_option(ds)
     ds.set_defaults(func=run_ssl_dataset)
 
     tr = sub.add_parser("ssl", help="train the ssl and ssl-aware embeddings (needs PyTorch)")
@@ -288,6 +291,7 @@ def _add_ssl_parsers(sub: Any) -> None:
     tr.add_argument("--variants", default="agnostic,aware", help="agnostic,aware or one of them")
     tr.add_argument("--threads", type=positive_int("--threads", 1, 64), default=2)
     tr.add_argument("--no-progress", action="store_true", help="no progress lines")
+    tm.add_train_model_options(tr)
     tr.set_defaults(func=run_ssl)
 
 
@@ -314,6 +318,7 @@ def run_ssl_dataset(args: argparse.Namespace) -> int:
     )
     started = time.perf_counter()
     try:
+        model = tm.model_of(args)
         build_ssl_dataset(
             args.out,
             size=args.genomes,
@@ -324,8 +329,9 @@ def run_ssl_dataset(args: argparse.Namespace) -> int:
             steps=args.steps,
             threads=args.threads,
             on_block=lambda done, _size: bar.update(done - bar.n),
+            model=model,
         )
-    except (SslDatasetError, GenomeError) as exc:
+    except (SslDatasetError, GenomeError, ValueError) as exc:
         return fail(str(exc))
     finally:
         bar.close()
@@ -336,6 +342,7 @@ def run_ssl_dataset(args: argparse.Namespace) -> int:
     command += ["--steps", str(args.steps), "--agents", str(args.agents)]
     if args.threads is not None:
         command += ["--threads", str(args.threads)]
+    command += [] if args.model is None else ["--model", str(args.model)]
     write_build_record(args.out, _quoted(command), seconds)
     runs = args.genomes * args.seeds
     print(f"ssl dataset of {args.genomes} genomes x {args.seeds} seeds ({runs} runs) in {args.out}")
@@ -355,6 +362,9 @@ def run_ssl(args: argparse.Namespace) -> int:
     from swarmatlas.training.ssl_recipe import train_recipe
 
     variants = [v.strip() for v in args.variants.split(",") if v.strip()]
+    code = tm.prepare_dataset(args)
+    if code is not None:
+        return code
 
     def report(variant: str, step: int, loss: float, lr: float) -> None:
         total = args.aware_steps if variant == "aware" else args.steps
@@ -371,6 +381,7 @@ def run_ssl(args: argparse.Namespace) -> int:
     command += ["--batch-size", str(args.batch_size), "--lr", repr(args.lr)]
     command += ["--temperature", repr(args.temperature), "--holdout", str(args.holdout)]
     command += ["--variants", ",".join(variants), "--threads", str(args.threads)]
+    command += tm.model_command(args)
     try:
         ds = load_ssl_dataset(args.data)
         cfg = SslConfig(

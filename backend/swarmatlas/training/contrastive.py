@@ -103,6 +103,21 @@ def views(
     """Inputs ``(B, C, G, G)`` of runs ``(index[b], seed_index[b])``, windows ending at ``ends``,
     each turned by ``symmetries[b]`` (0..7; default none) in the world before it is captured."""
     sym = np.zeros(len(index), dtype=np.int64) if symmetries is None else symmetries
+    if aware and arch.n_types != 2:  # another model's types: M channel sets per slice
+        from swarmatlas.representations.typed_motion import typed_density_slices_batch
+
+        return torch.from_numpy(
+            typed_density_slices_batch(
+                ds.world_positions(index, seed_index),
+                np.ascontiguousarray(ds.types[index]),
+                np.ascontiguousarray(ends, dtype=np.int64),
+                WINDOW_FRAMES,
+                arch.n_types,
+                arch.slices,
+                arch.grid,
+                np.ascontiguousarray(sym, dtype=np.int64),
+            )
+        )
     x = density_slices_batch(
         ds.world_positions(index, seed_index),
         np.ascontiguousarray(ds.types[index]),

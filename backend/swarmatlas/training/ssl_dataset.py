@@ -21,6 +21,13 @@ A dataset folder holds:
   ``types.npy`` ``(size, n_agents) int8`` (written first);
 - ``positions.npy`` ``(size, n_seeds, tail_frames, n_agents, 2) uint16`` (block by block).
 
+Under another capability model (``model=``, for retraining ssl-aware for that model): the
+genomes are the model's random genomes (``(size, L)``), a share ``homogeneous`` of them with
+every type given type 0's controller; nothing is excluded (the gallery is the paper's); runs
+are simulated with :func:`~swarmatlas.sim.models.simulate_model_batch` at the model's N; the
+meta also records ``"model"`` (resolve.model_ref) and ``"n_types"``. The paper's dataset is
+unchanged (no model keys).
+
 No PyTorch needed. Same settings -> same bytes.
 """
 
@@ -34,6 +41,8 @@ from typing import Any
 
 import numpy as np
 
+from swarmatlas.capability import PAPER_MODEL, CapabilityModel
+from swarmatlas.capability.resolve import model_ref, resolve_model
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, agent_types, random_genomes
 from swarmatlas.render.motion import FRAME_STRIDE, WINDOW_FRAMES, window_frames
 from swarmatlas.rng import Purpose, derive_rng
@@ -66,6 +75,11 @@ class SslDataset:
 
     def __len__(self) -> int:
         return int(self.positions.shape[0])
+
+    @property
+    def model(self) -> CapabilityModel:
+        """The capability model the runs were simulated under (none recorded: the paper's)."""
+        return resolve_model(self.meta.get("model"))
 
     def world_positions(self, index: np.ndarray, seed_index: np.ndarray) -> np.ndarray:
         """``(B, tail_frames, N, 2) float32`` world units of runs ``(index[b], seed_index[b])``."""
@@ -101,6 +115,28 @@ def ssl_genomes(
     for i in range(size):
         while np.any(np.all(np.isclose(test, genomes[i]), axis=1)):
             genomes[i] = random_genomes(rng, 1)[0]
+    seeds = np.empty((size, n_seeds), dtype=np.int64)
+    for i in range(size):
+        seeds[i] = rng.choice(SEED_BOUND, size=n_seeds, replace=False)
+    return genomes, seeds
+
+
+def model_genomes(
+    seed: int, size: int, model: CapabilityModel, *, n_seeds: int = 2, homogeneous: float = 0.2
+) -> tuple[np.ndarray, np.ndarray]:
+    """``size`` random genomes ``(size, L)`` of ``model`` and their seeds ``(size, n_seeds)``;
+    a share ``homogeneous`` with every type given type 0's controller."""
+    _int("seed", seed, 0)
+    _int("size", size, 1)
+    _int("n_seeds", n_seeds, 1)
+    if not 0.0 <= homogeneous <= 1.0:
+        raise SslDatasetError(f"homogeneous must be a share in [0, 1], got {homogeneous!r}")
+    rng = derive_rng(seed, Purpose.TRAINING_SSL_DATASET)
+    genomes = model.random_genomes(rng, size)
+    same = rng.random(size) < homogeneous
+    block = 2 * model.n_sensor_states
+    for t in range(1, model.n_types):
+        genomes[same, t * block : (t + 1) * block] = genomes[same, 0:block]
     seeds = np.empty((size, n_seeds), dtype=np.int64)
     for i in range(size):
         seeds[i] = rng.choice(SEED_BOUND, size=n_seeds, replace=False)
@@ -149,20 +185,29 @@ def build_ssl_dataset(
     steps: int = DEFAULT_STEPS,
     threads: int | None = None,
     on_block: Callable[[int, int], None] | None = None,
+    model: CapabilityModel = PAPER_MODEL,
 ) -> Path:
     """Simulate the dataset into ``out`` (resumes a partial build of the same settings).
 
     Args:
         on_block: called with (genomes done, size) after each block of :data:`BLOCK` genomes.
+        model: the capability model (module doc); another model than the paper's fixes N
+            (``n_agents`` must then be left at its default or be the model's N).
 
     Returns:
         The folder.
     """
-    from swarmatlas.sim.simulate import check_run_size, simulate_batch
+    from swarmatlas.capability.resolve import run_agents
+    from swarmatlas.sim.simulate import check_run_size
 
+    paper = model.is_paper
+    n_agents = run_agents(model, None if n_agents == DEFAULT_AGENTS else n_agents)
     check_run_size(n_agents, steps)
-    genomes, seeds = ssl_genomes(seed, size, n_seeds=n_seeds, homogeneous=homogeneous)
-    settings = {
+    if paper:
+        genomes, seeds = ssl_genomes(seed, size, n_seeds=n_seeds, homogeneous=homogeneous)
+    else:
+        genomes, seeds = model_genomes(seed, size, model, n_seeds=n_seeds, homogeneous=homogeneous)
+    settings: dict[str, Any] = {
         "size": size,
         "n_seeds": n_seeds,
         "seed": seed,
@@ -172,6 +217,8 @@ def build_ssl_dataset(
         "tail_frames": TAIL_FRAMES,
         "frame_stride": FRAME_STRIDE,
     }
+    if not paper:
+        settings.update({"model": model_ref(model), "n_types": model.n_types})
     folder = Path(out)
     pos_path = folder / "positions.npy"
     shape = (size, n_seeds, TAIL_FRAMES, n_agents, 2)
@@ -188,20 +235,20 @@ def build_ssl_dataset(
         folder.mkdir(parents=True, exist_ok=True)
         np.save(folder / "genomes.npy", genomes)
         np.save(folder / "seeds.npy", seeds)
-        np.save(folder / "types.npy", np.stack([agent_types(g[8], n_agents) for g in genomes]))
+        if paper:
+            types = np.stack([agent_types(g[8], n_agents) for g in genomes])
+        else:
+            types = np.stack([model.types(g) for g in genomes])
+        np.save(folder / "types.npy", types)
         positions = np.lib.format.open_memmap(pos_path, mode="w+", dtype=np.uint16, shape=shape)
         done = 0
         _write_meta(folder, _meta(settings, 0))
     while done < size:
         stop = min(done + BLOCK, size)
-        batch = simulate_batch(
-            np.repeat(genomes[done:stop], n_seeds, axis=0),
-            seeds[done:stop].reshape(-1),
-            n_agents=n_agents,
-            steps=steps,
-            trajectory=True,
-            threads=threads,
-        )
+        batch = _simulate(
+            model, np.repeat(genomes[done:stop], n_seeds, axis=0), seeds[done:stop].reshape(-1),
+            n_agents, steps, threads,
+        )  # fmt: skip
         assert batch.trajectories is not None
         tails = np.stack([tail(t.positions) for t in batch.trajectories])
         positions[done:stop] = tails.reshape(stop - done, n_seeds, *tails.shape[1:])
@@ -212,6 +259,28 @@ def build_ssl_dataset(
             on_block(done, size)
     del positions
     return folder
+
+
+def _simulate(
+    model: CapabilityModel,
+    genomes: np.ndarray,
+    seeds: np.ndarray,
+    n_agents: int,
+    steps: int,
+    threads: int | None,
+) -> Any:
+    """One block's runs with trajectories (the paper's exactly as before)."""
+    if model.is_paper:
+        from swarmatlas.sim.simulate import simulate_batch
+
+        return simulate_batch(
+            genomes, seeds, n_agents=n_agents, steps=steps, trajectory=True, threads=threads
+        )
+    from swarmatlas.sim.models import simulate_model_batch
+
+    return simulate_model_batch(
+        genomes, seeds, model=model, steps=steps, trajectory=True, threads=threads
+    )
 
 
 def load_ssl_dataset(folder: str | os.PathLike[str]) -> SslDataset:

@@ -26,7 +26,11 @@ from swarmatlas.render.motion import GRID, SLICES, n_channels
 
 @dataclass(frozen=True)
 class Architecture:
-    """Layer sizes of one network (the defaults are the shipped ones)."""
+    """Layer sizes of one network (the defaults are the shipped ones).
+
+    ``n_types``: the type count M of a type-aware network's input (``M * slices`` channels,
+    :mod:`swarmatlas.representations.typed_motion`); 2 is the paper's.
+    """
 
     aware: bool
     widths: tuple[int, ...] = (16, 32, 48)
@@ -35,14 +39,21 @@ class Architecture:
     dim: int = 32
     grid: int = GRID
     slices: int = SLICES
+    n_types: int = 2
 
     @property
     def in_channels(self) -> int:
+        if self.aware and self.n_types != 2:
+            return self.n_types * self.slices
         return n_channels(self.aware, self.slices)
 
     def meta(self) -> dict[str, Any]:
-        """What the NumPy side needs besides the arrays (stored as ``{prefix}meta``)."""
-        return {**asdict(self), "normalise": True, "in_channels": self.in_channels}
+        """What the NumPy side needs besides the arrays (stored as ``{prefix}meta``); the
+        paper's two types leave ``n_types`` out (the meta of the shipped weights)."""
+        meta = {**asdict(self), "normalise": True, "in_channels": self.in_channels}
+        if self.n_types == 2:
+            del meta["n_types"]
+        return meta
 
 
 class SslNet(nn.Module):
@@ -105,6 +116,7 @@ def import_net(params: Mapping[str, np.ndarray], prefix: str) -> SslNet:
         dim=int(meta["dim"]),
         grid=int(meta["grid"]),
         slices=int(meta["slices"]),
+        n_types=int(meta.get("n_types", 2)),
     )
     net = SslNet(arch)
     state = {

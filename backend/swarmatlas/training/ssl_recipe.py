@@ -84,7 +84,7 @@ def train_recipe(
     nets: list[tuple[str, SslNet]] = []
     report: dict[str, Any] = {}
     for name in variants:
-        arch = Architecture(aware=VARIANTS[name])
+        arch = Architecture(aware=VARIANTS[name], n_types=ds.model.n_types)
         cfg = config
         if VARIANTS[name] and aware_steps is not None:
             cfg = dataclasses.replace(config, steps=aware_steps)
@@ -118,8 +118,9 @@ def train_recipe(
         "dataset": {
             **{k: ds.meta[k] for k in ("size", "n_seeds", "seed", "homogeneous", "n_agents")},
             **{k: ds.meta[k] for k in ("steps", "tail_frames", "frame_stride")},
+            **({"model": ds.meta["model"]} if "model" in ds.meta else {}),
             "runs": int(ds.meta["size"]) * int(ds.meta["n_seeds"]),
-            "gallery_genomes_excluded": True,
+            "gallery_genomes_excluded": "model" not in ds.meta,
             **({"build": build} if build else {}),
         },
         "training": {
