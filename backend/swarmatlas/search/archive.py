@@ -9,6 +9,11 @@ Keys appear in exactly that order; floats are written with Python's shortest rou
 so save -> load -> save gives the same bytes and the same float64 values. ``novelty`` is the
 score the entry got in its own generation (null for random archives). All vectors of one archive
 have the same length D.
+
+An archive of a capability model other than the paper's holds that model's genomes (L genes)
+and its file begins with one header line naming the model, ``{"model": <model_ref>}`` (the
+preset's name, or the model's JSON), so a loaded archive knows its model. The paper's archives
+have no header: their bytes are as before, and a file without one is the paper's.
 """
 
 from __future__ import annotations
@@ -22,6 +27,9 @@ from typing import IO, Any
 
 import numpy as np
 
+from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
+from swarmatlas.capability.resolve import model_ref, resolve_model
+from swarmatlas.errors import InvalidInputError
 from swarmatlas.genome import GENOME_LENGTH, GenomeError, validate_genomes
 
 _KEYS = ("generation", "genome", "seed", "vector", "novelty")
@@ -54,17 +62,19 @@ class ArchiveEntry:
 
 
 class Archive:
-    """A growing, column-stored archive of evaluations.
+    """A growing, column-stored archive of evaluations under one capability model.
 
-    Columns: ``genomes (n, 9) float64``, ``seeds (n,) int64``, ``vectors (n, D) float64``,
-    ``generations (n,) int64``, ``novelty (n,) float64`` (NaN where there is none).
+    Columns: ``genomes (n, L) float64`` (L = ``model.genome_length``, the paper's 9),
+    ``seeds (n,) int64``, ``vectors (n, D) float64``, ``generations (n,) int64``,
+    ``novelty (n,) float64`` (NaN where there is none).
     """
 
-    def __init__(self, dim: int | None = None) -> None:
+    def __init__(self, dim: int | None = None, *, model: CapabilityModel = PAPER_MODEL) -> None:
+        self.model = model
         self._dim = dim
         self._n = 0
         cap = 16
-        self._genomes = np.empty((cap, GENOME_LENGTH))
+        self._genomes = np.empty((cap, model.genome_length))
         self._seeds = np.empty(cap, dtype=np.int64)
         self._vectors = np.empty((cap, dim or 0))
         self._generations = np.empty(cap, dtype=np.int64)
@@ -154,7 +164,8 @@ class Archive:
         """Append B evaluations; returns their archive indices ``(B,) int64``.
 
         Args:
-            genomes: ``(B, 9)``; seeds: ``(B,)`` non-negative ints; vectors: ``(B, D)`` finite;
+            genomes: ``(B, L)`` of the archive's model (the paper: 9); seeds: ``(B,)``
+            non-negative ints; vectors: ``(B, D)`` finite;
             generation: one int for all, or ``(B,)``; novelty: ``(B,)`` or None (NaN = none).
 
         Raises:
@@ -164,10 +175,13 @@ class Archive:
         g = np.asarray(genomes, dtype=np.float64)
         v = np.asarray(vectors, dtype=np.float64)
         s = np.asarray(seeds)
-        if g.ndim != 2 or g.shape[1] != GENOME_LENGTH:
-            raise ArchiveError(f"genomes must have shape (B, {GENOME_LENGTH}), got {g.shape}")
+        length = self.model.genome_length
+        if g.ndim != 2 or g.shape[1] != length:
+            raise ArchiveError(
+                f"genomes must have shape (B, {length}) (model {self.model.name!r}), got {g.shape}"
+            )
         try:
-            validate_genomes(g)
+            validate_genomes(g) if self.model.is_paper else self.model.validate_genomes(g)
         except GenomeError as exc:
             raise ArchiveError(str(exc)) from None
         b = g.shape[0]
@@ -211,7 +225,7 @@ class Archive:
         self._n = n
 
     def copy(self) -> Archive:
-        out = Archive(self._dim)
+        out = Archive(self._dim, model=self.model)
         if self._n:
             out.append(
                 genomes=self.genomes,
@@ -223,8 +237,15 @@ class Archive:
         return out
 
     # -- JSON lines -------------------------------------------------------------------------
+    def header_line(self) -> str | None:
+        """The file's first line naming the model, ``{"model": ref}``; None for the paper's."""
+        if self.model.is_paper:
+            return None
+        return json.dumps({"model": model_ref(self.model)}, allow_nan=False, sort_keys=True)
+
     def json_lines(self, start: int = 0, stop: int | None = None) -> Iterator[str]:
-        """The archive file's lines (without newline) for entries ``start:stop``."""
+        """The archive file's entry lines (without newline) for entries ``start:stop`` (the
+        header line, if any, is :meth:`header_line`)."""
         for e in self.entries(start, stop):
             yield json.dumps(e.to_json(), allow_nan=False)
 
@@ -237,23 +258,50 @@ class Archive:
         """Write the whole archive to ``path`` atomically (temp file + rename)."""
         path = Path(path)
         tmp = path.with_name(path.name + ".tmp")
+        header = self.header_line()
         with open(tmp, "w", encoding="utf-8", newline="\n") as fh:
+            if header is not None:
+                fh.write(header + "\n")
             self.write_jsonl(fh)
         os.replace(tmp, path)
 
     def append_to_file(self, path: str | os.PathLike[str], start: int) -> None:
-        """Append entries ``start:`` to an existing (or new) archive file."""
+        """Append entries ``start:`` to an existing (or new) archive file (a new or empty file
+        gets the header line first, when the model has one)."""
+        header = self.header_line()
+        fresh = not os.path.exists(path) or os.path.getsize(path) == 0
         with open(path, "a", encoding="utf-8", newline="\n") as fh:
+            if header is not None and fresh:
+                fh.write(header + "\n")
             self.write_jsonl(fh, start)
 
     @classmethod
-    def from_json_lines(cls, lines: Iterable[str], *, source: str = "archive") -> Archive:
-        """Parse archive-form lines (blank lines are skipped)."""
-        rows = []
+    def from_json_lines(
+        cls,
+        lines: Iterable[str],
+        *,
+        source: str = "archive",
+        model: CapabilityModel | None = None,
+    ) -> Archive:
+        """Parse archive-form lines (blank lines are skipped). A first line ``{"model": ...}``
+        names the archive's model (none: the paper's); ``model``, when given, is the model the
+        caller expects, and an archive of another model is an ArchiveError."""
+        rows: list[dict[str, Any]] = []
+        found: CapabilityModel | None = None
         for lineno, line in enumerate(lines, start=1):
-            if line.strip():
-                rows.append(_parse_line(line, f"{source} line {lineno}"))
-        archive = cls()
+            if not line.strip():
+                continue
+            if not rows and found is None:  # only the first line may be the header
+                found = _header_model(line, f"{source} line {lineno}")
+                if found is not None:
+                    continue
+            rows.append(_parse_line(line, f"{source} line {lineno}", _length(found)))
+        found = PAPER_MODEL if found is None else found
+        if model is not None and model.digest() != found.digest():
+            raise ArchiveError(
+                f"{source} holds genomes of the model {found.name!r}, not of {model.name!r}"
+            )
+        archive = cls(model=found if model is None else model)
         if rows:
             dims = {len(r["vector"]) for r in rows}
             if len(dims) > 1:
@@ -268,17 +316,35 @@ class Archive:
         return archive
 
     @classmethod
-    def load(cls, path: str | os.PathLike[str]) -> Archive:
-        """Read an ``archive.jsonl`` file.
+    def load(cls, path: str | os.PathLike[str], *, model: CapabilityModel | None = None) -> Archive:
+        """Read an ``archive.jsonl`` file (``model``: as :meth:`from_json_lines`).
 
         Raises:
             ArchiveError: a line is not an archive-form object; the message names the line.
         """
         with open(path, encoding="utf-8") as fh:
-            return cls.from_json_lines(fh, source=str(path))
+            return cls.from_json_lines(fh, source=str(path), model=model)
 
 
-def _parse_line(line: str, where: str) -> dict[str, Any]:
+def _length(model: CapabilityModel | None) -> int:
+    return GENOME_LENGTH if model is None else model.genome_length
+
+
+def _header_model(line: str, where: str) -> CapabilityModel | None:
+    """The model a header line ``{"model": ref}`` names, or None when ``line`` is an entry."""
+    try:
+        obj = json.loads(line)
+    except json.JSONDecodeError:
+        return None  # _parse_line reports it
+    if not isinstance(obj, dict) or set(obj) != {"model"}:
+        return None
+    try:
+        return resolve_model(obj["model"])
+    except InvalidInputError as exc:
+        raise ArchiveError(f"{where}: the archive's model is not valid: {exc}") from None
+
+
+def _parse_line(line: str, where: str, length: int = GENOME_LENGTH) -> dict[str, Any]:
     try:
         obj = json.loads(line)
     except json.JSONDecodeError as exc:
@@ -293,8 +359,8 @@ def _parse_line(line: str, where: str) -> dict[str, Any]:
     if not _is_int(obj["seed"]) or obj["seed"] < 0:
         raise ArchiveError(f"{where}: 'seed' must be an integer >= 0")
     genome = obj["genome"]
-    if not _is_numbers(genome) or len(genome) != GENOME_LENGTH:
-        raise ArchiveError(f"{where}: 'genome' must be a list of {GENOME_LENGTH} numbers")
+    if not _is_numbers(genome) or len(genome) != length:
+        raise ArchiveError(f"{where}: 'genome' must be a list of {length} numbers")
     if not _is_numbers(obj["vector"]) or not obj["vector"]:
         raise ArchiveError(f"{where}: 'vector' must be a non-empty list of numbers")
     nov = obj["novelty"]

@@ -7,6 +7,8 @@ mutation is integer arithmetic with wrap-around and nothing drifts off the grid.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from swarmatlas.genome import (
@@ -73,6 +75,8 @@ def mutate(
     *,
     velocity_bound: int = VELOCITY_STEP_BOUND,
     eta_bound: int = ETA_STEP_BOUND,
+    sizes: np.ndarray | None = None,
+    bounds: np.ndarray | None = None,
 ) -> np.ndarray:
     """Per-gene discrete-step mutation with wrap-around (spec §7.2 step 6).
 
@@ -83,20 +87,22 @@ def mutate(
 
     Args:
         rng: the generator; consumed in a fixed amount per genome.
-        indices: ``(9,)`` or ``(B, 9) int64`` domain indices.
+        indices: ``(9,)`` or ``(B, 9) int64`` domain indices (another model: ``(L',)`` or
+            ``(B, L')`` with its ``sizes`` and ``bounds``, both ``(L',) int64``, given).
         rate: per-gene mutation probability in [0, 1].
 
     Returns:
         New indices, same shape; the input is not modified.
     """
     idx = np.asarray(indices, dtype=np.int64)
-    flat = idx.reshape(-1, GENOME_LENGTH)
-    bounds = _step_bounds(velocity_bound, eta_bound)
+    if sizes is None or bounds is None:  # the paper's domains
+        sizes, bounds = DOMAIN_SIZES, _step_bounds(velocity_bound, eta_bound)
+    flat = idx.reshape(-1, sizes.size)
     hit = rng.random(flat.shape) < rate
     # j uniform in {0, ..., 2b - 1} maps onto {-b, ..., -1, 1, ..., b}.
     j = rng.integers(0, 2 * bounds, size=flat.shape)
     offset = np.where(j < bounds, j - bounds, j - bounds + 1)
-    out = np.where(hit, (flat + offset) % DOMAIN_SIZES, flat)
+    out = np.where(hit, (flat + offset) % sizes, flat)
     return out.reshape(idx.shape)
 
 
@@ -105,18 +111,19 @@ def crossover(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Single-point crossover of one pair with probability ``rate`` (spec §7.2 step 5).
 
-    The cut is uniform in {1, ..., 7}; child 1 = a[:cut] + b[cut:], child 2 the mirror, so eta
-    always comes from the other parent when crossover happens. Otherwise the children are copies.
+    The cut is uniform in {1, ..., L - 2} (the paper: {1, ..., 7}); child 1 = a[:cut] + b[cut:],
+    child 2 the mirror, so the last gene (eta) always comes from the other parent when crossover
+    happens. Otherwise the children are copies.
 
     Args:
-        a, b: ``(9,)`` genomes (indices or values).
+        a, b: ``(L,)`` genomes (indices or values; the paper: L = 9).
 
     Returns:
         ``(child1, child2)``, new arrays.
     """
     c1, c2 = np.array(a, copy=True), np.array(b, copy=True)
     if rng.random() < rate:
-        cut = int(rng.integers(1, GENOME_LENGTH - 1))
+        cut = int(rng.integers(1, len(a) - 1))
         c1[cut:], c2[cut:] = b[cut:], a[cut:]
     return c1, c2
 
@@ -165,6 +172,8 @@ def next_population(
     tournament_p: float = 0.9,
     velocity_bound: int = VELOCITY_STEP_BOUND,
     eta_bound: int = ETA_STEP_BOUND,
+    sizes: np.ndarray | None = None,
+    bounds: np.ndarray | None = None,
 ) -> np.ndarray:
     """One generation of breeding (spec §7.2 steps 4-8); no elitism.
 
@@ -174,18 +183,21 @@ def next_population(
     child.
 
     Args:
-        indices: ``(P, 9) int64`` domain indices of the current population.
+        indices: ``(P, 9) int64`` domain indices of the current population (another model:
+            ``(P, L')``, with its ``sizes`` and ``bounds`` as :func:`mutate`).
         scores: ``(P,) float64`` novelty of each member.
 
     Returns:
-        ``(P, 9) int64`` indices of the next population.
+        ``(P, 9) int64`` (``(P, L')``) indices of the next population.
     """
     idx = np.asarray(indices, dtype=np.int64)
     n = idx.shape[0]
     n_pairs = (n + 1) // 2
     parents = tournament(rng, scores, 2 * n_pairs, size=tournament_size, p=tournament_p)
-    children = np.empty((2 * n_pairs, GENOME_LENGTH), dtype=np.int64)
-    kw = {"velocity_bound": velocity_bound, "eta_bound": eta_bound}
+    children = np.empty((2 * n_pairs, idx.shape[1]), dtype=np.int64)
+    kw: dict[str, Any] = {"velocity_bound": velocity_bound, "eta_bound": eta_bound}
+    if sizes is not None and bounds is not None:
+        kw = {**kw, "sizes": sizes, "bounds": bounds}
     for pair in range(n_pairs):
         a, b = idx[parents[2 * pair]], idx[parents[2 * pair + 1]]
         c1, c2 = crossover(rng, a, b, crossover_rate)
@@ -198,7 +210,7 @@ def next_population(
 
 
 def _mutate_until_changed(
-    rng: np.random.Generator, genome: np.ndarray, rate: float, **kw: int
+    rng: np.random.Generator, genome: np.ndarray, rate: float, **kw: Any
 ) -> np.ndarray:
     while True:
         out = mutate(rng, genome, rate, **kw)

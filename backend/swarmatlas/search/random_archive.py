@@ -5,6 +5,9 @@ comes from ``default_rng([seed, b, purpose])``, so any prefix of a sequence is t
 its total length (the first 150 of 5000 are the 150 of a 150-long sequence with that seed), and
 a random archive can be built, persisted and resumed block by block. In a random archive the
 ``generation`` of an entry is its block index and ``novelty`` is null.
+
+Under a capability model other than the paper's (``model=``), the genomes are the model's
+``random_genomes`` from the same generators (the paper's draws are unchanged).
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
 from swarmatlas.defaults import PAPER
 from swarmatlas.genome import GENOME_LENGTH, random_genomes
 from swarmatlas.rng import Purpose, derive_rng, derive_seeds
@@ -32,33 +36,57 @@ HIL_RAND_SIZE = PAPER.hil_rand_samples
 
 
 def random_sequence(
-    seed: int, n: int, *, genome_purpose: Purpose, seed_purpose: Purpose
+    seed: int,
+    n: int,
+    *,
+    genome_purpose: Purpose,
+    seed_purpose: Purpose,
+    model: CapabilityModel = PAPER_MODEL,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """``n`` uniform discrete genomes ``(n, 9)`` and evaluation seeds ``(n,) int64``."""
+    """``n`` uniform discrete genomes ``(n, L)`` of ``model`` (the paper: L = 9) and
+    evaluation seeds ``(n,) int64``."""
     check_seed(seed)
     if not isinstance(n, int) or n < 0:
         raise ValueError(f"the number of samples must be an integer >= 0, got {n!r}")
     n_blocks = -(-n // RANDOM_BLOCK)
-    genomes = np.empty((n_blocks * RANDOM_BLOCK, GENOME_LENGTH))
+    length = GENOME_LENGTH if model.is_paper else model.genome_length
+    genomes = np.empty((n_blocks * RANDOM_BLOCK, length))
     seeds = np.empty(n_blocks * RANDOM_BLOCK, dtype=np.int64)
     for b in range(n_blocks):
         sl = slice(b * RANDOM_BLOCK, (b + 1) * RANDOM_BLOCK)
-        genomes[sl] = random_genomes(derive_rng(seed, b, genome_purpose), RANDOM_BLOCK)
+        rng = derive_rng(seed, b, genome_purpose)
+        if model.is_paper:
+            genomes[sl] = random_genomes(rng, RANDOM_BLOCK)
+        else:
+            genomes[sl] = model.random_genomes(rng, RANDOM_BLOCK)
         seeds[sl] = derive_seeds(seed, b, seed_purpose, n=RANDOM_BLOCK)
     return genomes[:n], seeds[:n]
 
 
-def random_samples(seed: int, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """The random-archive sequence: genomes ``(n, 9)`` and seeds ``(n,)``."""
+def random_samples(
+    seed: int, n: int, *, model: CapabilityModel = PAPER_MODEL
+) -> tuple[np.ndarray, np.ndarray]:
+    """The random-archive sequence: genomes ``(n, L)`` of ``model`` and seeds ``(n,)``."""
     return random_sequence(
-        seed, n, genome_purpose=Purpose.RANDOM_GENOMES, seed_purpose=Purpose.RANDOM_SEEDS
+        seed,
+        n,
+        genome_purpose=Purpose.RANDOM_GENOMES,
+        seed_purpose=Purpose.RANDOM_SEEDS,
+        model=model,
     )
 
 
-def hil_rand_sequence(seed: int, size: int = HIL_RAND_SIZE) -> tuple[np.ndarray, np.ndarray]:
-    """HIL-Rand: ``size`` (150 in the paper) uniform random genomes ``(size, 9)`` and seeds."""
+def hil_rand_sequence(
+    seed: int, size: int = HIL_RAND_SIZE, *, model: CapabilityModel = PAPER_MODEL
+) -> tuple[np.ndarray, np.ndarray]:
+    """HIL-Rand: ``size`` (150 in the paper) uniform random genomes ``(size, L)`` of ``model``
+    and their seeds ``(size,)``."""
     return random_sequence(
-        seed, size, genome_purpose=Purpose.HIL_RAND_GENOMES, seed_purpose=Purpose.HIL_RAND_SEEDS
+        seed,
+        size,
+        genome_purpose=Purpose.HIL_RAND_GENOMES,
+        seed_purpose=Purpose.HIL_RAND_SEEDS,
+        model=model,
     )
 
 
@@ -67,16 +95,24 @@ class RandomSearch:
 
     ``ask()`` returns the next block (at most :data:`RANDOM_BLOCK` genomes and seeds);
     ``tell(vectors)`` appends it to ``archive`` with generation = block index and reports it
-    (no novelty: ``report.novelty`` is None and ``report.top`` empty).
+    (no novelty: ``report.novelty`` is None and ``report.top`` empty). ``model``: the
+    capability model whose genomes it draws (the archive is of that model).
     """
 
-    def __init__(self, seed: int, samples: int = PAPER_RANDOM_SAMPLES) -> None:
+    def __init__(
+        self,
+        seed: int,
+        samples: int = PAPER_RANDOM_SAMPLES,
+        *,
+        model: CapabilityModel = PAPER_MODEL,
+    ) -> None:
         self.seed = check_seed(seed)
         if not isinstance(samples, int) or samples < 1:
             raise ValueError(f"samples must be an integer >= 1, got {samples!r}")
         self.samples = samples
-        self.archive = Archive()
-        self._genomes, self._seeds = random_samples(self.seed, samples)
+        self.model = model
+        self.archive = Archive() if model.is_paper else Archive(model=model)
+        self._genomes, self._seeds = random_samples(self.seed, samples, model=model)
 
     @property
     def generation(self) -> int:
@@ -119,11 +155,26 @@ class RandomSearch:
 
     @classmethod
     def from_archive(
-        cls, seed: int, samples: int, archive: Archive, *, drop_incomplete: bool = False
+        cls,
+        seed: int,
+        samples: int,
+        archive: Archive,
+        *,
+        drop_incomplete: bool = False,
+        model: CapabilityModel | None = None,
     ) -> RandomSearch:
         """Resume from a saved random archive, exactly (see
-        :func:`~swarmatlas.search.base.replay`, whose checks and errors apply)."""
-        search = cls(seed, samples)
+        :func:`~swarmatlas.search.base.replay`, whose checks and errors apply). ``model``: the
+        model expected (None: the archive's own); an archive of another is a SearchError."""
+        if model is None:
+            model = archive.model
+        elif archive.model.digest() != model.digest():
+            raise SearchError(
+                f"the archive holds genomes of the model {archive.model.name!r}, not of "
+                f"{model.name!r}",
+                field="model",
+            )
+        search = cls(seed, samples, model=model)
         replay(search, archive_generations(archive), drop_incomplete=drop_incomplete)
         return search
 
@@ -134,12 +185,14 @@ def build_random_archive(
     evaluate: Callable[[np.ndarray, np.ndarray], np.ndarray],
     *,
     on_block: Callable[[RandomSearch], None] | None = None,
+    model: CapabilityModel = PAPER_MODEL,
 ) -> Archive:
-    """Evaluate ``samples`` random genomes block by block.
+    """Evaluate ``samples`` random genomes of ``model`` block by block.
 
-    ``evaluate(genomes (m, 9), seeds (m,)) -> (m, D)``; ``on_block`` is called after each block.
+    ``evaluate(genomes (m, L), seeds (m,)) -> (m, D)`` (evaluating under ``model``);
+    ``on_block`` is called after each block.
     """
-    search = RandomSearch(seed, samples)
+    search = RandomSearch(seed, samples, model=model)
     while not search.done:
         search.tell(evaluate(*search.ask()))
         if on_block is not None:

@@ -3,7 +3,8 @@
 A run folder holds:
 
 - ``meta.json``: ``{"format": 1, "kind": "novelty"|"random", "seed": int, "config": {...}}``
-  (for random runs ``config`` is ``{"samples", "representation", "n_agents", "steps"}``);
+  (for random runs ``config`` is ``{"samples", "representation", "n_agents", "steps"}``, and
+  ``"model"`` (its reference) for a capability model other than the paper's);
 - ``archive.jsonl``: every evaluation in evaluation order (see :mod:`swarmatlas.search.archive`),
   appended after each finished generation (novelty) or block of 100 (random);
 - ``top3.jsonl`` (novelty only): one ``{"generation": g, "members": [3 archive objects]}`` per
@@ -23,6 +24,8 @@ from typing import Any
 
 import numpy as np
 
+from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
+from swarmatlas.capability.resolve import model_ref
 from swarmatlas.representations.registry import check_name
 from swarmatlas.search.archive import Archive
 from swarmatlas.search.novelty import NoveltyConfig, NoveltySearch, SearchError, check_seed
@@ -114,8 +117,9 @@ def run_novelty(
     """Run (or resume) a novelty search into the folder ``out``.
 
     Args:
-        evaluate: ``(genomes (P, 9), seeds (P,), representation) -> (P, D)``, e.g. a pool's
-            ``evaluate``.
+        evaluate: ``(genomes (P, L), seeds (P,), representation) -> (P, D)``, e.g. a pool's
+            ``evaluate``, evaluating under ``config.model`` (bind it: a pool's ``evaluate``
+            with ``model=config.model``).
         on_generation: called after each generation is written (progress bars).
     """
     seed = check_seed(seed)
@@ -148,14 +152,21 @@ def run_novelty(
 
 
 def random_meta(
-    seed: int, samples: int, representation: str, n_agents: int, steps: int
+    seed: int,
+    samples: int,
+    representation: str,
+    n_agents: int,
+    steps: int,
+    model: CapabilityModel = PAPER_MODEL,
 ) -> dict[str, Any]:
-    config = {
+    config: dict[str, Any] = {
         "samples": samples,
         "representation": representation,
         "n_agents": n_agents,
         "steps": steps,
     }
+    if not model.is_paper:  # the paper's meta keeps its bytes
+        config["model"] = model_ref(model)
     return {"format": FORMAT, "kind": "random", "seed": seed, "config": config}
 
 
@@ -170,17 +181,22 @@ def run_random(
     steps: int,
     resume: bool = False,
     on_block: Callable[[RandomSearch], None] | None = None,
+    model: CapabilityModel = PAPER_MODEL,
 ) -> RandomSearch:
-    """Build (or resume) a random archive of ``samples`` evaluations into the folder ``out``."""
+    """Build (or resume) a random archive of ``samples`` evaluations into the folder ``out``
+    (genomes of ``model``; ``evaluate`` evaluates under it, as in :func:`run_novelty`)."""
     # validate everything before touching the disk; the evaluations build it (with the
     # caller's weights files), and the CLI builds it first
     check_name(representation)
-    search = RandomSearch(seed, samples)
+    search = RandomSearch(seed, samples, model=model)
     run = Path(out)
-    saved = _prepare(run, random_meta(seed, samples, representation, n_agents, steps), resume)
+    meta = random_meta(seed, samples, representation, n_agents, steps, model)
+    saved = _prepare(run, meta, resume)
     if saved is not None:
         try:
-            search = RandomSearch.from_archive(seed, samples, saved, drop_incomplete=True)
+            search = RandomSearch.from_archive(
+                seed, samples, saved, drop_incomplete=True, model=model
+            )
         except SearchError as exc:
             raise RunError(f"cannot resume {run}: {exc}") from None
     search.archive.save(run / ARCHIVE)
