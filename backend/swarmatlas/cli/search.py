@@ -41,6 +41,13 @@ def _progress(total: int, initial: int, desc: str, enabled: bool) -> Any:
 
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument(
+        "--model",
+        default="paper",
+        metavar="NAME|FILE.json",
+        help="capability model: a preset name or a JSON file (default: %(default)s; "
+        "see 'docs/models-in-search.md')",
+    )
+    p.add_argument(
         "--representation",
         default=PAPER.representation,
         help="behaviour representation (default: %(default)s)",
@@ -48,7 +55,11 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=0, help="run seed (default: %(default)s)")
     p.add_argument("--out", required=True, metavar="RUN", help="run folder to write")
     p.add_argument(
-        "--agents", type=int, default=PAPER.n_agents, help="swarm size N (default: %(default)s)"
+        "--agents",
+        type=int,
+        default=None,
+        help=f"swarm size N of the paper's model (default: {PAPER.n_agents}); any other model "
+        "fixes its own N",
     )
     p.add_argument(
         "--steps", type=int, default=PAPER.steps, help="ticks per simulation (default: %(default)s)"
@@ -93,9 +104,34 @@ def add_search_parser(subparsers: Any) -> argparse.ArgumentParser:
     return search
 
 
-def _pool(args: argparse.Namespace) -> Any:
-    """Local worker processes (``--workers``) or a Dask cluster (``--scheduler``)."""
-    return make_pool(args.workers or 0, args.agents, args.steps, scheduler_choice(args))
+def _model_and_agents(args: argparse.Namespace) -> tuple[Any, int]:
+    """The ``--model`` and the N it runs (InvalidInputError naming the option otherwise)."""
+    from swarmatlas.capability import load_model
+    from swarmatlas.capability.resolve import run_agents
+    from swarmatlas.errors import InvalidInputError
+
+    try:
+        model = load_model(args.model)
+    except InvalidInputError as exc:
+        raise InvalidInputError(f"--model: {exc}", field="model") from None
+    try:
+        return model, run_agents(model, args.agents)
+    except InvalidInputError as exc:
+        raise InvalidInputError(f"--agents: {exc}", field="n_agents") from None
+
+
+def _pool(args: argparse.Namespace, model: Any, n_agents: int) -> Any:
+    """Local worker processes (``--workers``) or a Dask cluster (``--scheduler``); the pool's N
+    is the paper's model's (another model's N travels with each call)."""
+    n = n_agents if model.is_paper else PAPER.n_agents
+    return make_pool(args.workers or 0, n, args.steps, scheduler_choice(args))
+
+
+def _evaluate(pool: Any, model: Any) -> Any:
+    """``pool.evaluate`` under ``model`` (the paper's: the pool's own call, unchanged)."""
+    import functools
+
+    return pool.evaluate if model.is_paper else functools.partial(pool.evaluate, model=model)
 
 
 def _resume_hint(args: argparse.Namespace) -> str:
@@ -110,6 +146,7 @@ def run_novelty_command(args: argparse.Namespace) -> int:
     from swarmatlas.search.runs import run_novelty
 
     try:
+        model, n_agents = _model_and_agents(args)
         config = NoveltyConfig(
             population=args.population,
             generations=args.generations,
@@ -118,10 +155,11 @@ def run_novelty_command(args: argparse.Namespace) -> int:
             mutation_rate=args.mutation_rate,
             tournament_size=args.tournament_size,
             representation=args.representation,
-            n_agents=args.agents,
+            n_agents=n_agents,
             steps=args.steps,
+            model=model,
         )
-        with _pool(args) as pool:
+        with _pool(args, model, n_agents) as pool:
             bar = _progress(config.generations, 0, "novelty search", not args.no_progress)
 
             def tick(search: Any) -> None:
@@ -135,7 +173,7 @@ def run_novelty_command(args: argparse.Namespace) -> int:
                     config,
                     args.seed,
                     args.out,
-                    pool.evaluate,
+                    _evaluate(pool, model),
                     resume=args.resume,
                     on_generation=tick,
                 )
@@ -152,8 +190,12 @@ def run_random_command(args: argparse.Namespace) -> int:
     from swarmatlas.search.runs import run_random
 
     try:
-        with _pool(args) as pool:
-            get_representation(args.representation, pool.weights)
+        model, n_agents = _model_and_agents(args)
+        with _pool(args, model, n_agents) as pool:
+            if model.is_paper:
+                get_representation(args.representation, pool.weights)
+            else:  # a representation the model cannot use: exit 2 naming what it can
+                get_representation(args.representation, pool.weights, model=model)
             total = -(-args.samples // 100) if args.samples > 0 else 0
             bar = _progress(total, 0, "random archive", not args.no_progress)
 
@@ -168,11 +210,12 @@ def run_random_command(args: argparse.Namespace) -> int:
                     args.samples,
                     args.representation,
                     args.out,
-                    pool.evaluate,
-                    n_agents=args.agents,
+                    _evaluate(pool, model),
+                    n_agents=n_agents,
                     steps=args.steps,
                     resume=args.resume,
                     on_block=tick,
+                    model=model,
                 )
     except ValueError as exc:
         return fail(str(exc))

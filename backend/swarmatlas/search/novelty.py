@@ -134,6 +134,13 @@ class NoveltyConfig:
                 f"representation must be one of {', '.join(representation_names())}, "
                 f"got {self.representation!r}"
             )
+        if not self.model.is_paper:
+            from swarmatlas.representations.models import check_usable
+
+            try:
+                check_usable(self.representation, self.model)
+            except InvalidInputError as exc:
+                raise ConfigError(str(exc), field="representation") from None
         _int_in("n_agents", self.n_agents, 2, MAX_AGENTS)
         _int_in("steps", self.steps, 1, MAX_STEPS)
 

@@ -159,7 +159,10 @@ def check_batch(
     """Validate in the caller's process, so bad input fails fast with a clear message
     (``representation`` is built from ``weights``, as the workers will; genomes ``(B, L)`` are
     checked by ``model``, whose errors name the genome and the gene)."""
-    get_representation(representation, weights)
+    if model.is_paper:
+        get_representation(representation, weights)
+    else:  # a representation that does not fit the model: InvalidInputError on representation
+        get_representation(representation, weights, model=model)
     g = validate_genomes(genomes) if model.is_paper else model.validate_genomes(genomes)
     s = np.asarray(seeds)
     if s.shape != (g.shape[0],) or (s.size and not np.issubdtype(s.dtype, np.integer)):
@@ -167,3 +170,10 @@ def check_batch(
     if s.size and s.min() < 0:
         raise GenomeError("seeds must be non-negative integers")
     return g, s.astype(np.int64)
+
+
+def rep_dim(representation: str, weights: WeightFiles, model: CapabilityModel = PAPER_MODEL) -> int:
+    """The vector length D of ``representation`` under ``model`` (an empty batch's width)."""
+    if model.is_paper:
+        return get_representation(representation, weights).dim
+    return get_representation(representation, weights, model=model).dim

@@ -34,11 +34,10 @@ import numpy as np
 
 from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
-from swarmatlas.representations.registry import get_representation
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
-from swarmatlas.workers.base import WaitsForSubmitted, call_size, check_batch
+from swarmatlas.workers.base import WaitsForSubmitted, call_size, check_batch, rep_dim
 from swarmatlas.workers.dask_cluster import (
     DaskLink,
     DaskMissingError,
@@ -201,7 +200,7 @@ class DaskPool(WaitsForSubmitted):
         g, s = check_batch(genomes, seeds, representation, self.weights, model)
         if g.shape[0] == 0:
             done: Future[np.ndarray] = Future()
-            done.set_result(np.zeros((0, get_representation(representation, self.weights).dim)))
+            done.set_result(np.zeros((0, rep_dim(representation, self.weights, model))))
             return done
         key = (representation, n, t)
         bounds = self.chunk_bounds(g.shape[0], *key)

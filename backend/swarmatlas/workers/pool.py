@@ -26,11 +26,16 @@ import numpy as np
 
 from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
-from swarmatlas.representations.registry import get_representation
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
-from swarmatlas.workers.base import EvaluationPool, WaitsForSubmitted, call_size, check_batch
+from swarmatlas.workers.base import (
+    EvaluationPool,
+    WaitsForSubmitted,
+    call_size,
+    check_batch,
+    rep_dim,
+)
 from swarmatlas.workers.scheduler import Call, Dispatcher, Priority, WorkerError
 from swarmatlas.workers.serial import SerialPool
 
@@ -99,7 +104,7 @@ class _DispatchingPool(WaitsForSubmitted):
         g, s = check_batch(genomes, seeds, representation, self.weights, model)
         if g.shape[0] == 0:
             done: Future[np.ndarray] = Future()
-            done.set_result(np.zeros((0, get_representation(representation, self.weights).dim)))
+            done.set_result(np.zeros((0, rep_dim(representation, self.weights, model))))
             return done
         bounds = self._chunks(g.shape[0])
         kwargs = {**self._task_kwargs, "weights": self.weights}

@@ -22,9 +22,15 @@ from swarmatlas.representations.registry import get_representation
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 
 
-def _resolve(representation: str | Representation, weights: WeightFiles) -> Representation:
+def _resolve(
+    representation: str | Representation,
+    weights: WeightFiles,
+    model: CapabilityModel = PAPER_MODEL,
+) -> Representation:
     if isinstance(representation, str):
-        return get_representation(representation, weights)
+        if model.is_paper:
+            return get_representation(representation, weights)
+        return get_representation(representation, weights, model=model)  # sized for its M
     return representation
 
 
@@ -51,7 +57,7 @@ def evaluate(
         model: the capability model the genomes ``(B, L = model.genome_length)`` belong to;
             the paper's runs exactly as before (``simulate_batch``).
     """
-    rep = _resolve(representation, weights)
+    rep = _resolve(representation, weights, model)
     g = np.asarray(genomes, dtype=np.float64)
     if g.ndim != 2:
         raise GenomeError(f"genomes must have shape (B, {model.genome_length}), got {g.shape}")
