@@ -315,6 +315,8 @@ def run_cluster_command(args: argparse.Namespace) -> int:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
         rows = []
+        # an archive of another capability model renders under it (its N, its colours)
+        extra = {} if archive.model.is_paper else {"model": archive.model}
         with make_pool(args.workers, n_agents, steps) as pool:
             futures = []
             for m in members:
@@ -327,12 +329,17 @@ def run_cluster_command(args: argparse.Namespace) -> int:
                         png_path=str(out / f"{stem}.png"),
                         size=args.size,
                         frame_every=args.frame_every,
+                        **extra,
                     )
                 )
                 rows.append({**m.to_json(), "gif": f"{stem}.gif", "png": f"{stem}.png"})
             for fut in futures:
                 fut.result()
         summary = _summary(args, meta, clustering, rows)
+        if not archive.model.is_paper:
+            from swarmatlas.capability.resolve import model_ref
+
+            summary["model"] = model_ref(archive.model)
         (out / "representatives.json").write_text(
             json.dumps(summary, indent=2) + "\n", encoding="utf-8"
         )

@@ -177,3 +177,10 @@ def rep_dim(representation: str, weights: WeightFiles, model: CapabilityModel = 
     if model.is_paper:
         return get_representation(representation, weights).dim
     return get_representation(representation, weights, model=model).dim
+
+
+def render_model(kwargs: dict[str, Any]) -> CapabilityModel:
+    """The model a render call's keyword arguments name (``model=``; absent or None: the
+    paper's), so that its run size is the model's N (``call_size``)."""
+    model = kwargs.get("model")
+    return PAPER_MODEL if model is None else model

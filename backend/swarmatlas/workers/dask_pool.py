@@ -37,7 +37,7 @@ from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
-from swarmatlas.workers.base import WaitsForSubmitted, call_size, check_batch, rep_dim
+from swarmatlas.workers.base import WaitsForSubmitted, call_size, check_batch, render_model, rep_dim
 from swarmatlas.workers.dask_cluster import (
     DaskLink,
     DaskMissingError,
@@ -233,7 +233,7 @@ class DaskPool(WaitsForSubmitted):
     ) -> Future[dict[str, Any]]:
         """Render one (genome, seed) on a worker and write the files here (keyword arguments
         as :func:`tasks.render`); the Future resolves to the same summary."""
-        n, t = call_size(self, n_agents, steps)
+        n, t = call_size(self, n_agents, steps, render_model(kwargs))
         fn = functools.partial(
             tasks.render_bytes, gif=gif_path is not None, png=png_path is not None, **kwargs
         )

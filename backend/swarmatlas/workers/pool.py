@@ -34,6 +34,7 @@ from swarmatlas.workers.base import (
     WaitsForSubmitted,
     call_size,
     check_batch,
+    render_model,
     rep_dim,
 )
 from swarmatlas.workers.scheduler import Call, Dispatcher, Priority, WorkerError
@@ -128,7 +129,7 @@ class _DispatchingPool(WaitsForSubmitted):
         **kwargs: Any,
     ) -> Future[dict[str, Any]]:
         """Render one (genome, seed) in a worker; kwargs as :func:`tasks.render` (gif_path...)."""
-        n, t = call_size(self, n_agents, steps)
+        n, t = call_size(self, n_agents, steps, render_model(kwargs))
         call: Call = (tasks.render, (np.asarray(genome, dtype=np.float64), int(seed), n, t), kwargs)
         return self._dispatcher.submit([call], combine=_first, priority=priority, group=group)
 

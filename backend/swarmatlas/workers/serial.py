@@ -17,7 +17,7 @@ from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
-from swarmatlas.workers.base import call_size, check_batch
+from swarmatlas.workers.base import call_size, check_batch, render_model
 from swarmatlas.workers.scheduler import Priority
 
 
@@ -90,7 +90,7 @@ class SerialPool:
         **kwargs: Any,
     ) -> dict[str, Any]:
         """See :func:`tasks.render`; keyword arguments: gif_path, png_path, size, frame_every."""
-        n, t = call_size(self, n_agents, steps)
+        n, t = call_size(self, n_agents, steps, render_model(kwargs))
         return tasks.render(genome, seed, n, t, **kwargs)
 
     def submit_render(
