@@ -77,6 +77,13 @@ def add_experiment_parser(subparsers: Any) -> argparse.ArgumentParser:
         metavar="kmedoids,hierarchical,spectral",
         help="default: the paper's three; add guided for Guided discovery's exemplars",
     )
+    auto.add_argument(
+        "--model",
+        default=None,
+        metavar="NAME|FILE.json",
+        help="capability model of every run: a preset name or a model file (default: paper); "
+        "the default representations are then the six that fit it",
+    )
     auto.add_argument("--seeds", type=_ints, default=None, metavar="0,1,2")
     auto.add_argument("--k", type=int, default=None, help=f"clusters (default {PAPER.clusters})")
     auto.add_argument("--population", type=int, default=None)
@@ -128,6 +135,10 @@ def config_from_args(args: argparse.Namespace) -> Any:
         "steps",
     )
     overrides = {f: getattr(args, f) for f in fields if getattr(args, f) is not None}
+    if args.model is not None:
+        from swarmatlas.capability import load_model
+
+        overrides["model"] = load_model(args.model)  # InvalidInputError: a message, exit 2
     if args.render_size is not None:
         overrides["render_size"] = args.render_size
     if args.frame_every is not None:
@@ -148,7 +159,7 @@ def run_automated(args: argparse.Namespace) -> int:
         config = config_from_args(args)
         for name in config.representations:  # fail at once (e.g. resnet without weights)
             try:
-                get_representation(name, weight_files())
+                get_representation(name, weight_files(), model=config.model)
             except ValueError as exc:
                 others = ",".join(r for r in config.representations if family(r) != "resnet")
                 hint = ""

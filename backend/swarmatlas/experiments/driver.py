@@ -72,7 +72,7 @@ class Renders:
         with self._lock:
             for member in taxonomy["representatives"]:
                 genome, seed = [float(x) for x in member["genome"]], int(member["seed"])
-                key = render_key(genome, seed, self.config.n_agents, self.config.steps, settings)
+                key = self._key(genome, seed, settings)
                 if key in self._pending or key in todo:
                     keys.append(key)
                 elif (
@@ -92,11 +92,22 @@ class Renders:
                     priority=Priority.BACKGROUND,
                     group=group,
                     **settings,
+                    **self._model,
                 )
                 for i, key in enumerate(batch):
                     self._pending[key] = (fut, i)
                 self.first = self.first or time.perf_counter()
         return keys
+
+    @property
+    def _model(self) -> dict[str, Any]:
+        """``{"model": ...}`` for a model other than the paper's (whose calls stay as they were)."""
+        return {} if self.config.model.is_paper else {"model": self.config.model}
+
+    def _key(self, genome: list[float], seed: int, settings: dict[str, Any]) -> str:
+        """The server's render key (another model's keys also hash its digest)."""
+        n, steps = self.config.n_agents, self.config.steps
+        return render_key(genome, seed, n, steps, settings, **self._model)
 
     def wait(self, keys: list[str]) -> None:
         """Wait for these renders and put each in place (once, whoever waits first)."""
@@ -148,7 +159,10 @@ class _Sweep:
             raise _StoppedError(spec.slug)
         start = time.perf_counter()
         evaluate = functools.partial(
-            self.pool.evaluate, priority=Priority.BACKGROUND, group=spec.slug
+            self.pool.evaluate,
+            priority=Priority.BACKGROUND,
+            group=spec.slug,
+            model=self.config.model,
         )
         on_block = functools.partial(self._moved, spec.slug)
         archive = run_archive(spec, self.config, self.out, evaluate, on_block=on_block)

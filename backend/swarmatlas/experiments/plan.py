@@ -19,6 +19,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from swarmatlas.capability import PAPER_MODEL, CapabilityModel
+from swarmatlas.capability.resolve import model_ref, resolve_model
 from swarmatlas.clustering import METHODS
 from swarmatlas.clustering.exemplars import EXTRA_METHODS
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
@@ -52,7 +54,13 @@ def is_aware(representation: str) -> bool:
 @dataclass(frozen=True)
 class SweepConfig:
     """Settings of a sweep; the defaults are the paper's (50 x 100 novelty, 5000 random, k 20,
-    its three clustering methods; ``guided`` is an extra method one may add)."""
+    its three clustering methods; ``guided`` is an extra method one may add).
+
+    ``model`` (a CapabilityModel, a preset name or a model's JSON; default the paper's) is the
+    capability model of every run: another model fixes ``n_agents`` (its N), and the default
+    representations become the paper's six that fit it (representations.models); naming one
+    that does not fit is an InvalidInputError on ``representation``.
+    """
 
     representations: tuple[str, ...] = REPRESENTATIONS
     sources: tuple[str, ...] = SOURCES
@@ -66,11 +74,13 @@ class SweepConfig:
     steps: int = DEFAULT_STEPS
     render_size: int = 300
     render_frame_every: int = 10
+    model: CapabilityModel = PAPER_MODEL
 
     def __post_init__(self) -> None:
         from swarmatlas.representations import representation_names
 
         _choices("representations", self.representations, tuple(representation_names()))
+        self._check_model()
         _choices("sources", self.sources, SOURCES)
         _choices("methods", self.methods, METHODS + EXTRA_METHODS)
         if not self.seeds or any(
@@ -88,6 +98,24 @@ class SweepConfig:
         if isinstance(self.k, bool) or not isinstance(self.k, int) or not 2 <= self.k <= smallest:
             raise PlanError(f"k must be an integer in [2, {smallest}] (archive size), got {self.k}")
 
+    def _check_model(self) -> None:
+        """Resolve ``model``; fix N for another model; check each representation fits it."""
+        from swarmatlas.capability.resolve import run_agents
+        from swarmatlas.representations.models import check_usable, fits
+
+        model = resolve_model(self.model)
+        object.__setattr__(self, "model", model)
+        if model.is_paper:
+            return
+        given = None if self.n_agents in (DEFAULT_AGENTS, model.n_agents) else self.n_agents
+        object.__setattr__(self, "n_agents", run_agents(model, given))
+        if self.representations == REPRESENTATIONS:
+            usable = tuple(r for r in REPRESENTATIONS if fits(r, model)[0])
+            object.__setattr__(self, "representations", usable)
+        for name in self.representations:
+            if name in REPRESENTATIONS:  # whether ssl-aware fits depends on its weights file:
+                check_usable(name, model)  # the CLI checks it with the files it uses
+
     @classmethod
     def quick(cls, **overrides: Any) -> SweepConfig:
         """The smoke-test sweep: 20 x 5 novelty, 500 random samples, 300 ticks."""
@@ -95,15 +123,25 @@ class SweepConfig:
         return cls(**{**base, **overrides})
 
     def to_dict(self) -> dict[str, Any]:
-        return {
-            k: list(v) if isinstance(v, tuple) else v for k, v in dataclasses.asdict(self).items()
+        """The settings as JSON; ``"model"`` (model_ref) only for a model other than the
+        paper's, so a paper sweep's ``sweep.json`` keeps its bytes."""
+        out = {
+            f.name: list(v) if isinstance(v, tuple) else v
+            for f in dataclasses.fields(self)
+            if f.name != "model"
+            for v in [getattr(self, f.name)]
         }
+        if not self.model.is_paper:
+            out["model"] = model_ref(self.model)
+        return out
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> SweepConfig:
         fields = {f.name for f in dataclasses.fields(cls)}
         kwargs: dict[str, Any] = {
-            k: tuple(v) if isinstance(v, list) else v for k, v in data.items() if k in fields
+            k: tuple(v) if isinstance(v, list) and k != "model" else v
+            for k, v in data.items()
+            if k in fields
         }
         return cls(**kwargs)
 

@@ -24,6 +24,7 @@ from typing import Any
 from sqlalchemy.engine import Engine
 from sqlmodel import Session
 
+from swarmatlas.capability.resolve import model_ref
 from swarmatlas.experiments.plan import SweepConfig, family, is_aware
 from swarmatlas.sessions.mode_options import AutomatedOptions
 from swarmatlas.sessions.renders import RenderStore
@@ -62,6 +63,10 @@ def session_params(config: SweepConfig, taxonomy: dict[str, Any], results: Path)
     """The session's params: its ``AutomatedOptions`` (checked as a request's are) plus the
     sweep identity (a key the options do not read)."""
     rep = taxonomy["representation"]
+    paper = config.model.is_paper
+    # another model's sessions name it (the sessions layer's ``model`` option); the paper's
+    # params keep the bytes they had before models existed
+    extra: dict[str, Any] = {} if paper else {"model": model_ref(config.model)}
     options = AutomatedOptions(
         n_agents=config.n_agents,
         steps=config.steps,
@@ -72,9 +77,10 @@ def session_params(config: SweepConfig, taxonomy: dict[str, Any], results: Path)
         samples=config.run_size(taxonomy["source"]),
         population=config.population,
         novelty_k=None,
+        **extra,
     )
     return {
-        **options.model_dump(),
+        **options.model_dump(exclude={"model"} if paper else None),
         "sweep": {
             "key": taxonomy["key"],
             "results": str(results.resolve()),
@@ -132,7 +138,13 @@ def create_sessions(
             )
             assert row.id is not None
             tiles = tiles_of(tax)
-            register_tiles(renders, tiles, n_agents=config.n_agents, steps=config.steps)
+            register_tiles(
+                renders,
+                tiles,
+                n_agents=config.n_agents,
+                steps=config.steps,
+                **({} if config.model.is_paper else {"model": config.model}),
+            )
             record_rows.save_record(
                 db,
                 session_id=row.id,

@@ -86,23 +86,28 @@ def run_archive(
     *,
     on_block: Callable[[int], None] | None = None,
 ) -> Archive:
-    """Run or resume one archive into its folder; ``on_block(len(archive))`` after each block."""
+    """Run or resume one archive into its folder; ``on_block(len(archive))`` after each block.
+
+    ``evaluate`` evaluates genomes of ``config.model`` (the driver binds the model to it)."""
     from swarmatlas.search.novelty import NoveltyConfig
     from swarmatlas.search.runs import novelty_meta, random_meta, run_novelty, run_random
 
     folder = spec.folder(root)
+    model = config.model
+    extra: dict[str, Any] = {} if model.is_paper else {"model": model}  # paper: as before
     ncfg = NoveltyConfig(
         population=config.population,
         generations=config.generations,
         representation=spec.representation,
         n_agents=config.n_agents,
         steps=config.steps,
+        **extra,
     )
     if spec.source == "novelty":
         meta = novelty_meta(ncfg, spec.seed)
     else:
         meta = random_meta(
-            spec.seed, config.samples, spec.representation, config.n_agents, config.steps
+            spec.seed, config.samples, spec.representation, config.n_agents, config.steps, model
         )
     finished = _finished_archive(folder, meta, config.run_size(spec.source))
     if finished is not None:
@@ -127,6 +132,7 @@ def run_archive(
         steps=config.steps,
         resume=True,
         on_block=None if on_block is None else (lambda s: on_block(len(s.archive))),
+        model=model,
     )
     return rsearch.archive
 
