@@ -164,3 +164,13 @@ def test_an_ssl_aware_network_retrained_for_three_types_fits_three_types_only(
     assert vectors.shape == (3, 6) and np.isfinite(vectors).all()
     with pytest.raises(ValueError, match="trained for 3 types"):
         rep.embed(_runs(PRESETS["four-types"]))
+
+
+def test_resnet_embeds_a_three_types_run_from_its_grey_capture(weight_files: WeightFiles) -> None:
+    pytest.importorskip("torch")
+    three = PRESETS["three-types"]
+    rep = get_representation("resnet", weight_files, model=three)
+    vectors = rep.embed(_runs(three, b=2))
+    assert vectors.shape == (2, 512) and np.isfinite(vectors).all()
+    with pytest.raises(InvalidInputError):
+        get_representation("resnet-aware", weight_files, model=three)
