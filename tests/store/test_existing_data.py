@@ -4,12 +4,12 @@
 
 from __future__ import annotations
 
+import json
 import sqlite3
 from pathlib import Path
 
-from sqlmodel import Session, SQLModel
+from sqlmodel import SQLModel
 
-from swarmatlas.store import models
 from swarmatlas.store.db import make_engine
 from tests.api.study_support import ADMIN_H, add_people, admin_client, begin, make_study
 
@@ -60,6 +60,13 @@ EXISTING = {
     ],
     "render_spec": ["key", "genome", "seed", "n_agents", "steps", "settings", "created_at"],
 }
+#: Columns added since (``migrations.add_model_columns``: ALTER TABLE ... ADD COLUMN, last, NULL
+#: in every older row = the paper's capability model).
+ADDED: dict[str, list[str]] = {
+    "discovery": ["model"],
+    "discovery_session": ["model"],
+    "render_spec": ["model"],
+}
 #: Tables of older folders that are replaced: ``init_db`` moves their rows (and drops them).
 #: ``generation_record`` numbered every record of a session in one ``index``; its rows are now
 #: ``session_record`` rows, each with a kind and its number in that kind (test_migrations.py).
@@ -87,6 +94,9 @@ def make_old_folder(path: Path) -> None:
     SQLModel.metadata.create_all(engine, tables=old)
     engine.dispose()
     with sqlite3.connect(path) as conn:
+        for table, columns in ADDED.items():  # the older folder had not these columns
+            for column in columns:
+                conn.execute(f'ALTER TABLE "{table}" DROP COLUMN "{column}"')
         for statements in REPLACED.values():
             for ddl in statements:
                 conn.execute(ddl)
@@ -95,7 +105,8 @@ def make_old_folder(path: Path) -> None:
 def test_the_tables_of_older_data_folders_keep_their_columns() -> None:
     tables = SQLModel.metadata.tables
     for name, columns in EXISTING.items():
-        assert [c.name for c in tables[name].columns] == columns, (
+        added = ADDED.get(name, [])
+        assert [c.name for c in tables[name].columns] == columns + added, (
             f"{name} changed: add a migration for data folders made before"
         )
     assert not set(REPLACED) & set(tables), "a replaced table is back: its rows were moved"
@@ -105,24 +116,22 @@ def test_a_data_folder_made_before_study_mode_is_served_and_runs_studies(tmp_pat
     data = tmp_path / "data"
     data.mkdir()
     make_old_folder(data / "swarmatlas.db")  # the folder as an older version left it
-    engine = make_engine(f"sqlite:///{data / 'swarmatlas.db'}")
-    with Session(engine) as db:
-        tax = models.Taxonomy(name="Mine", labels=["Snake"])
-        db.add(tax)
-        db.commit()
-        db.refresh(tax)
-        db.add(
-            models.Discovery(
-                taxonomy_id=tax.id, genome=[0.5] * 9, seed=3, n_agents=24, steps=100, label="Snake"
-            )
+    with sqlite3.connect(data / "swarmatlas.db") as conn:  # rows as the older version wrote
+        conn.execute(
+            "INSERT INTO taxonomy (name, labels, created_at) VALUES (?, ?, ?)",
+            ("Mine", '["Snake"]', "2026-01-01 00:00:00"),
         )
-        db.commit()
-    engine.dispose()
+        conn.execute(
+            "INSERT INTO discovery (taxonomy_id, genome, seed, n_agents, steps, label, note,"
+            " created_at) VALUES (1, ?, 3, 24, 100, 'Snake', '', '2026-01-01 00:00:00')",
+            (json.dumps([0.5] * 9),),
+        )
     with admin_client(data) as client:
         taxonomies = client.get("/api/taxonomies", headers=ADMIN_H).json()
         assert [(t["name"], t["discovery_count"]) for t in taxonomies] == [("Mine", 1)]
         detail = client.get(f"/api/taxonomies/{taxonomies[0]['id']}", headers=ADMIN_H).json()
         assert detail["discoveries"][0]["seed"] == 3
+        assert detail["discoveries"][0]["model"]["name"] == "paper"  # older rows: the paper's
         study = make_study(client)
         token = add_people(client, study["id"], 1)[0]["token"]
         assert begin(client, token)["stage"] == "working"

@@ -111,6 +111,7 @@ class AutomatedSession(BaseSession):
                     steps=self.steps,
                     representation=self.options.representation,
                     group=self.id,
+                    model=self.model,
                 )
             report = await asyncio.to_thread(search.tell, vectors)
             payload: dict[str, Any] = {
@@ -211,7 +212,9 @@ class AutomatedSession(BaseSession):
             labels = result.labels.tolist()
         tiles = self.state["representatives"]
         shown = [int(i) for i in reps.get("archive_index", [])]
-        jobs = tile_jobs(self.services.renders, tiles, n_agents=self.n_agents, steps=self.steps)
+        jobs = tile_jobs(
+            self.services.renders, tiles, n_agents=self.n_agents, steps=self.steps, model=self.model
+        )
         for i in buf.keep:  # the page shown before a re-cluster: no longer the tiles
             buf.entries[i].pop("gif_url", None)
         for i, job in zip(shown, jobs, strict=True):

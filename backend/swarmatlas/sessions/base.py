@@ -26,6 +26,7 @@ from typing import Any, ClassVar
 import numpy as np
 from sqlmodel import Session
 
+from swarmatlas.capability import CapabilityModel
 from swarmatlas.errors import ConflictError, NotFoundError
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.knowledge import Run, SuggestionMode
@@ -79,6 +80,8 @@ class BaseSession:
         self.taxonomy_id: int = row.taxonomy_id
         self.params: dict[str, Any] = dict(row.params)  # as stored (the API shows them)
         self.options = stored_options(self.mode, self.params)  # what the session reads
+        # its capability model: in params unless it is the paper's (rows from before models)
+        self.model: CapabilityModel = self.options.capability
         self.state: dict[str, Any] = dict(row.state)
         self.status: Status = row.status  # type: ignore[assignment]
         self.error: str | None = row.error
@@ -162,7 +165,11 @@ class BaseSession:
         session shows them (a participant may fetch exactly the renders of their sessions);
         returns their jobs."""
         jobs = register_tiles(
-            self.services.renders, stored, n_agents=self.n_agents, steps=self.steps
+            self.services.renders,
+            stored,
+            n_agents=self.n_agents,
+            steps=self.steps,
+            model=self.model,
         )
         with self.db() as db:
             render_rows.record_render_uses(db, session_id=self.id, keys=[j.key for j in jobs])
@@ -175,7 +182,9 @@ class BaseSession:
 
     @property
     def suggestion_mode(self) -> SuggestionMode:
-        return self.options.suggestions
+        """The option; "off" under a model other than the paper's: suggestions compare a
+        tile with the taxonomy's discoveries, whose vectors are the paper's runs'."""
+        return self.options.suggestions if self.model.is_paper else "off"
 
     def tiles(self, stored: Sequence[StoredTile], vectors: np.ndarray | None = None) -> list[Tile]:
         """The tiles a person sees of stored tiles, with label suggestions when their
@@ -191,6 +200,7 @@ class BaseSession:
             n_agents=self.n_agents,
             steps=self.steps,
             suggestions=suggestions,
+            model=self.model,
         )
 
     def learning(self) -> Learning | None:

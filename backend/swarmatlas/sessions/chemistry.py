@@ -104,7 +104,13 @@ class ChemistrySession(BaseSession):
 
     def _queue_renders(self, node: ChemistryNode) -> None:
         stored = node_tiles(node)
-        jobs = tile_jobs(self.services.renders, stored, n_agents=self.n_agents, steps=self.steps)
+        jobs = tile_jobs(
+            self.services.renders,
+            stored,
+            n_agents=self.n_agents,
+            steps=self.steps,
+            model=self.model,
+        )
         for i, job in enumerate(jobs):
             task = self.services.renders.ensure_soon(job)
             task.add_done_callback(functools.partial(self._render_done, node.id, i))

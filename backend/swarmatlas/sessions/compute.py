@@ -5,6 +5,9 @@ in-process pool, in its thread), never on the event loop. Each call says how urg
 (:class:`Priority`: interactive, soon, background; see :mod:`swarmatlas.workers.scheduler`),
 and work of one level is shared round-robin by ``group`` (a session id, a render key).
 Retrying work lost to a dead worker is the pool's job, not this layer's.
+
+A capability model other than the paper's is passed on as ``model=``; for the paper's model no
+``model`` argument is passed at all, so its calls are exactly those made before models existed.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from swarmatlas.capability import PAPER_MODEL, CapabilityModel
 from swarmatlas.genome import ETA_INDEX, agent_counts
 from swarmatlas.sessions.renders import RenderJob, render_group
 from swarmatlas.workers.base import EvaluationPool
@@ -30,7 +34,12 @@ class SimSummary:
 
     agnostic: list[float]
     aware: list[float]
-    counts: tuple[int, int]
+    counts: tuple[int, ...]
+
+
+def model_kwargs(model: CapabilityModel) -> dict[str, CapabilityModel]:
+    """``{"model": model}`` for a model other than the paper's, ``{}`` for the paper's."""
+    return {} if model.is_paper else {"model": model}
 
 
 class Compute:
@@ -54,8 +63,9 @@ class Compute:
         representation: str,
         priority: Priority = Priority.BACKGROUND,
         group: Hashable = None,
+        model: CapabilityModel = PAPER_MODEL,
     ) -> np.ndarray:
-        """Behaviour vectors ``(B, D) float64`` of ``genomes (B, 9)`` with ``seeds (B,)``."""
+        """Behaviour vectors ``(B, D) float64`` of ``genomes (B, L)`` with ``seeds (B,)``."""
         fut = self.pool.submit_evaluate(
             genomes,
             seeds,
@@ -64,14 +74,21 @@ class Compute:
             steps=steps,
             priority=priority,
             group=group,
+            **model_kwargs(model),
         )
         return np.asarray(await asyncio.wrap_future(fut), dtype=np.float64)
 
     async def simulate(
-        self, genome: Sequence[float], seed: int, *, n_agents: int, steps: int
+        self,
+        genome: Sequence[float],
+        seed: int,
+        *,
+        n_agents: int,
+        steps: int,
+        model: CapabilityModel = PAPER_MODEL,
     ) -> SimSummary:
-        """One run for a person (interactive): the 15 type-aware features (the last 5 are the
-        type-agnostic ones) and the counts."""
+        """One run for a person (interactive): the 5 (M + 1) type-aware features (the last 5
+        are the type-agnostic ones) and the ``(M,)`` counts."""
         aware = await self.evaluate(
             np.asarray([genome], dtype=np.float64),
             np.asarray([seed], dtype=np.int64),
@@ -79,11 +96,14 @@ class Compute:
             steps=steps,
             representation="handcrafted-aware",
             priority=Priority.INTERACTIVE,
+            model=model,
         )
         row = [float(x) for x in aware[0]]
-        return SimSummary(
-            agnostic=row[10:15], aware=row, counts=agent_counts(float(genome[ETA_INDEX]), n_agents)
-        )
+        if model.is_paper:
+            counts = agent_counts(float(genome[ETA_INDEX]), n_agents)
+        else:
+            counts = tuple(int(c) for c in model.counts(np.asarray(genome, dtype=np.float64)))
+        return SimSummary(agnostic=row[-5:], aware=row, counts=counts)
 
     async def render(
         self,
@@ -104,6 +124,7 @@ class Compute:
             priority=priority,
             group=render_group(job.key),
             **dict(job.settings),
+            **model_kwargs(job.model),
         )
         await asyncio.wrap_future(fut)
 

@@ -67,3 +67,31 @@ class Strict(BaseModel):
     """Request bodies reject unknown fields, so a typo is an error, not a silent default."""
 
     model_config = ConfigDict(extra="forbid")
+
+
+def _a_model(value: Any) -> Any:
+    """A preset name or a model's JSON object, read as :func:`resolve_model` reads it and kept
+    in its stored form (``model_ref``: the preset's name, or the model's JSON)."""
+    from swarmatlas.capability.resolve import model_ref, resolve_model
+    from swarmatlas.errors import InvalidInputError
+
+    if not isinstance(value, str | dict):
+        raise ValueError(f"must be a preset name or a model as a JSON object, got {value!r}")
+    try:
+        return model_ref(resolve_model(value))
+    except InvalidInputError as exc:
+        raise ValueError(str(exc)) from None
+
+
+if TYPE_CHECKING:
+    ModelOption: TypeAlias = str | dict[str, Any]
+else:
+    ModelOption = Annotated[
+        str | dict[str, Any],
+        Field(
+            description="the capability model: a preset name (GET /api/models) or a model as "
+            'JSON; default "paper"',
+            examples=["paper", "three-types"],
+        ),
+        BeforeValidator(_a_model),
+    ]

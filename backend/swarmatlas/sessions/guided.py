@@ -177,6 +177,7 @@ class GuidedSession(BaseSession):
                     representation=self.representation,
                     priority=Priority.SOON if self._awaited() else Priority.BACKGROUND,
                     group=self.id,
+                    model=self.model,
                 )
             payload = await asyncio.to_thread(pool.tell, vectors)  # novelty scoring: a thread
             await asyncio.to_thread(self._save_block, block, payload)
@@ -259,7 +260,9 @@ class GuidedSession(BaseSession):
             return  # the person moved on first
         self._guess = (spec_key(spec), payload)
         renders = self.services.renders
-        for job in tile_jobs(renders, payload["tiles"], n_agents=self.n_agents, steps=self.steps):
+        for job in tile_jobs(
+            renders, payload["tiles"], n_agents=self.n_agents, steps=self.steps, model=self.model
+        ):
             renders.ensure_soon(job, priority=Priority.BACKGROUND)
 
     def _choose(self, spec: dict[str, Any], space: Space, n_blocks: int) -> dict[str, Any]:

@@ -56,6 +56,9 @@ def search_config(
     }
     if options.novelty_k is not None:
         kw["k"] = options.novelty_k
+    model = options.capability
+    if not model.is_paper:  # the paper's config keeps its fields (and its archive's bytes)
+        kw["model"] = model
     return NoveltyConfig(**kw)
 
 
@@ -134,6 +137,7 @@ class HilNsSession(BaseSession):
                     representation=self.config.representation,
                     priority=Priority.SOON if self._awaited(g) else Priority.BACKGROUND,
                     group=self.id,
+                    model=self.model,
                 )
             space, examples = await current_space(
                 self.services.knowledge,
@@ -235,7 +239,11 @@ class HilNsSession(BaseSession):
             top = [int(i) for i in payload["top"]]
             entries = payload_entries(payload, generation=index)
             jobs = tile_jobs(
-                self.services.renders, payload["tiles"], n_agents=self.n_agents, steps=self.steps
+                self.services.renders,
+                payload["tiles"],
+                n_agents=self.n_agents,
+                steps=self.steps,
+                model=self.model,
             )
             for i, job in zip(top, jobs, strict=True):
                 entries[i]["gif_url"] = self.services.renders.links(job.key).gif_url

@@ -32,6 +32,7 @@ from swarmatlas.sessions.mode_options import (
     GuidedOptions,
     SessionOptions,
 )
+from swarmatlas.sessions.model_checks import check_model_options
 from swarmatlas.sessions.options import check_representation as check_representation_here
 from swarmatlas.sessions.options import representation_info
 from swarmatlas.sessions.services import Services
@@ -67,7 +68,9 @@ async def check_representation(rep: str, *, weights: WeightFiles) -> None:
 
 async def check_options(options: SessionOptions, *, weights: WeightFiles) -> None:
     """Checks the options model cannot make: engine names registered and runnable here, and
-    (Automated) k within samples and a clustering that fits in memory."""
+    (Automated) k within samples and a clustering that fits in memory; the run size and the
+    representation under the capability model (:mod:`swarmatlas.sessions.model_checks`)."""
+    check_model_options(options, weights)
     await check_representation(options.space, weights=weights)
     if isinstance(options, GuidedOptions) and options.block > options.pool_size:
         raise InvalidInputError(
@@ -126,7 +129,7 @@ class SessionManager:
         if type(options) is not MODE_OPTIONS[mode]:
             raise TypeError(f"a {mode} session takes {MODE_OPTIONS[mode].__name__}")
         await check_options(options, weights=self.services.weights)
-        params = options.model_dump()
+        params = options.stored()
         with self.services.db() as db:
             if taxonomy_id is None:
                 tax_id = taxonomies.ensure_default_taxonomy(db).id
@@ -134,7 +137,12 @@ class SessionManager:
                 tax_id = taxonomies.get_taxonomy(db, taxonomy_id=taxonomy_id).id
             assert tax_id is not None
             row = session_rows.create_session_row(
-                db, mode=mode.value, seed=seed, taxonomy_id=tax_id, params=params
+                db,
+                mode=mode.value,
+                seed=seed,
+                taxonomy_id=tax_id,
+                params=params,
+                model=options.capability,
             )
         assert row.id is not None
         runner = await self.get(row.id)

@@ -16,8 +16,10 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import Field, ValidationError
+from pydantic import Field, ValidationError, model_validator
 
+from swarmatlas.capability import PAPER_MODEL, CapabilityModel
+from swarmatlas.capability.resolve import resolve_model
 from swarmatlas.defaults import PAPER
 from swarmatlas.errors import ConflictError
 from swarmatlas.sessions.fields import (
@@ -25,6 +27,7 @@ from swarmatlas.sessions.fields import (
     Clustering,
     Flag,
     JsonNumber,
+    ModelOption,
     Representation,
     Source,
     Steps,
@@ -49,8 +52,15 @@ NoveltyK = Annotated[int, limited("novelty_k"), JsonNumber]
 
 
 class SessionOptions(Strict):
-    """What every mode takes: the run size and the label suggestions on its tiles."""
+    """What every mode takes: the capability model, the run size and the label suggestions on
+    its tiles.
 
+    ``model`` is kept in its stored form (a preset's name or a model's JSON); a model other
+    than the paper's fixes N, so ``n_agents`` left out becomes the model's N (an explicit one
+    that differs is refused when the session is made, naming ``n_agents``).
+    """
+
+    model: ModelOption = PAPER_MODEL.name
     n_agents: Agents = PAPER.n_agents
     steps: Steps = PAPER.steps
     suggestions: SuggestionOption = Field(
@@ -58,6 +68,24 @@ class SessionOptions(Strict):
         description='label suggestions on tiles: "prior" (the taxonomy\'s discoveries, the '
         'paper\'s gallery for labels that have none yet), "own" (the taxonomy only), "off"',
     )
+
+    @model_validator(mode="after")
+    def _model_agents(self) -> SessionOptions:
+        capability = self.capability
+        if not capability.is_paper and "n_agents" not in self.model_fields_set:
+            self.n_agents = capability.n_agents
+        return self
+
+    @property
+    def capability(self) -> CapabilityModel:
+        """The capability model (already checked: a stored form reads back)."""
+        return resolve_model(self.model)
+
+    def stored(self) -> dict[str, Any]:
+        """The ``params`` a session row stores: every option; ``model`` only when it is not the
+        paper's, so a paper session's params keep the bytes they had before models existed."""
+        exclude = {"model"} if self.model == PAPER_MODEL.name else None
+        return self.model_dump(exclude=exclude)
 
     @property
     def space(self) -> str:

@@ -1,6 +1,8 @@
 """Content-addressed render files: ``<renders_dir>/<key>.gif`` and ``<key>.png``.
 
-The key is a truncated sha256 of (genome floats' repr, seed, agents, steps, render settings), so
+The key is a truncated sha256 of (genome floats' repr, seed, agents, steps, render settings and,
+for a capability model other than the paper's, the model's digest; the paper's keys are exactly
+those made before models existed), so
 the same behaviour is never rendered twice and a missing file can always be re-rendered from the
 :class:`~swarmatlas.store.models.RenderSpec` row. :meth:`RenderStore.register` is the one place
 that writes those rows: whatever shows a render (a tile, a discovery, the gallery, the
@@ -22,7 +24,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol
 
+from swarmatlas.capability import PAPER_MODEL, CapabilityModel
 from swarmatlas.sessions.vocabulary import RenderLinks
+from swarmatlas.store.model_column import decode_model, encode_model
 from swarmatlas.store.renders import RenderSpecFields
 from swarmatlas.workers.scheduler import Priority
 
@@ -39,17 +43,20 @@ RENDER_KINDS = ("gif", "png")
 
 @dataclass(frozen=True)
 class RenderJob:
-    """What to render: one run and the picture settings."""
+    """What to render: one run (under its capability model) and the picture settings."""
 
     genome: tuple[float, ...]
     seed: int
     n_agents: int
     steps: int
     settings: tuple[tuple[str, Any], ...]
+    model: CapabilityModel = PAPER_MODEL
 
     @property
     def key(self) -> str:
-        return render_key(self.genome, self.seed, self.n_agents, self.steps, dict(self.settings))
+        return render_key(
+            self.genome, self.seed, self.n_agents, self.steps, dict(self.settings), self.model
+        )
 
     def spec(self) -> RenderSpecFields:
         """The spec row that lets the render be made again from its key."""
@@ -60,17 +67,20 @@ class RenderJob:
             "n_agents": self.n_agents,
             "steps": self.steps,
             "settings": dict(self.settings),
+            "model": encode_model(self.model),
         }
 
     @classmethod
     def from_spec(cls, spec: Any) -> RenderJob:
-        """From a stored spec (anything with genome, seed, n_agents, steps, settings)."""
+        """From a stored spec (anything with genome, seed, n_agents, steps, settings and
+        optionally ``model``, the column text: None is the paper's)."""
         return cls(
             genome=tuple(float(x) for x in spec.genome),
             seed=int(spec.seed),
             n_agents=int(spec.n_agents),
             steps=int(spec.steps),
             settings=tuple(sorted(dict(spec.settings).items())),
+            model=decode_model(getattr(spec, "model", None)),
         )
 
 
@@ -86,19 +96,25 @@ class Renderer(Protocol):
 
 
 def render_key(
-    genome: Sequence[float], seed: int, n_agents: int, steps: int, settings: dict[str, Any]
+    genome: Sequence[float],
+    seed: int,
+    n_agents: int,
+    steps: int,
+    settings: dict[str, Any],
+    model: CapabilityModel = PAPER_MODEL,
 ) -> str:
-    """The content address of a render (hex, KEY_LENGTH characters)."""
-    blob = json.dumps(
-        {
-            "genome": [repr(float(x)) for x in genome],
-            "seed": int(seed),
-            "agents": int(n_agents),
-            "steps": int(steps),
-            "render": {k: settings[k] for k in sorted(settings)},
-        },
-        sort_keys=True,
-    )
+    """The content address of a render (hex, KEY_LENGTH characters); a model other than the
+    paper's adds its digest (the paper's keys keep every byte)."""
+    body: dict[str, Any] = {
+        "genome": [repr(float(x)) for x in genome],
+        "seed": int(seed),
+        "agents": int(n_agents),
+        "steps": int(steps),
+        "render": {k: settings[k] for k in sorted(settings)},
+    }
+    if not model.is_paper:
+        body["model"] = model.digest()
+    blob = json.dumps(body, sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()[:KEY_LENGTH]
 
 
@@ -137,13 +153,22 @@ class RenderStore:
         self._tasks: set[asyncio.Task[str]] = set()
         self._registered: set[str] = set()  # keys whose spec row exists (saves a query each)
 
-    def job(self, genome: Sequence[float], seed: int, n_agents: int, steps: int) -> RenderJob:
+    def job(
+        self,
+        genome: Sequence[float],
+        seed: int,
+        n_agents: int,
+        steps: int,
+        *,
+        model: CapabilityModel = PAPER_MODEL,
+    ) -> RenderJob:
         return RenderJob(
             genome=tuple(float(x) for x in genome),
             seed=int(seed),
             n_agents=int(n_agents),
             steps=int(steps),
             settings=tuple(sorted(self.settings.items())),
+            model=model,
         )
 
     def register(self, jobs: Sequence[RenderJob]) -> None:

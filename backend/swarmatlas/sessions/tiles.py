@@ -11,6 +11,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from swarmatlas.capability import PAPER_MODEL, CapabilityModel
 from swarmatlas.sessions.renders import RenderJob, RenderStore
 from swarmatlas.sessions.vocabulary import StoredTile, Suggestion, Tile
 
@@ -35,17 +36,27 @@ def stored_tiles(
 
 
 def tile_jobs(
-    renders: RenderStore, stored: Sequence[StoredTile], *, n_agents: int, steps: int
+    renders: RenderStore,
+    stored: Sequence[StoredTile],
+    *,
+    n_agents: int,
+    steps: int,
+    model: CapabilityModel = PAPER_MODEL,
 ) -> list[RenderJob]:
-    """The render job of each stored tile."""
-    return [renders.job(t["genome"], t["seed"], n_agents, steps) for t in stored]
+    """The render job of each stored tile (under the session's capability model)."""
+    return [renders.job(t["genome"], t["seed"], n_agents, steps, model=model) for t in stored]
 
 
 def register_tiles(
-    renders: RenderStore, stored: Sequence[StoredTile], *, n_agents: int, steps: int
+    renders: RenderStore,
+    stored: Sequence[StoredTile],
+    *,
+    n_agents: int,
+    steps: int,
+    model: CapabilityModel = PAPER_MODEL,
 ) -> list[RenderJob]:
     """Register the tiles' renders (one transaction for the new ones); returns their jobs."""
-    jobs = tile_jobs(renders, stored, n_agents=n_agents, steps=steps)
+    jobs = tile_jobs(renders, stored, n_agents=n_agents, steps=steps, model=model)
     renders.register(jobs)
     return jobs
 
@@ -57,10 +68,11 @@ def make_tiles(
     n_agents: int,
     steps: int,
     suggestions: Sequence[list[Suggestion]] | None = None,
+    model: CapabilityModel = PAPER_MODEL,
 ) -> list[Tile]:
     """The tiles a person sees, in order (``tile`` = position); reads nothing, writes nothing."""
     out = []
-    jobs = tile_jobs(renders, stored, n_agents=n_agents, steps=steps)
+    jobs = tile_jobs(renders, stored, n_agents=n_agents, steps=steps, model=model)
     for i, (t, job) in enumerate(zip(stored, jobs, strict=True)):
         out.append(
             Tile(

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from sqlmodel import Session
 
+from swarmatlas.capability.resolve import model_summary
 from swarmatlas.sessions.base import BaseSession
-from swarmatlas.sessions.vocabulary import Generation, SessionState
+from swarmatlas.sessions.vocabulary import Generation, ModelSummary, SessionState
 from swarmatlas.store import sessions as session_rows
 from swarmatlas.store import taxonomies
 
@@ -40,4 +41,5 @@ def session_state(db: Session, runner: BaseSession, *, with_current: bool = True
         progress=runner.progress(),
         current=current,
         learning=runner.learning(),
+        model=ModelSummary(**model_summary(runner.model)),
     )

@@ -127,6 +127,21 @@ class Learning(BaseModel):
     hidden: int = Field(description='behaviours not shown because they look like "Random" ones')
 
 
+class ModelSummary(BaseModel):
+    """What a session, a discovery or a run shows of its capability model (the legend's data;
+    ``capability.resolve.model_summary``)."""
+
+    name: str
+    preset: bool = Field(description="the model is a preset (its name is enough to name it)")
+    digest: str = Field(description="fingerprint of every value but the name (16 hex digits)")
+    n_types: int
+    n_agents: int
+    genome_length: int
+    n_sensors: int
+    type_letters: list[str] = Field(description="[M] the types' letters, type 0 first")
+    type_colours: list[str] = Field(description="[M] the types' #rrggbb colours in pictures")
+
+
 class SessionState(BaseModel):
     """A session as the person sees it (``GET /api/sessions/{id}``)."""
 
@@ -162,6 +177,7 @@ class SessionState(BaseModel):
     learning: Learning | None = Field(
         default=None, description="learn_from_labels sessions: the metric in use"
     )
+    model: ModelSummary = Field(description="the capability model its runs use")
 
 
 class TreeNode(BaseModel):

@@ -52,6 +52,7 @@ def init_db(engine: Engine) -> None:
     date (:mod:`swarmatlas.store.migrations`)."""
     SQLModel.metadata.create_all(engine)
     migrations.move_generation_records(engine)
+    migrations.add_model_columns(engine)
 
 
 def session_scope(engine: Engine) -> Iterator[Session]:

@@ -5,9 +5,14 @@ JSON layout (format version 2)::
     {"format": "swarmatlas-taxonomy", "version": 2,
      "provenance": {"app", "app_version", "host", "exported_at", "taxonomy_id", "taxonomy_name"},
      "taxonomy": {"id", "name": str, "labels": [str, ...], "lineage": [step, ...]},
-     "discoveries": [{"id", "label", "note", "genome": [9 floats], "seed", "n_agents", "n_a",
-                      "n_b", "steps", "mode", "session_id", "generation", "tile", "created_at",
+     "models": [model_ref, ...],
+     "discoveries": [{"id", "label", "note", "model": model_ref, "genome": [L floats], "seed",
+                      "n_agents", "counts": [M ints], "n_a", "n_b", "steps", "mode",
+                      "session_id", "generation", "tile", "created_at",
                       "lineage": [step, ...]}, ...]}
+
+``model_ref`` is a preset's name (``"paper"`` too) or a user's model as its JSON object
+(:mod:`swarmatlas.store.exchange_models`); a record without one imports as the paper's.
 
 One discovery's file is ``{"format": "swarmatlas-discovery", "version": 2, "provenance",
 "discovery": {...one record as above...}}``. Version 1 (and an old export with no version) is
@@ -15,13 +20,15 @@ the taxonomy layout without provenance and lineage; it still imports. A version 
 :data:`EXPORT_VERSION` is refused, naming both. A lineage step is
 :class:`swarmatlas.store.lineage.LineageStep`.
 
-The CSV has one row per discovery, the genome spread over the columns ``vA_l0 .. eta``.
+The CSV has one row per discovery: its model, the genome as a JSON list (any model) and, for
+the paper's model, spread over the columns ``vA_l0 .. eta`` too.
 """
 
 from __future__ import annotations
 
 import csv
 import io
+import json
 import socket
 from datetime import UTC, datetime
 from typing import Any
@@ -29,9 +36,10 @@ from typing import Any
 from sqlmodel import Session
 
 from swarmatlas import __version__
+from swarmatlas.capability.resolve import model_ref
 from swarmatlas.config import LIMITS
-from swarmatlas.genome import GENE_NAMES, GenomeError, agent_counts, validate_genome
-from swarmatlas.store import lineage
+from swarmatlas.genome import GENE_NAMES
+from swarmatlas.store import exchange_models, lineage
 from swarmatlas.store import taxonomies as repo
 from swarmatlas.store.models import Discovery, Taxonomy, utcnow
 
@@ -43,6 +51,8 @@ CSV_COLUMNS: tuple[str, ...] = (
     "id",
     "label",
     "note",
+    "model",
+    "genome",
     *GENE_NAMES,
     "seed",
     "n_agents",
@@ -59,16 +69,18 @@ CSV_COLUMNS: tuple[str, ...] = (
 
 def discovery_record(disc: Discovery, steps: list[Any] | None = None) -> dict[str, Any]:
     """One discovery as a flat, JSON-ready dict (the export's row); ``steps`` its lineage."""
-    n_a, n_b = agent_counts(disc.genome[8], disc.n_agents)
+    model = exchange_models.record_fields(disc)
     return {
         "id": disc.id,
         "label": disc.label,
         "note": disc.note,
+        "model": model["model"],
         "genome": list(disc.genome),
         "seed": disc.seed,
         "n_agents": disc.n_agents,
-        "n_a": n_a,
-        "n_b": n_b,
+        "counts": model["counts"],
+        "n_a": model["n_a"],
+        "n_b": model["n_b"],
         "steps": disc.steps,
         "mode": disc.mode,
         "session_id": disc.session_id,
@@ -96,6 +108,7 @@ def export_json(db: Session, *, taxonomy_id: int) -> dict[str, Any]:
     tax = repo.get_taxonomy(db, taxonomy_id=taxonomy_id)
     discs = repo.list_discoveries(db, taxonomy_id=taxonomy_id)
     steps = lineage.discovery_lineages(db, discovery_ids=[d.id for d in discs if d.id])
+    records = [discovery_record(d, steps.get(d.id or -1)) for d in discs]
     return {
         "format": EXPORT_FORMAT,
         "version": EXPORT_VERSION,
@@ -106,7 +119,8 @@ def export_json(db: Session, *, taxonomy_id: int) -> dict[str, Any]:
             "labels": list(tax.labels),
             "lineage": lineage.taxonomy_lineage(db, taxonomy_id=taxonomy_id),
         },
-        "discoveries": [discovery_record(d, steps.get(d.id or -1)) for d in discs],
+        "models": exchange_models.models_used(records),
+        "discoveries": records,
     }
 
 
@@ -128,15 +142,19 @@ def export_csv(db: Session, *, taxonomy_id: int) -> str:
 
 
 def csv_from_export(data: dict[str, Any]) -> str:
-    """The CSV of a JSON export: one row per discovery, the genome over ``vA_l0 .. eta``."""
+    """The CSV of a JSON export: one row per discovery, its model (a name, or a user's model's
+    JSON), the genome as a JSON list and, for the paper's model, over ``vA_l0 .. eta``."""
     out = io.StringIO()
     writer = csv.DictWriter(out, fieldnames=list(CSV_COLUMNS), lineterminator="\n")
     writer.writeheader()
     for rec in data["discoveries"]:
-        row = {k: v for k, v in rec.items() if k not in ("genome", "lineage")}
-        row.update(
-            {name: repr(float(v)) for name, v in zip(GENE_NAMES, rec["genome"], strict=True)}
-        )
+        row = {k: v for k, v in rec.items() if k not in ("genome", "lineage", "counts", "model")}
+        ref = rec.get("model", "paper")
+        row["model"] = ref if isinstance(ref, str) else json.dumps(ref, sort_keys=True)
+        row["genome"] = json.dumps([float(v) for v in rec["genome"]])
+        if ref == "paper":
+            genes = zip(GENE_NAMES, rec["genome"], strict=True)
+            row.update({name: repr(float(v)) for name, v in genes})
         writer.writerow({k: "" if row.get(k) is None else row[k] for k in CSV_COLUMNS})
     return out.getvalue()
 
@@ -161,10 +179,7 @@ def _check_discovery(rec: Any, i: int) -> dict[str, Any]:
     where = f"discoveries[{i}]" if i >= 0 else "discovery"
     if not isinstance(rec, dict):
         raise repo.StoreError(f"{where} must be an object")
-    try:
-        genome = validate_genome(rec.get("genome"))  # type: ignore[arg-type]
-    except GenomeError as exc:
-        raise repo.StoreError(f"{where}.genome: {exc}") from None
+    model, genome = exchange_models.check_model_and_genome(rec, where)
     created = rec.get("created_at")
     try:
         created_at = datetime.fromisoformat(created) if isinstance(created, str) else None
@@ -176,10 +191,13 @@ def _check_discovery(rec: Any, i: int) -> dict[str, Any]:
     if not isinstance(label, str) or not isinstance(note, str):
         raise repo.StoreError(f"{where}.label and .note must be texts")
     mode = rec.get("mode")
+    n_agents = _int_field(rec, "n_agents", where, *LIMITS.agents)
+    exchange_models.check_agents(model, n_agents, where)
     checked = {
-        "genome": genome.tolist(),
+        "genome": genome,
+        "model": model,
         "seed": _int_field(rec, "seed", where, *LIMITS.seed),
-        "n_agents": _int_field(rec, "n_agents", where, *LIMITS.agents),
+        "n_agents": n_agents,
         "steps": _int_field(rec, "steps", where, *LIMITS.steps),
         "label": label,
         "note": note,
@@ -351,12 +369,15 @@ def check_export(payload: Any) -> dict[str, Any]:
     for i, rec in enumerate(discoveries):
         checked = _check_discovery(rec, i)
         created = checked["created_at"]
-        n_a, n_b = agent_counts(checked["genome"][8], checked["n_agents"])
+        model = checked["model"]
+        counts = exchange_models.counts_of(model, checked["genome"], checked["n_agents"])
         records.append(
-            {k: v for k, v in checked.items() if k != "original_id"}
-            | {"id": checked["original_id"], "n_a": n_a, "n_b": n_b}
+            {k: v for k, v in checked.items() if k not in ("original_id", "model")}
+            | {"id": checked["original_id"], "model": model_ref(model), "counts": counts}
+            | {"n_a": counts[0], "n_b": counts[1] if len(counts) > 1 else None}
             | {"created_at": created.isoformat() if created else None}
         )
     labels = [str(x) for x in tax_in.get("labels") or []]
     taxonomy = {"id": tax_in.get("id"), "name": str(tax_in.get("name") or ""), "labels": labels}
-    return {**payload, "taxonomy": {**tax_in, **taxonomy}, "discoveries": records}
+    models = exchange_models.models_used(records)
+    return {**payload, "taxonomy": {**tax_in, **taxonomy}, "models": models, "discoveries": records}

@@ -38,3 +38,24 @@ def move_generation_records(engine: Engine) -> int:
         moved = conn.execute(text(_MOVE)).rowcount
         conn.execute(text("DROP TABLE generation_record"))
     return int(moved or 0)
+
+
+#: Tables that record a capability model (a nullable text column, NULL = the paper's model).
+MODEL_TABLES: tuple[str, ...] = ("discovery_session", "discovery", "render_spec")
+
+
+def add_model_columns(engine: Engine) -> list[str]:
+    """Add the nullable ``model`` column to a folder's tables made before capability models;
+    their rows keep NULL, which reads as the paper's model. Returns the tables changed."""
+    inspector = inspect(engine)
+    present = set(inspector.get_table_names())
+    changed = []
+    for table in MODEL_TABLES:
+        if table not in present:
+            continue
+        if any(c["name"] == "model" for c in inspector.get_columns(table)):
+            continue
+        with engine.begin() as conn:
+            conn.execute(text(f'ALTER TABLE "{table}" ADD COLUMN model VARCHAR'))
+        changed.append(table)
+    return changed

@@ -3,7 +3,10 @@ and the studies (studies, participants, their participations, which session used
 and the lineage of imported taxonomies and discoveries.
 
 Only the API process writes these tables; worker processes never open the database.
-Timestamps are UTC ``datetime`` values; genomes are stored as JSON lists of 9 floats.
+Timestamps are UTC ``datetime`` values; genomes are stored as JSON lists of floats, as many as
+their capability model's genome has. ``model`` (sessions, discoveries, render specs) is the row's
+capability model (:mod:`swarmatlas.store.model_column`: NULL = the paper's, as every row written
+before models existed).
 """
 
 from __future__ import annotations
@@ -45,6 +48,7 @@ class Discovery(SQLModel, table=True):
     generation: int | None = None
     tile: int | None = None
     created_at: datetime = Field(default_factory=utcnow)
+    model: str | None = Field(default=None, description="model_column text; None = paper")
 
 
 class DiscoverySession(SQLModel, table=True):
@@ -62,6 +66,7 @@ class DiscoverySession(SQLModel, table=True):
     error: str | None = None
     created_at: datetime = Field(default_factory=utcnow)
     updated_at: datetime = Field(default_factory=utcnow)
+    model: str | None = Field(default=None, description="model_column text; None = paper")
 
 
 class SessionRecord(SQLModel, table=True):
@@ -116,6 +121,7 @@ class RenderSpec(SQLModel, table=True):
     steps: int
     settings: dict[str, Any] = Field(default_factory=dict, sa_column=Column(JSON, nullable=False))
     created_at: datetime = Field(default_factory=utcnow)
+    model: str | None = Field(default=None, description="model_column text; None = paper")
 
 
 class BehaviourVector(SQLModel, table=True):

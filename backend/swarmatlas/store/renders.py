@@ -5,7 +5,7 @@ re-rendered. Keyword-only access; errors from :mod:`swarmatlas.store.errors`.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any, TypedDict
+from typing import Any, NotRequired, TypedDict
 
 from sqlmodel import Session, col, select
 
@@ -22,6 +22,7 @@ class RenderSpecFields(TypedDict):
     n_agents: int
     steps: int
     settings: dict[str, Any]
+    model: NotRequired[str | None]  # model_column text; absent or None: the paper's
 
 
 def save_render_specs(db: Session, *, specs: Sequence[RenderSpecFields]) -> int:
@@ -48,6 +49,7 @@ def save_render_specs(db: Session, *, specs: Sequence[RenderSpecFields]) -> int:
                 n_agents=int(spec["n_agents"]),
                 steps=int(spec["steps"]),
                 settings=dict(spec["settings"]),
+                model=spec.get("model"),
             )
         )
         added += 1

@@ -10,16 +10,34 @@ from typing import Any
 
 from sqlmodel import Session, col, select
 
+from swarmatlas.capability import CapabilityModel
 from swarmatlas.store.errors import NotFoundError
+from swarmatlas.store.model_column import encode_model
 from swarmatlas.store.models import DiscoverySession, utcnow
 from swarmatlas.store.taxonomies import get_taxonomy
 
 
 def create_session_row(
-    db: Session, *, mode: str, seed: int, taxonomy_id: int, params: dict[str, Any]
+    db: Session,
+    *,
+    mode: str,
+    seed: int,
+    taxonomy_id: int,
+    params: dict[str, Any],
+    model: CapabilityModel | None = None,
 ) -> DiscoverySession:
+    """A new session row; ``model`` its capability model (None: the paper's), recorded in the
+    ``model`` column (the session reads it from ``params``, which hold it unless it is the
+    paper's)."""
     get_taxonomy(db, taxonomy_id=taxonomy_id)
-    row = DiscoverySession(mode=mode, seed=seed, taxonomy_id=taxonomy_id, params=params, state={})
+    row = DiscoverySession(
+        mode=mode,
+        seed=seed,
+        taxonomy_id=taxonomy_id,
+        params=params,
+        state={},
+        model=encode_model(model),
+    )
     db.add(row)
     db.commit()
     db.refresh(row)

@@ -12,6 +12,7 @@ from datetime import datetime
 
 from sqlmodel import Session, col, func, select
 
+from swarmatlas.capability import CapabilityModel
 from swarmatlas.config import LIMITS, PAPER_LABELS
 from swarmatlas.store.errors import (
     FullError,
@@ -21,6 +22,7 @@ from swarmatlas.store.errors import (
     NotFoundError,
     StoreError,
 )
+from swarmatlas.store.model_column import encode_model
 from swarmatlas.store.models import Discovery, Taxonomy, utcnow
 
 __all__ = ["FullError", "InUseError", "NameTakenError", "NotFoundError", "StoreError"]
@@ -207,8 +209,10 @@ def create_discovery(
     tile: int | None = None,
     created_at: datetime | None = None,
     commit: bool = True,
+    model: CapabilityModel | None = None,
 ) -> Discovery:
-    """Save a behaviour; a new label is appended to the taxonomy's label set.
+    """Save a behaviour; a new label is appended to the taxonomy's label set. ``model``: the
+    capability model the genome belongs to (None: the paper's), recorded with it.
 
     ``commit=False`` only flushes (the id is set): the caller commits a batch at once.
     """
@@ -229,6 +233,7 @@ def create_discovery(
         mode=mode,
         generation=generation,
         tile=tile,
+        model=encode_model(model),
         created_at=created_at or utcnow(),
     )
     db.add(disc)
