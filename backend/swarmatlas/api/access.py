@@ -53,6 +53,7 @@ PARTICIPANT_RULES: dict[str, Rule] = {
     "login": Rule("none"),
     "logout": Rule("none"),
     "read_options": Rule("none"),
+    "read_models": Rule("none"),
     # their sessions
     "read_session": Rule("session"),
     "read_session_tree": Rule("session"),

@@ -28,6 +28,7 @@ from swarmatlas.sessions.fields import (
     Clustering,
     Flag,
     JsonNumber,
+    ModelOption,
     Representation,
     Seed,
     Source,
@@ -40,6 +41,7 @@ __all__ = [
     "Clustering",
     "Flag",
     "JsonNumber",
+    "ModelOption",
     "Representation",
     "Seed",
     "Source",
@@ -95,6 +97,21 @@ else:
         AfterValidator(list),
         PlainSerializer(list, return_type=list[float]),
     ]
+#: The most genes a capability model's genome has (4 types, 2 sensors: 32 wheel genes, 3 split
+#: genes, 2 angle genes), with room to spare: the model checks the exact length.
+MAX_GENES = 64
+#: A genome of any capability model: the model (the request's ``model``) checks it, naming the
+#: gene (``capability.resolve``); the paper's 9 genes are checked exactly as before models.
+ModelGenome = Annotated[
+    list[Annotated[float, JsonNumber]],
+    Field(
+        min_length=1,
+        max_length=MAX_GENES,
+        description="the genome under the request's capability model (GET /api/models: "
+        "gene_names); the paper's 9 genes [vA_l0, ..., eta] by default",
+        examples=[[-0.7, 0.3, 1.0, 1.0, -0.7, 0.3, 1.0, 1.0, 0.5]],
+    ),
+]
 Index = Annotated[int, Field(ge=0, le=MAX_INT), JsonNumber]
 RowId = Annotated[int, Field(ge=1, le=MAX_INT), JsonNumber]
 Label = Annotated[

@@ -24,6 +24,8 @@ from swarmatlas.api.fields import (
     Index,
     JsonNumber,
     Label,
+    ModelGenome,
+    ModelOption,
     Name,
     Note,
     OptionalLabel,
@@ -48,7 +50,7 @@ from swarmatlas.sessions.mode_options import (
     ShowOption,
     SuggestionOption,
 )
-from swarmatlas.sessions.vocabulary import Mode, RenderLinks, Suggestion
+from swarmatlas.sessions.vocabulary import Mode, ModelSummary, RenderLinks, Suggestion
 from swarmatlas.store.lineage import LineageStep
 
 __all__ = ["MAX_INT", "Genome", "ShowOption", "Strict", "SuggestionOption"]
@@ -108,9 +110,11 @@ class TileDiscoveryCreate(Strict):
 
 
 class RunDiscoveryCreate(Strict):
-    """Save a run given by its genome and seed (the playground, the gallery)."""
+    """Save a run given by its genome and seed (the playground, the gallery), under its
+    capability model (the genome is checked under it; ``n_agents`` left out: the model's N)."""
 
-    genome: Genome
+    model: ModelOption = "paper"
+    genome: ModelGenome
     seed: Seed
     n_agents: Agents = PAPER.n_agents
     steps: Steps = PAPER.steps
@@ -152,6 +156,10 @@ class DiscoveryPublic(RenderLinks):
     lineage: list[LineageStep] = Field(
         default_factory=list, description="where it was imported from, newest first; [] = made here"
     )
+    model: ModelSummary = Field(description="the capability model it was saved under")
+    model_definition: dict[str, Any] = Field(
+        description="the model's JSON (a playground opens the discovery only under it)"
+    )
 
 
 class TaxonomyDetail(TaxonomyPublic):
@@ -162,7 +170,8 @@ class TaxonomyDetail(TaxonomyPublic):
 
 
 class SimulationCreate(Strict):
-    genome: Genome
+    model: ModelOption = "paper"
+    genome: ModelGenome
     seed: Seed = 0
     n_agents: Agents = PAPER.n_agents
     steps: Steps = PAPER.steps
@@ -187,9 +196,12 @@ class SimulationPublic(RenderLinks):
     seed: int
     n_agents: int
     steps: int
-    counts: list[int] = Field(description="(n_A, n_B)")
+    counts: list[int] = Field(description="[M] agents per type (the paper: n_A, n_B)")
     agnostic: list[float] = Field(description="[speed, angular momentum, radial variance, ...]")
-    aware: list[float] = Field(description="[A(5), B(5), all(5)]")
+    aware: list[float] = Field(description="[A(5), B(5), ..., all(5)]: the same as features")
+    model: ModelSummary = Field(description="the capability model of the run")
+    features: list[float] = Field(description="[5 (M + 1)] type 0 (5), ..., all (5)")
+    feature_names: list[str] = Field(description="[5 (M + 1)] e.g. A.speed ... all.scatter")
     suggestions: list[Suggestion] = Field(
         default_factory=list, description="up to 3 labels it may deserve, most likely first"
     )
@@ -356,6 +368,10 @@ class OptionsPublic(BaseModel):
         description='mode -> the default value of each of its options; "simulation" -> the '
         "playground's run size"
     )
+    models: list[str] = Field(
+        default_factory=list, description="the preset capability models (GET /api/models)"
+    )
+    default_model: str = Field(default="paper", description="the model a request without one uses")
 
 
 class EventCreate(Strict):

@@ -25,11 +25,11 @@ from pydantic_core import InitErrorDetails, PydanticCustomError
 from swarmatlas.api.fields import (
     MAX_INT,
     Agents,
-    Genome,
     Index,
     IsoTime,
     JsonNumber,
     Label,
+    ModelGenome,
     Name,
     Note,
     OptionalLabel,
@@ -140,7 +140,12 @@ class DiscoveryImport(BaseModel):
     id: Index | None = None
     label: OptionalLabel = ""
     note: Note = ""
-    genome: Genome
+    model: str | dict[str, Any] | None = Field(
+        default=None,
+        description="its capability model: a preset name or a model's JSON; absent: the paper's "
+        "(the genome is checked under it)",
+    )
+    genome: ModelGenome
     seed: Seed
     n_agents: Agents
     steps: Steps
@@ -159,6 +164,9 @@ class TaxonomyImport(_VersionFirst):
     version: FormatVersion
     provenance: ProvenanceIn | None = None
     taxonomy: TaxonomyImportLabels
+    models: list[str | dict[str, Any]] | None = Field(
+        default=None, description="the models its discoveries use (not read: each names its own)"
+    )
     discoveries: list[DiscoveryImport]
     name: Name | None = Field(default=None, description="name for the new taxonomy")
     file: Text | None = Field(default=None, description="the file's name, kept in the lineage")

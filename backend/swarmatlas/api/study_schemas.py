@@ -15,6 +15,7 @@ from pydantic import AfterValidator, Field, StrictBool, create_model
 
 from swarmatlas.api.fields import NOT_BLANK, JsonNumber, Label, Name, Strict, _valid_text
 from swarmatlas.api.schemas import SessionBase
+from swarmatlas.capability.resolve import resolve_model
 from swarmatlas.config import LIMITS
 from swarmatlas.sessions.mode_options import MODE_OPTIONS
 from swarmatlas.sessions.vocabulary import Mode
@@ -213,9 +214,23 @@ class AnswersCreate(Strict):
     ]
 
 
+def _model_agents(condition: Any, options: dict[str, Any]) -> None:
+    """A condition's capability model other than the paper's fixes N: ``n_agents`` left out
+    is the model's (an explicit different one is refused by the session checks)."""
+    given = getattr(condition, "options", None)
+    if given is None or "n_agents" in given.model_fields_set:
+        return
+    model = resolve_model(options.get("model"))
+    if not model.is_paper:
+        options["n_agents"] = model.n_agents
+
+
 def study_fields(body: StudyCreate) -> dict[str, Any]:
-    """The keyword arguments of :func:`swarmatlas.studies.definition.create_study`."""
+    """The keyword arguments of :func:`swarmatlas.studies.definition.create_study` (each
+    condition's options name its capability model, ``"paper"`` by default)."""
     data = body.model_dump(mode="json")
+    for condition, stored in zip(body.conditions, data["conditions"], strict=True):
+        _model_agents(condition, stored["options"])
     return {
         "name": data["name"],
         "instructions": data["instructions"],

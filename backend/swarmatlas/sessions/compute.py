@@ -99,6 +99,7 @@ class Compute:
             model=model,
         )
         row = [float(x) for x in aware[0]]
+        counts: tuple[int, ...]
         if model.is_paper:
             counts = agent_counts(float(genome[ETA_INDEX]), n_agents)
         else:

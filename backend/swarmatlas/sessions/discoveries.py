@@ -15,15 +15,24 @@ from typing import Any, Literal
 
 from sqlmodel import Session
 
+from swarmatlas.capability import PAPER_MODEL, CapabilityModel
 from swarmatlas.defaults import PAPER
 from swarmatlas.errors import ConflictError, NotFoundError
 from swarmatlas.sessions.manager import SessionManager
+from swarmatlas.sessions.renders import RenderJob, RenderStore
 from swarmatlas.sessions.services import Services
 from swarmatlas.sessions.vocabulary import DiscoveriesEvent
 from swarmatlas.store import decisions, taxonomies
+from swarmatlas.store.model_column import decode_model
 from swarmatlas.store.models import DecisionEvent, Discovery
 
 BrowserDecision = Literal["shown", "selected", "deselected"]
+
+
+def discovery_job(renders: RenderStore, disc: Discovery) -> RenderJob:
+    """The render of a saved discovery, under the model it was saved under."""
+    model = decode_model(disc.model)
+    return renders.job(disc.genome, disc.seed, disc.n_agents, disc.steps, model=model)
 
 
 @dataclass(frozen=True)
@@ -45,6 +54,7 @@ class RunSource:
     steps: int = PAPER.steps
     generation: int | None = None
     tile: int | None = None
+    model: CapabilityModel = PAPER_MODEL
 
 
 class Discoveries:
@@ -82,6 +92,7 @@ class Discoveries:
                 "mode": runner.mode.value,
                 "generation": source.generation,
                 "tile": source.tile,
+                "model": runner.model,
             }
         else:
             fields = {
@@ -91,12 +102,13 @@ class Discoveries:
                 "steps": source.steps,
                 "generation": source.generation,
                 "tile": source.tile,
+                "model": source.model,
             }
         disc = taxonomies.create_discovery(
             db, taxonomy_id=taxonomy_id, label=label, note=note, **fields
         )
         renders = self.services.renders
-        renders.register([renders.job(disc.genome, disc.seed, disc.n_agents, disc.steps)])
+        renders.register([discovery_job(renders, disc)])
         self._learn(taxonomy_id)
         if disc.session_id is not None:
             kinds: tuple[decisions.DecisionKind, ...] = (
@@ -121,7 +133,7 @@ class Discoveries:
         renders = self.services.renders
         renders.register(
             [
-                renders.job(d.genome, d.seed, d.n_agents, d.steps)
+                discovery_job(renders, d)
                 for d in taxonomies.list_discoveries(db, taxonomy_id=taxonomy_id)
             ]
         )

@@ -4,24 +4,32 @@ The same format as the browser's ``frontend/src/lib/shareLink.ts`` (``formatLink
 
     <base>/playground?model=paper&genome=0.9,1,0.7,0.7,0.9,-0.7,1,0.8,8/24&seed=0&agents=24&steps=1200
 
-Velocities are written as their shortest round-trip decimal (``repr``), eta as ``k/24`` when
-that is exactly its value: the browser reads back the very same floats. Commas and slashes are
+``model`` is the run's capability model: a preset's name (``paper``, ``three-types``, ...) or a
+user's model as its compact JSON (a value starting with ``{``); a discovery opens only under its
+own model. Genes are written as their shortest round-trip decimal (``repr``); under the paper's
+model eta as ``k/24`` when that is exactly its value: the browser reads back the very same
+floats. Commas and slashes are
 left as they are (both are allowed in a query), everything else is percent-encoded.
 """
 
 from __future__ import annotations
 
+import json
 from collections.abc import Sequence
+from typing import Any
 from urllib.parse import quote
 
-#: The only model there is (the paper's): links name it so they stay valid once others exist.
+#: The paper's model: the default, and what links made before other models existed name.
 LINK_MODEL = "paper"
 DEFAULT_LINK_BASE = "http://127.0.0.1:8000"
 
 
-def link_genome(genome: Sequence[float]) -> str:
-    """``(9,)`` genes as the link's ``genome`` value (exact: parsing gives the same floats)."""
+def link_genome(genome: Sequence[float], *, paper: bool = True) -> str:
+    """``(L,)`` genes as the link's ``genome`` value (exact: parsing gives the same floats);
+    ``paper``: the paper's 9 genes, whose eta is written as ``k/24`` when exact."""
     values = [float(x) for x in genome]
+    if not paper:
+        return ",".join(_number(v) for v in values)
     parts = [_number(v) for v in values[:8]]
     eta = values[8]
     k = round(eta * 24)
@@ -42,11 +50,17 @@ def playground_link(
     n_agents: int,
     steps: int,
     name: str = "",
+    model: str | dict[str, Any] = LINK_MODEL,
 ) -> str:
-    """The playground URL of one run on the server at ``base`` (``name``: a label to show)."""
+    """The playground URL of one run on the server at ``base`` (``name``: a label to show;
+    ``model``: the run's model as stored, ``capability.resolve.model_ref``)."""
+    if isinstance(model, dict):
+        model_text = json.dumps(model, sort_keys=True, separators=(",", ":"))
+    else:
+        model_text = model
     query = [
-        ("model", LINK_MODEL),
-        ("genome", link_genome(genome)),
+        ("model", model_text),
+        ("genome", link_genome(genome, paper=model == LINK_MODEL)),
         ("seed", str(int(seed))),
         ("agents", str(int(n_agents))),
         ("steps", str(int(steps))),

@@ -72,6 +72,7 @@ def write_report(
             n_agents=rec["n_agents"],
             steps=rec["steps"],
             name=rec.get("label") or "",
+            model=rec.get("model", LINK_MODEL),
         )
         (out / "genomes" / f"{stem}.json").write_text(json.dumps(_run_file(rec, link), indent=1))
         files = _write_extras(out, stem, (extras or {}).get(rec.get("id", -1), ()))
@@ -83,13 +84,26 @@ def write_report(
     return ReportSummary(out, len(cards), n_extras)
 
 
+def _genome_text(rec: dict[str, Any]) -> str:
+    """The paper's notation for the paper's genomes; the plain numbers under any other model."""
+    if rec.get("model", LINK_MODEL) == LINK_MODEL:
+        return format_genome(rec["genome"])
+    return "[" + ", ".join(f"{float(v):.4g}" for v in rec["genome"]) + "]"
+
+
 def _run_file(rec: dict[str, Any], link: str) -> dict[str, Any]:
-    n_a, n_b = agent_counts(rec["genome"][8], rec["n_agents"])
-    return {
-        "model": LINK_MODEL,
+    model = rec.get("model", LINK_MODEL)
+    n_a: int | None
+    n_b: int | None
+    if model == LINK_MODEL:
+        n_a, n_b = agent_counts(rec["genome"][8], rec["n_agents"])
+    else:
+        n_a, n_b = rec.get("n_a"), rec.get("n_b")
+    out = {
+        "model": model,
         "label": rec.get("label") or "",
         "genome": list(rec["genome"]),
-        "genome_text": format_genome(rec["genome"]),
+        "genome_text": _genome_text(rec),
         "seed": rec["seed"],
         "n_agents": rec["n_agents"],
         "n_a": n_a,
@@ -97,6 +111,17 @@ def _run_file(rec: dict[str, Any], link: str) -> dict[str, Any]:
         "steps": rec["steps"],
         "link": link,
     }
+    if "counts" in rec:
+        out["counts"] = list(rec["counts"])
+    return out
+
+
+def _model_name(rec: dict[str, Any]) -> str:
+    """ "model three-types · " for a model other than the paper's; "" for the paper's."""
+    ref = rec.get("model", LINK_MODEL)
+    if ref == LINK_MODEL:
+        return ""
+    return f"model {ref if isinstance(ref, str) else ref.get('name', 'custom')} · "
 
 
 def _write_extras(out: Path, stem: str, extras: Sequence[ReportExtra]) -> list[dict[str, str]]:
@@ -141,8 +166,9 @@ def _card(card: dict[str, Any]) -> str:
     return (
         f'<figure data-discovery="{e(stem)}"><img src="gifs/{e(stem)}.gif" width="300" '
         f'height="300" alt="{e(label)}"><figcaption><p><b class="label">{e(label)}</b></p>'
-        f'<p><code class="genome">{e(format_genome(rec["genome"]))}</code></p>'
-        f'<p class="muted">seed {rec["seed"]} · {rec["n_agents"]} agents · {rec["steps"]} steps'
+        f'<p><code class="genome">{e(_genome_text(rec))}</code></p>'
+        f'<p class="muted">{e(_model_name(rec))}seed {rec["seed"]} · {rec["n_agents"]} agents · '
+        f"{rec['steps']} steps"
         f"</p>{note}{came}"
         f'<p><a class="link" href="{e(card["link"])}">Open in the playground</a> · '
         f'<a href="genomes/{e(stem)}.json">genome file</a></p>'

@@ -18,6 +18,7 @@ from swarmatlas.api.schemas import (
     SimulationCreate,
     SuggestionOption,
 )
+from swarmatlas.capability import DEFAULT_MODEL, model_names
 from swarmatlas.config import LIMITS
 from swarmatlas.defaults import PAPER
 from swarmatlas.sessions import options
@@ -60,4 +61,6 @@ def read_options(services: ServicesDep) -> OptionsPublic:
         suggestion_modes=list(get_args(SuggestionOption)),
         limits=LimitsPublic(**asdict(LIMITS)),
         defaults=mode_defaults(),
+        models=list(model_names()),
+        default_model=DEFAULT_MODEL,
     )

@@ -20,6 +20,7 @@ from swarmatlas.api.errors import responses
 from swarmatlas.api.routes.taxonomies import discovery_public
 from swarmatlas.api.schemas import DiscoveryPublic
 from swarmatlas.api.share_schemas import DiscoveryFile
+from swarmatlas.capability.resolve import resolve_model
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.share.extras import report_extras
 from swarmatlas.share.report import write_report, zip_folder
@@ -100,7 +101,9 @@ async def taxonomy_report(
     db.close()  # rendering may take a while: hold no connection meanwhile
     renders = services.renders
     jobs = [
-        renders.job(d["genome"], d["seed"], d["n_agents"], d["steps"])
+        renders.job(
+            d["genome"], d["seed"], d["n_agents"], d["steps"], model=resolve_model(d["model"])
+        )
         for d in export["discoveries"]
     ]
     renders.register(jobs)

@@ -9,6 +9,7 @@ from swarmatlas.api.access import current_session
 from swarmatlas.api.auth import CallerDep
 from swarmatlas.api.deps import ServicesDep
 from swarmatlas.api.errors import responses
+from swarmatlas.api.model_requests import checked_run, feature_names, summary
 from swarmatlas.api.schemas import SimulationCreate, SimulationPublic
 from swarmatlas.defaults import PAPER
 from swarmatlas.errors import NotFoundError
@@ -50,7 +51,9 @@ async def create_simulation(
     rendering at once (GET waits for them). ``suggestions`` come from the taxonomy's labels (a
     participant's: their own taxonomy, as their study sets suggestions). A participant's run
     (the behaviour map's) counts as shown by the session in progress, so its render is theirs
-    to fetch."""
+    to fetch. ``model`` (default the paper's) is the capability model the genome is read under:
+    ``features`` are its 5 (M + 1) type-aware features, named by ``feature_names``; a model
+    other than the paper's gives no label suggestions (the taxonomy's are the paper's)."""
     with services.db() as db:
         if caller.is_participant:
             if body.taxonomy_id not in (None, caller.taxonomy_id):
@@ -61,28 +64,34 @@ async def create_simulation(
         else:
             tax_id = taxonomies.get_taxonomy(db, taxonomy_id=body.taxonomy_id).id
     assert tax_id is not None
+    run = checked_run(body)
     renders = services.renders
-    job = renders.job(body.genome, body.seed, body.n_agents, body.steps)
+    job = renders.job(run.genome, body.seed, run.n_agents, body.steps, model=run.model)
     renders.register([job])
     if caller.is_participant:
         with services.db() as db:
             sid = current_session(db, caller)
             render_rows.record_render_uses(db, session_id=sid, keys=[job.key])
     renders.ensure_soon(job)
-    summary = await services.compute.simulate(
-        body.genome, body.seed, n_agents=body.n_agents, steps=body.steps
+    sim = await services.compute.simulate(
+        run.genome, body.seed, n_agents=run.n_agents, steps=body.steps, model=run.model
     )
+    # suggestions compare with the taxonomy's discoveries, whose vectors are the paper's runs'
+    mode = caller.suggestions if run.model.is_paper else "off"
     suggestions = await suggestions_for(
-        services, tax_id, PAPER.representation, np.asarray([summary.aware]), caller.suggestions
+        services, tax_id, PAPER.representation, np.asarray([sim.aware]), mode
     )
     return SimulationPublic(
-        genome=body.genome,
+        genome=run.genome,
         seed=body.seed,
-        n_agents=body.n_agents,
+        n_agents=run.n_agents,
         steps=body.steps,
-        counts=list(summary.counts),
-        agnostic=summary.agnostic,
-        aware=summary.aware,
+        counts=list(sim.counts),
+        agnostic=sim.agnostic,
+        aware=sim.aware,
+        model=summary(run.model),
+        features=sim.aware,
+        feature_names=feature_names(run.model),
         suggestions=suggestions,
         **renders.links(job.key).model_dump(),
     )

@@ -12,6 +12,7 @@ from swarmatlas.api.access import check_tile_source
 from swarmatlas.api.auth import CallerDep
 from swarmatlas.api.deps import DbDep, DiscoveriesDep, ServicesDep, TaxonomyId
 from swarmatlas.api.errors import responses
+from swarmatlas.api.model_requests import checked_run, summary
 from swarmatlas.api.routes.simulations import suggestions_for
 from swarmatlas.api.schemas import (
     DiscoveryCreate,
@@ -28,13 +29,14 @@ from swarmatlas.api.schemas import (
 from swarmatlas.api.share_schemas import TaxonomyImport
 from swarmatlas.config import LIMITS
 from swarmatlas.sessions.compute import Priority
-from swarmatlas.sessions.discoveries import RunSource, TileSource
+from swarmatlas.sessions.discoveries import RunSource, TileSource, discovery_job
 from swarmatlas.sessions.knowledge import Run
 from swarmatlas.sessions.manager import check_representation
 from swarmatlas.sessions.renders import RenderStore
 from swarmatlas.sessions.vocabulary import Suggestion
 from swarmatlas.store import exchange, lineage, taxonomies
 from swarmatlas.store.lineage import LineageStep
+from swarmatlas.store.model_column import decode_model
 from swarmatlas.store.models import Discovery, Taxonomy
 
 router = APIRouter(prefix="/taxonomies", tags=["taxonomies"])
@@ -62,13 +64,19 @@ def discovery_public(
 ) -> DiscoveryPublic:
     """A discovery with its render links (registered when it was saved) and its lineage
     (``steps``; None: read here)."""
-    key = renders.job(disc.genome, disc.seed, disc.n_agents, disc.steps).key
+    key = discovery_job(renders, disc).key
     # attribute access (not model_dump) reloads a row expired by an earlier commit
     data: dict[str, Any] = {name: getattr(disc, name) for name in Discovery.model_fields}
+    model = decode_model(data.pop("model"))
     if steps is None:
         found = lineage.discovery_lineages(db, discovery_ids=[disc.id] if disc.id else [])
         steps = found.get(disc.id or -1, [])
-    return DiscoveryPublic(**{**data, **renders.links(key).model_dump()}, lineage=steps)
+    return DiscoveryPublic(
+        **{**data, **renders.links(key).model_dump()},
+        lineage=steps,
+        model=summary(model),
+        model_definition=model.to_json(),
+    )
 
 
 @router.post("", response_model=TaxonomyPublic, status_code=201, responses=responses(422))
@@ -185,13 +193,15 @@ async def create_taxonomy_discovery(
     if isinstance(body, TileDiscoveryCreate):
         source = TileSource(session_id=body.session_id, generation=body.generation, tile=body.tile)
     else:
+        run = checked_run(body)
         source = RunSource(
-            genome=body.genome,
+            genome=run.genome,
             seed=body.seed,
-            n_agents=body.n_agents,
+            n_agents=run.n_agents,
             steps=body.steps,
             generation=body.generation,
             tile=body.tile,
+            model=run.model,
         )
     disc = await discoveries.save(
         db, taxonomy_id=taxonomy_id, source=source, label=body.label, note=body.note
