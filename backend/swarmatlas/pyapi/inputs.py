@@ -8,16 +8,20 @@ validation (:func:`swarmatlas.genome.validate_genome`) for the genes.
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
+from swarmatlas.capability.model import CapabilityModel
 from swarmatlas.errors import InvalidInputError
 from swarmatlas.gallery import GalleryBehaviour, find_behaviour, gallery
-from swarmatlas.genome import MAX_AGENTS, MAX_STEPS, GenomeError, validate_genome
+from swarmatlas.genome import DEFAULT_AGENTS, MAX_AGENTS, MAX_STEPS, GenomeError, validate_genome
 from swarmatlas.rng import SEED_BOUND
 
 #: A genome as the API takes it: 9 numbers, a gallery behaviour's name or slug, or the behaviour.
 GenomeLike = str | GalleryBehaviour | Sequence[float] | np.ndarray
+#: A capability model as the API takes it: None (the paper's), a preset name, JSON, a model.
+ModelLike = CapabilityModel | str | dict[str, Any] | None
 
 
 def behaviours() -> tuple[GalleryBehaviour, ...]:
@@ -72,6 +76,51 @@ def resolve_genome(
             f"{argument}: {exc} (or give a gallery behaviour's name, e.g. 'Snake')",
             field=argument,
         ) from None
+
+
+def resolve_model_genome(
+    genome: GenomeLike, model: CapabilityModel, *, argument: str = "genome"
+) -> tuple[np.ndarray, str | None]:
+    """:func:`resolve_genome` under a capability model: the paper's model as before; any other
+    model takes its own numbers only (``(L,) float64``; the gallery's behaviours are genomes
+    of the paper's model, so a name is an error saying so)."""
+    if model.is_paper:
+        return resolve_genome(genome, argument=argument)
+    if isinstance(genome, str | GalleryBehaviour):
+        raise InvalidInputError(
+            f"{argument}: the gallery's behaviours are genomes of the paper's model; give "
+            f"{model.genome_length} numbers [{', '.join(model.gene_names)}] of the model "
+            f"{model.name!r}",
+            field=argument,
+        )
+    try:
+        return model.validate_genome(genome), None
+    except GenomeError as exc:
+        raise GenomeError(f"{argument}: {exc}", field=argument) from None
+
+
+def check_model(model: object) -> CapabilityModel:
+    """A capability model from None (the paper's), a preset name, a JSON dict or a model;
+    InvalidInputError on ``model`` otherwise."""
+    from swarmatlas.capability.resolve import resolve_model
+
+    return resolve_model(model)
+
+
+def check_model_size(model: CapabilityModel, agents: object, steps: object) -> tuple[int, int]:
+    """``(agents, steps)`` under ``model``: the paper's takes any N (None: 24), every other
+    model its own N (None or that N; another is an error on ``agents``)."""
+    from swarmatlas.capability.resolve import run_agents
+
+    if model.is_paper:
+        return check_size(DEFAULT_AGENTS if agents is None else agents, steps)
+    if agents is not None:
+        check_int(agents, argument="agents", lo=2, hi=MAX_AGENTS)
+    try:
+        n = run_agents(model, agents)  # type: ignore[arg-type]
+    except InvalidInputError as exc:
+        raise InvalidInputError(str(exc).replace("n_agents", "agents", 1), field="agents") from None
+    return n, check_int(steps, argument="steps", lo=1, hi=MAX_STEPS)
 
 
 def is_single_genome(genomes: object) -> bool:

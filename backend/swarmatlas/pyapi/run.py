@@ -14,14 +14,17 @@ from typing import TYPE_CHECKING, Literal, overload
 
 import numpy as np
 
-from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS, GENE_NAMES
+from swarmatlas.capability.model import TYPE_LETTERS, CapabilityModel
+from swarmatlas.genome import DEFAULT_STEPS, GENE_NAMES
 from swarmatlas.pyapi.inputs import (
     GenomeLike,
+    ModelLike,
+    check_model,
+    check_model_size,
     check_seed,
     check_seeds,
-    check_size,
     is_single_genome,
-    resolve_genome,
+    resolve_model_genome,
 )
 
 if TYPE_CHECKING:
@@ -40,6 +43,20 @@ FEATURE_NAMES: tuple[str, ...] = tuple(
     f"{group}.{name}" for group in ("A", "B", "all") for name in SWARM_FEATURES
 )
 DEFAULT_REPRESENTATION = "handcrafted-aware"
+
+
+def feature_names(model: CapabilityModel) -> tuple[str, ...]:
+    """The ``5 (M + 1)`` names of a run's features under ``model``: ``"A.speed"`` ... for each
+    type, then ``"all.*"`` (the paper's model: :data:`FEATURE_NAMES`)."""
+    if model.is_paper:
+        return FEATURE_NAMES
+    groups = (*TYPE_LETTERS[: model.n_types], "all")
+    return tuple(f"{group}.{name}" for group in groups for name in SWARM_FEATURES)
+
+
+def _look(model: CapabilityModel) -> CapabilityModel | None:
+    """What the renderers take: None for the paper's model (its pictures keep their bytes)."""
+    return None if model.is_paper else model
 
 
 def _one(batch: SimulationBatch, b: int) -> SimulationBatch:
@@ -73,7 +90,10 @@ def embed(batch: SimulationBatch, representation: str) -> np.ndarray:
 
     if not isinstance(representation, str):
         raise TypeError(f"representation must be a name, got {representation!r}")
-    rep = get_representation(representation, WeightFiles.from_environ())
+    if batch.model.is_paper:
+        rep = get_representation(representation, WeightFiles.from_environ())
+    else:  # sized for the model; one it cannot use: InvalidInputError on representation
+        rep = get_representation(representation, WeightFiles.from_environ(), model=batch.model)
     return check_vectors(rep, rep.embed(batch), len(batch))
 
 
@@ -83,7 +103,7 @@ class Run:
 
     Attributes:
         genome: ``(9,) float64`` ``[vA_l0, vA_r0, vA_l1, vA_r1, vB_l0, vB_r0, vB_l1, vB_r1,
-            eta]``.
+            eta]`` (another capability model: ``(L,)``, named by :attr:`gene_names`).
         seed: the seed of the initial placement.
         steps: ticks simulated.
         agents: swarm size N.
@@ -92,9 +112,10 @@ class Run:
             is the initial placement, frame t the state after tick t.
         headings: ``(steps + 1, N) float32`` radians, never wrapped.
         sensors: ``(steps + 1, N) uint8`` each agent's sensor state after that tick.
-        types: ``(N,) int8`` 0 = type A (the first n_A agents), 1 = type B.
+        types: ``(N,) int8`` 0 = type A (the first n_A agents), 1 = type B (M types: 0..M-1).
         features: ``(15,) float64`` Brown et al.'s features averaged over the last 100 ticks,
-            type-aware: named by :attr:`feature_names`.
+            type-aware: named by :attr:`feature_names` (M types: ``(5 (M + 1),)``).
+        model: the capability model it ran under (the paper's by default).
     """
 
     genome: np.ndarray
@@ -107,23 +128,27 @@ class Run:
     sensors: np.ndarray
     types: np.ndarray
     features: np.ndarray
+    model: CapabilityModel
     _batch: SimulationBatch = dataclasses.field(repr=False)
 
     @property
     def feature_names(self) -> tuple[str, ...]:
         """The 15 names of :attr:`features` (``"A.speed"`` ... ``"all.group_rotation"``)."""
-        return FEATURE_NAMES
+        return feature_names(self.model)
 
     @property
     def gene_names(self) -> tuple[str, ...]:
-        """The 9 names of :attr:`genome`."""
-        return GENE_NAMES
+        """The 9 names of :attr:`genome` (another model: its L names)."""
+        return GENE_NAMES if self.model.is_paper else self.model.gene_names
 
     @property
-    def counts(self) -> tuple[int, int]:
-        """``(n_A, n_B)``: how many agents of each type."""
-        n_b = int(self.types.sum())
-        return self.agents - n_b, n_b
+    def counts(self) -> tuple[int, ...]:
+        """``(n_A, n_B)``: how many agents of each type (M types: M counts)."""
+        if self.model.is_paper:
+            n_b = int(self.types.sum())
+            return self.agents - n_b, n_b
+        found = np.bincount(self.types.astype(np.int64), minlength=self.model.n_types)
+        return tuple(int(c) for c in found)
 
     @property
     def trajectory(self) -> Trajectory:
@@ -158,20 +183,32 @@ class Run:
         """
         from swarmatlas.render.gif import render_gif
 
-        return render_gif(self.trajectory, size=size, frame_every=frame_every, theme=theme)
+        return render_gif(
+            self.trajectory,
+            size=size,
+            frame_every=frame_every,
+            theme=theme,
+            model=_look(self.model),
+        )
 
     def png(self, *, size: int = 240, theme: Literal["light", "dark"] = "light") -> bytes:
         """The last tick with its trails as PNG bytes."""
         from swarmatlas.render.gif import render_png
 
-        return render_png(self.trajectory, size=size, theme=theme)
+        return render_png(self.trajectory, size=size, theme=theme, model=_look(self.model))
 
     def caption(self) -> str:
         """``"Snake · seed 0 · 24 agents · 1200 steps"`` (the genome when it has no name)."""
         from swarmatlas.genome import format_genome
 
-        what = self.name or format_genome(self.genome)
-        return f"{what} · seed {self.seed} · {self.agents} agents · {self.steps} steps"
+        if self.model.is_paper:
+            what = self.name or format_genome(self.genome)
+            return f"{what} · seed {self.seed} · {self.agents} agents · {self.steps} steps"
+        genes = "[" + ", ".join(f"{v:g}" for v in self.genome) + "]"
+        return (
+            f"{genes} · model {self.model.name} · seed {self.seed} · {self.agents} agents · "
+            f"{self.steps} steps"
+        )
 
     def __repr__(self) -> str:
         return f"Run({self.caption()})"
@@ -186,9 +223,11 @@ class Runs(Sequence[Run]):
     """The runs of :func:`simulate_many`, in the order asked; a sequence of :class:`Run`.
 
     Attributes:
-        genomes: ``(B, 9) float64`` the runs' genomes.
+        genomes: ``(B, 9) float64`` the runs' genomes (another model: ``(B, L)``).
         seeds: ``(B,) int64`` their seeds.
-        features: ``(B, 15) float64`` their features, named by :attr:`feature_names`.
+        features: ``(B, 15) float64`` their features, named by :attr:`feature_names`
+            (``(B, 5 (M + 1))``).
+        model: the capability model they ran under.
     """
 
     def __init__(self, batch: SimulationBatch, names: Sequence[str | None]) -> None:
@@ -197,6 +236,7 @@ class Runs(Sequence[Run]):
         self.genomes: np.ndarray = batch.genomes
         self.seeds: np.ndarray = batch.seeds
         self.features: np.ndarray = batch.aware
+        self.model: CapabilityModel = batch.model
 
     def __len__(self) -> int:
         return len(self._runs)
@@ -215,8 +255,8 @@ class Runs(Sequence[Run]):
 
     @property
     def feature_names(self) -> tuple[str, ...]:
-        """The 15 column names of :attr:`features`."""
-        return FEATURE_NAMES
+        """The 15 column names of :attr:`features` (M types: ``5 (M + 1)``)."""
+        return feature_names(self.model)
 
     def behaviours(self, representation: str = DEFAULT_REPRESENTATION) -> np.ndarray:
         """Every run's behaviour vector, one batch call: ``(B, D) float64``."""
@@ -249,17 +289,29 @@ def _run(batch: SimulationBatch, b: int, name: str | None) -> Run:
         sensors=traj.sensors,
         types=traj.types,
         features=one.aware[0],
+        model=batch.model,
         _batch=one,
     )
 
 
 def _simulate(
-    genomes: np.ndarray, seeds: np.ndarray, agents: int, steps: int, threads: int | None
+    genomes: np.ndarray,
+    seeds: np.ndarray,
+    agents: int,
+    steps: int,
+    threads: int | None,
+    model: CapabilityModel,
 ) -> SimulationBatch:
-    from swarmatlas.sim.simulate import simulate_batch
+    if model.is_paper:
+        from swarmatlas.sim.simulate import simulate_batch
 
-    return simulate_batch(
-        genomes, seeds, n_agents=agents, steps=steps, trajectory=True, threads=threads
+        return simulate_batch(
+            genomes, seeds, n_agents=agents, steps=steps, trajectory=True, threads=threads
+        )
+    from swarmatlas.sim.models import simulate_model_batch
+
+    return simulate_model_batch(
+        genomes, seeds, model=model, steps=steps, trajectory=True, threads=threads
     )
 
 
@@ -268,7 +320,8 @@ def simulate(
     *,
     seed: int = 0,
     steps: int = DEFAULT_STEPS,
-    agents: int = DEFAULT_AGENTS,
+    agents: int | None = None,
+    model: ModelLike = None,
 ) -> Run:
     """Simulate one swarm.
 
@@ -278,7 +331,11 @@ def simulate(
             or :class:`~swarmatlas.gallery.GalleryBehaviour`.
         seed: seed of the initial placement, an integer in [0, 2**31).
         steps: ticks, in [1, 20000] (the paper: 1200).
-        agents: swarm size N, in [2, 200] (the paper: 24).
+        agents: swarm size N, in [2, 200] (the paper: 24); any model but the paper's fixes
+            its own N (leave it out, or give that N).
+        model: the capability model: None (the paper's), a preset name (``"three-types"``),
+            a model's JSON or a :class:`~swarmatlas.capability.CapabilityModel`; ``genome`` is
+            then ``model.genome_length`` numbers of its layout.
 
     Returns:
         A :class:`Run` (``positions (steps + 1, N, 2) float32``, ``features (15,) float64``...).
@@ -291,10 +348,11 @@ def simulate(
         >>> run.positions.shape
         (301, 24, 2)
     """
-    g, name = resolve_genome(genome)
+    m = check_model(model)
+    g, name = resolve_model_genome(genome, m)
     s = check_seed(seed)
-    n, t = check_size(agents, steps)
-    return _run(_simulate(g[None], np.array([s]), n, t, threads=1), 0, name)
+    n, t = check_model_size(m, agents, steps)
+    return _run(_simulate(g[None], np.array([s]), n, t, 1, m), 0, name)
 
 
 def simulate_many(
@@ -302,8 +360,9 @@ def simulate_many(
     *,
     seeds: int | Sequence[int] | np.ndarray = 0,
     steps: int = DEFAULT_STEPS,
-    agents: int = DEFAULT_AGENTS,
+    agents: int | None = None,
     threads: int | None = None,
+    model: ModelLike = None,
 ) -> Runs:
     """Simulate B swarms in one batch (numba threads over the simulations).
 
@@ -312,8 +371,10 @@ def simulate_many(
             or one genome run over every seed of ``seeds``.
         seeds: one seed for every genome, or ``(B,)`` seeds.
         steps: ticks of every run, in [1, 20000].
-        agents: swarm size N of every run, in [2, 200].
+        agents: swarm size N of every run, in [2, 200] (the paper's model: default 24; any
+            other model fixes its own).
         threads: numba threads for the batch (None: numba's setting).
+        model: the capability model of every run, as :func:`simulate` takes it.
 
     Returns:
         :class:`Runs`: B :class:`Run` values in order, ``features (B, 15) float64``; run b is
@@ -324,17 +385,20 @@ def simulate_many(
         >>> runs.behaviours("handcrafted").shape
         (4, 5)
     """
-    n, t = check_size(agents, steps)
+    m = check_model(model)
+    n, t = check_model_size(m, agents, steps)
     if is_single_genome(genomes):
-        g, name = resolve_genome(genomes)  # type: ignore[arg-type]
+        g, name = resolve_model_genome(genomes, m)  # type: ignore[arg-type]
         s = check_seeds(seeds, None)
         rows, names = np.repeat(g[None], s.size, axis=0), [name] * s.size
     else:
         many: Iterable[GenomeLike] = genomes  # type: ignore[assignment]
-        resolved = [resolve_genome(x, argument=f"genomes[{i}]") for i, x in enumerate(many)]
+        resolved = [
+            resolve_model_genome(x, m, argument=f"genomes[{i}]") for i, x in enumerate(many)
+        ]
         if not resolved:
             raise ValueError("genomes must hold at least one genome")
         rows = np.stack([g for g, _ in resolved])
         names = [name for _, name in resolved]
         s = check_seeds(seeds, len(resolved))
-    return Runs(_simulate(rows, s, n, t, threads), names)
+    return Runs(_simulate(rows, s, n, t, threads, m), names)

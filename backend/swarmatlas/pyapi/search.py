@@ -15,9 +15,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from swarmatlas.defaults import PAPER
-from swarmatlas.pyapi.inputs import check_int, check_seed, check_size
+from swarmatlas.pyapi.inputs import ModelLike, check_int, check_model, check_model_size, check_seed
 
 if TYPE_CHECKING:
+    from swarmatlas.capability.model import CapabilityModel
     from swarmatlas.pyapi.run import Runs
     from swarmatlas.search import archive as search_archive
     from swarmatlas.search.base import Search as SearchProtocol
@@ -53,7 +54,8 @@ class Archive:
         representation: the representation the vectors are in.
         steps: ticks every member was simulated for.
         agents: swarm size N of every member.
-        genomes: ``(n, 9) float64`` the members' genomes.
+        model: the capability model of its genomes (``raw.model``).
+        genomes: ``(n, 9) float64`` the members' genomes (another model: ``(n, L)``).
         seeds: ``(n,) int64`` their evaluation seeds.
         vectors: ``(n, D) float64`` their behaviour vectors.
         generations: ``(n,) int64`` the generation (block) of each member.
@@ -68,6 +70,7 @@ class Archive:
         self.representation = representation
         self.steps = steps
         self.agents = agents
+        self.model = archive.model
         self.genomes: np.ndarray = archive.genomes.copy()
         self.seeds: np.ndarray = archive.seeds.copy()
         self.vectors: np.ndarray = archive.vectors.copy()
@@ -89,7 +92,11 @@ class Archive:
         if idx.size == 0 or idx.min() < 0 or idx.max() >= len(self):
             raise ValueError(f"indices must be archive indices in [0, {len(self)})")
         return simulate_many(
-            self.genomes[idx], seeds=self.seeds[idx], steps=self.steps, agents=self.agents
+            self.genomes[idx],
+            seeds=self.seeds[idx],
+            steps=self.steps,
+            agents=self.agents,
+            model=self.model,
         )
 
     def save(self, path: str) -> None:
@@ -141,10 +148,17 @@ class Search:
         from swarmatlas.workers.tasks import evaluate
 
         weights = WeightFiles.from_environ()
+        model = self._search.archive.model  # the paper's runs exactly as before
         while not self._search.done:
             genomes, seeds = self._search.ask()
             vectors = evaluate(
-                genomes, seeds, self.representation, self.agents, self.steps, weights=weights
+                genomes,
+                seeds,
+                self.representation,
+                self.agents,
+                self.steps,
+                weights=weights,
+                model=model,
             )
             report = self._search.tell(vectors)
             yield Generation(
@@ -174,12 +188,16 @@ class Search:
         return self.archive
 
 
-def _representation(name: object) -> str:
+def _representation(name: object, model: CapabilityModel | None = None) -> str:
     from swarmatlas.representations.registry import check_name
 
     if not isinstance(name, str):
         raise TypeError(f"representation must be a registered name, got {name!r}")
     check_name(name)
+    if model is not None and not model.is_paper:
+        from swarmatlas.representations.models import check_usable
+
+        check_usable(name, model)  # InvalidInputError on representation, naming what fits
     return name
 
 
@@ -190,8 +208,9 @@ def novelty_search(
     generations: int = PAPER.generations,
     representation: str = PAPER.representation,
     steps: int = PAPER.steps,
-    agents: int = PAPER.n_agents,
+    agents: int | None = None,
     k: int = PAPER.novelty_k,
+    model: ModelLike = None,
 ) -> Search:
     """A novelty search (the paper's settings by default), run as you iterate it.
 
@@ -201,8 +220,11 @@ def novelty_search(
         generations: generations (>= 1; the paper: 50).
         representation: the behaviour space novelty is measured in.
         steps: ticks of every evaluation, in [1, 20000] (the paper: 1200).
-        agents: swarm size N of every evaluation, in [2, 200] (the paper: 24).
+        agents: swarm size N of every evaluation, in [2, 200] (the paper: 24); any model but
+            the paper's fixes its own N.
         k: neighbours of the novelty score.
+        model: the capability model searched: None (the paper's), a preset name, a model's
+            JSON or a model; genomes, mutation and crossover are in its domain.
 
     Returns:
         A :class:`Search`; ``for g in search`` yields each :class:`Generation`, and
@@ -213,7 +235,8 @@ def novelty_search(
     """
     from swarmatlas.search.novelty import NoveltyConfig, NoveltySearch
 
-    n, t = check_size(agents, steps)
+    m = check_model(model)
+    n, t = check_model_size(m, agents, steps)
     config = NoveltyConfig(
         population=population,
         generations=generations,
@@ -222,6 +245,7 @@ def novelty_search(
         steps=t,
         k=k,
         top=min(PAPER.top, population) if isinstance(population, int) else PAPER.top,
+        model=m,
     )
     return Search(
         NoveltySearch(config, check_seed(seed)), representation=representation, steps=t, agents=n
@@ -234,7 +258,8 @@ def random_archive(
     seed: int = 0,
     representation: str = PAPER.representation,
     steps: int = PAPER.steps,
-    agents: int = PAPER.n_agents,
+    agents: int | None = None,
+    model: ModelLike = None,
 ) -> Search:
     """A random archive: ``samples`` genomes drawn uniformly from the discrete domain.
 
@@ -243,14 +268,17 @@ def random_archive(
         seed: its seed; any prefix of an archive is the same for every ``samples``.
         representation: the behaviour space of the vectors.
         steps: ticks of every evaluation.
-        agents: swarm size N of every evaluation.
+        agents: swarm size N of every evaluation (the paper's model: default 24).
+        model: the capability model whose genomes are drawn (as :func:`novelty_search`).
 
     Returns:
         A :class:`Search` over blocks of 100 genomes.
     """
     from swarmatlas.search.random_archive import RandomSearch
 
-    n, t = check_size(agents, steps)
+    m = check_model(model)
+    n, t = check_model_size(m, agents, steps)
     size = check_int(samples, argument="samples", lo=1, hi=100_000)
-    rep = _representation(representation)
-    return Search(RandomSearch(check_seed(seed), size), representation=rep, steps=t, agents=n)
+    rep = _representation(representation, m)
+    search = RandomSearch(check_seed(seed), size, model=m)
+    return Search(search, representation=rep, steps=t, agents=n)
