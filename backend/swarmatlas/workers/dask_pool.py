@@ -34,11 +34,10 @@ import numpy as np
 
 from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
 from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
-from swarmatlas.representations.registry import get_representation
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
-from swarmatlas.workers.base import WaitsForSubmitted, call_size, check_batch
+from swarmatlas.workers.base import WaitsForSubmitted, call_size, check_batch, render_model, rep_dim
 from swarmatlas.workers.dask_cluster import (
     DaskLink,
     DaskMissingError,
@@ -201,7 +200,7 @@ class DaskPool(WaitsForSubmitted):
         g, s = check_batch(genomes, seeds, representation, self.weights, model)
         if g.shape[0] == 0:
             done: Future[np.ndarray] = Future()
-            done.set_result(np.zeros((0, get_representation(representation, self.weights).dim)))
+            done.set_result(np.zeros((0, rep_dim(representation, self.weights, model))))
             return done
         key = (representation, n, t)
         bounds = self.chunk_bounds(g.shape[0], *key)
@@ -234,7 +233,7 @@ class DaskPool(WaitsForSubmitted):
     ) -> Future[dict[str, Any]]:
         """Render one (genome, seed) on a worker and write the files here (keyword arguments
         as :func:`tasks.render`); the Future resolves to the same summary."""
-        n, t = call_size(self, n_agents, steps)
+        n, t = call_size(self, n_agents, steps, render_model(kwargs))
         fn = functools.partial(
             tasks.render_bytes, gif=gif_path is not None, png=png_path is not None, **kwargs
         )

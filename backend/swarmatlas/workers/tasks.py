@@ -25,9 +25,15 @@ if TYPE_CHECKING:
     from swarmatlas.capability import CapabilityModel
 
 
-def _resolve(representation: str | Representation, weights: WeightFiles) -> Representation:
+def _resolve(
+    representation: str | Representation,
+    weights: WeightFiles,
+    model: CapabilityModel = PAPER_MODEL,
+) -> Representation:
     if isinstance(representation, str):
-        return get_representation(representation, weights)
+        if model.is_paper:
+            return get_representation(representation, weights)
+        return get_representation(representation, weights, model=model)  # sized for its M
     return representation
 
 
@@ -54,7 +60,7 @@ def evaluate(
         model: the capability model the genomes ``(B, L = model.genome_length)`` belong to;
             the paper's runs exactly as before (``simulate_batch``).
     """
-    rep = _resolve(representation, weights)
+    rep = _resolve(representation, weights, model)
     g = np.asarray(genomes, dtype=np.float64)
     if g.ndim != 2:
         raise GenomeError(f"genomes must have shape (B, {model.genome_length}), got {g.shape}")
