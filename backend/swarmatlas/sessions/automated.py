@@ -64,7 +64,9 @@ class AutomatedSession(BaseSession):
         if opts.source == "novelty":
             generations = -(-opts.samples // opts.population)
             return NoveltySearch(search_config(opts, generations=generations, top=1), self.seed)
-        return RandomSearch(self.seed, opts.samples)
+        if self.model.is_paper:  # the paper's: the very calls made before models existed
+            return RandomSearch(self.seed, opts.samples)
+        return RandomSearch(self.seed, opts.samples, model=self.model)
 
     @property
     def _block_size(self) -> int:

@@ -47,9 +47,16 @@ class ChemistrySession(BaseSession):
         if "tree" in self.state:
             self.tree = ChemistryTree.from_json(self.state["tree"])
         else:
-            self.tree = ChemistryTree(self.seed, n_agents=self.n_agents)
+            self.tree = self._new_tree()
             self.state["tree"] = self.tree.to_json()
             self.state["shown"] = 0
+
+    def _new_tree(self) -> ChemistryTree:
+        """The tree of a new session: the paper's exactly as before models existed; any other
+        model's in its own genome layout."""
+        if self.model.is_paper:
+            return ChemistryTree(self.seed, n_agents=self.n_agents)
+        return ChemistryTree(self.seed, model=self.model)
 
     async def start(self) -> None:
         await super().start()

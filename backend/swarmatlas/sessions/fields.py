@@ -79,8 +79,8 @@ def _a_model(value: Any) -> Any:
         raise ValueError(f"must be a preset name or a model as a JSON object, got {value!r}")
     try:
         return model_ref(resolve_model(value))
-    except InvalidInputError as exc:
-        raise ValueError(str(exc)) from None
+    except InvalidInputError as exc:  # the schema error names "model" once, then the path
+        raise ValueError(str(exc).removeprefix("model: ")) from None
 
 
 if TYPE_CHECKING:

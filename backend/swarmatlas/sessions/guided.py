@@ -73,6 +73,7 @@ class GuidedSession(BaseSession):
             representation=self.representation,
             n_agents=self.n_agents,
             steps=self.steps,
+            model=self.model,
         )
         self._made = 0  # rounds made
         self._explored = 0  # blocks stored (known by load() before the pool is replayed)

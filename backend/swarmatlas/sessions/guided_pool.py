@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from swarmatlas.capability import PAPER_MODEL, CapabilityModel
 from swarmatlas.learning.guided import (
     InterestModel,
     Pick,
@@ -46,10 +47,13 @@ class GuidedPool:
         representation: str,
         n_agents: int,
         steps: int,
+        model: CapabilityModel = PAPER_MODEL,
     ) -> None:
         self.block, self.total = block, total
         n_random, n_novelty = -(-total // 2), total // 2
-        self._reservoir = random_samples(seed, n_random * block)
+        # a model other than the paper's is passed on; the paper's calls stay as they were
+        extra: dict[str, Any] = {} if model.is_paper else {"model": model}
+        self._reservoir = random_samples(seed, n_random * block, **extra)
         self._novelty: NoveltySearch | None = None
         if n_novelty:
             config = NoveltyConfig(
@@ -59,6 +63,7 @@ class GuidedPool:
                 n_agents=n_agents,
                 steps=steps,
                 top=1,
+                **extra,
             )
             self._novelty = NoveltySearch(config, seed)
         self._genomes: list[np.ndarray] = []

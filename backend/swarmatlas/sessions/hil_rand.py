@@ -27,7 +27,8 @@ class HilRandSession(BaseSession):
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
-        self.genomes, self.seeds = hil_rand_sequence(self.seed, self.options.samples)
+        extra = {} if self.model.is_paper else {"model": self.model}
+        self.genomes, self.seeds = hil_rand_sequence(self.seed, self.options.samples, **extra)
         self.page_size = self.options.page_size
         self.pages = self.options.pages
 
