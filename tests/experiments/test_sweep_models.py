@@ -82,3 +82,22 @@ def test_a_tiny_sweep_runs_under_the_model(tmp_path: Path, preset: str) -> None:
     )
     assert len(taxonomy["representatives"]) == 3
     assert all(len(m["genome"]) == model.genome_length for m in taxonomy["representatives"])
+
+
+def test_a_models_sweep_makes_sessions_of_that_model_with_their_renders(tmp_path: Path) -> None:
+    from tests.api.support import running_client
+
+    out, data = tmp_path / "results", tmp_path / "data"
+    argv = [*TINY, "--out", str(out), "--data-dir", str(data), "--model", "three-types"]
+    argv += ["--representations", "handcrafted-aware", "--render-size", "64"]
+    assert _run([*argv, "--frame-every", "30"]) == 0
+    sessions = json.loads((out / "sessions.json").read_text())["sessions"]
+    sid = sessions["handcrafted-aware/random/kmedoids/s0"]
+    with running_client(data) as client:
+        body = client.get(f"/api/sessions/{sid}").json()
+        assert body["status"] == "ready" and body["model"]["name"] == "three-types"
+        tiles = body["current"]["tiles"]
+        assert len(tiles) == 3 and all(len(t["genome"]) == 14 for t in tiles)
+        key = tiles[0]["gif_url"].rsplit("/", 1)[1]
+        assert (data / "renders" / key).is_file()  # rendered by the sweep under its key
+        assert client.get(tiles[0]["gif_url"]).status_code == 200
