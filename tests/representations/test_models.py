@@ -174,3 +174,13 @@ def test_resnet_embeds_a_three_types_run_from_its_grey_capture(weight_files: Wei
     assert vectors.shape == (2, 512) and np.isfinite(vectors).all()
     with pytest.raises(InvalidInputError):
         get_representation("resnet-aware", weight_files, model=three)
+
+
+def test_ssl_aware_is_checked_against_the_weights_it_is_built_from() -> None:
+    three = PRESETS["three-types"]
+    check_usable("ssl-aware", three)  # files not known yet: a retrained file may fit
+    with pytest.raises(InvalidInputError) as err:
+        check_usable("ssl-aware", three, WeightFiles())  # the shipped network reads 2 types
+    assert err.value.field == "representation" and "retrain" in str(err.value)
+    with pytest.raises(InvalidInputError):
+        get_representation("ssl-aware", WeightFiles(), model=three)

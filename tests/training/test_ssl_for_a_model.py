@@ -13,9 +13,11 @@ from swarmatlas.cli import main
 from swarmatlas.representations import get_representation
 from swarmatlas.representations.models import usable_representations
 from swarmatlas.representations.weights import WeightFiles
+from swarmatlas.search.novelty import NoveltyConfig
 from swarmatlas.sim.models import simulate_model_batch
 from swarmatlas.training.ssl_dataset import build_ssl_dataset, load_ssl_dataset
 from swarmatlas.training.ssl_model import Architecture
+from swarmatlas.workers.tasks import evaluate
 
 TINY = ["--genomes", "6", "--dataset-seeds", "2", "--ticks", "330", "--steps", "2"]
 TINY += ["--aware-steps", "2", "--batch-size", "4", "--holdout", "2", "--threads", "1"]
@@ -40,6 +42,12 @@ def test_train_ssl_for_three_types_gives_weights_three_types_can_use(tmp_path: P
     batch = simulate_model_batch(genomes, [1, 2], model=three, steps=200, trajectory=True)
     vectors = get_representation("ssl-aware", weights, model=three).embed(batch)
     assert vectors.shape == (2, 32) and np.allclose(np.linalg.norm(vectors, axis=1), 1.0)
+    # what a search's worker does with these files: a novelty search under three-types can
+    # now use ssl-aware
+    config = NoveltyConfig(population=4, generations=1, representation="ssl-aware", model=three)
+    found = evaluate(genomes, np.array([1, 2]), config.representation, steps=200,
+                     weights=weights, model=three)  # fmt: skip
+    np.testing.assert_allclose(found, vectors, rtol=1e-6)
 
 
 def test_a_dataset_of_another_model_is_refused_by_name(tmp_path: Path, capsys) -> None:

@@ -112,9 +112,8 @@ class SweepConfig:
         if self.representations == REPRESENTATIONS:
             usable = tuple(r for r in REPRESENTATIONS if fits(r, model)[0])
             object.__setattr__(self, "representations", usable)
-        for name in self.representations:
-            if name in REPRESENTATIONS:  # whether ssl-aware fits depends on its weights file:
-                check_usable(name, model)  # the CLI checks it with the files it uses
+        for name in self.representations:  # ssl-aware: with the CLI's files, when built
+            check_usable(name, model)
 
     @classmethod
     def quick(cls, **overrides: Any) -> SweepConfig:

@@ -177,18 +177,29 @@ RULES: dict[str, Rule] = {
 }
 
 
+#: Representations whose fit depends on the weights file (a network trained for a model).
+WEIGHTS_DECIDE: set[str] = {"ssl-aware"}
+
+
 def register_rule(name: str, rule: Rule) -> None:
     """Say which models a (newly registered) representation fits."""
     RULES[name] = rule
 
 
 def fits(
-    name: str, model: CapabilityModel, weights: WeightFiles = DEFAULT_WEIGHTS
+    name: str, model: CapabilityModel, weights: WeightFiles | None = DEFAULT_WEIGHTS
 ) -> tuple[bool, str]:
-    """``(fits, reason)`` of one registered representation under ``model``."""
+    """``(fits, reason)`` of one registered representation under ``model``.
+
+    ``weights=None``: the files are not known here (a search's settings, checked before any
+    worker builds the representation with its files): a representation whose fit depends on
+    its weights file (:data:`WEIGHTS_DECIDE`) passes, and is checked when it is built.
+    """
     rule = RULES.get(name)
+    if weights is None and name in WEIGHTS_DECIDE:
+        return True, "fits when its weights were trained for this model's type count"
     if rule is not None:
-        return rule(model, weights)
+        return rule(model, DEFAULT_WEIGHTS if weights is None else weights)
     if model.is_paper:
         return True, "made for the paper's model"
     return False, "no rule says how it reads a model other than the paper's"
@@ -243,11 +254,15 @@ def usable_representations(
 
 
 def check_usable(
-    name: str, model: CapabilityModel = PAPER_MODEL, weights: WeightFiles = DEFAULT_WEIGHTS
+    name: str, model: CapabilityModel = PAPER_MODEL, weights: WeightFiles | None = None
 ) -> None:
     """Raise :class:`InvalidInputError` (``field="representation"``) when ``name`` is unknown
     or does not fit ``model``; the message names what the model can use. A representation that
-    fits but cannot be built on this server passes (building it raises RepresentationError)."""
+    fits but cannot be built on this server passes (building it raises RepresentationError).
+
+    ``weights``: the files it will be built from; None (not known where a search is set up)
+    lets ``ssl-aware`` pass, to be checked again when it is built
+    (:func:`representation_for`, which every worker's build goes through)."""
     names = representation_names()
     if name not in names:
         raise InvalidInputError(
