@@ -139,3 +139,17 @@ def test_another_models_n_agents_is_its_own() -> None:
         ChemistryTree(0, model=PRESETS["three-types"], n_agents=30)
     assert err.value.field == "n_agents"
     assert ChemistryTree(0, model=PRESETS["large"]).n_agents == 96
+
+
+def test_a_saved_tree_with_a_bad_model_or_genome_is_refused_by_name() -> None:
+    from swarmatlas.search.chemistry import ChemistryError
+
+    data = ChemistryTree(2, model=PRESETS["three-types"]).to_json()
+    with pytest.raises(InvalidInputError) as err:
+        ChemistryTree.from_json({**data, "model": "no-such-model"})
+    assert err.value.field == "model"
+    nine = ChemistryTree(2).to_json()["nodes"][0]  # the paper's 9 genes under three-types
+    with pytest.raises(ChemistryError, match="14 genes"):
+        ChemistryTree.from_json({**data, "nodes": [{**nine, "model": "three-types"}]})
+    with pytest.raises(ChemistryError, match="JSON object"):
+        ChemistryTree.from_json({**data, "nodes": [[1, 2]]})

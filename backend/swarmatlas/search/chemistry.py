@@ -144,6 +144,8 @@ class ChemistryNode:
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> ChemistryNode:
+        if not isinstance(data, dict):
+            raise ChemistryError(f"a chemistry node is a JSON object, got {type(data).__name__}")
         try:
             model = resolve_model(data.get("model"))  # none stored: the paper's
             genomes = (
@@ -313,6 +315,8 @@ class ChemistryTree:
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> ChemistryTree:
         """Rebuild a tree saved with :meth:`to_json`; new nodes continue deterministically."""
+        if not isinstance(data, dict):
+            raise ChemistryError(f"a chemistry tree is a JSON object, got {type(data).__name__}")
         try:
             model = resolve_model(data.get("model"))
             tree = cls(
