@@ -100,6 +100,7 @@ nav:
       - Representations: reference/representations.md
       - Capability models: capability-models.md
       - Pictures and CLI under a model: model-renders.md
+      - Representations, chemistry and sweeps under a model: models-in-representations.md
       - The general simulator: general-simulator.md
       - The simulator: reference/simulator.md
       - Python API reference:
