@@ -99,6 +99,7 @@ nav:
       - Representations: reference/representations.md
       - Capability models: capability-models.md
       - The general simulator: general-simulator.md
+      - Searching other models: models-in-search.md
       - The simulator: reference/simulator.md
       - Python API reference:
           - swarmatlas.sim.simulate: reference/python/simulate.md

@@ -164,8 +164,8 @@ class Archive:
         """Append B evaluations; returns their archive indices ``(B,) int64``.
 
         Args:
-            genomes: ``(B, L)`` of the archive's model (the paper: 9); seeds: ``(B,)``
-            non-negative ints; vectors: ``(B, D)`` finite;
+            genomes: ``(B, L)`` of the archive's model (the paper: L = 9).
+            seeds: ``(B,)`` non-negative ints; vectors: ``(B, D)`` finite;
             generation: one int for all, or ``(B,)``; novelty: ``(B,)`` or None (NaN = none).
 
         Raises:
