@@ -85,7 +85,8 @@ class Search(Protocol):
     def done(self) -> bool: ...
 
     def ask(self) -> tuple[np.ndarray, np.ndarray]:
-        """The next generation: genomes ``(P, 9) float64`` and seeds ``(P,) int64``."""
+        """The next generation: genomes ``(P, L) float64`` (the paper: L = 9) and seeds
+        ``(P,) int64``."""
         ...
 
     def tell(self, vectors: np.ndarray, *, embed: Embed | None = None) -> GenerationReport:
