@@ -17,6 +17,12 @@ from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers.scheduler import Priority
 
 
+def is_paper(model: CapabilityModel) -> bool:
+    """``model.is_paper``, at once for the paper's own value: the property builds and checks a
+    model (about 50 us), which a pool asks several times per call."""
+    return model is PAPER_MODEL or model.is_paper
+
+
 class EvaluationPool(Protocol):
     """What the search, the CLI and the web backend need from a pool.
 
@@ -118,7 +124,7 @@ class WaitsForSubmitted:
             steps=steps,
             priority=priority,
             group=group,
-            **({} if model.is_paper else {"model": model}),
+            **({} if is_paper(model) else {"model": model}),
         ).result()
 
     def render(
@@ -140,7 +146,7 @@ def call_size(
     """Per-call swarm size and run length, defaulting to the pool's; validated. A model other
     than the paper's fixes its own N (an explicit other ``n_agents`` is an InvalidInputError
     on ``n_agents``); the pool's N is the paper's model's."""
-    if model.is_paper:
+    if is_paper(model):
         n = pool.n_agents if n_agents is None else n_agents
     else:
         n = run_agents(model, n_agents)
@@ -159,11 +165,11 @@ def check_batch(
     """Validate in the caller's process, so bad input fails fast with a clear message
     (``representation`` is built from ``weights``, as the workers will; genomes ``(B, L)`` are
     checked by ``model``, whose errors name the genome and the gene)."""
-    if model.is_paper:
+    if is_paper(model):
         get_representation(representation, weights)
     else:  # a representation that does not fit the model: InvalidInputError on representation
         get_representation(representation, weights, model=model)
-    g = validate_genomes(genomes) if model.is_paper else model.validate_genomes(genomes)
+    g = validate_genomes(genomes) if is_paper(model) else model.validate_genomes(genomes)
     s = np.asarray(seeds)
     if s.shape != (g.shape[0],) or (s.size and not np.issubdtype(s.dtype, np.integer)):
         raise GenomeError(f"need {g.shape[0]} integer seeds, got shape {s.shape} {s.dtype}")
@@ -174,7 +180,7 @@ def check_batch(
 
 def rep_dim(representation: str, weights: WeightFiles, model: CapabilityModel = PAPER_MODEL) -> int:
     """The vector length D of ``representation`` under ``model`` (an empty batch's width)."""
-    if model.is_paper:
+    if is_paper(model):
         return get_representation(representation, weights).dim
     return get_representation(representation, weights, model=model).dim
 

@@ -37,7 +37,14 @@ from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
-from swarmatlas.workers.base import WaitsForSubmitted, call_size, check_batch, render_model, rep_dim
+from swarmatlas.workers.base import (
+    WaitsForSubmitted,
+    call_size,
+    check_batch,
+    is_paper,
+    render_model,
+    rep_dim,
+)
 from swarmatlas.workers.dask_cluster import (
     DaskLink,
     DaskMissingError,
@@ -204,7 +211,7 @@ class DaskPool(WaitsForSubmitted):
             return done
         key = (representation, n, t)
         bounds = self.chunk_bounds(g.shape[0], *key)
-        extra = {} if model.is_paper else {"model": model}
+        extra = {} if is_paper(model) else {"model": model}
         fn = functools.partial(evaluate_timed, threads=1, weights=self.weights, **extra)
         calls: list[Chunk] = [
             (fn, (g[a:b], s[a:b], representation, n, t))

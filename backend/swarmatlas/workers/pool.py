@@ -34,6 +34,7 @@ from swarmatlas.workers.base import (
     WaitsForSubmitted,
     call_size,
     check_batch,
+    is_paper,
     render_model,
     rep_dim,
 )
@@ -109,7 +110,7 @@ class _DispatchingPool(WaitsForSubmitted):
             return done
         bounds = self._chunks(g.shape[0])
         kwargs = {**self._task_kwargs, "weights": self.weights}
-        if not model.is_paper:  # the paper's calls stay exactly as they were
+        if not is_paper(model):  # the paper's calls stay exactly as they were
             kwargs["model"] = model
         calls: list[Call] = [
             (tasks.evaluate, (g[a:b], s[a:b], representation, n, t), kwargs)

@@ -17,7 +17,7 @@ from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
-from swarmatlas.workers.base import call_size, check_batch, render_model
+from swarmatlas.workers.base import call_size, check_batch, is_paper, render_model
 from swarmatlas.workers.scheduler import Priority
 
 
@@ -57,7 +57,7 @@ class SerialPool:
         the genomes' capability model."""
         n, t = call_size(self, n_agents, steps, model)
         g, s = check_batch(genomes, seeds, representation, self.weights, model)
-        extra = {} if model.is_paper else {"model": model}
+        extra = {} if is_paper(model) else {"model": model}
         return tasks.evaluate(
             g, s, representation, n, t, threads=self.threads, weights=self.weights, **extra
         )

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from swarmatlas.capability.model import PAPER_MODEL, CapabilityModel
-from swarmatlas.workers.base import EvaluationPool, WaitsForSubmitted
+from swarmatlas.workers.base import EvaluationPool, WaitsForSubmitted, is_paper
 from swarmatlas.workers.scheduler import Priority
 
 
@@ -58,7 +58,7 @@ class SplitPool(WaitsForSubmitted):
             steps=steps,
             priority=priority,
             group=group,
-            **({} if model.is_paper else {"model": model}),
+            **({} if is_paper(model) else {"model": model}),
         )
 
     def submit_render(

@@ -25,13 +25,18 @@ if TYPE_CHECKING:
     from swarmatlas.capability import CapabilityModel
 
 
+def is_paper(model: CapabilityModel) -> bool:
+    """``model.is_paper``, at once for the paper's own value (the property costs ~50 us)."""
+    return model is PAPER_MODEL or model.is_paper
+
+
 def _resolve(
     representation: str | Representation,
     weights: WeightFiles,
     model: CapabilityModel = PAPER_MODEL,
 ) -> Representation:
     if isinstance(representation, str):
-        if model.is_paper:
+        if is_paper(model):
             return get_representation(representation, weights)
         return get_representation(representation, weights, model=model)  # sized for its M
     return representation
@@ -66,7 +71,7 @@ def evaluate(
         raise GenomeError(f"genomes must have shape (B, {model.genome_length}), got {g.shape}")
     if g.shape[0] == 0:
         return np.zeros((0, rep.dim))
-    if model.is_paper:
+    if is_paper(model):
         from swarmatlas.sim.simulate import simulate_batch
 
         batch = simulate_batch(
