@@ -91,6 +91,12 @@ def test_search_command_takes_a_model_name_or_file(tmp_path, capsys) -> None:
     assert json.loads((out / "archive.jsonl").read_text().splitlines()[0]) == {
         "model": "three-types"
     }
+    tax = tmp_path / "tax"
+    argv = ["cluster", str(out), "--k", "2", "--size", "48", "--frame-every", "10"]
+    assert run_cli([*argv, "--out", str(tax)]) == 0  # rendered under the archive's model
+    summary = json.loads((tax / "representatives.json").read_text())
+    assert summary["model"] == "three-types" and len(summary["members"]) == 2
+    assert (tax / "cluster_00.gif").read_bytes()[:6] == b"GIF89a"
     own = get_model("two-sensor").to_json() | {"name": "my-two-sensor"}
     (tmp_path / "mine.json").write_text(json.dumps(own))
     out2 = tmp_path / "mine"
