@@ -121,3 +121,16 @@ def test_search_command_with_a_bad_model_exits_2(tmp_path, capsys, args, message
     assert run_cli([*argv, "--out", str(tmp_path / "x")]) == 2
     assert message in capsys.readouterr().err
     assert not (tmp_path / "x").exists()
+
+
+def test_a_dask_cluster_evaluates_a_models_genomes(dask_cluster) -> None:
+    from swarmatlas.workers.dask_pool import DaskPool
+
+    model = get_model("three-types")
+    genomes = model.random_genomes(np.random.default_rng(8), 10)
+    seeds = np.arange(10, dtype=np.int64)
+    with DaskPool(dask_cluster.address, chunk=4, steps=STEPS) as dask:
+        dask.warm()
+        got = dask.evaluate(genomes, seeds, "handcrafted-aware", model=model)
+    want = tasks.evaluate(genomes, seeds, "handcrafted-aware", steps=STEPS, threads=1, model=model)
+    assert got.shape == (10, 20) and np.array_equal(got, want)

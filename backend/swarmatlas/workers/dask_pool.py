@@ -201,15 +201,17 @@ class DaskPool(WaitsForSubmitted):
         group: Hashable = None,
         model: CapabilityModel = PAPER_MODEL,
     ) -> Future[np.ndarray]:
-        """Vectors ``(B, D) float64`` of ``genomes (B, 9)`` with ``seeds (B,)``, as a Future;
-        bad input raises here, in the caller."""
+        """Vectors ``(B, D) float64`` of ``genomes (B, L)`` (``model``'s) with ``seeds (B,)``,
+        as a Future; bad input raises here, in the caller."""
         n, t = call_size(self, n_agents, steps, model)
         g, s = check_batch(genomes, seeds, representation, self.weights, model)
         if g.shape[0] == 0:
             done: Future[np.ndarray] = Future()
             done.set_result(np.zeros((0, rep_dim(representation, self.weights, model))))
             return done
-        key = (representation, n, t)
+        # another model's kernel costs differently: its cost is learnt apart from the paper's
+        what = representation if is_paper(model) else f"{representation}@{model.digest()}"
+        key = (what, n, t)
         bounds = self.chunk_bounds(g.shape[0], *key)
         extra = {} if is_paper(model) else {"model": model}
         fn = functools.partial(evaluate_timed, threads=1, weights=self.weights, **extra)
