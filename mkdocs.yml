@@ -102,6 +102,7 @@ nav:
       - Pictures and CLI under a model: model-renders.md
       - Representations, chemistry and sweeps under a model: models-in-representations.md
       - The general simulator: general-simulator.md
+      - Searching other models: models-in-search.md
       - The simulator: reference/simulator.md
       - Python API reference:
           - swarmatlas.sim.simulate: reference/python/simulate.md

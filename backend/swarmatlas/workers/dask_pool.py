@@ -37,7 +37,14 @@ from swarmatlas.genome import DEFAULT_AGENTS, DEFAULT_STEPS
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 from swarmatlas.sim.simulate import check_run_size
 from swarmatlas.workers import tasks
-from swarmatlas.workers.base import WaitsForSubmitted, call_size, check_batch, render_model, rep_dim
+from swarmatlas.workers.base import (
+    WaitsForSubmitted,
+    call_size,
+    check_batch,
+    is_paper,
+    render_model,
+    rep_dim,
+)
 from swarmatlas.workers.dask_cluster import (
     DaskLink,
     DaskMissingError,
@@ -194,17 +201,19 @@ class DaskPool(WaitsForSubmitted):
         group: Hashable = None,
         model: CapabilityModel = PAPER_MODEL,
     ) -> Future[np.ndarray]:
-        """Vectors ``(B, D) float64`` of ``genomes (B, 9)`` with ``seeds (B,)``, as a Future;
-        bad input raises here, in the caller."""
+        """Vectors ``(B, D) float64`` of ``genomes (B, L)`` (``model``'s) with ``seeds (B,)``,
+        as a Future; bad input raises here, in the caller."""
         n, t = call_size(self, n_agents, steps, model)
         g, s = check_batch(genomes, seeds, representation, self.weights, model)
         if g.shape[0] == 0:
             done: Future[np.ndarray] = Future()
             done.set_result(np.zeros((0, rep_dim(representation, self.weights, model))))
             return done
-        key = (representation, n, t)
+        # another model's kernel costs differently: its cost is learnt apart from the paper's
+        what = representation if is_paper(model) else f"{representation}@{model.digest()}"
+        key = (what, n, t)
         bounds = self.chunk_bounds(g.shape[0], *key)
-        extra = {} if model.is_paper else {"model": model}
+        extra = {} if is_paper(model) else {"model": model}
         fn = functools.partial(evaluate_timed, threads=1, weights=self.weights, **extra)
         calls: list[Chunk] = [
             (fn, (g[a:b], s[a:b], representation, n, t))
