@@ -13,6 +13,7 @@ import hashlib
 import json
 import math
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -109,10 +110,13 @@ class CapabilityModel:
         own names (genome.GENE_NAMES) for the paper's layout (2 types, 1 sensor, no angle gene)."""
         return genes.gene_names(self)
 
-    @property
+    @cached_property
     def is_paper(self) -> bool:
         """True only for the paper's model: every value but the label equals :data:`PAPER_MODEL`
-        (such a model simulates exactly as the paper's)."""
+        (such a model simulates exactly as the paper's). Computed once per value (building the
+        relabelled copy re-checks a whole model, ~50 us; every layer asks this per call)."""
+        if self is PAPER_MODEL:
+            return True
         return replace(self, name=PAPER_MODEL.name) == PAPER_MODEL
 
     # -- genomes ------------------------------------------------------------------------------
