@@ -63,9 +63,11 @@ def test_a_study_keeps_its_definition_with_every_default_filled_in(admin: TestCl
     assert study == admin.get(f"/api/studies/{study['id']}", headers=ADMIN_H).json()
     chem, rand = study["conditions"]
     assert chem["title"] == "Breeding" and rand["title"] == "HIL-Rand"
-    assert chem["options"] == {"seed": 0, "n_agents": 24, "steps": 60}
+    # each condition names its capability model (the paper's when the request named none)
+    assert chem["options"] == {"seed": 0, "model": "paper", "n_agents": 24, "steps": 60}
     assert rand["options"] == {
         "seed": 0,
+        "model": "paper",
         "n_agents": 24,
         "steps": 60,
         "samples": 150,

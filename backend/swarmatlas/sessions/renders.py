@@ -59,16 +59,20 @@ class RenderJob:
         )
 
     def spec(self) -> RenderSpecFields:
-        """The spec row that lets the render be made again from its key."""
-        return {
+        """The spec row that lets the render be made again from its key (``model``: only for a
+        model other than the paper's, whose specs are as they were)."""
+        spec: RenderSpecFields = {
             "key": self.key,
             "genome": list(self.genome),
             "seed": self.seed,
             "n_agents": self.n_agents,
             "steps": self.steps,
             "settings": dict(self.settings),
-            "model": encode_model(self.model),
         }
+        text = encode_model(self.model)
+        if text is not None:
+            spec["model"] = text
+        return spec
 
     @classmethod
     def from_spec(cls, spec: Any) -> RenderJob:

@@ -70,7 +70,8 @@ def check_model_and_genome(rec: dict[str, Any], where: str) -> tuple[CapabilityM
     try:
         model = resolve_model(rec.get("model"), field=f"{where}.model")
     except InvalidInputError as exc:
-        raise StoreError(f"{where}.model: {exc}", field=exc.field or f"{where}.model") from None
+        text = str(exc) if str(exc).startswith(f"{where}.model") else f"{where}.model: {exc}"
+        raise StoreError(text, field=exc.field or f"{where}.model") from None
     try:
         if model.is_paper:  # exactly the check an import made before models existed
             genome = validate_genome(rec.get("genome"))  # type: ignore[arg-type]
