@@ -102,6 +102,24 @@ else:
 MAX_GENES = 64
 #: A genome of any capability model: the model (the request's ``model``) checks it, naming the
 #: gene (``capability.resolve``); the paper's 9 genes are checked exactly as before models.
+
+
+def _either_genome(schema: dict[str, Any]) -> None:
+    """The schema says both: the paper's 9 genes (with their domains), or any model's genes
+    (the model checks their number and domains), so generated requests reach both."""
+    generic = {k: schema.pop(k) for k in ("type", "items", "minItems", "maxItems") if k in schema}
+    velocity = {"type": "number", "minimum": -1.0, "maximum": 1.0}
+    eta = {"type": "number", "exclusiveMinimum": 0.0, "exclusiveMaximum": 1.0}
+    paper = {
+        "type": "array",
+        "prefixItems": [velocity] * 8 + [eta],
+        "items": False,
+        "minItems": 9,
+        "maxItems": 9,
+    }
+    schema["anyOf"] = [paper, generic]
+
+
 ModelGenome = Annotated[
     list[Annotated[float, JsonNumber]],
     Field(
@@ -110,6 +128,7 @@ ModelGenome = Annotated[
         description="the genome under the request's capability model (GET /api/models: "
         "gene_names); the paper's 9 genes [vA_l0, ..., eta] by default",
         examples=[[-0.7, 0.3, 1.0, 1.0, -0.7, 0.3, 1.0, 1.0, 0.5]],
+        json_schema_extra=_either_genome,
     ),
 ]
 Index = Annotated[int, Field(ge=0, le=MAX_INT), JsonNumber]
