@@ -73,7 +73,7 @@ def test_a_search_and_a_render_take_it(new_preset: CapabilityModel) -> None:
     assert len(search.archive) == 12
     pictures = tasks.render_bytes(search.archive.genomes[0], 1, None, 60, model=new_preset)
     frame = np.asarray(Image.open(io.BytesIO(pictures["png"])).convert("RGB")).reshape(-1, 3)
-    present = {"#%02x%02x%02x" % tuple(px) for px in np.unique(frame, axis=0)}
+    present = {"#" + bytes(px.tolist()).hex() for px in np.unique(frame, axis=0)}
     assert set(type_colours(new_preset)) <= present
 
 
