@@ -175,7 +175,8 @@ def test_the_server_shows_the_study_the_cli_made(
     assert main(["study", "create", str(spec), "--data-dir", str(tmp_path / "d")]) == 0
     with running_client(tmp_path / "d", admin_token=ADMIN) as client:
         cond = client.get("/api/studies/1", headers=bearer(ADMIN)).json()["conditions"][0]
-        assert cond["options"] == {
+        assert cond["options"] == {  # a condition names its capability model
+            "model": "paper",
             "seed": 0,
             "n_agents": 24,
             "steps": 60,
