@@ -105,8 +105,9 @@ const KNOWN = new Set([...Object.keys(LABELS), "samples"]);
 const ADVANCED = ["show", "learn_from_labels", "suggestions", "n_agents", "steps"];
 const MODE_ADVANCED: Partial<Record<SessionMode, string[]>> = { automated: ["population"], guided: ["block"] };
 /** Set elsewhere (mode, the taxonomy chooser) or left to the server's default (Guided's
- *  ``tiles``: its screen is a grid of 8 driven by the keys 1-8). */
-const HIDDEN = new Set(["mode", "taxonomy_id", "novelty_k", "top", "page_size", "lookahead", "tiles"]);
+ *  ``tiles``: its screen is a grid of 8 driven by the keys 1-8); ``model`` is the model picker's
+ *  (ui/modelPicker.ts). */
+const HIDDEN = new Set(["mode", "taxonomy_id", "novelty_k", "top", "page_size", "lookahead", "tiles", "model"]);
 /** Server limits (GET /api/options) by field name, where the limit's key differs. */
 const LIMIT_KEYS: Record<string, string> = { n_agents: "agents" };
 
@@ -199,6 +200,8 @@ export function sessionBody(mode: SessionMode, values: Record<string, string>, t
 export function paramSummary(mode: string, params: Record<string, unknown>): string {
   const parts: string[] = [];
   const p = params as Record<string, number | string | undefined>;
+  const model = params.model;
+  if (model !== undefined && model !== null && model !== "paper") parts.push(typeof model === "string" ? `model ${model}` : "a model of its own");
   if (mode === "hil-ns") parts.push(`population ${p.population}`, `${p.generations} generations`, String(p.representation));
   if (mode === "hil-rand") parts.push(`${p.samples} swarms`);
   if (mode === "automated") parts.push(`${p.source} archive of ${p.samples}`, `${p.clustering}, k = ${p.k}`);

@@ -9,6 +9,11 @@ import { applyEvent } from "../lib/sessionState";
 import type { AppContext } from "./context";
 import type { SuggestedLabel } from "../lib/labels";
 import { pickLabel } from "./labelPicker";
+import { legend } from "./legend";
+import { isPaper, summaryOf } from "../lib/models";
+import type { ModelSummary } from "../api/models";
+
+const modelText = (m: ModelSummary): string => (isPaper(m) ? "" : `model ${m.name} · `);
 
 export interface SessionHooks {
   onSession: (s: SessionState) => void;
@@ -140,12 +145,13 @@ export function discoveryCount(n: number): TemplateResult {
 export function sessionHeader(ctx: AppContext, s: SessionState, c: Connection): TemplateResult {
   const count = discoveryCount(s.discovery_count);
   if (ctx.embedded) {
-    return html`<div class="session-head"><h2>${screenTitle(s.mode)}</h2><span class="spacer"></span>${count}${connectionBadge(c)}</div>`;
+    return html`<div class="session-head"><h2>${screenTitle(s.mode)}</h2>${legend(summaryOf(s))}<span class="spacer"></span>${count}${connectionBadge(c)}</div>`;
   }
   const tax = ctx.taxonomies.byId(s.taxonomy_id);
   return html`<div class="session-head">
     <h1>${screenTitle(s.mode)} session ${s.id}</h1>
-    <span class="muted">seed ${s.seed}${tax ? ` · saving into ${tax.name}` : ""}</span>
+    <span class="muted">${modelText(summaryOf(s))}seed ${s.seed}${tax ? ` · saving into ${tax.name}` : ""}</span>
+    ${legend(summaryOf(s))}
     <span class="spacer"></span>
     ${count}${connectionBadge(c)}
     <a href=${routePath(s.mode)} class="button subtle">All sessions</a>

@@ -7,8 +7,11 @@ import type { Api, SessionState } from "../api/client";
 import { formatDate } from "../lib/format";
 import { routePath, screenTitle, type SessionMode } from "../lib/router";
 import { modeFields, OptionError, paramSummary, sessionBody, type FieldSpec, type ServerOptions } from "../lib/sessionOptions";
+import { fetchModels } from "../api/models";
+import { fieldsForModel, findModel, PAPER, withModel } from "../lib/models";
 import type { AppContext } from "./context";
 import { h } from "./dom";
+import { modelPicker, type ModelList } from "./modelPicker";
 
 const NEW_TAXONOMY = "new";
 
@@ -36,6 +39,9 @@ interface StartState {
   /** The "save into" choice: a taxonomy id, or NEW_TAXONOMY. */
   taxonomy: string;
   starting: boolean;
+  /** The capability models (GET /api/models) and the chosen one (the paper's by default). */
+  models: ModelList;
+  model: string;
 }
 
 function fieldInput(spec: FieldSpec, mode: SessionMode): TemplateResult {
@@ -58,7 +64,7 @@ class StartPanel {
     private readonly mode: SessionMode,
     private readonly intro: string,
   ) {
-    this.state = { fields: { kind: "loading" }, sessions: { kind: "loading" }, taxonomy: String(ctx.taxonomies.currentId ?? NEW_TAXONOMY), starting: false };
+    this.state = { fields: { kind: "loading" }, sessions: { kind: "loading" }, taxonomy: String(ctx.taxonomies.currentId ?? NEW_TAXONOMY), starting: false, models: { kind: "loading" }, model: PAPER };
     this.draw();
     void ctx.api
       .sessions()
@@ -68,6 +74,15 @@ class StartPanel {
         ctx.notify.error(e, "Listing sessions");
       });
     this.loadOptions();
+    fetchModels()
+      .then((value) => this.update({ models: { kind: "ready", value } }))
+      .catch((e: unknown) => this.update({ models: { kind: "failed", why: e instanceof Error ? e.message : String(e) } }));
+  }
+
+  /** The mode's fields under the chosen model (representations it cannot use disabled). */
+  private modelFields(fields: FieldSpec[]): FieldSpec[] {
+    const list = this.state.models;
+    return fieldsForModel(fields, list.kind === "ready" ? findModel(list.value, this.state.model) : null);
   }
 
   private update(patch: Partial<StartState>): void {
@@ -96,9 +111,12 @@ class StartPanel {
     const f = this.state.fields;
     if (f.kind === "loading") return html`<p class="muted">Loading the options…</p>`;
     if (f.kind === "failed") return html`<p class="error-text" role="alert">Could not load this server's options (${f.why}). <button type="button" @click=${() => this.loadOptions()}>Try again</button></p>`;
-    const main = f.value.filter((x) => !x.advanced);
-    const more = f.value.filter((x) => x.advanced);
-    return html`<form class="start-form" aria-label=${title} @submit=${(e: SubmitEvent) => this.submit(e, f.value)}>
+    const fields = this.modelFields(f.value);
+    const main = fields.filter((x) => !x.advanced);
+    const more = fields.filter((x) => x.advanced);
+    const picker = modelPicker({ id: `${this.mode}-model`, list: this.state.models, chosen: this.state.model, onChange: (model) => this.update({ model }) });
+    return html`<form class="start-form" aria-label=${title} @submit=${(e: SubmitEvent) => this.submit(e, fields)}>
+      ${picker}
       <div class="fields">${main.map((x) => fieldInput(x, this.mode))}</div>
       ${more.length ? html`<details class="more"><summary>More options</summary><div class="fields">${more.map((x) => fieldInput(x, this.mode))}</div></details>` : nothing}
       ${this.taxonomyChooser()}
@@ -149,7 +167,7 @@ class StartPanel {
     this.update({ starting: true });
     try {
       sessionBody(this.mode, values, null, fields); // checks the options before anything is created
-      const body = sessionBody(this.mode, values, await this.taxonomyId(values), fields);
+      const body = withModel(sessionBody(this.mode, values, await this.taxonomyId(values), fields), this.state.model);
       const s = await this.ctx.api.createSession(body);
       this.ctx.taxonomies.currentId = s.taxonomy_id;
       this.ctx.navigate(routePath(this.mode, s.id));

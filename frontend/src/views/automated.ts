@@ -19,6 +19,7 @@ import { pickLabel } from "../ui/labelPicker";
 import { SessionScreen } from "../ui/sessionScreen";
 import { sessionStartPanel } from "../ui/sessionStart";
 import { gif, key } from "../ui/tile";
+import { runLegend } from "../ui/legend";
 
 const SHORTCUTS: Shortcut[] = [
   { keys: ["Enter", "l"], action: "label", description: "label this cluster" },
@@ -69,6 +70,7 @@ class AutomatedScreen extends SessionScreen<ClusterState> {
       ${gif(t.gif_url, `Representative of cluster ${i + 1}`, 360)}
       <div class="auto-info">
         <h2 class="sub" data-testid="cluster-title">Cluster ${i + 1} of ${st.tiles.length}</h2>
+        ${runLegend(t, s, false)}
         <p class="muted">${formatNumber(t.score ?? null, 0)} behaviours in this cluster; this is its representative.</p>
         ${label ? html`<p><span class="badge">✓ ${label}</span></p>` : html`<p class="muted">Not labelled yet.</p>`}
         <div class="action-row"><button type="button" class="primary" @click=${() => void this.labelCurrent()}>${label ? `Relabel cluster ${i + 1}` : `Label cluster ${i + 1}`}</button>${key("Enter")}</div>

@@ -16,6 +16,7 @@ import { h } from "../ui/dom";
 import { SessionScreen } from "../ui/sessionScreen";
 import { sessionStartPanel } from "../ui/sessionStart";
 import { gif, key } from "../ui/tile";
+import { runLegend } from "../ui/legend";
 
 const SHORTCUTS: Shortcut[] = [
   ...digitShortcuts(8, "toggle", "select / deselect a swarm"),
@@ -66,6 +67,7 @@ class ChemistryScreen extends SessionScreen<ChemistryState> {
       <button type="button" class="tile-select" aria-pressed=${String(st.selected.includes(i))} aria-label="Select swarm ${i + 1}" data-tile=${i} data-shortcut-enter="true" ?disabled=${blocked} @click=${() => this.toggle(i)}>
         ${gif(t.gif_url, `Swarm ${i + 1}`)}<span class="tile-num" aria-hidden="true">${i + 1}</span>
       </button>
+      ${runLegend(t, this.link.session)}
       <button type="button" class="tile-save subtle" ?disabled=${blocked} @click=${() => void this.saveTile(i)}>Save swarm ${i + 1}</button>
     </div>`;
   }

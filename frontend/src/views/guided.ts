@@ -15,6 +15,7 @@ import { h } from "../ui/dom";
 import { SessionScreen } from "../ui/sessionScreen";
 import { sessionStartPanel } from "../ui/sessionStart";
 import { gif, key, waiting } from "../ui/tile";
+import { runLegend } from "../ui/legend";
 
 const SHORTCUTS: Shortcut[] = [
   ...digitShortcuts(8, "select", "select / deselect a swarm"),
@@ -72,6 +73,7 @@ class GuidedScreen extends SessionScreen<GuidedState> {
       <button type="button" class="tile-select" aria-pressed=${String(st.selected === i)} aria-label="Select swarm ${i + 1}" aria-describedby=${why.detail ? detailId : nothing} title=${why.detail || nothing} data-tile=${i} ?disabled=${blocked} @click=${() => this.select(i)}>
         ${gif(t.gif_url, `Swarm ${i + 1}`)}<span class="tile-num" aria-hidden="true">${i + 1}</span>
       </button>
+      ${runLegend(t, this.link.session)}
       ${why.detail ? html`<p class="reason-detail" id=${detailId} data-testid="reason-detail">${why.detail}</p>` : nothing}
       <div class="tile-foot">
         ${why.badge ? html`<span class="reason reason-${why.reason}" data-testid="reason" title=${why.detail}>${why.badge}</span>` : nothing}

@@ -17,6 +17,7 @@ import { h } from "../ui/dom";
 import { SessionScreen } from "../ui/sessionScreen";
 import { sessionStartPanel } from "../ui/sessionStart";
 import { gif, key, waiting } from "../ui/tile";
+import { runLegend } from "../ui/legend";
 
 const SHORTCUTS: Shortcut[] = [
   ...digitShortcuts(3, "save", "save that behaviour"),
@@ -76,6 +77,7 @@ class HilNsScreen extends SessionScreen<NsState> {
     return html`<figure class="ns-tile${label ? " saved" : ""}" data-key=${t.key}>
       ${gif(t.gif_url, `Behaviour ${i + 1}`)}
       <figcaption>
+        ${runLegend(t, this.link.session)}
         <div class="ns-meta">
           <span class="tile-num">${i + 1}</span>
           <span class="score" title="novelty: mean distance to the k nearest behaviours in the archive">novelty ${formatNumber(t.score ?? null)}</span>

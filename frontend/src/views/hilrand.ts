@@ -12,6 +12,7 @@ import { h } from "../ui/dom";
 import { SessionScreen } from "../ui/sessionScreen";
 import { sessionStartPanel } from "../ui/sessionStart";
 import { gif, key } from "../ui/tile";
+import { runLegend } from "../ui/legend";
 
 const SHORTCUTS: Shortcut[] = [
   ...digitShortcuts(8, "save", "save that swarm"),
@@ -41,6 +42,7 @@ class HilRandScreen extends SessionScreen<RandState> {
       const label = st.saved.get(i);
       return html`<div class="tile${label ? " saved" : ""}" data-key=${t.key}>
         <div class="tile-frame">${gif(t.gif_url, `Swarm ${base + i + 1}`)}<span class="tile-num" aria-hidden="true">${i + 1}</span></div>
+        ${runLegend(t, s)}
         <div class="tile-foot">
           ${label ? html`<span class="badge">✓ ${label}</span>` : html`<span class="muted small">#${base + i + 1}</span>`}
           <button type="button" class="tile-save subtle" aria-label="Save swarm ${i + 1}" @click=${() => void this.save(i)}>Save</button>

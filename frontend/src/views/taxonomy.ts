@@ -19,6 +19,8 @@ import { discoveryShare, taxonomyShare } from "../ui/share";
 import { sweepTablePanel } from "../ui/sweepTable";
 import { swarmsimLink } from "../ui/swarmsimLink";
 import { gif } from "../ui/tile";
+import { runLegend } from "../ui/legend";
+import { isPaper, summaryLayout, summaryOf } from "../lib/models";
 
 const COMPARED = ["hil-ns", "swarm-chemistry", "hil-rand", "automated", "guided"] as const;
 
@@ -159,8 +161,9 @@ class TaxonomyScreen implements View {
     return html`<article class="disc" data-discovery=${d.id}>
       ${gif(d.gif_url, d.label || "unlabelled discovery", 200, true)}
       <div class="disc-body">
-        <code class="genome">${formatGenome(d.genome)}</code>
-        <p class="muted small">seed ${d.seed} · ${d.n_agents} agents · ${d.steps} steps</p>
+        <code class="genome">${formatGenome(d.genome, summaryLayout(summaryOf(d)))}</code>
+        ${runLegend(d)}
+        <p class="muted small">${isPaper(summaryOf(d)) ? "" : `model ${summaryOf(d).name} · `}seed ${d.seed} · ${d.n_agents} agents · ${d.steps} steps</p>
         <p class="small">${sourceText(d)}<span class="muted"> · ${formatDate(d.created_at)}</span></p>
         <textarea class="note" rows="2" placeholder="Add a note…" aria-label="Note on discovery ${d.id}" .value=${edited ?? d.note} @input=${typed}></textarea>
         ${this.button(`note:${d.id}`, "Save note", "subtle", saveNote, edited === undefined)}
