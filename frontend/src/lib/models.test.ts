@@ -22,6 +22,7 @@ describe("withModel", () => {
   });
   it("names another model and leaves its N to it", () => {
     expect(withModel({ mode: "hil-ns", seed: 0, n_agents: 24 }, "three-types")).toEqual({ mode: "hil-ns", seed: 0, model: "three-types" });
+    expect(withModel({ mode: "hil-ns", seed: 0 }, "large", 96)).toEqual({ mode: "hil-ns", seed: 0, model: "large", n_agents: 96 });
   });
 });
 

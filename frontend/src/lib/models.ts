@@ -41,6 +41,7 @@ export function isPaper(model: ModelSummary | string | null | undefined): boolea
 
 /** A model's genome layout (names, types, sensor states, N, gene domains). */
 export function layoutOf(m: ModelPublic): GenomeLayout {
+  if (m.name === PAPER) return PAPER_LAYOUT;
   const angles = [...m.angle_values].sort((a, b) => a - b);
   return { names: m.gene_names, nTypes: m.n_types, nStates: 2 ** m.n_sensors, nAgents: m.n_agents, wheel: m.wheel_range, angles };
 }
@@ -79,11 +80,12 @@ export function modelFacts(s: ModelSummary): string {
 
 /** A create (or simulate) body under ``model``: the paper's body is left exactly as it is
  *  (no ``model`` key); any other model (a preset's name or a model's JSON, as a session's params
- *  store it) is named and its N is the model's (no ``n_agents``). */
-export function withModel<T extends object>(body: T, model: unknown): T {
+ *  store it) is named and its N is the model's: ``nAgents`` when known, else left to the server. */
+export function withModel<T extends object>(body: T, model: unknown, nAgents?: number): T {
   if (model === undefined || model === null || model === PAPER) return body;
   const out: Record<string, unknown> = { ...body, model };
-  delete out.n_agents;
+  if (nAgents === undefined) delete out.n_agents;
+  else out.n_agents = nAgents;
   return out as T;
 }
 

@@ -58,3 +58,41 @@ describe("share links", () => {
     expect(formLink(EXAMPLE_GENOME, "3", "1", "300", "", RULES)).toBeNull();
   });
 });
+
+describe("share links of other capability models", () => {
+  const models = async () => {
+    const { THREE } = await import("./testModels");
+    return { default: "paper", models: [THREE] };
+  };
+  const genome = [1, 0.7, 0.5, -0.5, 1, 0.7, 0.5, -0.5, 1, 0.7, 0.5, -0.5, 4 / 24, 12 / 24];
+
+  it("carry model= and read the genome by that model's layout", async () => {
+    const list = await models();
+    const { layoutOf } = await import("./models");
+    const link = formLink(genome, "3", "24", "600", "", RULES, { name: "three-types", layout: layoutOf(list.models[0]) });
+    expect(link).not.toBeNull();
+    expect(linkQuery(link!)).toBe("model=three-types&genome=1,0.7,0.5,-0.5,1,0.7,0.5,-0.5,1,0.7,0.5,-0.5,4/24,12/24&seed=3&agents=24&steps=600");
+    const { link: back, problems } = readLink(queryOf(linkPath(link!)), RULES, list);
+    expect(problems).toEqual([]);
+    expect([back.model, back.genome, back.agents]).toEqual(["three-types", genome, 24]);
+  });
+
+  it("name a genome that does not fit its model, an unknown model and a wrong N", async () => {
+    const list = await models();
+    const paper9 = "0.9,1,0.7,0.7,0.9,-0.7,1,0.8,8/24";
+    const r = readLink({ model: "three-types", genome: paper9, agents: "48" }, RULES, list);
+    expect(r.problems.map((p) => p.param)).toEqual(["genome", "agents"]);
+    expect(r.problems[0].message).toMatch(/not valid \(for the model three-types: 14 numbers \[t0_s0_left.*exactly 14 genes/);
+    expect(r.problems[1].message).toContain("agents is set by the model three-types (N = 24)");
+    expect([r.link.model, r.link.genome.length]).toEqual(["three-types", 14]);
+    const u = readLink({ model: "five-types", genome: paper9 }, RULES, list);
+    expect(u.problems[0].message).toContain('model must be one of: three-types (paper: the paper\'s two-type swarm), got "five-types"');
+    expect(u.link.model).toBe("paper");
+  });
+
+  it("refuse another model's genome in a paper link", () => {
+    const r = readLink({ model: "paper", genome: genome.join(",") }, RULES);
+    expect(r.problems[0].param).toBe("genome");
+    expect(r.problems[0].message).toMatch(/exactly 9 genes/);
+  });
+});

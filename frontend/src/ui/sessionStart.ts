@@ -7,7 +7,7 @@ import type { Api, SessionState } from "../api/client";
 import { formatDate } from "../lib/format";
 import { routePath, screenTitle, type SessionMode } from "../lib/router";
 import { modeFields, OptionError, paramSummary, sessionBody, type FieldSpec, type ServerOptions } from "../lib/sessionOptions";
-import { fetchModels } from "../api/models";
+import { fetchModels, type ModelPublic } from "../api/models";
 import { fieldsForModel, findModel, PAPER, withModel } from "../lib/models";
 import type { AppContext } from "./context";
 import { h } from "./dom";
@@ -79,10 +79,14 @@ class StartPanel {
       .catch((e: unknown) => this.update({ models: { kind: "failed", why: e instanceof Error ? e.message : String(e) } }));
   }
 
+  private chosenModel(): ModelPublic | null {
+    const list = this.state.models;
+    return list.kind === "ready" ? findModel(list.value, this.state.model) : null;
+  }
+
   /** The mode's fields under the chosen model (representations it cannot use disabled). */
   private modelFields(fields: FieldSpec[]): FieldSpec[] {
-    const list = this.state.models;
-    return fieldsForModel(fields, list.kind === "ready" ? findModel(list.value, this.state.model) : null);
+    return fieldsForModel(fields, this.chosenModel());
   }
 
   private update(patch: Partial<StartState>): void {
@@ -167,7 +171,7 @@ class StartPanel {
     this.update({ starting: true });
     try {
       sessionBody(this.mode, values, null, fields); // checks the options before anything is created
-      const body = withModel(sessionBody(this.mode, values, await this.taxonomyId(values), fields), this.state.model);
+      const body = withModel(sessionBody(this.mode, values, await this.taxonomyId(values), fields), this.state.model, this.chosenModel()?.n_agents);
       const s = await this.ctx.api.createSession(body);
       this.ctx.taxonomies.currentId = s.taxonomy_id;
       this.ctx.navigate(routePath(this.mode, s.id));

@@ -6,12 +6,16 @@ import { html, nothing, type TemplateResult } from "lit-html";
 import type { DiscoveryFile, DiscoveryPublic, LineageStep, TaxonomyDetail, TaxonomyImport } from "../api/client";
 import { formatDate } from "../lib/format";
 import { toGenome } from "../lib/genome";
+import { isPaper, summaryLayout, summaryOf } from "../lib/models";
 import { linkPath, linkUrl, type LinkProblem, type RunLink } from "../lib/shareLink";
 import type { AppContext } from "./context";
 
-/** A discovery's run as a link (its label shown in the playground). */
+/** A discovery's run as a link (its label shown in the playground), under its own model: a
+ *  discovery opens only under the model it was saved with. */
 export function discoveryLink(d: DiscoveryPublic): RunLink {
-  return { model: "paper", genome: toGenome(d.genome), seed: d.seed, agents: d.n_agents, steps: d.steps, name: d.label };
+  const model = summaryOf(d);
+  if (isPaper(model)) return { model: "paper", genome: toGenome(d.genome), seed: d.seed, agents: d.n_agents, steps: d.steps, name: d.label };
+  return { model: model.name, genome: [...d.genome], seed: d.seed, agents: d.n_agents, steps: d.steps, name: d.label, layout: summaryLayout(model) };
 }
 
 async function copy(ctx: AppContext, url: string): Promise<void> {

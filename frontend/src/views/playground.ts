@@ -1,15 +1,22 @@
-// Playground: edit the 9 genes (sliders, or the paper's notation), seed, agents and steps;
-// simulate; see the GIF and behaviour vectors; save to a taxonomy. One state object (the editor's
-// in lib/playgroundState.ts), one lit-html template. The URL is the run's link (lib/shareLink.ts):
-// a link opens the run as it was, and the URL follows every edit (replaced, not pushed).
+// Playground: choose a capability model (the paper's by default), edit its genes (sliders per
+// type and sensor state, the agents per type, angle genes; or the paper's notation), seed,
+// agents and steps; simulate; see the GIF, the legend and behaviour vectors; save to a taxonomy.
+// One state object (the editor's in lib/playgroundState.ts), one lit-html template. The URL is
+// the run's link (lib/shareLink.ts, with model=): a link opens the run as it was, under its
+// model, and the URL follows every edit (replaced, not pushed).
 
 import { html, nothing, render, type TemplateResult } from "lit-html";
 import type { SimulationPublic } from "../api/client";
+import { fetchModels, type ModelsPublic, type ModelSummary } from "../api/models";
 import { AGNOSTIC_NAMES, formatNumber } from "../lib/format";
-import { EXAMPLE_GENOME, GENE_NAMES, geneDescription, parseGenome, toGenome } from "../lib/genome";
-import { countsText, editor, sliderValue, slid, typed, withServerRunSize, type EditorState } from "../lib/playgroundState";
+import { EXAMPLE_GENOME, parseGenome, type Genome } from "../lib/genome";
+import { findModel, layoutOf, PAPER, PAPER_SUMMARY, summaryOf, withModel } from "../lib/models";
+import { editor, slid, typed, withLayout, withServerRunSize, type EditorState } from "../lib/playgroundState";
 import type { ServerOptions } from "../lib/sessionOptions";
-import { formLink, linkPath, readLink, type LinkProblem, type LinkRules, type RunLink } from "../lib/shareLink";
+import { formLink, linkPath, PAPER_LINK_MODEL, readLink, type LinkModel, type LinkProblem, type LinkRules, type RunLink } from "../lib/shareLink";
+import { controllerEditor } from "../ui/controllerEditor";
+import { legend } from "../ui/legend";
+import { modelPicker, type ModelList } from "../ui/modelPicker";
 import { shortcutBar, type AppContext, type View } from "../ui/context";
 import { animationExport } from "../ui/exports";
 import { h } from "../ui/dom";
@@ -18,7 +25,7 @@ import { copyLinkButton, linkProblems } from "../ui/share";
 import { serverOptions } from "../ui/sessionStart";
 import { gif } from "../ui/tile";
 
-const INTRO = "Each controller is the left and right wheel speeds when the sensor sees nothing (0) and when it sees an agent (1); eta is the fraction of type-A agents.";
+const INTRO = "Each controller is the left and right wheel speeds when the sensor sees nothing (0) and when it sees an agent (1); eta is the fraction of type-A agents. Another capability model has its own types, sensor states and split.";
 
 /** What a link may hold on this server: its limits and its playground defaults. */
 function linkRules(o: ServerOptions): LinkRules {
@@ -27,8 +34,21 @@ function linkRules(o: ServerOptions): LinkRules {
   return { seed: o.limits.seed, agents: o.limits.agents, steps: o.limits.steps, defaults: { agents: num(sim.n_agents, 24), steps: num(sim.steps, 1200) } };
 }
 
-/** The behaviour vectors as a table: agnostic (5) beside type-aware (A, B, all). */
-function vectorTable(res: SimulationPublic): TemplateResult {
+/** The features of a run under any model, when the server gives them: 5 per type, then 5 of
+ *  every agent (5 (M + 1) numbers, the whole swarm's the last 5). */
+function modelFeatures(res: SimulationPublic, model: ModelSummary): number[] | null {
+  const f = (res as { features?: unknown }).features;
+  return Array.isArray(f) && f.length === 5 * (model.n_types + 1) ? (f as number[]) : null;
+}
+
+/** The behaviour vectors as a table: agnostic (5) beside type-aware (per type, all). */
+function vectorTable(res: SimulationPublic, model: ModelSummary): TemplateResult {
+  const f = modelFeatures(res, model);
+  if (f && model.n_types !== 2) {
+    const cols = [...model.type_letters.map((l) => `type ${l}`), "all"];
+    const rows = AGNOSTIC_NAMES.map((name, i) => html`<tr><th>${name}</th>${cols.map((_, c) => html`<td>${formatNumber(f[c * 5 + i])}</td>`)}</tr>`);
+    return html`<table class="vectors" aria-label="Behaviour vectors"><thead><tr>${["feature", ...cols].map((c) => html`<th>${c}</th>`)}</tr></thead><tbody>${rows}</tbody></table>`;
+  }
   const a = res.aware;
   const rows = AGNOSTIC_NAMES.map((name, i) => html`<tr><th>${name}</th>${[res.agnostic[i], a[i], a[5 + i], a[10 + i]].map((v) => html`<td>${formatNumber(v)}</td>`)}</tr>`);
   return html`<table class="vectors" aria-label="Behaviour vectors"><thead><tr>${["feature", "agnostic", "type A", "type B", "all"].map((c) => html`<th>${c}</th>`)}</tr></thead><tbody>${rows}</tbody></table>`;
@@ -44,6 +64,9 @@ interface PlaygroundState {
   problems: readonly LinkProblem[];
   /** The server's rules for links (null until its options arrive). */
   rules: LinkRules | null;
+  /** The capability models (GET /api/models) and the one the editor is under. */
+  models: ModelList;
+  model: LinkModel;
 }
 
 class Playground implements View {
@@ -57,26 +80,51 @@ class Playground implements View {
     private readonly query: Record<string, string>,
   ) {
     // the run size's defaults and limits are the server's (GET /api/options); a link may set them
-    this.state = { editor: editor(this.initialGenome(), query.seed ?? "0", query.agents ?? "", query.steps ?? ""), result: { kind: "idle" }, saving: false, problems: [], rules: null };
+    this.state = { editor: editor(this.initialGenome(), query.seed ?? "0", query.agents ?? "", query.steps ?? ""), result: { kind: "idle" }, saving: false, problems: [], rules: null, models: { kind: "loading" }, model: PAPER_LINK_MODEL };
     this.options = serverOptions(ctx.api);
-    this.options.then((o) => this.openLink(o)).catch((e: unknown) => ctx.notify.error(e, "Loading the server's options"));
+    // a link is read once both are known (a server without GET /api/models runs the paper's only)
+    const models = fetchModels().then(
+      (value) => (this.update({ models: { kind: "ready", value } }), value),
+      (e: unknown) => (this.update({ models: { kind: "failed", why: e instanceof Error ? e.message : String(e) } }), null),
+    );
+    Promise.all([this.options, models])
+      .then(([o, m]) => this.openLink(o, m))
+      .catch((e: unknown) => ctx.notify.error(e, "Loading the server's options"));
     this.draw();
   }
 
-  /** Read the link against the server's limits: a valid run, each bad parameter named. */
-  private openLink(o: ServerOptions): void {
+  /** Read the link against the server's limits and models: a valid run, each bad parameter named. */
+  private openLink(o: ServerOptions, models: ModelsPublic | null): void {
     const rules = linkRules(o);
-    const { link, problems } = readLink(this.query, rules);
-    const st = editor(link.genome, String(link.seed), String(link.agents), String(link.steps));
-    this.update({ rules, problems, editor: withServerRunSize(st, o.defaults.simulation ?? {}, o.limits.agents, o.limits.steps) });
+    const { link, problems } = readLink(this.query, rules, models);
+    const model = link.layout ? { name: link.model, layout: link.layout } : PAPER_LINK_MODEL;
+    const st = editor(link.genome, String(link.seed), String(link.agents), String(link.steps), model.layout);
+    this.update({ rules, problems, model, editor: withServerRunSize(st, o.defaults.simulation ?? {}, o.limits.agents, o.limits.steps) });
     this.followUrl();
-    if (this.query.genome && !problems.some((p) => p.param === "genome")) void this.run();
+    if (this.query.genome && !problems.some((p) => p.param === "genome" || p.param === "model")) void this.run();
+  }
+
+  /** The summary of the model the editor is under (its letters and colours). */
+  private summary(): ModelSummary {
+    const list = this.state.models;
+    return (list.kind === "ready" ? findModel(list.value, this.state.model.name) : null) ?? PAPER_SUMMARY;
+  }
+
+  /** The picker changed the model: its example genome and N; the seed and steps stay. */
+  private chooseModel(name: string): void {
+    const list = this.state.models;
+    const m = list.kind === "ready" ? findModel(list.value, name) : null;
+    const model = m && name !== PAPER ? { name, layout: layoutOf(m) } : PAPER_LINK_MODEL;
+    const agents = model === PAPER_LINK_MODEL ? String(this.state.rules?.defaults.agents ?? 24) : "";
+    const st = withLayout(model === PAPER_LINK_MODEL ? { ...this.state.editor, agents } : this.state.editor, model.layout, model === PAPER_LINK_MODEL ? [...EXAMPLE_GENOME] : undefined);
+    this.update({ model, editor: st, result: { kind: "idle" }, problems: [] });
+    this.followUrl();
   }
 
   /** The run the form shows as a link, or null while a value is not valid. */
   private runLink(): RunLink | null {
-    const { editor: st, rules } = this.state;
-    return rules ? formLink(st.genome, st.seed, st.agents, st.steps, this.query.name ?? "", rules) : null;
+    const { editor: st, rules, model } = this.state;
+    return rules ? formLink(st.genome, st.seed, st.agents, st.steps, this.query.name ?? "", rules, model) : null;
   }
 
   /** The URL follows the form: replaced (one history entry however many edits). */
@@ -98,7 +146,8 @@ class Playground implements View {
   }
 
   private initialGenome(): number[] {
-    if (!this.query.genome) return [...EXAMPLE_GENOME];
+    // another model's genome is read once the models are known (openLink)
+    if (!this.query.genome || (this.query.model && this.query.model !== PAPER)) return [...EXAMPLE_GENOME];
     try {
       return parseGenome(this.query.genome);
     } catch {
@@ -126,18 +175,17 @@ class Playground implements View {
     const input = (name: "seed" | "agents" | "steps") => (e: Event) => this.edit((x) => ({ ...x, [name]: (e.currentTarget as HTMLInputElement).value }));
     const limits = (l: readonly number[] | null) => (l ? { min: String(l[0]), max: String(l[1]) } : { min: nothing, max: nothing });
     const [agents, steps] = [limits(st.agentLimits), limits(st.stepLimits)];
+    const fixedN = this.state.model.name !== PAPER;
+    const summary = this.summary();
     return html`<section class="panel">
+      ${modelPicker({ id: "pg-model", list: this.state.models, chosen: this.state.model.name, onChange: (name) => this.chooseModel(name) })}
       <div class="field wide"><label class="field-label" for="genome-text">Genome (paper's notation)</label>
         <input type="text" class="genome-text" id="genome-text" aria-label="Genome" spellcheck="false" .value=${st.text} aria-invalid=${st.textError ? "true" : nothing} @input=${(e: Event) => this.edit((x) => typed(x, (e.currentTarget as HTMLInputElement).value))} @keydown=${enter} />
         <p class="field-error" role="alert">${st.textError}</p></div>
-      <div class="genes">
-        <div class="gene-group"><h2 class="sub-small"><span class="dot dot-a"></span>Type A controller</h2>${[0, 1, 2, 3].map((i) => this.gene(st, i))}</div>
-        <div class="gene-group"><h2 class="sub-small"><span class="dot dot-b"></span>Type B controller</h2>${[4, 5, 6, 7].map((i) => this.gene(st, i))}</div>
-        <div class="gene-group eta-group"><h2 class="sub-small">Population ratio</h2>${this.gene(st, 8)}<span class="muted">${countsText(st)}</span></div>
-      </div>
+      ${controllerEditor({ st, model: summary, onSlide: (i, value) => this.edit((x) => slid(x, i, value)) })}
       <div class="fields">
         <div class="field"><label class="field-label" for="pg-seed">Seed</label><input type="number" id="pg-seed" min="0" .value=${st.seed} @input=${input("seed")} /></div>
-        <div class="field"><label class="field-label" for="pg-agents">Agents</label><input type="number" id="pg-agents" min=${agents.min} max=${agents.max} .value=${st.agents} @input=${input("agents")} /></div>
+        <div class="field"><label class="field-label" for="pg-agents">Agents</label><input type="number" id="pg-agents" min=${agents.min} max=${agents.max} .value=${st.agents} ?disabled=${fixedN} title=${fixedN ? `set by the model ${this.state.model.name}` : ""} @input=${input("agents")} /></div>
         <div class="field"><label class="field-label" for="pg-steps">Steps</label><input type="number" id="pg-steps" min=${steps.min} max=${steps.max} .value=${st.steps} @input=${input("steps")} /></div>
       </div>
       <div class="actions">
@@ -149,25 +197,19 @@ class Playground implements View {
     </section>`;
   }
 
-  private gene(st: EditorState, i: number): TemplateResult {
-    const isEta = i === 8;
-    const g = st.genome[i];
-    const moved = (e: Event) => this.edit((x) => slid(x, i, Number((e.currentTarget as HTMLInputElement).value)));
-    return html`<label class="gene" for="gene-${i}" title=${geneDescription(i)}><span class="gene-name">${GENE_NAMES[i]}</span>
-      <input type="range" id="gene-${i}" min=${isEta ? 1 : -1} max=${isEta ? 23 : 1} step=${isEta ? 1 : 0.05} aria-label="${GENE_NAMES[i]}: ${geneDescription(i)}" .value=${sliderValue(st.genome, i)} @input=${moved} />
-      <output for="gene-${i}" class="gene-value">${isEta ? `${formatNumber(g * 24, 2)}/24` : g.toFixed(2)}</output></label>`;
-  }
-
   private result(r: Result): TemplateResult {
     if (r.kind === "idle") return html`<p class="muted">Press Simulate (or Enter in the genome field) to run this swarm.</p>`;
     if (r.kind === "running") return html`<div class="gif placeholder"><span class="spinner"></span><span>Simulating…</span></div>`;
     if (r.kind === "failed") return html`<p class="error-text">The simulation did not run; see the message.</p>`;
     const res = r.res;
-    return html`${gif(res.gif_url, "Animated simulation of this genome", 300)}${animationExport(res.gif_url)}
-      <p class="muted">${res.counts[0]} type A, ${res.counts[1]} type B · seed ${res.seed} · ${res.steps} steps</p>
+    const model = "model" in res ? summaryOf(res) : this.summary();
+    const counts = res.counts.map((c, t) => `${c} type ${model.type_letters[t] ?? t}`).join(", ");
+    const aware = 5 * (model.n_types + 1);
+    return html`${gif(res.gif_url, "Animated simulation of this genome", 300)}${legend(model, res.counts)}${animationExport(res.gif_url)}
+      <p class="muted">${counts} · seed ${res.seed} · ${res.steps} steps${model.name !== PAPER ? ` · model ${model.name}` : ""}</p>
       <h2 class="sub">Behaviour vectors</h2>
-      ${vectorTable(res)}
-      <p class="muted small">Type-agnostic vector (5) and type-aware vector (15 = type A, type B, all agents); means of the last 100 ticks.</p>`;
+      ${vectorTable(res, model)}
+      <p class="muted small">Type-agnostic vector (5) and type-aware vector (${aware} = ${model.type_letters.map((l) => `type ${l}`).join(", ")}, all agents); means of the last 100 ticks.</p>`;
   }
 
   private async run(): Promise<void> {
@@ -178,7 +220,8 @@ class Playground implements View {
       return;
     }
     if (this.state.result.kind === "running") return;
-    const body = { genome: toGenome([...st.genome]), seed: Number(st.seed), n_agents: Number(st.agents), steps: Number(st.steps) };
+    const model = this.state.model;
+    const body = withModel({ genome: [...st.genome] as Genome, seed: Number(st.seed), n_agents: Number(st.agents), steps: Number(st.steps) }, model.name, model.layout.nAgents);
     this.update({ result: { kind: "running" } });
     let res: SimulationPublic;
     try {
@@ -205,7 +248,8 @@ class Playground implements View {
     this.update({ saving: true });
     try {
       const { seed, n_agents, steps } = res;
-      await this.ctx.api.saveDiscovery(tax.id, { genome: toGenome(res.genome), seed, n_agents, steps, label: picked.label, note: picked.note });
+      const model = this.state.model;
+      await this.ctx.api.saveDiscovery(tax.id, withModel({ genome: [...res.genome] as Genome, seed, n_agents, steps, label: picked.label, note: picked.note }, model.name, n_agents));
       this.ctx.notify.success(`Saved as “${picked.label}” in ${tax.name}.`);
       await this.ctx.taxonomies.refresh();
     } catch (e) {
