@@ -71,5 +71,7 @@ async function getModels(fetcher: typeof fetch): Promise<ModelsPublic> {
   }
   const body: unknown = await response.json().catch(() => null);
   if (!response.ok) throw new ApiError(errorDetail(response.status, body, `${response.status} ${response.statusText}`), response.status, what);
+  const models = body && typeof body === "object" ? (body as { models?: unknown }).models : undefined;
+  if (!Array.isArray(models)) throw new ApiError("the server lists no capability models (GET /api/models answered no list)", response.status, what);
   return body as ModelsPublic;
 }

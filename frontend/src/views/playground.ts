@@ -87,7 +87,9 @@ class Playground implements View {
       (value) => (this.update({ models: { kind: "ready", value } }), value),
       (e: unknown) => (this.update({ models: { kind: "failed", why: e instanceof Error ? e.message : String(e) } }), null),
     );
-    Promise.all([this.options, models])
+    // a paper link needs no model list (and opens as fast as before); another model's does
+    const needsModels = Boolean(query.model) && query.model !== PAPER;
+    Promise.all([this.options, needsModels ? models : Promise.resolve(null)])
       .then(([o, m]) => this.openLink(o, m))
       .catch((e: unknown) => ctx.notify.error(e, "Loading the server's options"));
     this.draw();
