@@ -98,6 +98,7 @@ nav:
       - REST API: reference/rest-api.md
       - Representations: reference/representations.md
       - Capability models: capability-models.md
+      - Models in the browser: models-in-the-browser.md
       - The general simulator: general-simulator.md
       - The simulator: reference/simulator.md
       - Python API reference:
