@@ -8,7 +8,7 @@ const PAPER_PUBLIC: ModelPublic = { ...PAPER_SUMMARY, title: "the paper's", defi
 const LIST: ModelsPublic = { default: "paper", models: [THREE, PAPER_PUBLIC] };
 
 const FIELDS: FieldSpec[] = [
-  { name: "representation", label: "Representation", kind: "select", default: "learned", choices: [{ value: "handcrafted-aware", label: "Handcrafted" }, { value: "learned", label: "Learned" }] },
+  { name: "representation", label: "Representation", kind: "select", default: "learned", choices: [{ value: "handcrafted-aware", label: "Handcrafted (15 features)" }, { value: "learned", label: "Learned" }] },
   { name: "n_agents", label: "Agents", kind: "int", default: 24, advanced: true },
   { name: "seed", label: "Seed", kind: "int", default: 0 },
 ];
@@ -35,6 +35,7 @@ describe("fieldsForModel", () => {
     expect(learned.reason).toBe("trained on two-type captures");
     expect(learned.label).toMatch(/not for three-types: trained on two-type captures/);
     expect(rep.default).toBe("handcrafted-aware");
+    expect(rep.choices![0].label).toBe("Handcrafted (20 features)");
     expect(f.map((x) => x.name)).toEqual(["representation", "seed"]);
   });
   it("changes nothing for the paper's model", () => {

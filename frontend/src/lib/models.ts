@@ -101,6 +101,8 @@ function representationField(f: FieldSpec, model: ModelPublic): FieldSpec {
   const use = new Map(model.representations.map((r) => [r.name, r]));
   const choices: Choice[] = (f.choices ?? []).map((c) => {
     const r = use.get(c.value);
+    // the type-aware hand-crafted vector is 5 per type and 5 of all: 5 (M + 1) under any model
+    if (c.value === "handcrafted-aware") c = { ...c, label: c.label.replace("(15 features)", `(${5 * (model.n_types + 1)} features)`) };
     if (!r || r.available || c.disabled) return c;
     return { ...c, disabled: true, reason: r.reason ?? `not usable with the model ${model.name}`, label: `${c.label} — not for ${model.name}: ${r.reason ?? "not usable"}` };
   });

@@ -82,7 +82,7 @@ describe("share links of other capability models", () => {
     const paper9 = "0.9,1,0.7,0.7,0.9,-0.7,1,0.8,8/24";
     const r = readLink({ model: "three-types", genome: paper9, agents: "48" }, RULES, list);
     expect(r.problems.map((p) => p.param)).toEqual(["genome", "agents"]);
-    expect(r.problems[0].message).toMatch(/not valid \(for the model three-types: 14 numbers \[t0_s0_left.*exactly 14 genes/);
+    expect(r.problems[0].message).toMatch(/not valid for the model three-types: a genome has exactly 14 genes \[t0_s0_left, /);
     expect(r.problems[1].message).toContain("agents is set by the model three-types (N = 24)");
     expect([r.link.model, r.link.genome.length]).toEqual(["three-types", 14]);
     const u = readLink({ model: "five-types", genome: paper9 }, RULES, list);

@@ -108,11 +108,8 @@ function readGenome(text: string | undefined, model: LinkModel, problems: LinkPr
     return parseGenome(text, model.layout);
   } catch (e) {
     const why = e instanceof GenomeParseError ? e.message : String(e);
-    const what =
-      model.name === PAPER
-        ? "9 numbers: 8 wheel velocities in [-1, 1], then eta in (0, 1), e.g. 0.9,1,0.7,0.7,0.9,-0.7,1,0.8,8/24"
-        : `for the model ${model.name}: ${model.layout.names.length} numbers [${model.layout.names.join(", ")}]`;
-    problems.push({ param: "genome", message: `The link's genome is not valid (${what}): ${why}; showing the example genome.` });
+    const what = model.name === PAPER ? " (9 numbers: 8 wheel velocities in [-1, 1], then eta in (0, 1), e.g. 0.9,1,0.7,0.7,0.9,-0.7,1,0.8,8/24)" : ` for the model ${model.name}`;
+    problems.push({ param: "genome", message: `The link's genome is not valid${what}: ${why}; showing the example genome.` });
     return example;
   }
 }

@@ -37,8 +37,9 @@ function gene(p: EditorProps, i: number, label: string, shown: string): Template
     <output for="gene-${i}" class="gene-value">${shown}</output></label>`;
 }
 
-function wheel(p: EditorProps, i: number): TemplateResult {
-  return gene(p, i, p.st.layout.names[i], p.st.genome[i].toFixed(2));
+/** A wheel speed's slider: the paper's gene name, or under a state's heading its side. */
+function wheel(p: EditorProps, i: number, named: boolean): TemplateResult {
+  return gene(p, i, named ? p.st.layout.names[i] : i % 2 === 0 ? "left" : "right", p.st.genome[i].toFixed(2));
 }
 
 /** Type ``t``'s controller: (left, right) per sensor state, a state's name above its pair. */
@@ -46,8 +47,9 @@ function controller(p: EditorProps, t: number): TemplateResult {
   const { layout } = p.st;
   const letter = p.model.type_letters[t] ?? String(t);
   const colour = p.model.type_colours[t] ?? "#888888";
+  const named = isPaper(p.model);
   const states = controllerGenes(layout, t).map(
-    (pair, s) => html`${layout.nStates > 2 ? html`<span class="state-name">state ${s}: ${stateDescription(s, layout.nStates)}</span>` : nothing}${pair.map((i) => wheel(p, i))}`,
+    (pair, s) => html`${named ? nothing : html`<span class="state-name">state ${s}: ${stateDescription(s, layout.nStates)}</span>`}${pair.map((i) => wheel(p, i, named))}`,
   );
   // the paper's dots keep their stylesheet colours; another model's are its legend's
   const dot = isPaper(p.model) ? html`<span class="dot dot-${letter.toLowerCase()}"></span>` : html`<span class="dot" style="background:${colour}"></span>`;
@@ -66,7 +68,7 @@ function split(p: EditorProps): TemplateResult | typeof nothing {
   if (layout.nTypes < 2) return html`<div class="gene-group eta-group"><h2 class="sub-small">Agents</h2><span class="muted">${layout.nAgents} agents of one type</span></div>`;
   const counts = typeCounts(genome, layout);
   const last = layout.nTypes - 1;
-  const sliders = splitGenes(layout).map((i, t) => gene(p, i, `type ${p.model.type_letters[t]} agents`, String(counts[t])));
+  const sliders = splitGenes(layout).map((i, t) => gene(p, i, `type ${p.model.type_letters[t]}`, String(counts[t])));
   return html`<div class="gene-group eta-group"><h2 class="sub-small">Agents per type (N = ${layout.nAgents})</h2>${sliders}
     <span class="muted" data-testid="last-type-count">type ${p.model.type_letters[last]} takes the rest: ${counts[last]}</span><span class="muted">${countsText(p.st)}</span></div>`;
 }
