@@ -47,9 +47,16 @@ class ChemistrySession(BaseSession):
         if "tree" in self.state:
             self.tree = ChemistryTree.from_json(self.state["tree"])
         else:
-            self.tree = ChemistryTree(self.seed, n_agents=self.n_agents)
+            self.tree = self._new_tree()
             self.state["tree"] = self.tree.to_json()
             self.state["shown"] = 0
+
+    def _new_tree(self) -> ChemistryTree:
+        """The tree of a new session: the paper's exactly as before models existed; any other
+        model's in its own genome layout."""
+        if self.model.is_paper:
+            return ChemistryTree(self.seed, n_agents=self.n_agents)
+        return ChemistryTree(self.seed, model=self.model)
 
     async def start(self) -> None:
         await super().start()
@@ -104,7 +111,13 @@ class ChemistrySession(BaseSession):
 
     def _queue_renders(self, node: ChemistryNode) -> None:
         stored = node_tiles(node)
-        jobs = tile_jobs(self.services.renders, stored, n_agents=self.n_agents, steps=self.steps)
+        jobs = tile_jobs(
+            self.services.renders,
+            stored,
+            n_agents=self.n_agents,
+            steps=self.steps,
+            model=self.model,
+        )
         for i, job in enumerate(jobs):
             task = self.services.renders.ensure_soon(job)
             task.add_done_callback(functools.partial(self._render_done, node.id, i))
