@@ -81,7 +81,8 @@ def test_a_three_types_session_shows_three_colours_and_its_export_names_the_mode
     assert session["model"]["name"] == MODEL
     assert session["params"].get("model") == MODEL
 
-    page.wait_for_function(GIFS_SHOWN, arg=[ROW, 3], timeout=120_000)
+    # a first run under a new model compiles its kernel in the worker: a generous deadline
+    page.wait_for_function(GIFS_SHOWN, arg=[ROW, 3], timeout=300_000)
     tile = page.locator(f"{ROW} figure").first
     # the legend on the tile: three types, three colours, counts adding up to the model's N
     entries = tile.locator("[data-testid=legend] .legend-entry")

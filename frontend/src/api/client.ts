@@ -115,6 +115,10 @@ export class Api {
   options() {
     return ok("GET /api/options", this.client.GET("/api/options"));
   }
+  /** The capability models this server runs, the default first. */
+  models() {
+    return ok("GET /api/models", this.client.GET("/api/models"));
+  }
   gallery() {
     return ok("GET /api/gallery", this.client.GET("/api/gallery"));
   }

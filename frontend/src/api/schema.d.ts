@@ -107,6 +107,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/models": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Read Models
+         * @description Every preset capability model, the default (the paper's) first.
+         */
+        get: operations["read_models"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/gallery": {
         parameters: {
             query?: never;
@@ -142,7 +162,9 @@ export interface paths {
          *     rendering at once (GET waits for them). ``suggestions`` come from the taxonomy's labels (a
          *     participant's: their own taxonomy, as their study sets suggestions). A participant's run
          *     (the behaviour map's) counts as shown by the session in progress, so its render is theirs
-         *     to fetch.
+         *     to fetch. ``model`` (default the paper's) is the capability model the genome is read under:
+         *     ``features`` are its 5 (M + 1) type-aware features, named by ``feature_names``; a model
+         *     other than the paper's gives no label suggestions (the taxonomy's are the paper's).
          */
         post: operations["create_simulation"];
         delete?: never;
@@ -1321,6 +1343,16 @@ export interface components {
              */
             taxonomy_id?: number | null;
             /**
+             * Model
+             * @description the capability model: a preset name (GET /api/models) or a model as JSON; default "paper"
+             * @default paper
+             * @example paper
+             * @example three-types
+             */
+            model?: string | {
+                [key: string]: unknown;
+            };
+            /**
              * N Agents
              * @description swarm size
              * @default 24
@@ -1489,6 +1521,16 @@ export interface components {
              */
             taxonomy_id?: number | null;
             /**
+             * Model
+             * @description the capability model: a preset name (GET /api/models) or a model as JSON; default "paper"
+             * @default paper
+             * @example paper
+             * @example three-types
+             */
+            model?: string | {
+                [key: string]: unknown;
+            };
+            /**
              * N Agents
              * @description swarm size
              * @default 24
@@ -1524,6 +1566,16 @@ export interface components {
              * @default 0
              */
             seed?: number;
+            /**
+             * Model
+             * @description the capability model: a preset name (GET /api/models) or a model as JSON; default "paper"
+             * @default paper
+             * @example paper
+             * @example three-types
+             */
+            model?: string | {
+                [key: string]: unknown;
+            };
             /**
              * N Agents
              * @description swarm size
@@ -1749,8 +1801,15 @@ export interface components {
              */
             note?: string;
             /**
+             * Model
+             * @description its capability model: a preset name or a model's JSON; absent: the paper's (the genome is checked under it)
+             */
+            model?: string | {
+                [key: string]: unknown;
+            } | null;
+            /**
              * Genome
-             * @description 9 numbers [vA_l0, vA_r0, vA_l1, vA_r1, vB_l0, vB_r0, vB_l1, vB_r1, eta]: velocities in [-1, 1], eta in (0, 1)
+             * @description the genome under the request's capability model (GET /api/models: gene_names); the paper's 9 genes [vA_l0, ..., eta] by default
              * @example [
              *       -0.7,
              *       0.3,
@@ -1763,17 +1822,7 @@ export interface components {
              *       0.5
              *     ]
              */
-            genome: [
-                number,
-                number,
-                number,
-                number,
-                number,
-                number,
-                number,
-                number,
-                number
-            ];
+            genome: number[];
             /**
              * Seed
              * @description random seed
@@ -1847,6 +1896,15 @@ export interface components {
              * @description where it was imported from, newest first; [] = made here
              */
             lineage?: components["schemas"]["LineageStep"][];
+            /** @description the capability model it was saved under */
+            model: components["schemas"]["ModelSummary"];
+            /**
+             * Model Definition
+             * @description the model's JSON (a playground opens the discovery only under it)
+             */
+            model_definition: {
+                [key: string]: unknown;
+            };
         };
         /** DiscoveryUpdate */
         DiscoveryUpdate: {
@@ -2051,6 +2109,16 @@ export interface components {
              */
             seed?: number;
             /**
+             * Model
+             * @description the capability model: a preset name (GET /api/models) or a model as JSON; default "paper"
+             * @default paper
+             * @example paper
+             * @example three-types
+             */
+            model?: string | {
+                [key: string]: unknown;
+            };
+            /**
              * N Agents
              * @description swarm size
              * @default 24
@@ -2107,6 +2175,16 @@ export interface components {
              * @description default: the first taxonomy
              */
             taxonomy_id?: number | null;
+            /**
+             * Model
+             * @description the capability model: a preset name (GET /api/models) or a model as JSON; default "paper"
+             * @default paper
+             * @example paper
+             * @example three-types
+             */
+            model?: string | {
+                [key: string]: unknown;
+            };
             /**
              * N Agents
              * @description swarm size
@@ -2223,6 +2301,16 @@ export interface components {
              */
             taxonomy_id?: number | null;
             /**
+             * Model
+             * @description the capability model: a preset name (GET /api/models) or a model as JSON; default "paper"
+             * @default paper
+             * @example paper
+             * @example three-types
+             */
+            model?: string | {
+                [key: string]: unknown;
+            };
+            /**
              * N Agents
              * @description swarm size
              * @default 24
@@ -2295,6 +2383,16 @@ export interface components {
              * @default 0
              */
             seed?: number;
+            /**
+             * Model
+             * @description the capability model: a preset name (GET /api/models) or a model as JSON; default "paper"
+             * @default paper
+             * @example paper
+             * @example three-types
+             */
+            model?: string | {
+                [key: string]: unknown;
+            };
             /**
              * N Agents
              * @description swarm size
@@ -2381,6 +2479,16 @@ export interface components {
              */
             taxonomy_id?: number | null;
             /**
+             * Model
+             * @description the capability model: a preset name (GET /api/models) or a model as JSON; default "paper"
+             * @default paper
+             * @example paper
+             * @example three-types
+             */
+            model?: string | {
+                [key: string]: unknown;
+            };
+            /**
              * N Agents
              * @description swarm size
              * @default 24
@@ -2426,6 +2534,16 @@ export interface components {
              * @default 0
              */
             seed?: number;
+            /**
+             * Model
+             * @description the capability model: a preset name (GET /api/models) or a model as JSON; default "paper"
+             * @default paper
+             * @example paper
+             * @example three-types
+             */
+            model?: string | {
+                [key: string]: unknown;
+            };
             /**
              * N Agents
              * @description swarm size
@@ -2706,6 +2824,138 @@ export interface components {
          * @enum {string}
          */
         Mode: "hil-ns" | "swarm-chemistry" | "hil-rand" | "automated" | "guided";
+        /**
+         * ModelPublic
+         * @description One capability model (``GET /api/models``).
+         */
+        ModelPublic: {
+            /** Name */
+            name: string;
+            /**
+             * Preset
+             * @description the model is a preset (its name is enough to name it)
+             */
+            preset: boolean;
+            /**
+             * Digest
+             * @description fingerprint of every value but the name (16 hex digits)
+             */
+            digest: string;
+            /** N Types */
+            n_types: number;
+            /** N Agents */
+            n_agents: number;
+            /** Genome Length */
+            genome_length: number;
+            /** N Sensors */
+            n_sensors: number;
+            /**
+             * Type Letters
+             * @description [M] the types' letters, type 0 first
+             */
+            type_letters: string[];
+            /**
+             * Type Colours
+             * @description [M] the types' #rrggbb colours in pictures
+             */
+            type_colours: string[];
+            /**
+             * Title
+             * @description one line: types, agents, sensors
+             */
+            title: string;
+            /**
+             * Definition
+             * @description the model's JSON (CapabilityModel.to_json)
+             */
+            definition: {
+                [key: string]: unknown;
+            };
+            /**
+             * Gene Names
+             * @description [L] one name per gene
+             */
+            gene_names: string[];
+            /**
+             * Wheel Range
+             * @description [min, max] of a wheel-speed gene
+             */
+            wheel_range: number[];
+            /**
+             * Splits
+             * @description the whole counts per type the search draws
+             */
+            splits: number[][];
+            /**
+             * Angle Values
+             * @description the domain of an angle gene (radians)
+             */
+            angle_values: number[];
+            /** Representations */
+            representations: components["schemas"]["ModelRepresentation"][];
+        };
+        /** ModelRepresentation */
+        ModelRepresentation: {
+            /** Name */
+            name: string;
+            /**
+             * Available
+             * @description sessions under this model can use it
+             */
+            available: boolean;
+            /**
+             * Reason
+             * @description why it cannot (null when it can)
+             */
+            reason: string | null;
+        };
+        /**
+         * ModelSummary
+         * @description What a session, a discovery or a run shows of its capability model (the legend's data;
+         *     ``capability.resolve.model_summary``).
+         */
+        ModelSummary: {
+            /** Name */
+            name: string;
+            /**
+             * Preset
+             * @description the model is a preset (its name is enough to name it)
+             */
+            preset: boolean;
+            /**
+             * Digest
+             * @description fingerprint of every value but the name (16 hex digits)
+             */
+            digest: string;
+            /** N Types */
+            n_types: number;
+            /** N Agents */
+            n_agents: number;
+            /** Genome Length */
+            genome_length: number;
+            /** N Sensors */
+            n_sensors: number;
+            /**
+             * Type Letters
+             * @description [M] the types' letters, type 0 first
+             */
+            type_letters: string[];
+            /**
+             * Type Colours
+             * @description [M] the types' #rrggbb colours in pictures
+             */
+            type_colours: string[];
+        };
+        /** ModelsPublic */
+        ModelsPublic: {
+            /**
+             * Default
+             * @description the model a request without one uses
+             */
+            default: string;
+            /** Models */
+            models: components["schemas"]["ModelPublic"][];
+        };
         /** MoreRequest */
         MoreRequest: {
             /**
@@ -2755,6 +3005,17 @@ export interface components {
                     [key: string]: unknown;
                 };
             };
+            /**
+             * Models
+             * @description the preset capability models (GET /api/models)
+             */
+            models?: string[];
+            /**
+             * Default Model
+             * @description the model a request without one uses
+             * @default paper
+             */
+            default_model?: string;
         };
         /**
          * PagesBudget
@@ -3307,12 +3568,23 @@ export interface components {
         };
         /**
          * RunDiscoveryCreate
-         * @description Save a run given by its genome and seed (the playground, the gallery).
+         * @description Save a run given by its genome and seed (the playground, the gallery), under its
+         *     capability model (the genome is checked under it; ``n_agents`` left out: the model's N).
          */
         RunDiscoveryCreate: {
             /**
+             * Model
+             * @description the capability model: a preset name (GET /api/models) or a model as JSON; default "paper"
+             * @default paper
+             * @example paper
+             * @example three-types
+             */
+            model?: string | {
+                [key: string]: unknown;
+            };
+            /**
              * Genome
-             * @description 9 numbers [vA_l0, vA_r0, vA_l1, vA_r1, vB_l0, vB_r0, vB_l1, vB_r1, eta]: velocities in [-1, 1], eta in (0, 1)
+             * @description the genome under the request's capability model (GET /api/models: gene_names); the paper's 9 genes [vA_l0, ..., eta] by default
              * @example [
              *       -0.7,
              *       0.3,
@@ -3325,17 +3597,7 @@ export interface components {
              *       0.5
              *     ]
              */
-            genome: [
-                number,
-                number,
-                number,
-                number,
-                number,
-                number,
-                number,
-                number,
-                number
-            ];
+            genome: number[];
             /**
              * Seed
              * @description random seed
@@ -3438,12 +3700,24 @@ export interface components {
             current: components["schemas"]["Generation"] | null;
             /** @description learn_from_labels sessions: the metric in use */
             learning?: components["schemas"]["Learning"] | null;
+            /** @description the capability model its runs use */
+            model: components["schemas"]["ModelSummary"];
         };
         /** SimulationCreate */
         SimulationCreate: {
             /**
+             * Model
+             * @description the capability model: a preset name (GET /api/models) or a model as JSON; default "paper"
+             * @default paper
+             * @example paper
+             * @example three-types
+             */
+            model?: string | {
+                [key: string]: unknown;
+            };
+            /**
              * Genome
-             * @description 9 numbers [vA_l0, vA_r0, vA_l1, vA_r1, vB_l0, vB_r0, vB_l1, vB_r1, eta]: velocities in [-1, 1], eta in (0, 1)
+             * @description the genome under the request's capability model (GET /api/models: gene_names); the paper's 9 genes [vA_l0, ..., eta] by default
              * @example [
              *       -0.7,
              *       0.3,
@@ -3456,17 +3730,7 @@ export interface components {
              *       0.5
              *     ]
              */
-            genome: [
-                number,
-                number,
-                number,
-                number,
-                number,
-                number,
-                number,
-                number,
-                number
-            ];
+            genome: number[];
             /**
              * Seed
              * @description random seed
@@ -3512,7 +3776,7 @@ export interface components {
             steps: number;
             /**
              * Counts
-             * @description (n_A, n_B)
+             * @description [M] agents per type (the paper: n_A, n_B)
              */
             counts: number[];
             /**
@@ -3522,9 +3786,21 @@ export interface components {
             agnostic: number[];
             /**
              * Aware
-             * @description [A(5), B(5), all(5)]
+             * @description [A(5), B(5), ..., all(5)]: the same as features
              */
             aware: number[];
+            /** @description the capability model of the run */
+            model: components["schemas"]["ModelSummary"];
+            /**
+             * Features
+             * @description [5 (M + 1)] type 0 (5), ..., all (5)
+             */
+            features: number[];
+            /**
+             * Feature Names
+             * @description [5 (M + 1)] e.g. A.speed ... all.scatter
+             */
+            feature_names: string[];
             /**
              * Suggestions
              * @description up to 3 labels it may deserve, most likely first
@@ -3955,6 +4231,13 @@ export interface components {
             version?: number | null;
             provenance?: components["schemas"]["ProvenanceIn"] | null;
             taxonomy: components["schemas"]["TaxonomyImportLabels"];
+            /**
+             * Models
+             * @description the models its discoveries use (not read: each names its own)
+             */
+            models?: (string | {
+                [key: string]: unknown;
+            })[] | null;
             /** Discoveries */
             discoveries: components["schemas"]["DiscoveryImport"][];
             /**
@@ -4460,6 +4743,44 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["OptionsPublic"];
+                };
+            };
+            /** @description the Host header names a host this server does not serve */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+            /** @description a token is needed (an admin token is configured), or the token is not valid or revoked */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorPublic"];
+                };
+            };
+        };
+    };
+    read_models: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ModelsPublic"];
                 };
             };
             /** @description the Host header names a host this server does not serve */

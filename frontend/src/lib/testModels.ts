@@ -20,7 +20,7 @@ export const THREE: ModelPublic = {
   splits: [[8, 8, 8]],
   angle_values: [],
   representations: [
-    { name: "handcrafted-aware", available: true },
+    { name: "handcrafted-aware", available: true, reason: null },
     { name: "learned", available: false, reason: "trained on two-type captures" },
   ],
 };

@@ -4,7 +4,7 @@
 
 import type { Api } from "../api/client";
 import type { MapPoint } from "../lib/mapPoints";
-import { toGenome, type Genome } from "../lib/genome";
+import { toGenome } from "../lib/genome";
 import { PAPER, withModel } from "../lib/models";
 import { fitPoints, nearestPoint, pca2d } from "../lib/pca";
 import { html, nothing, render, type TemplateResult } from "lit-html";
@@ -40,7 +40,7 @@ export function groupColour(group: number, maxGroup: number, by: MapOptions["col
 export function simulatedGif(api: Api, params: Record<string, unknown>): (p: MapPoint) => Promise<string> {
   // a session under another model than the paper's stores it in its params; its runs are its N
   const model = params.model;
-  const genome = (g: readonly number[]) => (model === undefined || model === PAPER ? toGenome(g) : ([...g] as Genome));
+  const genome = (g: readonly number[]) => (model === undefined || model === PAPER ? toGenome(g) : [...g]);
   return async (p) => (await api.simulate(withModel({ genome: genome(p.genome), seed: p.seed, n_agents: Number(params.n_agents), steps: Number(params.steps) }, model))).gif_url;
 }
 

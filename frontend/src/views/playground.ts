@@ -9,7 +9,7 @@ import { html, nothing, render, type TemplateResult } from "lit-html";
 import type { SimulationPublic } from "../api/client";
 import { fetchModels, type ModelsPublic, type ModelSummary } from "../api/models";
 import { AGNOSTIC_NAMES, formatNumber } from "../lib/format";
-import { EXAMPLE_GENOME, parseGenome, type Genome } from "../lib/genome";
+import { EXAMPLE_GENOME, parseGenome } from "../lib/genome";
 import { findModel, layoutOf, PAPER, PAPER_SUMMARY, summaryOf, withModel } from "../lib/models";
 import { editor, slid, typed, withLayout, withServerRunSize, type EditorState } from "../lib/playgroundState";
 import type { ServerOptions } from "../lib/sessionOptions";
@@ -37,8 +37,8 @@ function linkRules(o: ServerOptions): LinkRules {
 /** The features of a run under any model, when the server gives them: 5 per type, then 5 of
  *  every agent (5 (M + 1) numbers, the whole swarm's the last 5). */
 function modelFeatures(res: SimulationPublic, model: ModelSummary): number[] | null {
-  const f = (res as { features?: unknown }).features;
-  return Array.isArray(f) && f.length === 5 * (model.n_types + 1) ? (f as number[]) : null;
+  const f = res.features;
+  return f.length === 5 * (model.n_types + 1) ? f : null;
 }
 
 /** The behaviour vectors as a table: agnostic (5) beside type-aware (per type, all). */
@@ -204,7 +204,7 @@ class Playground implements View {
     if (r.kind === "running") return html`<div class="gif placeholder"><span class="spinner"></span><span>Simulating…</span></div>`;
     if (r.kind === "failed") return html`<p class="error-text">The simulation did not run; see the message.</p>`;
     const res = r.res;
-    const model = "model" in res ? summaryOf(res) : this.summary();
+    const model = summaryOf(res);
     const counts = res.counts.map((c, t) => `${c} type ${model.type_letters[t] ?? t}`).join(", ");
     const aware = 5 * (model.n_types + 1);
     return html`${gif(res.gif_url, "Animated simulation of this genome", 300)}${legend(model, res.counts)}${animationExport(res.gif_url)}
@@ -223,7 +223,7 @@ class Playground implements View {
     }
     if (this.state.result.kind === "running") return;
     const model = this.state.model;
-    const body = withModel({ genome: [...st.genome] as Genome, seed: Number(st.seed), n_agents: Number(st.agents), steps: Number(st.steps) }, model.name, model.layout.nAgents);
+    const body = withModel({ genome: [...st.genome], seed: Number(st.seed), n_agents: Number(st.agents), steps: Number(st.steps) }, model.name, model.layout.nAgents);
     this.update({ result: { kind: "running" } });
     let res: SimulationPublic;
     try {
@@ -251,7 +251,7 @@ class Playground implements View {
     try {
       const { seed, n_agents, steps } = res;
       const model = this.state.model;
-      await this.ctx.api.saveDiscovery(tax.id, withModel({ genome: [...res.genome] as Genome, seed, n_agents, steps, label: picked.label, note: picked.note }, model.name, n_agents));
+      await this.ctx.api.saveDiscovery(tax.id, withModel({ genome: [...res.genome], seed, n_agents, steps, label: picked.label, note: picked.note }, model.name, n_agents));
       this.ctx.notify.success(`Saved as “${picked.label}” in ${tax.name}.`);
       await this.ctx.taxonomies.refresh();
     } catch (e) {
