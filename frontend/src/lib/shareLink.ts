@@ -9,12 +9,15 @@
 
 import type { ModelsPublic } from "../api/models";
 import { EXAMPLE_GENOME, exampleGenome, GenomeParseError, geneKind, isPaperLayout, PAPER_LAYOUT, parseGenome, type GenomeLayout } from "./genome";
+import { compactJson, definitionLayout, ModelDefinitionError, parseDefinition } from "./modelDefinition";
 import { layoutOf, PAPER } from "./models";
 
 /** The model a link names and its genome's layout. */
 export interface LinkModel {
   name: string;
   layout: GenomeLayout;
+  /** A user's model (no preset): its JSON, which the link and the requests carry. */
+  definition?: Record<string, unknown>;
 }
 
 export const PAPER_LINK_MODEL: LinkModel = { name: PAPER, layout: PAPER_LAYOUT };
@@ -30,6 +33,8 @@ export interface RunLink {
   name: string;
   /** The model's layout (the paper's when absent), to write the genome's fractions. */
   layout?: GenomeLayout;
+  /** A user's model: its JSON (the link's ``model`` is then its compact JSON). */
+  definition?: Record<string, unknown>;
 }
 
 /** What a link's numbers may be ([min, max], the server's limits) and their defaults. */
@@ -73,7 +78,7 @@ function encode(value: string): string {
 /** The query string of a link (without "?"). */
 export function linkQuery(link: RunLink): string {
   const pairs: [string, string][] = [
-    ["model", link.model],
+    ["model", link.definition ? compactJson(link.definition) : link.model],
     ["genome", linkGenome(link.genome, link.layout ?? PAPER_LAYOUT)],
     ["seed", String(link.seed)],
     ["agents", String(link.agents)],
@@ -117,6 +122,14 @@ function readGenome(text: string | undefined, model: LinkModel, problems: LinkPr
 /** The model a link names, from the server's list (without one, only the paper's is known). */
 function readModel(asked: string | undefined, models: ModelsPublic | null, problems: LinkProblem[]): LinkModel {
   if (asked === undefined || asked === "" || asked === PAPER) return PAPER_LINK_MODEL;
+  try {
+    const definition = parseDefinition(asked);
+    if (definition) return { name: typeof definition.name === "string" ? definition.name : "custom", layout: definitionLayout(definition), definition };
+  } catch (e) {
+    if (!(e instanceof ModelDefinitionError)) throw e;
+    problems.push({ param: "model", message: `The link's model is not a capability model's JSON: ${e.message}; showing model paper.` });
+    return PAPER_LINK_MODEL;
+  }
   const known = models?.models.find((m) => m.name === asked);
   if (known) return { name: known.name, layout: layoutOf(known) };
   const names = models?.models.length ? models.models.map((m) => m.name) : [PAPER];
@@ -143,6 +156,7 @@ export function readLink(query: Record<string, string>, rules: LinkRules, models
   const steps = readInt(query, "steps", rules.steps, rules.defaults.steps, problems);
   const link: RunLink = { model: model.name, genome, seed, agents, steps, name: query.name ?? "" };
   if (model.name !== PAPER) link.layout = model.layout;
+  if (model.definition) link.definition = model.definition;
   return { link, problems };
 }
 
@@ -154,5 +168,6 @@ export function formLink(genome: readonly number[], seed: string, agents: string
   if (problems.length || values.some((v) => v < 0) || genome.length !== model.layout.names.length) return null;
   const link: RunLink = { model: model.name, genome: [...genome], seed: values[0], agents: values[1], steps: values[2], name };
   if (model.name !== PAPER) link.layout = model.layout;
+  if (model.definition) link.definition = model.definition;
   return link;
 }

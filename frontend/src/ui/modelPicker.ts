@@ -4,7 +4,7 @@
 // only choice, so a form started then sends exactly the paper's body.
 
 import { html, nothing, type TemplateResult } from "lit-html";
-import type { ModelsPublic } from "../api/models";
+import type { ModelsPublic, ModelSummary } from "../api/models";
 import { findModel, modelChoices, modelFacts, PAPER, PAPER_SUMMARY } from "../lib/models";
 import { legend } from "./legend";
 
@@ -18,13 +18,16 @@ export interface PickerProps {
   onChange: (name: string) => void;
   /** Why the current choice cannot be changed (e.g. a discovery opens only under its model). */
   locked?: string;
+  /** The chosen model when it is a user's own (a link's JSON), not in the server's list. */
+  own?: ModelSummary;
 }
 
 export function modelPicker(p: PickerProps): TemplateResult {
   const models = p.list.kind === "ready" ? p.list.value : null;
   const choices = modelChoices(models);
+  if (p.own) choices.push({ value: p.chosen, label: `${p.chosen} — a model of its own (from the link)` });
   const model = findModel(models, p.chosen);
-  const summary = model ?? (p.chosen === PAPER ? PAPER_SUMMARY : null);
+  const summary = p.own ?? model ?? (p.chosen === PAPER ? PAPER_SUMMARY : null);
   const change = (e: Event) => p.onChange((e.currentTarget as HTMLSelectElement).value);
   const note =
     p.list.kind === "loading" ? html`<small>Loading the models…</small>`

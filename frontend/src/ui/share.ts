@@ -15,7 +15,10 @@ import type { AppContext } from "./context";
 export function discoveryLink(d: DiscoveryPublic): RunLink {
   const model = summaryOf(d);
   if (isPaper(model)) return { model: "paper", genome: toGenome(d.genome), seed: d.seed, agents: d.n_agents, steps: d.steps, name: d.label };
-  return { model: model.name, genome: [...d.genome], seed: d.seed, agents: d.n_agents, steps: d.steps, name: d.label, layout: summaryLayout(model) };
+  const link: RunLink = { model: model.name, genome: [...d.genome], seed: d.seed, agents: d.n_agents, steps: d.steps, name: d.label, layout: summaryLayout(model) };
+  // a user's model is no preset: the link carries its JSON
+  if (!model.preset && d.model_definition) link.definition = d.model_definition;
+  return link;
 }
 
 async function copy(ctx: AppContext, url: string): Promise<void> {

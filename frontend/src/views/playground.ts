@@ -10,6 +10,7 @@ import type { SimulationPublic } from "../api/client";
 import { fetchModels, type ModelsPublic, type ModelSummary } from "../api/models";
 import { AGNOSTIC_NAMES, formatNumber } from "../lib/format";
 import { EXAMPLE_GENOME, parseGenome } from "../lib/genome";
+import { definitionSummary } from "../lib/modelDefinition";
 import { findModel, layoutOf, PAPER, PAPER_SUMMARY, summaryOf, withModel } from "../lib/models";
 import { editor, slid, typed, withLayout, withServerRunSize, type EditorState } from "../lib/playgroundState";
 import type { ServerOptions } from "../lib/sessionOptions";
@@ -99,7 +100,7 @@ class Playground implements View {
   private openLink(o: ServerOptions, models: ModelsPublic | null): void {
     const rules = linkRules(o);
     const { link, problems } = readLink(this.query, rules, models);
-    const model = link.layout ? { name: link.model, layout: link.layout } : PAPER_LINK_MODEL;
+    const model: LinkModel = link.layout ? { name: link.model, layout: link.layout, definition: link.definition } : PAPER_LINK_MODEL;
     const st = editor(link.genome, String(link.seed), String(link.agents), String(link.steps), model.layout);
     this.update({ rules, problems, model, editor: withServerRunSize(st, o.defaults.simulation ?? {}, o.limits.agents, o.limits.steps) });
     this.followUrl();
@@ -108,8 +109,9 @@ class Playground implements View {
 
   /** The summary of the model the editor is under (its letters and colours). */
   private summary(): ModelSummary {
-    const list = this.state.models;
-    return (list.kind === "ready" ? findModel(list.value, this.state.model.name) : null) ?? PAPER_SUMMARY;
+    const { models: list, model } = this.state;
+    if (model.definition) return definitionSummary(model.definition, model.layout);
+    return (list.kind === "ready" ? findModel(list.value, model.name) : null) ?? PAPER_SUMMARY;
   }
 
   /** The picker changed the model: its example genome and N; the seed and steps stay. */
@@ -180,7 +182,7 @@ class Playground implements View {
     const fixedN = this.state.model.name !== PAPER;
     const summary = this.summary();
     return html`<section class="panel">
-      ${modelPicker({ id: "pg-model", list: this.state.models, chosen: this.state.model.name, onChange: (name) => this.chooseModel(name) })}
+      ${modelPicker({ id: "pg-model", list: this.state.models, chosen: this.state.model.name, own: this.state.model.definition ? summary : undefined, onChange: (name) => this.chooseModel(name) })}
       <div class="field wide"><label class="field-label" for="genome-text">Genome (paper's notation)</label>
         <input type="text" class="genome-text" id="genome-text" aria-label="Genome" spellcheck="false" .value=${st.text} aria-invalid=${st.textError ? "true" : nothing} @input=${(e: Event) => this.edit((x) => typed(x, (e.currentTarget as HTMLInputElement).value))} @keydown=${enter} />
         <p class="field-error" role="alert">${st.textError}</p></div>
@@ -223,7 +225,7 @@ class Playground implements View {
     }
     if (this.state.result.kind === "running") return;
     const model = this.state.model;
-    const body = withModel({ genome: [...st.genome], seed: Number(st.seed), n_agents: Number(st.agents), steps: Number(st.steps) }, model.name, model.layout.nAgents);
+    const body = withModel({ genome: [...st.genome], seed: Number(st.seed), n_agents: Number(st.agents), steps: Number(st.steps) }, model.definition ?? model.name, model.layout.nAgents);
     this.update({ result: { kind: "running" } });
     let res: SimulationPublic;
     try {
@@ -251,7 +253,7 @@ class Playground implements View {
     try {
       const { seed, n_agents, steps } = res;
       const model = this.state.model;
-      await this.ctx.api.saveDiscovery(tax.id, withModel({ genome: [...res.genome], seed, n_agents, steps, label: picked.label, note: picked.note }, model.name, n_agents));
+      await this.ctx.api.saveDiscovery(tax.id, withModel({ genome: [...res.genome], seed, n_agents, steps, label: picked.label, note: picked.note }, model.definition ?? model.name, n_agents));
       this.ctx.notify.success(`Saved as “${picked.label}” in ${tax.name}.`);
       await this.ctx.taxonomies.refresh();
     } catch (e) {
