@@ -130,3 +130,39 @@ def test_a_three_types_session_shows_three_colours_and_its_export_names_the_mode
     page.locator(".pg-result img.gif").wait_for(timeout=120_000)
     assert _legend_colours(page.locator(".pg-result")) == colours
     assert page.locator(".link-problems").count() == 0
+
+
+def test_the_start_form_sends_the_papers_body_and_disables_what_a_model_cannot_use(
+    page: Any,
+) -> None:
+    model = _require_models(page)
+    page.goto("/hil-ns")
+    picker = page.get_by_label("Capability model")
+    assert picker.input_value() == "paper"  # the default
+    # a representation this server runs but the chosen model cannot use is disabled, with the
+    # model's reason (learned-aware's colour capture is for two types, say)
+    options = page.locator("#hil-ns-representation option")
+    runs_here = set(options.evaluate_all("os => os.filter(o => !o.disabled).map(o => o.value)"))
+    unusable = [r for r in model["representations"] if not r["available"]]
+    blocked = [r for r in unusable if r["name"] in runs_here]
+    assert "learned-aware" in [r["name"] for r in blocked], blocked
+    picker.select_option(MODEL)
+    for rep in blocked:
+        option = page.locator(f'#hil-ns-representation option[value="{rep["name"]}"]')
+        assert option.is_disabled(), rep["name"]
+        assert rep["reason"] in option.inner_text()
+    picker.select_option("paper")
+    page.get_by_label("Population").fill("6")
+    page.get_by_label("Generations").fill("2")
+    # with the paper's model chosen the create body is exactly the paper's: no model key
+    with page.expect_request(
+        lambda r: r.method == "POST" and r.url.endswith("/api/sessions")
+    ) as info:
+        page.get_by_role("button", name="Start HIL-NS session").click()
+    body = info.value.post_data_json
+    assert "model" not in body and body["n_agents"] == 24 and body["mode"] == "hil-ns"
+    page.wait_for_url(re.compile(r"/hil-ns/\d+$"))
+    sid = int(page.url.rsplit("/", 1)[1])
+    session = page.request.get(f"/api/sessions/{sid}").json()
+    assert session["model"]["name"] == "paper" and "model" not in session["params"]
+    assert _legend_colours(page.locator(".session-head")) == session["model"]["type_colours"]

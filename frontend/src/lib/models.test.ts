@@ -70,6 +70,8 @@ describe("the model list", () => {
   it("puts the default first and finds models by name", () => {
     expect(modelChoices(LIST).map((c) => c.value)).toEqual(["paper", "three-types"]);
     expect(modelChoices(null).map((c) => c.value)).toEqual(["paper"]);
+    expect(modelChoices(LIST)[1].label).toBe("three-types — three behaviour types of 24 agents");
+    expect(modelChoices({ default: "paper", models: [{ ...THREE, title: "three-types: 3 types, 24 agents" }] })[0].label).toBe("three-types: 3 types, 24 agents");
     expect(findModel(LIST, "three-types")).toBe(THREE);
     expect(findModel(LIST, "nope")).toBeNull();
   });

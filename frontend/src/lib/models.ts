@@ -69,7 +69,8 @@ export function findModel(models: ModelsPublic | null, name: string): ModelPubli
 export function modelChoices(models: ModelsPublic | null): { value: string; label: string }[] {
   if (!models || !models.models.length) return [{ value: PAPER, label: "paper — the paper's two-type swarm of 24" }];
   const ordered = [...models.models].sort((a, b) => Number(b.name === models.default) - Number(a.name === models.default));
-  return ordered.map((m) => ({ value: m.name, label: `${m.name} — ${m.title}` }));
+  // a title that starts with the model's name says it already ("three-types: 3 types, ...")
+  return ordered.map((m) => ({ value: m.name, label: m.title.startsWith(m.name) ? m.title : `${m.name} — ${m.title}` }));
 }
 
 /** One line on a model: "3 types · 24 agents · 1 sensor · 14 genes". */
