@@ -166,3 +166,35 @@ def test_the_start_form_sends_the_papers_body_and_disables_what_a_model_cannot_u
     session = page.request.get(f"/api/sessions/{sid}").json()
     assert session["model"]["name"] == "paper" and "model" not in session["params"]
     assert _legend_colours(page.locator(".session-head")) == session["model"]["type_colours"]
+
+
+def test_the_playground_edits_a_two_sensor_model_and_names_a_genome_that_does_not_fit(
+    page: Any,
+) -> None:
+    _require_models(page)
+    page.goto("/playground")
+    page.get_by_label("Capability model").select_option("two-sensor")
+    page.wait_for_url(re.compile(r"/playground\?model=two-sensor&genome="))
+    # one type, four sensor states of (left, right), and the second sensor's angle
+    assert page.locator(".state-name").count() == 4
+    assert page.locator(".gene-group[data-type]").count() == 1
+    angle = page.locator("#gene-8")
+    assert angle.get_attribute("max") == "14"  # k*pi/8 for k = -7..7
+    angle.fill("11")  # k = 4: a quarter turn
+    assert "4π/8 (90°)" in page.locator(".gene-group").last.inner_text()
+    field = page.get_by_label("Genome")
+    assert field.input_value().endswith(", 1.5707963267948966]")
+    assert page.locator("#pg-agents").is_disabled()
+    page.get_by_role("button", name="Simulate").click()
+    page.locator(".pg-result img.gif").wait_for(timeout=300_000)
+    assert page.locator(".pg-result [data-testid=legend] .legend-entry").count() == 1
+    assert "model two-sensor" in page.locator(".pg-result").inner_text()
+    # a genome of another model (three-types' 14 genes): the field says what is wrong
+    field.fill("[1, 0.7, 0.5, -0.5, 1, 0.7, 0.5, -0.5, 1, 0.7, 0.5, -0.5, 8/24, 8/24]")
+    assert field.get_attribute("aria-invalid") == "true"
+    assert "a genome has exactly 9 genes [t0_s0_left" in page.locator(".field-error").inner_text()
+    # a link whose genome does not fit its model names it and opens a valid run
+    page.goto("/playground?model=three-types&genome=0.9,1,0.7,0.7,0.9,-0.7,1,0.8,8/24")
+    problem = page.locator('.link-problems li[data-param="genome"]')
+    assert "not valid for the model three-types" in problem.inner_text()
+    assert len(page.get_by_label("Genome").input_value().split(",")) == 14

@@ -74,7 +74,7 @@ function studiesTemplate(st: StudiesState, submit: (e: SubmitEvent) => void): Te
       <section class="panel"><h2>All studies</h2><div>${list}</div></section>
       <form class="panel" aria-label="New study" @submit=${submit}>
         <h2>New study</h2>
-        <p class="intro">The definition: instructions (Markdown, shown before each part), conditions (a mode, its session options, a budget of generations, pages or minutes, an optional questionnaire), the order (fixed, or counterbalanced by a Latin square) and the labels participants start with. The same JSON works with <code>swarmatlas study create FILE.json</code>.</p>
+        <p class="intro">The definition: instructions (Markdown, shown before each part), conditions (a mode, its session options (a capability model among them, e.g. <code>"model": "three-types"</code>; the paper's when left out), a budget of generations, pages or minutes, an optional questionnaire), the order (fixed, or counterbalanced by a Latin square) and the labels participants start with. The same JSON works with <code>swarmatlas study create FILE.json</code>.</p>
         <textarea class="study-json" rows="22" spellcheck="false" aria-label="Study definition (JSON)" .defaultValue=${JSON.stringify(TEMPLATE, null, 2)}></textarea>
         <p class="field-error" role="alert">${st.message}</p>
         <div class="actions"><button type="submit" class="primary" ?disabled=${st.creating}>Create study</button></div>
