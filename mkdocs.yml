@@ -100,6 +100,7 @@ nav:
       - Capability models: capability-models.md
       - Models in the browser: models-in-the-browser.md
       - The general simulator: general-simulator.md
+      - Searching other models: models-in-search.md
       - The simulator: reference/simulator.md
       - Python API reference:
           - swarmatlas.sim.simulate: reference/python/simulate.md
