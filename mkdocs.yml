@@ -99,6 +99,7 @@ nav:
       - Representations: reference/representations.md
       - Capability models: capability-models.md
       - Models in the browser: models-in-the-browser.md
+      - Pictures and CLI under a model: model-renders.md
       - The general simulator: general-simulator.md
       - Searching other models: models-in-search.md
       - The simulator: reference/simulator.md
