@@ -126,8 +126,9 @@ def test_a_three_types_session_shows_three_colours_and_its_export_names_the_mode
     # its playground link opens it under its own model
     card.get_by_role("link", name="Playground").click()
     page.wait_for_url(re.compile(rf"/playground\?model={MODEL}&genome="))
-    assert page.get_by_label("Capability model").input_value() == MODEL
+    # the link is read once the server's models are known: then it runs
     page.locator(".pg-result img.gif").wait_for(timeout=120_000)
+    assert page.get_by_label("Capability model").input_value() == MODEL
     assert _legend_colours(page.locator(".pg-result")) == colours
     assert page.locator(".link-problems").count() == 0
 
@@ -165,6 +166,7 @@ def test_the_start_form_sends_the_papers_body_and_disables_what_a_model_cannot_u
     sid = int(page.url.rsplit("/", 1)[1])
     session = page.request.get(f"/api/sessions/{sid}").json()
     assert session["model"]["name"] == "paper" and "model" not in session["params"]
+    page.locator(".session-head [data-testid=legend]").wait_for()
     assert _legend_colours(page.locator(".session-head")) == session["model"]["type_colours"]
 
 

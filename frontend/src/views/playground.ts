@@ -74,6 +74,8 @@ class Playground implements View {
   readonly el = h("div", { class: "screen playground" });
   private state: PlaygroundState;
   private readonly options: Promise<ServerOptions>;
+  /** The person edited the form (before the link was read against the server's options). */
+  private touched = false;
   private readonly keys = shortcutBar([], [["Enter", "in the genome field: simulate"]]);
 
   constructor(
@@ -101,9 +103,13 @@ class Playground implements View {
     const rules = linkRules(o);
     const { link, problems } = readLink(this.query, rules, models);
     const model: LinkModel = link.layout ? { name: link.model, layout: link.layout, definition: link.definition } : PAPER_LINK_MODEL;
-    const st = editor(link.genome, String(link.seed), String(link.agents), String(link.steps), model.layout);
-    this.update({ rules, problems, model, editor: withServerRunSize(st, o.defaults.simulation ?? {}, o.limits.agents, o.limits.steps) });
+    // an edit made while the server's options loaded stays (the form already showed the link's
+    // paper values); only the run size left empty takes the server's defaults
+    const kept = this.touched && model === PAPER_LINK_MODEL;
+    const st = kept ? this.state.editor : editor(link.genome, String(link.seed), String(link.agents), String(link.steps), model.layout);
+    this.update({ rules, problems, model: kept ? this.state.model : model, editor: withServerRunSize(st, o.defaults.simulation ?? {}, o.limits.agents, o.limits.steps) });
     this.followUrl();
+    if (kept) return; // the person's edits, not the link's run
     if (this.query.genome && !problems.some((p) => p.param === "genome" || p.param === "model")) void this.run();
   }
 
@@ -121,6 +127,7 @@ class Playground implements View {
     const model = m && name !== PAPER ? { name, layout: layoutOf(m) } : PAPER_LINK_MODEL;
     const agents = model === PAPER_LINK_MODEL ? String(this.state.rules?.defaults.agents ?? 24) : "";
     const st = withLayout(model === PAPER_LINK_MODEL ? { ...this.state.editor, agents } : this.state.editor, model.layout, model === PAPER_LINK_MODEL ? [...EXAMPLE_GENOME] : undefined);
+    this.touched = true;
     this.update({ model, editor: st, result: { kind: "idle" }, problems: [] });
     this.followUrl();
   }
@@ -145,6 +152,7 @@ class Playground implements View {
   }
 
   private edit(step: (st: EditorState) => EditorState): void {
+    this.touched = true;
     this.update({ editor: step(this.state.editor) });
     this.followUrl();
   }
