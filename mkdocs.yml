@@ -100,6 +100,7 @@ nav:
       - Capability models: capability-models.md
       - Models in the browser: models-in-the-browser.md
       - Pictures and CLI under a model: model-renders.md
+      - Models in sessions, store and API: models-in-sessions.md
       - The general simulator: general-simulator.md
       - Searching other models: models-in-search.md
       - The simulator: reference/simulator.md

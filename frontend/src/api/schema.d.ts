@@ -1822,7 +1822,17 @@ export interface components {
              *       0.5
              *     ]
              */
-            genome: number[];
+            genome: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ] | number[];
             /**
              * Seed
              * @description random seed
@@ -3597,7 +3607,17 @@ export interface components {
              *       0.5
              *     ]
              */
-            genome: number[];
+            genome: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ] | number[];
             /**
              * Seed
              * @description random seed
@@ -3730,7 +3750,17 @@ export interface components {
              *       0.5
              *     ]
              */
-            genome: number[];
+            genome: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ] | number[];
             /**
              * Seed
              * @description random seed
