@@ -101,6 +101,7 @@ nav:
       - Capability models: capability-models.md
       - Pictures and CLI under a model: model-renders.md
       - Representations, chemistry and sweeps under a model: models-in-representations.md
+      - Models in the browser: models-in-the-browser.md
       - Models in sessions, store and API: models-in-sessions.md
       - The general simulator: general-simulator.md
       - Searching other models: models-in-search.md
