@@ -273,6 +273,7 @@ class AutomatedSession(BaseSession):
             knowledge,
             taxonomy_id=self.taxonomy_id,
             representation=self.representation,
+            model=self.model,
             seed=self.seed,
             learn=True,
             show="most-novel",

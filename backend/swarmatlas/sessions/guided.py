@@ -210,6 +210,7 @@ class GuidedSession(BaseSession):
             self.services.knowledge,
             taxonomy_id=self.taxonomy_id,
             representation=self.representation,
+            model=self.model,
             seed=self.seed,
             learn=True,
             show="most-novel",

@@ -143,6 +143,7 @@ class HilNsSession(BaseSession):
                 self.services.knowledge,
                 taxonomy_id=self.taxonomy_id,
                 representation=self.config.representation,
+                model=self.model,
                 seed=self.seed,
                 learn=self.learn,
                 show=self.show,

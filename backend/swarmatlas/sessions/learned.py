@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from swarmatlas.capability import PAPER_MODEL, CapabilityModel
 from swarmatlas.learning import Metric, Scale, boring_mask, most_novel, new_to_you
 from swarmatlas.search.base import Embed
 from swarmatlas.sessions.knowledge import Examples, Knowledge
@@ -72,9 +73,12 @@ async def current_space(
     seed: int,
     learn: bool,
     show: str,
+    model: CapabilityModel = PAPER_MODEL,
 ) -> tuple[Space, Examples | None]:
-    """The space of the next generation (and the labelled examples it came from)."""
-    if not learn and show == "most-novel":
+    """The space of the next generation (and the labelled examples it came from). Under a
+    model other than the paper's the raw vectors: the gallery's scale and the taxonomy's
+    labelled examples are vectors of the paper's runs."""
+    if (not learn and show == "most-novel") or not model.is_paper:
         return Space(), None
     scale, _ = await knowledge.prior(representation)
     if not learn:

@@ -13,6 +13,7 @@ from typing import Any
 
 from swarmatlas.capability import CapabilityModel
 from swarmatlas.capability.resolve import run_agents
+from swarmatlas.errors import InvalidInputError
 from swarmatlas.representations import models as rep_models
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
 
@@ -36,3 +37,9 @@ def check_model_options(options: Any, weights: WeightFiles = DEFAULT_WEIGHTS) ->
     run_agents(model, explicit)
     if not model.is_paper:
         rep_models.check_usable(options.space, model, weights)
+        if getattr(options, "learn_from_labels", False):  # the labels' vectors: paper runs
+            raise InvalidInputError(
+                f"learn_from_labels learns from the taxonomy's discoveries, runs of the "
+                f"paper's model; it is false under model {model.name!r}",
+                field="learn_from_labels",
+            )

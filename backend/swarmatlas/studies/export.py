@@ -221,10 +221,15 @@ def decisions_csv(data: dict[str, Any]) -> str:
     out = io.StringIO()
     writer = csv.DictWriter(out, fieldnames=columns, lineterminator="\n")
     writer.writeheader()
+    models = [(c.get("options") or {}).get("model", "paper") for c in data["study"]["conditions"]]
     for rec in data["decisions"]:
         row = {k: v for k, v in rec.items() if k != "genome"}
         genome = rec["genome"] or [None] * len(GENE_NAMES)
-        row.update(dict(zip(GENE_NAMES, genome, strict=True)))
+        condition = rec.get("condition")
+        known = isinstance(condition, int) and 0 <= condition < len(models)
+        model = models[condition] if known else "paper"
+        if model == "paper":  # the paper's genes have their columns (another model's: the JSON)
+            row.update(dict(zip(GENE_NAMES, genome, strict=True)))
         writer.writerow({k: _cell(row.get(k)) for k in columns})
     return out.getvalue()
 
