@@ -82,6 +82,7 @@ nav:
       - Guided: modes/guided.md
       - Playground: modes/playground.md
       - Gallery: modes/gallery.md
+      - Beyond two types: beyond-two-types.md
   - Tasks:
       - Run a study: tasks/study.md
       - Run on a cluster with Dask: tasks/cluster.md
@@ -98,8 +99,12 @@ nav:
       - REST API: reference/rest-api.md
       - Representations: reference/representations.md
       - Capability models: capability-models.md
+      - Pictures and CLI under a model: model-renders.md
+      - Representations, chemistry and sweeps under a model: models-in-representations.md
+      - Models in the browser: models-in-the-browser.md
       - Models in sessions, store and API: models-in-sessions.md
       - The general simulator: general-simulator.md
+      - Searching other models: models-in-search.md
       - The simulator: reference/simulator.md
       - Python API reference:
           - swarmatlas.sim.simulate: reference/python/simulate.md

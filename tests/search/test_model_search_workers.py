@@ -91,6 +91,12 @@ def test_search_command_takes_a_model_name_or_file(tmp_path, capsys) -> None:
     assert json.loads((out / "archive.jsonl").read_text().splitlines()[0]) == {
         "model": "three-types"
     }
+    tax = tmp_path / "tax"
+    argv = ["cluster", str(out), "--k", "2", "--size", "48", "--frame-every", "10"]
+    assert run_cli([*argv, "--out", str(tax)]) == 0  # rendered under the archive's model
+    summary = json.loads((tax / "representatives.json").read_text())
+    assert summary["model"] == "three-types" and len(summary["members"]) == 2
+    assert (tax / "cluster_00.gif").read_bytes()[:6] == b"GIF89a"
     own = get_model("two-sensor").to_json() | {"name": "my-two-sensor"}
     (tmp_path / "mine.json").write_text(json.dumps(own))
     out2 = tmp_path / "mine"
@@ -115,3 +121,16 @@ def test_search_command_with_a_bad_model_exits_2(tmp_path, capsys, args, message
     assert run_cli([*argv, "--out", str(tmp_path / "x")]) == 2
     assert message in capsys.readouterr().err
     assert not (tmp_path / "x").exists()
+
+
+def test_a_dask_cluster_evaluates_a_models_genomes(dask_cluster) -> None:
+    from swarmatlas.workers.dask_pool import DaskPool
+
+    model = get_model("three-types")
+    genomes = model.random_genomes(np.random.default_rng(8), 10)
+    seeds = np.arange(10, dtype=np.int64)
+    with DaskPool(dask_cluster.address, chunk=4, steps=STEPS) as dask:
+        dask.warm()
+        got = dask.evaluate(genomes, seeds, "handcrafted-aware", model=model)
+    want = tasks.evaluate(genomes, seeds, "handcrafted-aware", steps=STEPS, threads=1, model=model)
+    assert got.shape == (10, 20) and np.array_equal(got, want)
