@@ -169,3 +169,17 @@ def test_saving_a_run_checks_its_genome_under_its_model(tmp_path: Path) -> None:
 
 def _settings(client: TestClient) -> dict[str, object]:
     return dict(client.app.state.swarmatlas.services.renders.settings)  # type: ignore[attr-defined]
+
+
+def test_a_study_csv_names_the_genes_of_paper_conditions_only() -> None:
+    from swarmatlas.studies.export import decisions_csv
+
+    conditions = [{"options": {"model": "three-types"}}, {"options": {"model": "paper"}}]
+    rows = [
+        {"condition": 0, "genome": GENOME3, "kind": "saved"},
+        {"condition": 1, "genome": PAPER_GENOME, "kind": "saved"},
+    ]
+    text = decisions_csv({"study": {"conditions": conditions}, "decisions": rows})
+    header, three, paper = text.splitlines()
+    at = header.split(",").index("vA_l0")
+    assert three.split(",")[at] == "" and paper.split(",")[at] == "0.5"
