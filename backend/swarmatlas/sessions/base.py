@@ -27,6 +27,7 @@ import numpy as np
 from sqlmodel import Session
 
 from swarmatlas.capability import CapabilityModel
+from swarmatlas.capability.resolve import model_summary
 from swarmatlas.errors import ConflictError, NotFoundError
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.knowledge import Run, SuggestionMode
@@ -39,6 +40,7 @@ from swarmatlas.sessions.vocabulary import (
     ErrorEvent,
     Learning,
     Mode,
+    ModelSummary,
     Progress,
     ProgressEvent,
     Status,
@@ -160,16 +162,23 @@ class BaseSession:
         return cached
 
     # --- tiles, events, decisions ------------------------------------------------------------
-    def register(self, stored: Sequence[StoredTile]) -> list[RenderJob]:
-        """Register the renders of tiles this session has just made, and note that this
-        session shows them (a participant may fetch exactly the renders of their sessions);
-        returns their jobs."""
+    def generation_model(self, index: int) -> CapabilityModel:
+        """The capability model of a shown generation's tiles: the session's (a Swarm
+        Chemistry session that varies its types overrides it with each node's own)."""
+        return self.model
+
+    def register(
+        self, stored: Sequence[StoredTile], *, model: CapabilityModel | None = None
+    ) -> list[RenderJob]:
+        """Register the renders of tiles this session has just made (under ``model``, the
+        session's by default), and note that this session shows them (a participant may
+        fetch exactly the renders of their sessions); returns their jobs."""
         jobs = register_tiles(
             self.services.renders,
             stored,
             n_agents=self.n_agents,
             steps=self.steps,
-            model=self.model,
+            model=self.model if model is None else model,
         )
         with self.db() as db:
             render_rows.record_render_uses(db, session_id=self.id, keys=[j.key for j in jobs])
@@ -186,9 +195,23 @@ class BaseSession:
         tile with the taxonomy's discoveries, whose vectors are the paper's runs'."""
         return self.options.suggestions if self.model.is_paper else "off"
 
-    def tiles(self, stored: Sequence[StoredTile], vectors: np.ndarray | None = None) -> list[Tile]:
+    def tiles(
+        self,
+        stored: Sequence[StoredTile],
+        vectors: np.ndarray | None = None,
+        *,
+        model: CapabilityModel | None = None,
+    ) -> list[Tile]:
         """The tiles a person sees of stored tiles, with label suggestions when their
-        ``vectors (T, D)`` are known (reads and writes nothing)."""
+        ``vectors (T, D)`` are known (reads and writes nothing). Under a ``model`` other than
+        the session's, each tile names its own (``Tile.model``); otherwise it has none, so the
+        payloads of every session keep the bytes they had."""
+        if model is not None and model != self.model:
+            own = ModelSummary(**model_summary(model))
+            plain = make_tiles(
+                self.services.renders, stored, n_agents=self.n_agents, steps=self.steps, model=model
+            )
+            return [t.model_copy(update={"model": own}) for t in plain]
         suggestions = None
         if vectors is not None and len(vectors) == len(stored):
             suggestions = self.services.knowledge.suggest(

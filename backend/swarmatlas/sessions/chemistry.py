@@ -16,6 +16,7 @@ import asyncio
 import functools
 from typing import Any
 
+from swarmatlas.capability import CapabilityModel
 from swarmatlas.errors import ConflictError, InvalidInputError, NotFoundError
 from swarmatlas.search.chemistry import ChemistryError, ChemistryNode, ChemistryTree
 from swarmatlas.sessions.base import BaseSession
@@ -54,9 +55,20 @@ class ChemistrySession(BaseSession):
     def _new_tree(self) -> ChemistryTree:
         """The tree of a new session: the paper's exactly as before models existed; any other
         model's in its own genome layout."""
-        if self.model.is_paper:
+        vary = bool(getattr(self.options, "vary_types", False))
+        if self.model.is_paper and not vary:
             return ChemistryTree(self.seed, n_agents=self.n_agents)
-        return ChemistryTree(self.seed, model=self.model)
+        return ChemistryTree(self.seed, n_agents=self.n_agents, model=self.model, vary_types=vary)
+
+    def generation_model(self, index: int) -> CapabilityModel:
+        """The node's own model (with vary_types a node may have a type more or fewer)."""
+        node = self.tree.nodes.get(index)
+        return self.model if node is None else node.model
+
+    def _own_model(self, node: ChemistryNode) -> bool:
+        """The node is under the session's model (its tiles' vectors and suggestions are in
+        the session's representation only then)."""
+        return node.model == self.model
 
     async def start(self) -> None:
         await super().start()
@@ -66,7 +78,7 @@ class ChemistrySession(BaseSession):
         if self.status != "ready":
             self.persist(status="ready")
         shown = self.tree.node(self.shown_index())
-        if self.tile_vectors(shown.id) is None:  # recorded before vectors were kept
+        if self.tile_vectors(shown.id) is None and self._own_model(shown):  # from before vectors
             vectors = await self.vectors_of(node_tiles(shown), priority=Priority.SOON)
             if vectors is not None:
                 self._vectors[shown.id] = vectors
@@ -76,7 +88,8 @@ class ChemistrySession(BaseSession):
         """Store a node as its `node` record (with its tiles' vectors unless told not to:
         then :meth:`_suggest_later` adds them)."""
         tiles = node_tiles(node)
-        self.register(tiles)
+        self.register(tiles, model=node.model)
+        with_vectors = with_vectors and self._own_model(node)
         vectors = await self.vectors_of(tiles) if with_vectors else None
         self.nodes.save(
             node.id,
@@ -94,7 +107,7 @@ class ChemistrySession(BaseSession):
         """Compute a new generation's tile vectors off the response path (at ``SOON``, behind
         the renders the person waits for), store them with its record, and push its tiles with
         their suggestions. Showing the node again computes any that never landed."""
-        if self.suggestion_mode == "off":
+        if self.suggestion_mode == "off" or not self._own_model(node):
             return
 
         async def work() -> None:
@@ -116,7 +129,7 @@ class ChemistrySession(BaseSession):
             stored,
             n_agents=self.n_agents,
             steps=self.steps,
-            model=self.model,
+            model=node.model,
         )
         for i, job in enumerate(jobs):
             task = self.services.renders.ensure_soon(job)
@@ -128,7 +141,8 @@ class ChemistrySession(BaseSession):
         # the tile as it is now: with its suggestion once the vectors are known (just this one)
         stored = node_tiles(self.tree.nodes[generation])[index : index + 1]
         vectors = self._vectors.get(generation)
-        one = self.tiles(stored, None if vectors is None else vectors[index : index + 1])[0]
+        node_vectors = None if vectors is None else vectors[index : index + 1]
+        one = self.tiles(stored, node_vectors, model=self.tree.nodes[generation].model)[0]
         tile = one.model_copy(update={"tile": index})
         self.publish(RenderReadyEvent(session_id=self.id, generation=generation, tile=tile))
 
@@ -137,7 +151,7 @@ class ChemistrySession(BaseSession):
         self.state["tree"] = self.tree.to_json()
         self.persist()
         vectors = self.tile_vectors(node.id)
-        tiles = self.tiles(node_tiles(node), vectors)
+        tiles = self.tiles(node_tiles(node), vectors, model=node.model)
         self.publish(GenerationReadyEvent(session_id=self.id, generation=node.id, tiles=tiles))
         self._queue_renders(node)
         if vectors is None:  # new (advance, skip), or a restart came before they landed

@@ -92,7 +92,7 @@ class Discoveries:
                 "mode": runner.mode.value,
                 "generation": source.generation,
                 "tile": source.tile,
-                "model": runner.model,
+                "model": runner.generation_model(source.generation),
             }
         else:
             fields = {

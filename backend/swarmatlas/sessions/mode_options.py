@@ -116,7 +116,20 @@ class HilNsOptions(SessionOptions):
 
 
 class ChemistryOptions(SessionOptions):
-    pass
+    vary_types: Flag = Field(
+        default=False,
+        description="let an Advance add or remove a type (Swarm Chemistry's species "
+        "duplication and deletion): a child generation may live under the sibling model with "
+        "one type more or fewer; refused for a model whose sensor sees one type only",
+    )
+
+    def stored(self) -> dict[str, Any]:
+        """As every mode's, and ``vary_types`` only when set: a session without it keeps the
+        params it had before the option existed."""
+        out = super().stored()
+        if not self.vary_types:
+            out.pop("vary_types")
+        return out
 
 
 class HilRandOptions(SessionOptions):

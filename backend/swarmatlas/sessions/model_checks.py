@@ -2,6 +2,8 @@
 
 - N: :func:`swarmatlas.capability.resolve.run_agents` (the paper's model keeps ``n_agents`` an
   option; every other model fixes its N: a different one is a 422 on ``n_agents``);
+- ``vary_types`` (Swarm Chemistry): refused, naming it, where
+  :func:`swarmatlas.search.chemistry_model.types_can_vary` gives a reason;
 - representations: :mod:`swarmatlas.representations.models` says which fit a model; one that
   does not is a 422 on ``representation`` naming the ones it can use (one that fits but cannot
   be built on this server stays the 409 of :func:`swarmatlas.sessions.manager.check_options`).
@@ -16,6 +18,7 @@ from swarmatlas.capability.resolve import run_agents
 from swarmatlas.errors import InvalidInputError
 from swarmatlas.representations import models as rep_models
 from swarmatlas.representations.weights import DEFAULT_WEIGHTS, WeightFiles
+from swarmatlas.search.chemistry_model import types_can_vary
 
 
 def usable_representations(
@@ -35,6 +38,18 @@ def check_model_options(options: Any, weights: WeightFiles = DEFAULT_WEIGHTS) ->
     model: CapabilityModel = options.capability
     explicit = options.n_agents if "n_agents" in options.model_fields_set else None
     run_agents(model, explicit)
+    if getattr(options, "vary_types", False):
+        why = types_can_vary(model)
+        if why is not None:
+            raise InvalidInputError(
+                f"vary_types cannot be true under model {model.name!r}: {why}", field="vary_types"
+            )
+        if model.is_paper and options.n_agents != model.n_agents:  # siblings fix N = 24
+            raise InvalidInputError(
+                f"vary_types needs the paper's n_agents {model.n_agents} (a type added or "
+                f"removed gives a model of {model.n_agents} agents), got {options.n_agents}",
+                field="n_agents",
+            )
     if not model.is_paper:
         rep_models.check_usable(options.space, model, weights)
         if getattr(options, "learn_from_labels", False):  # the labels' vectors: paper runs

@@ -18,7 +18,9 @@ def session_state(db: Session, runner: BaseSession, *, with_current: bool = True
     stored = runner.current_tiles() if with_current else None
     current = None
     if stored is not None:
-        tiles = runner.tiles(stored, runner.tile_vectors(shown))
+        tiles = runner.tiles(
+            stored, runner.tile_vectors(shown), model=runner.generation_model(shown)
+        )
         current = Generation(index=shown, tiles=tiles)
     labels = taxonomies.distinct_labels(db, session_id=runner.id)
     return SessionState(

@@ -76,6 +76,21 @@ class RenderLinks(BaseModel):
     png_url: str
 
 
+class ModelSummary(BaseModel):
+    """What a session, a discovery or a run shows of its capability model (the legend's data;
+    ``capability.resolve.model_summary``)."""
+
+    name: str
+    preset: bool = Field(description="the model is a preset (its name is enough to name it)")
+    digest: str = Field(description="fingerprint of every value but the name (16 hex digits)")
+    n_types: int
+    n_agents: int
+    genome_length: int
+    n_sensors: int
+    type_letters: list[str] = Field(description="[M] the types' letters, type 0 first")
+    type_colours: list[str] = Field(description="[M] the types' #rrggbb colours in pictures")
+
+
 class Tile(RenderLinks):
     """One behaviour shown to the person."""
 
@@ -95,6 +110,12 @@ class Tile(RenderLinks):
     )
     reason_detail: str | None = Field(
         default=None, description="Guided: the reason as a sentence for the person"
+    )
+    model: ModelSummary | None = Field(
+        default=None,
+        exclude_if=lambda v: v is None,  # left out: the payloads of every session keep their bytes
+        description="the tile's own capability model, only when it is not the session's (a "
+        "Swarm Chemistry session with vary_types: a generation with a type more or fewer)",
     )
 
 
@@ -125,21 +146,6 @@ class Learning(BaseModel):
     discoveries: int = Field(description="labelled discoveries it learned from")
     weight: float = Field(description="weight of the learned map against the identity (0..1)")
     hidden: int = Field(description='behaviours not shown because they look like "Random" ones')
-
-
-class ModelSummary(BaseModel):
-    """What a session, a discovery or a run shows of its capability model (the legend's data;
-    ``capability.resolve.model_summary``)."""
-
-    name: str
-    preset: bool = Field(description="the model is a preset (its name is enough to name it)")
-    digest: str = Field(description="fingerprint of every value but the name (16 hex digits)")
-    n_types: int
-    n_agents: int
-    genome_length: int
-    n_sensors: int
-    type_letters: list[str] = Field(description="[M] the types' letters, type 0 first")
-    type_colours: list[str] = Field(description="[M] the types' #rrggbb colours in pictures")
 
 
 class SessionState(BaseModel):
