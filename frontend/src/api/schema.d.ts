@@ -1571,6 +1571,12 @@ export interface components {
              */
             suggestions?: "prior" | "own" | "off";
             /**
+             * Vary Types
+             * @description let an Advance add or remove a type (Swarm Chemistry's species duplication and deletion): a child generation may live under the sibling model with one type more or fewer; refused for a model whose sensor sees one type only
+             * @default false
+             */
+            vary_types?: boolean;
+            /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
              */
@@ -1609,6 +1615,12 @@ export interface components {
              * @default 1200
              */
             steps?: number;
+            /**
+             * Vary Types
+             * @description let an Advance add or remove a type (Swarm Chemistry's species duplication and deletion): a child generation may live under the sibling model with one type more or fewer; refused for a model whose sensor sees one type only
+             * @default false
+             */
+            vary_types?: boolean;
         };
         /**
          * ConditionPublic
@@ -4445,6 +4457,8 @@ export interface components {
              * @description Guided: the reason as a sentence for the person
              */
             reason_detail?: string | null;
+            /** @description the tile's own capability model, only when it is not the session's (a Swarm Chemistry session with vary_types: a generation with a type more or fewer) */
+            model?: components["schemas"]["ModelSummary"] | null;
         };
         /**
          * TileDiscoveryCreate

@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 import type { ModelPublic, ModelsPublic } from "../api/models";
 import { THREE } from "./testModels";
-import { fieldsForModel, findModel, layoutOf, legendEntries, modelChoices, PAPER_SUMMARY, runCounts, summaryOf, withModel } from "./models";
+import { fieldsForModel, findModel, typesCanVary, layoutOf, legendEntries, modelChoices, PAPER_SUMMARY, runCounts, summaryOf, withModel } from "./models";
 import type { FieldSpec } from "./sessionOptions";
 
 const PAPER_PUBLIC: ModelPublic = { ...PAPER_SUMMARY, title: "the paper's", definition: {}, gene_names: ["vA_l0", "vA_r0", "vA_l1", "vA_r1", "vB_l0", "vB_r0", "vB_l1", "vB_r1", "eta"], wheel_range: [-1, 1], splits: [[12, 12]], angle_values: [], representations: [] };
@@ -41,6 +41,23 @@ describe("fieldsForModel", () => {
   it("changes nothing for the paper's model", () => {
     expect(fieldsForModel(FIELDS, PAPER_PUBLIC)).toEqual(FIELDS);
     expect(fieldsForModel(FIELDS, null)).toEqual(FIELDS);
+  });
+});
+
+describe("vary_types (Swarm Chemistry)", () => {
+  const VARY: FieldSpec = { name: "vary_types", label: "Let types be added or removed", kind: "bool", default: false, checkbox: true };
+  const seesOne: ModelPublic = { ...THREE, name: "sees-one", definition: { sensors: [{ kind: "line-of-sight", sees: 0 }] } };
+  const seesAll: ModelPublic = { ...THREE, definition: { sensors: [{ kind: "line-of-sight", sees: null }] } };
+  it("is offered where the model's types can vary", () => {
+    expect(typesCanVary(seesAll)).toBe(true);
+    expect(typesCanVary(PAPER_PUBLIC)).toBe(true);
+    expect(typesCanVary(null)).toBe(true); // not loaded yet: the server decides
+    expect(fieldsForModel([...FIELDS, VARY], seesAll).map((x) => x.name)).toEqual(["representation", "seed", "vary_types"]);
+    expect(fieldsForModel([...FIELDS, VARY], PAPER_PUBLIC)).toEqual([...FIELDS, VARY]);
+  });
+  it("is left out under a model with a sensor that sees one type only", () => {
+    expect(typesCanVary(seesOne)).toBe(false);
+    expect(fieldsForModel([...FIELDS, VARY], seesOne).map((x) => x.name)).toEqual(["representation", "seed"]);
   });
 });
 

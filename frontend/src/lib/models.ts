@@ -92,10 +92,21 @@ export function withModel<T extends object>(body: T, model: unknown, nAgents?: n
 
 /** The start form's fields under ``model``: a representation the model cannot use is disabled
  *  with the model's reason (and is not the default); the agents field goes for a model that
- *  fixes its own N. The paper's model leaves the fields as the server gave them. */
+ *  fixes its own N. The paper's model leaves the fields as the server gave them. Swarm Chemistry's
+ *  ``vary_types`` is left out under a model whose types cannot vary. */
 export function fieldsForModel(fields: readonly FieldSpec[], model: ModelPublic | null): FieldSpec[] {
+  fields = fields.filter((f) => f.name !== "vary_types" || typesCanVary(model));
   if (!model || isPaper(model)) return [...fields];
   return fields.filter((f) => f.name !== "n_agents").map((f) => (f.name === "representation" ? representationField(f, model) : f));
+}
+
+/** Whether a Swarm Chemistry session under ``model`` may add or remove a type (the server's
+ *  search/chemistry_model.types_can_vary): not when a sensor sees one type only (it names a type
+ *  index that adding or removing types would change). Unknown (null): the server decides. */
+export function typesCanVary(model: ModelPublic | null): boolean {
+  const sensors = model ? (model.definition as { sensors?: unknown }).sensors : undefined;
+  if (!Array.isArray(sensors)) return true;
+  return !sensors.some((s: unknown) => s !== null && typeof s === "object" && (s as { sees?: unknown }).sees != null);
 }
 
 function representationField(f: FieldSpec, model: ModelPublic): FieldSpec {

@@ -50,7 +50,7 @@ describe("modeFields", () => {
   it("shows each mode's schema fields under the names the screens use", () => {
     const labels = (m: keyof typeof FIELDS) => FIELDS[m].map((f) => `${f.name}:${f.label}${f.advanced ? "+" : ""}`);
     expect(labels("hil-ns")).toEqual(["seed:Seed", "representation:Representation", "population:Population", "generations:Generations", "show:Show+", "learn_from_labels:Learn from my labels+", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
-    expect(labels("swarm-chemistry")).toEqual(["seed:Seed", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
+    expect(labels("swarm-chemistry")).toEqual(["seed:Seed", "vary_types:Let types be added or removed", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
     expect(labels("hil-rand")).toEqual(["seed:Seed", "samples:Swarms", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
     expect(labels("automated")).toEqual(["seed:Seed", "source:Archive", "representation:Representation", "clustering:Clustering", "k:Clusters (k)", "samples:Archive size", "population:Population+", "learn_from_labels:Learn from my labels+", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
     expect(labels("guided")).toEqual(["seed:Seed", "representation:Representation", "pool_size:Swarms to explore", "rounds:Rounds", "block:Exploration block+", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
@@ -95,7 +95,10 @@ describe("sessionBody", () => {
     expect(() => sessionBody("hil-ns", { learn_from_labels: "maybe" }, null, FIELDS["hil-ns"])).toThrow(/Learn from my labels must be yes or no/);
     expect(sessionBody("automated", {}, null, FIELDS.automated)).toMatchObject({ k: 20, samples: 5000, clustering: "kmedoids", source: "novelty" });
     expect(sessionBody("hil-rand", {}, null, FIELDS["hil-rand"])).toMatchObject({ samples: 150 });
-    expect(sessionBody("swarm-chemistry", {}, null, FIELDS["swarm-chemistry"])).toEqual({ mode: "swarm-chemistry", seed: 0, n_agents: 24, steps: 1200, suggestions: "prior" });
+    expect(sessionBody("swarm-chemistry", {}, null, FIELDS["swarm-chemistry"])).toEqual({ mode: "swarm-chemistry", seed: 0, vary_types: false, n_agents: 24, steps: 1200, suggestions: "prior" });
+    const vary = FIELDS["swarm-chemistry"].find((f) => f.name === "vary_types")!;
+    expect(vary).toMatchObject({ kind: "bool", checkbox: true, default: false });
+    expect(sessionBody("swarm-chemistry", { vary_types: "yes" }, null, FIELDS["swarm-chemistry"])).toMatchObject({ vary_types: true });
   });
   it("reads typed values and names the bad field", () => {
     expect(sessionBody("hil-ns", { population: "12", seed: "7" }, null, FIELDS["hil-ns"])).toMatchObject({ population: 12, seed: 7 });

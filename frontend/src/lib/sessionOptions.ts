@@ -28,6 +28,8 @@ export interface FieldSpec {
   help?: string;
   /** Shown under "More options" (swarm size and run length). */
   advanced?: boolean;
+  /** A yes/no option shown as a checkbox (checked sends "yes"; unchecked leaves the default). */
+  checkbox?: boolean;
 }
 
 /** What GET /api/options answers (as openapi-fetch reads it: a limit pair is a number[]). */
@@ -88,6 +90,7 @@ const LABELS: Record<string, string> = {
   source: "Archive",
   clustering: "Clustering",
   k: "Clusters (k)",
+  vary_types: "Let types be added or removed",
 };
 // Guided's own fields keep their schema descriptions as help (they are written for people).
 const MODE_LABELS: Partial<Record<SessionMode, Record<string, string>>> = {
@@ -99,7 +102,10 @@ const HELP: Record<string, string> = { seed: "same seed, same session" };
 const MODE_HELP: Partial<Record<SessionMode, Record<string, string>>> = {
   "hil-ns": { learn_from_labels: 'novelty in a metric learned from your labels; hides what looks like your "Random" ones' },
   automated: { learn_from_labels: "lets you re-cluster the archive in a metric learned from your labels" },
+  "swarm-chemistry": { vary_types: "an Advance may give its generation one type more or one fewer (1 in 10 each), as Swarm Chemistry's recipes gain and lose species" },
 };
+/** Yes/no options shown as a checkbox. */
+const CHECKBOXES = new Set(["vary_types"]);
 /** Known fields with no help of their own (their schema description is for API users). */
 const KNOWN = new Set([...Object.keys(LABELS), "samples"]);
 const ADVANCED = ["show", "learn_from_labels", "suggestions", "n_agents", "steps"];
@@ -138,7 +144,7 @@ function fieldSpec(options: ServerOptions, mode: SessionMode, name: string, prop
   const spec: FieldSpec = { name, label: MODE_LABELS[mode]?.[name] ?? LABELS[name] ?? p.title ?? name, kind, default: def, help, advanced: ADVANCED.includes(name) || MODE_ADVANCED[mode]?.includes(name) };
   if (kind === "int") return { ...spec, min, max };
   if (kind === "select") return { ...spec, choices: serverChoices(options, name) ?? named(p.enum ?? [], CHOICE_LABELS[name] ?? {}) };
-  return spec;
+  return CHECKBOXES.has(name) ? { ...spec, checkbox: true } : spec;
 }
 
 /** A mode's start-form fields: the schema's properties (hidden ones left out), the main ones

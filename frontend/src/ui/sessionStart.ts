@@ -49,7 +49,9 @@ function fieldInput(spec: FieldSpec, mode: SessionMode): TemplateResult {
   const control =
     spec.kind === "select"
       ? html`<select id=${id} name=${spec.name}>${(spec.choices ?? []).map((c) => html`<option value=${c.value} ?selected=${c.value === spec.default} ?disabled=${Boolean(c.disabled)} title=${c.reason ?? ""}>${c.label}</option>`)}</select>`
-      : spec.kind === "bool"
+      : spec.kind === "bool" && spec.checkbox
+        ? html`<input id=${id} name=${spec.name} type="checkbox" value="yes" ?checked=${spec.default === true} />`
+        : spec.kind === "bool"
         ? html`<select id=${id} name=${spec.name}>${[false, true].map((v) => html`<option value=${v ? "yes" : "no"} ?selected=${v === spec.default}>${v ? "yes" : "no"}</option>`)}</select>`
         : html`<input id=${id} name=${spec.name} type="number" inputmode="numeric" value=${String(spec.default)} min=${spec.min ?? nothing} max=${spec.max ?? nothing} step="1" />`;
   return html`<div class="field"><label class="field-label" for=${id}>${spec.label}</label>${control}${spec.help ? html`<small>${spec.help}</small>` : nothing}</div>`;
