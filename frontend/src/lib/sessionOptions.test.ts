@@ -143,6 +143,8 @@ describe("sessionBody", () => {
     expect(paramSummary("hil-ns", { population: 100, generations: 50, representation: "handcrafted-aware", n_agents: 24, steps: 300 })).toBe("population 100 · 50 generations · handcrafted-aware · 300 steps");
     expect(paramSummary("guided", { pool_size: 2000, rounds: 100, representation: "ssl-aware", n_agents: 24, steps: 1200 })).toBe("2000 explored · 100 rounds · ssl-aware");
     expect(paramSummary("hil-rand", { samples: 150, model: "three-types", n_agents: 24, steps: 1200 })).toBe("model three-types · 150 swarms");
+    expect(paramSummary("swarm-chemistry", { model: "three-types", vary_types: true, n_agents: 24, steps: 1200 })).toBe("model three-types · types vary");
+    expect(paramSummary("swarm-chemistry", { n_agents: 24, steps: 1200 })).toBe("");
     expect(paramSummary("hil-rand", { samples: 150, model: { name: "mine" }, n_agents: 24, steps: 1200 })).toBe("a model of its own · 150 swarms");
   });
 });

@@ -212,6 +212,7 @@ export function paramSummary(mode: string, params: Record<string, unknown>): str
   if (mode === "hil-rand") parts.push(`${p.samples} swarms`);
   if (mode === "automated") parts.push(`${p.source} archive of ${p.samples}`, `${p.clustering}, k = ${p.k}`);
   if (mode === "guided") parts.push(`${p.pool_size} explored`, `${p.rounds} rounds`, String(p.representation));
+  if (mode === "swarm-chemistry" && params.vary_types === true) parts.push("types vary");
   if (p.n_agents !== undefined && p.n_agents !== 24) parts.push(`${p.n_agents} agents`);
   if (p.steps !== undefined && p.steps !== 1200) parts.push(`${p.steps} steps`);
   return parts.join(" · ");
