@@ -9,6 +9,7 @@ from typing import Any
 from fastapi.testclient import TestClient
 
 from swarmatlas.capability import get_model
+from swarmatlas.capability.resolve import resolve_model
 from swarmatlas.search.chemistry import ChemistryTree
 from tests.api.support import running_client
 
@@ -54,6 +55,10 @@ def test_an_advance_that_adds_a_type_shows_tiles_of_the_sibling_model(tmp_path: 
         )
         assert saved.status_code == 201, saved.text
         assert saved.json()["model"]["name"] == "four-types"
+        own = resolve_model(saved.json()["model_definition"])
+        assert (
+            own == FOUR and list(own.validate_genome(saved.json()["genome"])) == tiles[0]["genome"]
+        )
         assert saved.json()["gif_url"] == tiles[0]["gif_url"]
     with running_client(data) as client:  # a restart restores the node with its model
         again = client.get(f"/api/sessions/{sid}").json()
