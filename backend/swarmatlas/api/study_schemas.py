@@ -231,6 +231,8 @@ def study_fields(body: StudyCreate) -> dict[str, Any]:
     data = body.model_dump(mode="json")
     for condition, stored in zip(body.conditions, data["conditions"], strict=True):
         _model_agents(condition, stored["options"])
+        if stored["options"].get("vary_types") is False:  # definitions keep their bytes
+            del stored["options"]["vary_types"]
     return {
         "name": data["name"],
         "instructions": data["instructions"],
