@@ -166,7 +166,10 @@ def list_gallery(
 @router.get(
     "/gallery/{model}/{slug}.gif",
     response_class=Response,
-    responses={200: {"content": {"image/gif": {}}}, **responses(404)},
+    responses={
+        200: {"content": {"image/gif": {}}},
+        **responses(404, 422, e422="a model or slug that is not a lowercase name"),
+    },
 )
 def read_gallery_gif(
     model: Annotated[str, Path(pattern="^[a-z0-9-]+$")],
