@@ -126,13 +126,19 @@ def random_genome(rng: np.random.Generator) -> np.ndarray:
     return random_genomes(rng, 1)[0]
 
 
-_NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(?:/\s*(\d+\.?\d*)\s*)?$")
+#: One number or fraction a/b of the genome notation (a gene, or a CSV cell).
+NUMBER_PATTERN = re.compile(
+    r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(?:/\s*(\d+\.?\d*)\s*)?$"
+)
 
 
-def parse_genome(text: str) -> np.ndarray:
-    """Parse ``"g0,...,g8"`` or the paper's notation ``[0.5, -0.7, ..., 8/24]``; validated.
+def parse_numbers(text: str) -> list[float]:
+    """``"g0,g1,..."`` / ``"[g0, g1, ...]"`` / ``"g0 g1 ..."`` -> floats, any count: the genome
+    notation of every capability model. Fractions ``a/b`` are allowed (the paper writes eta as
+    ``8/24``); ``nan`` / ``inf`` parse, so the genome check names them as not finite.
 
-    Fractions ``a/b`` are allowed for any gene (the paper writes eta as ``8/24``).
+    Raises:
+        GenomeError: a part that is not a number, naming its index.
     """
     body = text.strip()
     if body.startswith("[") and body.endswith("]"):
@@ -144,7 +150,7 @@ def parse_genome(text: str) -> np.ndarray:
         if special in ("nan", "inf", "+inf", "-inf", "infinity", "-infinity"):
             values.append(float(special))
             continue
-        m = _NUMBER.match(part)
+        m = NUMBER_PATTERN.match(part)
         if not m:
             raise GenomeError(f"gene {i}: {part.strip()!r} is not a number or a fraction a/b")
         num = float(m.group(1))
@@ -154,7 +160,15 @@ def parse_genome(text: str) -> np.ndarray:
                 raise GenomeError(f"gene {i}: division by zero in {part.strip()!r}")
             num /= den
         values.append(num)
-    return validate_genome(values)
+    return values
+
+
+def parse_genome(text: str) -> np.ndarray:
+    """Parse ``"g0,...,g8"`` or the paper's notation ``[0.5, -0.7, ..., 8/24]``; validated.
+
+    Fractions ``a/b`` are allowed for any gene (the paper writes eta as ``8/24``).
+    """
+    return validate_genome(parse_numbers(text))
 
 
 def format_genome(genome: Sequence[float] | np.ndarray) -> str:

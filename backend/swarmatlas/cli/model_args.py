@@ -11,19 +11,16 @@ from __future__ import annotations
 
 import argparse
 import csv
-import re
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from swarmatlas.errors import InvalidInputError
-from swarmatlas.genome import GenomeError
+from swarmatlas.genome import NUMBER_PATTERN, GenomeError, parse_numbers
 
 if TYPE_CHECKING:
     from swarmatlas.capability import CapabilityModel
-
-_NUMBER = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(?:/\s*(\d+\.?\d*)\s*)?$")
 
 
 def add_model_option(p: argparse.ArgumentParser, what: str) -> None:
@@ -55,31 +52,6 @@ def model_from_args(args: argparse.Namespace) -> CapabilityModel:
         raise InvalidInputError(f"--model{where}: {exc}", field="model") from None
 
 
-def parse_numbers(text: str) -> list[float]:
-    """``"g0,g1,..."`` / ``"[g0, g1, ...]"`` / ``"g0 g1 ..."`` -> floats (fractions ``a/b``).
-
-    Raises:
-        GenomeError: a part that is not a number, naming its index.
-    """
-    body = text.strip()
-    if body.startswith("[") and body.endswith("]"):
-        body = body[1:-1]
-    parts = body.split(",") if "," in body else body.split()
-    values: list[float] = []
-    for i, part in enumerate(parts):
-        m = _NUMBER.match(part)
-        if not m:
-            raise GenomeError(f"gene {i}: {part.strip()!r} is not a number or a fraction a/b")
-        num = float(m.group(1))
-        if m.group(2) is not None:
-            den = float(m.group(2))
-            if den == 0:
-                raise GenomeError(f"gene {i}: division by zero in {part.strip()!r}")
-            num /= den
-        values.append(num)
-    return values
-
-
 def parse_model_genome(text: str, model: CapabilityModel) -> np.ndarray:
     """One genome of ``model``'s layout from text: ``(L,) float64``, validated by the model."""
     return model.validate_genome(parse_numbers(text))
@@ -96,7 +68,7 @@ def read_model_genomes_csv(path: Path, model: CapabilityModel) -> list[np.ndarra
             cells = [c.strip() for c in row if c.strip()]
             if not cells:
                 continue
-            if line_no == 1 and not _NUMBER.match(cells[0]):
+            if line_no == 1 and not NUMBER_PATTERN.match(cells[0]):
                 continue
             try:
                 genomes.append(parse_model_genome(",".join(cells), model))
