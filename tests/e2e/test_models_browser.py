@@ -22,11 +22,9 @@ MODEL = "three-types"
 
 
 def _require_models(page: Any) -> dict[str, Any]:
-    """GET /api/models (the API layer's); skip, naming the missing piece, on a server without it."""
+    """GET /api/models (the API layer's): a server without it fails the test."""
     answer = page.request.get("/api/models")
-    if answer.status == 404:
-        pytest.skip("GET /api/models is not served: the API layer of capability models is missing")
-    assert answer.ok, answer.text()
+    assert answer.ok, f"GET /api/models: {answer.status} {answer.text()}"
     models: dict[str, Any] = answer.json()
     by_name = {m["name"]: m for m in models["models"]}
     assert MODEL in by_name, f"the server lists no {MODEL} model: {sorted(by_name)}"
