@@ -13,6 +13,7 @@ from fastapi.testclient import TestClient
 from swarmatlas.learning.guided import REASONS
 from swarmatlas.sessions.guided_pool import plan_round
 from swarmatlas.sessions.learned import Space
+from swarmatlas.sessions.mode_options import GuidedOptions, stored_options
 from swarmatlas.sessions.vocabulary import Reason
 from swarmatlas.store import records as record_rows
 from swarmatlas.store.records import RecordKind
@@ -168,7 +169,14 @@ def test_random_marks_and_passes_train_the_interest_model(client: TestClient) ->
     runner = client.app.state.swarmatlas.sessions._live[sid]  # type: ignore[attr-defined]
     _, _, vectors = runner.pool.first(rec["blocks"])
     points = Space.from_json(rec["space"]).points(vectors)
-    kw = {"shown": members, "focus": None, "n": 8, "seed": runner.seed}
+    kw = {
+        "shown": members,
+        "focus": None,
+        "n": 8,
+        "seed": runner.seed,
+        "chooser": "coverage",
+        "round_index": 1,
+    }
     plain = plan_round(points, judged=[], **kw)
     assert [p.index for p in plan_round(points, judged=rec["judged"], **kw).picks] == rec["members"]
     assert [p.index for p in plain.picks] != rec["members"]
@@ -242,6 +250,7 @@ def test_exploration_runs_in_the_background_behind_the_renders_of_shown_tiles(
         ("rounds", 501),
         ("representation", "nope"),
         ("block", 2000),
+        ("chooser", "nearest"),
     ],
 )
 def test_options_out_of_range_are_a_422_naming_the_field(
@@ -270,3 +279,36 @@ def test_actions_of_the_wrong_state_are_a_409(client: TestClient) -> None:
     assert {(t["reason"], t["reason_detail"]) for t in tiles} == {(None, None)}
     assert client.post(f"/api/sessions/{rand}/more", json={"tile": 0}).status_code == 409
     assert client.post("/api/sessions/999/more", json={"tile": 0}).status_code == 404
+
+
+def test_the_chooser_names_what_is_allowed(client: TestClient) -> None:
+    r = client.post("/api/sessions", json={**QUICK, "chooser": "nearest"})
+    assert r.status_code == 422 and r.json()["field"] == "chooser"
+    assert "coverage" in r.text and "typical" in r.text
+
+
+def test_coverage_is_the_default_chooser_and_typical_is_the_rule_before_it(
+    client: TestClient,
+) -> None:
+    cover, typical = _create(client), _create(client, chooser="typical")
+    params = client.get(f"/api/sessions/{cover}").json()["params"]
+    assert params["chooser"] == "coverage"
+    rounds = {sid: _round(client, sid) for sid in (cover, typical)}
+    assert _shown(rounds[cover]) != _shown(rounds[typical])
+    runner = client.app.state.swarmatlas.sessions._live[cover]  # type: ignore[attr-defined]
+    _, _, vectors = runner.pool.first(1)
+    kw: dict[str, Any] = {"shown": [], "judged": [], "focus": None, "n": 8, "seed": runner.seed}
+    for sid, chooser in ((cover, "coverage"), (typical, "typical")):
+        rec = _record(client, sid, 0)
+        points = Space.from_json(rec["space"]).points(vectors)
+        plan = plan_round(points, chooser=chooser, round_index=0, **kw)
+        assert [p.index for p in plan.picks] == rec["members"]
+    details = [t["reason_detail"] for t in rounds[cover]["current"]["tiles"]]
+    assert all("of the pool" in d for d in details)
+
+
+def test_a_guided_row_stored_before_the_chooser_existed_replays_with_the_typical_rule() -> None:
+    old = {"pool_size": 1000, "block": 100, "tiles": 8, "rounds": 100}
+    assert stored_options("guided", old).chooser == "typical"
+    assert stored_options("guided", {**old, "chooser": "coverage"}).chooser == "coverage"
+    assert GuidedOptions().chooser == "coverage"

@@ -31,7 +31,12 @@ from swarmatlas.learning.guided import PreparedPool, prepare_pool
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.guided_options import blocks_for_round, total_blocks
-from swarmatlas.sessions.guided_pool import GuidedPool, judged_members, plan_round
+from swarmatlas.sessions.guided_pool import (
+    GuidedPool,
+    judged_members,
+    needs_prepared,
+    plan_round,
+)
 from swarmatlas.sessions.learned import Space, current_space
 from swarmatlas.sessions.mode_options import GuidedOptions
 from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
@@ -275,14 +280,20 @@ class GuidedSession(BaseSession):
         judged = [tuple(j) for j in spec.get("judged", [])]
         focus = spec.get("focus")
         focus_member = None if not focus else self._members[focus[0]][focus[1]]
+        chooser = self.options.chooser
         plan = plan_round(
             points,
-            prepared=self._prepared_pool(space, n_blocks, points),
+            # only the typical rule and "more like this" need the pool's densities (seconds)
+            prepared=self._prepared_pool(space, n_blocks, points)
+            if needs_prepared(chooser, focus_member)
+            else None,
             shown=shown,
             judged=[(int(m), bool(y)) for m, y in judged],
             focus=focus_member,
             n=self.n_tiles,
             seed=self.seed,
+            chooser=chooser,
+            round_index=int(spec["round"]),
         )
         members = [p.index for p in plan.picks]
         tiles = stored_tiles(genomes[members], seeds[members], [p.score for p in plan.picks])

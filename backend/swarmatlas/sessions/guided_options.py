@@ -11,7 +11,7 @@ explore several blocks, so a round rarely waits.
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Literal
 
 from pydantic import Field
 
@@ -22,6 +22,11 @@ DEFAULT_GUIDED_REPRESENTATION = "ssl-aware"
 #: Blocks explored before the first round, and more for each round after it.
 FIRST_BLOCKS = 1
 BLOCKS_PER_ROUND = 2
+
+#: How a round is chosen: ``coverage`` (:func:`~swarmatlas.learning.guided_cover.cover_round`,
+#: the default) or ``typical`` (:func:`~swarmatlas.learning.guided.choose_round`, the rule before
+#: it). "More like this" always uses ``choose_round``'s focus path.
+Chooser = Literal["coverage", "typical"]
 
 TILES = (1, 64)
 POOL_SIZE = (100, 100_000)

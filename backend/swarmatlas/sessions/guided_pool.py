@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, get_args
 
 import numpy as np
 
@@ -25,8 +25,11 @@ from swarmatlas.learning.guided import (
     choose_round,
     fit_interest,
 )
+from swarmatlas.learning.guided_cover import cover_round
+from swarmatlas.rng import Purpose, derive_rng
 from swarmatlas.search.novelty import NoveltyConfig, NoveltySearch
 from swarmatlas.search.random_archive import random_samples
+from swarmatlas.sessions.guided_options import Chooser
 
 RANDOM, NOVELTY = "random", "novelty"
 
@@ -165,6 +168,8 @@ def plan_round(
     focus: int | None,
     n: int,
     seed: int,
+    chooser: Chooser,
+    round_index: int,
     prepared: PreparedPool | None = None,
 ) -> RoundPlan:
     """Choose a round among the pool's ``points (N, D)`` (already in the session's space).
@@ -175,9 +180,12 @@ def plan_round(
             True; saved as "Random", passed over: False).
         focus: the member "more like this" asked about, or None.
         n: tiles to pick.
-        seed: the choice's seed (the density subsample).
-        prepared: the pool's per-member quantities (``prepare_pool(points, seed=seed)``,
-            computed here when None).
+        seed: the session's seed (the coverage draws, the density subsample).
+        chooser: see :data:`Chooser`.
+        round_index: the round (its coverage draws are ``derive_rng(seed, GUIDED_COVERAGE,
+            round_index)``).
+        prepared: the pool's per-member quantities (``prepare_pool(points, seed=seed)``); only
+            ``typical`` and a focus need them (computed here when None).
     """
     p = np.asarray(points, dtype=np.float64)
     allowed = np.ones(len(p), dtype=bool)
@@ -187,17 +195,30 @@ def plan_round(
     if judged:
         rows = np.asarray([m for m, _ in judged], dtype=np.int64)
         model = fit_interest(p[rows], np.asarray([y for _, y in judged]), seed=seed)
+    interest = None if model is None else model.predict(p)
+    if chooser == "coverage" and focus is None:
+        rng = derive_rng(seed, Purpose.GUIDED_COVERAGE, round_index)
+        picks = cover_round(p, p[shown_idx], n=n, rng=rng, weight=interest, allowed=allowed)
+        return RoundPlan(picks, model)
+    if chooser not in get_args(Chooser):
+        choosers = ", ".join(get_args(Chooser))
+        raise ValueError(f"chooser must be one of {choosers}, got {chooser!r}")
     picks = choose_round(
         p,
         p[shown_idx],
         n=n,
-        interest=None if model is None else model.predict(p),
+        interest=interest,
         focus=None if focus is None else p[[focus]],
         allowed=allowed,
         seed=seed,
         prepared=prepared,
     )
     return RoundPlan(picks, model)
+
+
+def needs_prepared(chooser: Chooser, focus: int | None) -> bool:
+    """Whether a round chosen so needs the pool's densities (:func:`prepare_pool`)."""
+    return chooser == "typical" or focus is not None
 
 
 def judged_members(

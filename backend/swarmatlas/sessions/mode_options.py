@@ -14,7 +14,7 @@ SessionBase)`` with its ``mode`` literal).
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import Field, ValidationError, model_validator
 
@@ -37,6 +37,7 @@ from swarmatlas.sessions.fields import (
 from swarmatlas.sessions.guided_options import (
     DEFAULT_GUIDED_REPRESENTATION,
     Block,
+    Chooser,
     PoolSize,
     Rounds,
     Tiles,
@@ -171,6 +172,15 @@ class GuidedOptions(SessionOptions):
     pool_size: PoolSize = 30_000
     block: Block = 500
     rounds: Rounds = 100
+    chooser: Chooser = Field(
+        default="coverage",
+        description='how a round is chosen: "coverage" (one exemplar per region of the explored '
+        'pool that nothing seen covers) or "typical" (dense members far from what was seen, '
+        "the rule before it)",
+    )
+
+    #: What a row stored before ``chooser`` existed was chosen with (it replays so).
+    LEGACY: ClassVar[dict[str, Any]] = {"chooser": "typical"}
 
     @property
     def space(self) -> str:
@@ -190,7 +200,9 @@ def stored_options(mode: Mode | str, params: dict[str, Any]) -> SessionOptions:
     """The typed options of a stored session row's ``params``.
 
     Keys that are not options of the mode are left in the row and not read here (the sweep's
-    ``sweep`` identity); a missing option takes its default (rows written before it existed);
+    ``sweep`` identity); a missing option takes its default (rows written before it existed),
+    or the value such rows were made with when the default changed since (a model's
+    ``LEGACY``: Guided's ``chooser``);
     a value the model rejects is an error naming the field, never replaced by a default.
 
     Raises:
@@ -205,6 +217,7 @@ def stored_options(mode: Mode | str, params: dict[str, Any]) -> SessionOptions:
             f"a stored session's mode must be one of {modes}, got {mode!r}"
         ) from None
     known = {k: v for k, v in params.items() if k in model.model_fields}
+    known = {**getattr(model, "LEGACY", {}), **known}
     try:
         return model.model_validate(known)
     except ValidationError as exc:
