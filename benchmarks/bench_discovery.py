@@ -20,6 +20,7 @@ sees only what the person does.
 
     python benchmarks/bench_discovery.py [--seeds 0,1,2,3,4] [--modes ...] [--workers 2]
     python benchmarks/bench_discovery.py --representation NAME   # HIL-NS/Automated/Guided
+    python benchmarks/bench_discovery.py --modes guided --chooser typical   # the rule before
 """
 
 from __future__ import annotations
@@ -155,9 +156,17 @@ class Driver:
                 self.run.found.add(label)
 
 
-def drive(c: httpx.Client, person: SimulatedPerson, mode: str, seed: int, rep: str | None) -> Run:
+def drive(
+    c: httpx.Client,
+    person: SimulatedPerson,
+    mode: str,
+    seed: int,
+    rep: str | None,
+    chooser: str | None = None,
+) -> Run:
     """One session of ``mode`` worked to 150 shown (``rep`` None: the mode's default; for
-    HIL-NS and Automated the hand-crafted aware representation)."""
+    HIL-NS and Automated the hand-crafted aware representation; ``chooser``: Guided's, None its
+    default)."""
     from swarmatlas.sessions.guided_options import DEFAULT_GUIDED_REPRESENTATION
 
     tax = c.post("/api/taxonomies", json={"name": f"{mode} seed {seed}", "labels": []}).json()["id"]
@@ -167,6 +176,8 @@ def drive(c: httpx.Client, person: SimulatedPerson, mode: str, seed: int, rep: s
         # a pool of 20,000 gives the rounds the default pool of 30,000 gives, sooner
         body |= {"mode": "guided", "pool_size": 20_000}
         body["representation"] = rep or DEFAULT_GUIDED_REPRESENTATION
+        if chooser is not None:
+            body["chooser"] = chooser
     elif mode.startswith("hil-ns"):
         # the budget is 150 shown swarms: the paper's 3 a generation take 50 generations; a
         # session that hides some (as like "Random") may go on for more to show its 150
@@ -251,6 +262,12 @@ def main() -> None:
         help="HIL-NS generations computed ahead (0: each generation waits for the person, so "
         "the labels of one reach the next and every figure is repeatable; the app's default is 2)",
     )
+    parser.add_argument(
+        "--chooser",
+        default=None,
+        choices=("coverage", "typical"),
+        help="Guided's chooser (default: the session's default, coverage)",
+    )
     parser.add_argument("--json", default=None, help="also write the results to this file")
     args = parser.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
@@ -271,7 +288,7 @@ def main() -> None:
             for mode in modes:
                 for seed in seeds:
                     person.rng = np.random.default_rng([seed, 4242])  # the same person each run
-                    run = drive(c, person, mode, seed, args.representation)
+                    run = drive(c, person, mode, seed, args.representation, args.chooser)
                     results.setdefault(mode, []).append(
                         {
                             "seed": seed,
@@ -291,7 +308,8 @@ def main() -> None:
     finally:
         server.stop()
     print(
-        f"\nrepresentation {args.representation or 'each mode default'}, lookahead "
+        f"\nrepresentation {args.representation or 'each mode default'}, Guided chooser "
+        f"{args.chooser or 'default'}, lookahead "
         f"{args.lookahead}; distinct "
         f"behaviours found within {SHOWN} shown, seeds {args.seeds}:"
     )

@@ -10,17 +10,21 @@ Methods (all choose among the same pool rows, in the same space):
 
 - ``random``: 150 random pool members (HIL-Rand's equivalent);
 - ``extremes``: greedily the member farthest from everything shown (HIL-NS-like extremes);
-- ``guided``: :func:`swarmatlas.learning.guided.choose_round` with the interest model.
+- ``typical``: :func:`swarmatlas.learning.guided.choose_round` with the interest model (Guided's
+  ``chooser: "typical"``, the rule before coverage);
+- ``coverage``: Guided's default chooser, played as the session plays it
+  (:func:`swarmatlas.sessions.guided_pool.plan_round`: the interest model refit after each round
+  from what was judged, the round's draws from the seed and the round).
 
 It prints, per person (``ours``: ``bench_discovery.SimulatedPerson``; ``ssl`` and ``look``: two
 people judging otherwise, see ``guided_pool.py``) and method, the distinct behaviours found
 (mean ± s.e. over the seeds), the CVT coverage of the 150 shown (cells of a k-means, k=100, of
 5,000 random members in the standardised hand-crafted aware space), and the p50 / max seconds of
-one ``choose_round`` (plus the once-per-block :func:`prepare_pool` seconds).
+one round (for ``typical`` plus the once-per-block :func:`prepare_pool` seconds).
 
     python benchmarks/bench_guided_offline.py [--seeds 0,1,2,3,4] [--space ssl] [--pool 15000]
-        [--methods random,extremes,guided] [--cache /tmp/guided-cache]
-    OPENBLAS_NUM_THREADS=1 python benchmarks/bench_guided_offline.py --timing
+        [--methods random,extremes,typical,coverage] [--cache /tmp/guided-cache]
+    OPENBLAS_NUM_THREADS=1 python benchmarks/bench_guided_offline.py --timing [--timing-pool 30000]
 """
 
 from __future__ import annotations
@@ -36,7 +40,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
 import guided_pool  # noqa: E402
-from swarmatlas.learning import guided  # noqa: E402
+from swarmatlas.learning import guided, guided_cover  # noqa: E402
+from swarmatlas.rng import Purpose, derive_rng  # noqa: E402
+from swarmatlas.sessions.guided_pool import plan_round  # noqa: E402
 
 SHOWN = 150
 ROUND = 8
@@ -102,7 +108,7 @@ def play_extremes(pts: np.ndarray, person: guided_pool.Person, seed: int) -> Pla
     return play
 
 
-def play_guided(pts: np.ndarray, person: guided_pool.Person, seed: int, **kw: object) -> Play:
+def play_typical(pts: np.ndarray, person: guided_pool.Person, seed: int, **kw: object) -> Play:
     play = Play()
     t0 = time.perf_counter()
     prepared = guided.prepare_pool(pts, seed=seed)
@@ -130,7 +136,27 @@ def play_guided(pts: np.ndarray, person: guided_pool.Person, seed: int, **kw: ob
     return play
 
 
-def timing(pool_size: int = 50_000, dim: int = 32, rounds: int = 10) -> None:
+def play_coverage(pts: np.ndarray, person: guided_pool.Person, seed: int) -> Play:
+    play = Play()
+    play.seconds.append(0.0)  # nothing prepared once per pool
+    while len(play.shown) < SHOWN:
+        t0 = time.perf_counter()
+        plan = plan_round(
+            pts,
+            shown=play.shown,
+            judged=list(zip(play.shown, play.interesting, strict=True)),
+            focus=None,
+            n=min(ROUND, SHOWN - len(play.shown)),
+            seed=seed,
+            chooser="coverage",
+            round_index=len(play.shown) // ROUND,
+        )
+        play.seconds.append(time.perf_counter() - t0)
+        judge(person, play, [p.index for p in plan.picks])
+    return play
+
+
+def timing(pool_size: int = 30_000, dim: int = 32, rounds: int = 10) -> None:
     """CPU seconds (``time.process_time``: the machine is shared, so not the wall clock) of one
     round on a pool of ``pool_size`` x ``dim`` with 150 seen, and of the once-per-pool parts.
     Run with ``OPENBLAS_NUM_THREADS=1`` for one core."""
@@ -146,7 +172,7 @@ def timing(pool_size: int = 50_000, dim: int = 32, rounds: int = 10) -> None:
     seen = pts[rng.choice(pool_size, 150, replace=False)]
     model = guided.fit_interest(seen, rng.random(150) < 0.05, seed=0)
     assert model is not None
-    fit, predict, choose = [], [], []
+    fit, predict, choose, cover = [], [], [], []
     for r in range(rounds):
         t0 = time.process_time()
         model = guided.fit_interest(seen, rng.random(150) < 0.05, seed=0)
@@ -156,13 +182,18 @@ def timing(pool_size: int = 50_000, dim: int = 32, rounds: int = 10) -> None:
         t2 = time.process_time()
         guided.choose_round(pts, seen, n=ROUND, interest=interest, seed=r, prepared=prepared)
         t3 = time.process_time()
+        guided_cover.cover_round(
+            pts, seen, n=ROUND, rng=derive_rng(0, Purpose.GUIDED_COVERAGE, r), weight=interest
+        )
+        cover.append(time.process_time() - t3)
         fit.append(t1 - t0)
         predict.append(t2 - t1)
         choose.append(t3 - t2)
     ms = lambda xs: f"{statistics.median(xs) * 1e3:.0f} ms"  # noqa: E731
     print(
-        f"pool {pool_size} x {dim}, 150 seen, CPU time: choose_round p50 {ms(choose)}, "
-        f"interest fit {ms(fit)} + predict {ms(predict)}; once per pool: prepare_pool "
+        f"pool {pool_size} x {dim}, 150 seen, CPU time: cover_round p50 {ms(cover)}, "
+        f"choose_round p50 {ms(choose)}, "
+        f"interest fit {ms(fit)} + predict {ms(predict)}; once per pool (typical): prepare_pool "
         f"{prep:.2f} s, a block of 1,000 members' density {block * 1e3:.0f} ms"
     )
 
@@ -185,23 +216,25 @@ def main() -> None:
     parser.add_argument("--space", default="ssl", choices=("aware", "ssl", "both"))
     parser.add_argument("--pool", type=int, default=15000, help="members per seed's pool")
     parser.add_argument("--built", type=int, default=20000, help="genomes simulated (cached)")
-    parser.add_argument("--methods", default="random,extremes,guided")
+    parser.add_argument("--methods", default="random,extremes,typical,coverage")
     parser.add_argument("--cache", default="/tmp/guided-cache")
     parser.add_argument(
         "--set",
         action="append",
         default=[],
         metavar="NAME=VALUE",
-        help="override one of learning/guided.py's constants (to measure a setting)",
+        help="override one of learning/guided.py's or guided_cover.py's constants",
     )
     parser.add_argument("--timing", action="store_true", help="only the cost of one round")
+    parser.add_argument("--timing-pool", type=int, default=30_000, help="--timing's pool size")
     args = parser.parse_args()
     if args.timing:
-        timing()
+        timing(args.timing_pool)
         return
     for item in args.set:
         name, _, value = item.partition("=")
-        setattr(guided, name, type(getattr(guided, name))(float(value)))
+        module = guided_cover if hasattr(guided_cover, name) else guided
+        setattr(module, name, type(getattr(module, name))(float(value)))
     from sklearn.cluster import KMeans
 
     cache = Path(args.cache)
@@ -209,7 +242,12 @@ def main() -> None:
     everyone = guided_pool.people(full, cache)
     aware_all = standardise(full["aware"])
     centres = KMeans(100, n_init=1, random_state=0).fit(aware_all[:5000]).cluster_centers_
-    players = {"random": play_random, "extremes": play_extremes, "guided": play_guided}
+    players = {
+        "random": play_random,
+        "extremes": play_extremes,
+        "typical": play_typical,
+        "coverage": play_coverage,
+    }
     methods = [m for m in args.methods.split(",") if m]
     seeds = [int(s) for s in args.seeds.split(",")]
     print(f"pool {args.pool} of {args.built}, space {args.space}, seeds {args.seeds} {args.set}")

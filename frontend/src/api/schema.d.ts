@@ -2204,6 +2204,13 @@ export interface components {
              * @default 100
              */
             rounds?: number;
+            /**
+             * Chooser
+             * @description how a round is chosen: "coverage" (one exemplar per region of the explored pool that nothing seen covers) or "typical" (dense members far from what was seen, the rule before it)
+             * @default coverage
+             * @enum {string}
+             */
+            chooser?: "coverage" | "typical";
         };
         /** GuidedCreate */
         GuidedCreate: {
@@ -2278,6 +2285,13 @@ export interface components {
              * @default 100
              */
             rounds?: number;
+            /**
+             * Chooser
+             * @description how a round is chosen: "coverage" (one exemplar per region of the explored pool that nothing seen covers) or "typical" (dense members far from what was seen, the rule before it)
+             * @default coverage
+             * @enum {string}
+             */
+            chooser?: "coverage" | "typical";
             /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
