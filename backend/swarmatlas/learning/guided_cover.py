@@ -141,8 +141,10 @@ def cover_round(
 def _detail(reason: str, size: float, share: float, rate: float | None) -> str:
     """A sentence for the person about the pick's region (``rate``: the interest model's
     probability of the pick, None without a model)."""
-    region = f"a region of about {size:,.0f} explored swarms ({share:.1%} of the pool)"
-    text = f"the centre of {region} that nothing you have seen covers"
+    text = (
+        f"the centre of a region you have not seen: about {size:,.0f} explored swarms "
+        f"({share:.1%} of the pool), none near anything you were shown"
+    )
     if reason == REASON_INTEREST and rate is not None:
         text += f"; the interest model rates it {rate:.0%}"
     return text
