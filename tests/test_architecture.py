@@ -182,6 +182,7 @@ def test_purpose_codes_are_unique_and_never_renumbered() -> None:
         "CLUSTER_LANCZOS": 41,
         "CLUSTER_PROBE_DATA": 42,
         "GUIDED_DENSITY_REFERENCE": 55,
+        "GUIDED_COVERAGE": 56,
         "SIM_SENSOR_NOISE": 60,
         "SIM_WHEEL_GAINS": 61,
         "TRAINING_DATASET": 9100,

@@ -31,12 +31,7 @@ from swarmatlas.learning.guided import PreparedPool, prepare_pool
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.guided_options import blocks_for_round, total_blocks
-from swarmatlas.sessions.guided_pool import (
-    GuidedPool,
-    judged_members,
-    needs_prepared,
-    plan_round,
-)
+from swarmatlas.sessions.guided_pool import GuidedPool, judged_members, plan_round
 from swarmatlas.sessions.learned import Space, current_space
 from swarmatlas.sessions.mode_options import GuidedOptions
 from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
@@ -280,13 +275,11 @@ class GuidedSession(BaseSession):
         judged = [tuple(j) for j in spec.get("judged", [])]
         focus = spec.get("focus")
         focus_member = None if not focus else self._members[focus[0]][focus[1]]
-        chooser = self.options.chooser
+        # only the typical rule and "more like this" need the pool's densities (seconds)
+        dense = (chooser := self.options.chooser) == "typical" or focus_member is not None
         plan = plan_round(
             points,
-            # only the typical rule and "more like this" need the pool's densities (seconds)
-            prepared=self._prepared_pool(space, n_blocks, points)
-            if needs_prepared(chooser, focus_member)
-            else None,
+            prepared=self._prepared_pool(space, n_blocks, points) if dense else None,
             shown=shown,
             judged=[(int(m), bool(y)) for m, y in judged],
             focus=focus_member,

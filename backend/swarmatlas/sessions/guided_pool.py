@@ -216,11 +216,6 @@ def plan_round(
     return RoundPlan(picks, model)
 
 
-def needs_prepared(chooser: Chooser, focus: int | None) -> bool:
-    """Whether a round chosen so needs the pool's densities (:func:`prepare_pool`)."""
-    return chooser == "typical" or focus is not None
-
-
 def judged_members(
     rounds: Sequence[Sequence[int]],
     saves: dict[tuple[int, int], list[str]],
