@@ -147,9 +147,17 @@ def test_more_like_this_looks_near_the_tile(client: TestClient) -> None:
     focus = first[3]
     d_more = np.linalg.norm(_points(client, more, 1)[0] - focus, axis=1).mean()
     d_next = np.linalg.norm(_points(client, other, 1)[0] - focus, axis=1).mean()
-    # in 32 dimensions even a swarm's nearest neighbours are far: nearer by a third is a focus
-    # (ignoring it gives about the same distances)
-    assert d_more < 0.7 * d_next
+    # in 32 dimensions even a swarm's nearest neighbours are far, so "near" is measured
+    # against the pool the round was chosen from: every tile among the nearest tenth of it to
+    # the focus on average and every tile among the nearest quarter (the round "something
+    # else" gave, which ignores the focus, sits about at the pool's median distance)
+    runner = client.app.state.swarmatlas.sessions._live[more]  # type: ignore[attr-defined]
+    _, _, vectors = runner.pool.first(_record(client, more, 1)["blocks"])
+    to_pool = np.linalg.norm(space.points(vectors) - focus, axis=1)
+    tiles = np.linalg.norm(_points(client, more, 1)[0] - focus, axis=1)
+    assert tiles.mean() < np.percentile(to_pool, 10)
+    assert tiles.max() < np.percentile(to_pool, 25)
+    assert d_more < 0.8 * d_next
     rec = _record(client, more, 1)
     assert rec["action"] == "more" and rec["focus"] == [0, 3]
 

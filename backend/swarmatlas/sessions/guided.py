@@ -32,7 +32,8 @@ from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.guided_options import blocks_for_round, total_blocks
 from swarmatlas.sessions.guided_pool import GuidedPool, judged_members, plan_round
-from swarmatlas.sessions.learned import Space, current_space
+from swarmatlas.sessions.guided_space import guided_space
+from swarmatlas.sessions.learned import Space
 from swarmatlas.sessions.mode_options import GuidedOptions
 from swarmatlas.sessions.tiles import stored_tiles, tile_jobs
 from swarmatlas.sessions.vocabulary import (
@@ -204,18 +205,17 @@ class GuidedSession(BaseSession):
 
     # --- rounds ----------------------------------------------------------------------------
     async def _space_now(self) -> Space:
-        """The space a round is chosen in: standardised by the representation's scale and
-        mapped by the metric learned from the taxonomy's labels once there is one."""
-        space, _ = await current_space(
+        """The round's space (:mod:`~swarmatlas.sessions.guided_space`): the session's own
+        scale (its first block's), mapped by the metric learned from the labels once any."""
+        await self._pool_reached(1)
+        return await guided_space(
             self.services.knowledge,
             taxonomy_id=self.taxonomy_id,
             representation=self.representation,
-            model=self.model,
             seed=self.seed,
-            learn=True,
-            show="most-novel",
+            first_block=self.pool.first(1)[2],
+            model=self.model,
         )
-        return space
 
     async def _make_round(self, spec: dict[str, Any]) -> None:
         r = int(spec["round"])
