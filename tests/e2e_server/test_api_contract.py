@@ -6,6 +6,13 @@ save its tiles, ...); each response must match what the schema documents: its st
 shape, its headers (``Allow`` on 405s), and no 5xx. Fixed seeds make the runs repeatable;
 several seeds with fewer examples each explore more than one seed with many (another seed
 found what the first one never reached).
+
+The coverage phase does not depend on the seed (schemathesis draws its values with a fixed
+Hypothesis seed of its own: seeds 1 and 2 send the very same coverage requests, in the same
+order, to a fresh server and get the same answers), so only the first seed runs it; every seed
+runs the examples (a few seconds; they leave some sessions and discoveries for the fuzzer to
+find) and the phases its seed steers, fuzzing and the stateful sequences. The coverage phase was
+most of each run's time, and repeating it checked nothing new.
 """
 
 from __future__ import annotations
@@ -26,6 +33,14 @@ CONFIG = Path(__file__).with_name("schemathesis.toml")
 #: The seeds the contract runs with (comma-separated); each run makes EXAMPLES per operation.
 SEEDS = os.environ.get("SWARMATLAS_CONTRACT_SEEDS", "1,2,3").split(",")
 EXAMPLES = os.environ.get("SWARMATLAS_CONTRACT_EXAMPLES", "10")
+#: The phases of each seed after the first: all but the seed-independent coverage phase, which
+#: the first seed runs (see the module's docstring).
+LATER_SEEDS_PHASES = "examples,fuzzing,stateful"
+
+
+def _phases(seed: str) -> list[str]:
+    """Every phase for the first seed; for each further seed, all but the coverage phase."""
+    return [] if seed == SEEDS[0] else ["--phases", LATER_SEEDS_PHASES]
 
 
 def _schemathesis() -> str:
@@ -52,6 +67,7 @@ def _run(server: Server, tmp_path: Path, seed: str, *extra: str, timeout: int = 
             "--request-timeout",
             "120",
             "--no-color",
+            *_phases(seed),
             *extra,
         ],
         cwd=tmp_path,
@@ -62,6 +78,8 @@ def _run(server: Server, tmp_path: Path, seed: str, *extra: str, timeout: int = 
     report = run.stdout[-20000:] + run.stderr[-4000:]
     assert run.returncode == 0, report
     assert "Tested: " in report and "generated" in report, report  # it did run the cases
+    if seed == SEEDS[0]:  # the one run of the coverage phase did run
+        assert "Coverage (in " in report, report
     return report
 
 
