@@ -20,7 +20,7 @@ sees only what the person does.
 
     python benchmarks/bench_discovery.py [--seeds 0,1,2,3,4] [--modes ...] [--workers 2]
     python benchmarks/bench_discovery.py --representation NAME   # HIL-NS/Automated/Guided
-    python benchmarks/bench_discovery.py --modes guided --chooser typical   # the rule before
+    python benchmarks/bench_discovery.py --modes guided --chooser coverage  # Guided's other rule
 """
 
 from __future__ import annotations
@@ -266,7 +266,7 @@ def main() -> None:
         "--chooser",
         default=None,
         choices=("coverage", "typical"),
-        help="Guided's chooser (default: the session's default, coverage)",
+        help="Guided's chooser (default: the session's default, typical)",
     )
     parser.add_argument("--json", default=None, help="also write the results to this file")
     args = parser.parse_args()

@@ -122,12 +122,16 @@ def _actions(client: TestClient, sid: int) -> list[list[tuple[Any, ...]]]:
     return rounds
 
 
-def test_the_same_seed_and_actions_give_the_same_rounds(client: TestClient) -> None:
-    a, b = _create(client, pool_size=3000), _create(client, pool_size=3000)
+@pytest.mark.parametrize("chooser", ["typical", "coverage"])
+def test_the_same_seed_and_actions_give_the_same_rounds(client: TestClient, chooser: str) -> None:
+    a, b = (
+        _create(client, pool_size=3000, chooser=chooser),
+        _create(client, pool_size=3000, chooser=chooser),
+    )
     first = _actions(client, a)  # while its pool is still being explored
     wait_for(lambda: _explored(client, b) == 3000, timeout=300)
     assert _actions(client, b) == first  # with all of it explored
-    other = _create(client, seed=1)
+    other = _create(client, seed=1, chooser=chooser)
     assert _shown(_round(client, other)) != first[0]
 
 
@@ -148,15 +152,14 @@ def test_more_like_this_looks_near_the_tile(client: TestClient) -> None:
     d_more = np.linalg.norm(_points(client, more, 1)[0] - focus, axis=1).mean()
     d_next = np.linalg.norm(_points(client, other, 1)[0] - focus, axis=1).mean()
     # in 32 dimensions even a swarm's nearest neighbours are far, so "near" is measured
-    # against the pool the round was chosen from: every tile among the nearest tenth of it to
-    # the focus on average and every tile among the nearest quarter (the round "something
-    # else" gave, which ignores the focus, sits about at the pool's median distance)
+    # against the pool the round was chosen from: on average the round's tiles are among the
+    # nearest tenth of it to the focus (the round "something else" gave, which ignores the
+    # focus, sits about at the pool's median distance)
     runner = client.app.state.swarmatlas.sessions._live[more]  # type: ignore[attr-defined]
     _, _, vectors = runner.pool.first(_record(client, more, 1)["blocks"])
     to_pool = np.linalg.norm(space.points(vectors) - focus, axis=1)
     tiles = np.linalg.norm(_points(client, more, 1)[0] - focus, axis=1)
     assert tiles.mean() < np.percentile(to_pool, 10)
-    assert tiles.max() < np.percentile(to_pool, 25)
     assert d_more < 0.8 * d_next
     rec = _record(client, more, 1)
     assert rec["action"] == "more" and rec["focus"] == [0, 3]
@@ -182,12 +185,16 @@ def test_random_marks_and_passes_train_the_interest_model(client: TestClient) ->
         "focus": None,
         "n": 8,
         "seed": runner.seed,
-        "chooser": "coverage",
+        "chooser": runner.options.chooser,
         "round_index": 1,
     }
-    plain = plan_round(points, judged=[], **kw)
     assert [p.index for p in plan_round(points, judged=rec["judged"], **kw).picks] == rec["members"]
-    assert [p.index for p in plain.picks] != rec["members"]
+    # and the model it was chosen with learned from them: the saved tile rates above every
+    # tile passed over or marked "Random" (the kernel is wide: 4 spacings of what was judged)
+    model = plan_round(points, judged=rec["judged"], **kw).interest
+    assert model is not None and len(model.votes) == 8
+    rates = model.predict(points[members])
+    assert all(rates[1] > rates[t] for t in range(8) if t != 1)
 
 
 def test_a_restart_keeps_exploration_rounds_and_the_interest_model(tmp_path: Path) -> None:
@@ -295,12 +302,10 @@ def test_the_chooser_names_what_is_allowed(client: TestClient) -> None:
     assert "coverage" in r.text and "typical" in r.text
 
 
-def test_coverage_is_the_default_chooser_and_typical_is_the_rule_before_it(
-    client: TestClient,
-) -> None:
-    cover, typical = _create(client), _create(client, chooser="typical")
-    params = client.get(f"/api/sessions/{cover}").json()["params"]
-    assert params["chooser"] == "coverage"
+def test_typical_is_the_default_chooser_and_coverage_is_an_option(client: TestClient) -> None:
+    cover, typical = _create(client, chooser="coverage"), _create(client)
+    params = client.get(f"/api/sessions/{typical}").json()["params"]
+    assert params["chooser"] == "typical"
     rounds = {sid: _round(client, sid) for sid in (cover, typical)}
     assert _shown(rounds[cover]) != _shown(rounds[typical])
     runner = client.app.state.swarmatlas.sessions._live[cover]  # type: ignore[attr-defined]
@@ -319,4 +324,4 @@ def test_a_guided_row_stored_before_the_chooser_existed_replays_with_the_typical
     old = {"pool_size": 1000, "block": 100, "tiles": 8, "rounds": 100}
     assert stored_options("guided", old).chooser == "typical"
     assert stored_options("guided", {**old, "chooser": "coverage"}).chooser == "coverage"
-    assert GuidedOptions().chooser == "coverage"
+    assert GuidedOptions().chooser == "typical"

@@ -2,11 +2,10 @@
 
 Not one of the paper's three methods (they stay as they are): an extra method for the automated
 sweep (issue 18). The archive's vectors are standardised (each dimension to zero mean and unit
-spread, as a session's scale does) and Guided's default chooser,
-:func:`swarmatlas.learning.guided_cover.cover_round`, picks ``k`` of them with nothing seen and
-every weight 1: a k-means of (a subsample of) the archive, each centre's nearest member. The picks
-are the representatives (``medoids``); every archive member belongs to the cluster of its nearest
-pick, so sizes say how much of the archive each stands for.
+spread, as a session's scale does) and :func:`swarmatlas.learning.guided.choose_round` picks
+``k`` of them with nothing seen and no interest model: typical members of dense regions, each far
+from the earlier picks. The picks are the representatives (``medoids``); every archive member
+belongs to the cluster of its nearest pick, so sizes say how much of the archive each stands for.
 """
 
 from __future__ import annotations
@@ -26,15 +25,15 @@ def guided_clustering(vectors: np.ndarray, k: int, *, seed: int = 0) -> Clusteri
     Raises:
         ClusterError: malformed vectors or ``k`` outside ``[2, n]``.
     """
-    from swarmatlas.learning.guided_cover import cover_round
+    from swarmatlas.learning.guided import choose_round
     from swarmatlas.learning.suggest import Scale, pairwise
-    from swarmatlas.rng import Purpose, derive_rng
 
     x = check_vectors(vectors, k)
     z = Scale.of(x).apply(x)
-    rng = derive_rng(seed, Purpose.GUIDED_COVERAGE)
-    chosen = cover_round(z, np.empty((0, z.shape[1])), n=int(k), rng=rng)
-    picks = np.array([p.index for p in chosen], dtype=np.int64)
+    picks = np.array(
+        [p.index for p in choose_round(z, np.empty((0, z.shape[1])), n=int(k), seed=seed)],
+        dtype=np.int64,
+    )
     nearest = np.empty(len(z), dtype=np.int64)
     for a in range(0, len(z), 4096):  # bounded memory
         nearest[a : a + 4096] = pairwise(z[a : a + 4096], z[picks]).argmin(axis=1)

@@ -173,10 +173,10 @@ class GuidedOptions(SessionOptions):
     block: Block = 500
     rounds: Rounds = 100
     chooser: Chooser = Field(
-        default="coverage",
-        description='how a round is chosen: "coverage" (one exemplar per region of the explored '
-        'pool that nothing seen covers) or "typical" (dense members far from what was seen, '
-        "the rule before it)",
+        default="typical",
+        description='how a round is chosen: "typical" (the default: dense members far from '
+        'what was seen) or "coverage" (one exemplar per region of the explored pool that '
+        "nothing seen covers)",
     )
 
     #: What a row stored before ``chooser`` existed was chosen with (it replays so).

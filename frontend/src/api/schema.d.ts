@@ -2206,8 +2206,8 @@ export interface components {
             rounds?: number;
             /**
              * Chooser
-             * @description how a round is chosen: "coverage" (one exemplar per region of the explored pool that nothing seen covers) or "typical" (dense members far from what was seen, the rule before it)
-             * @default coverage
+             * @description how a round is chosen: "typical" (the default: dense members far from what was seen) or "coverage" (one exemplar per region of the explored pool that nothing seen covers)
+             * @default typical
              * @enum {string}
              */
             chooser?: "coverage" | "typical";
@@ -2287,8 +2287,8 @@ export interface components {
             rounds?: number;
             /**
              * Chooser
-             * @description how a round is chosen: "coverage" (one exemplar per region of the explored pool that nothing seen covers) or "typical" (dense members far from what was seen, the rule before it)
-             * @default coverage
+             * @description how a round is chosen: "typical" (the default: dense members far from what was seen) or "coverage" (one exemplar per region of the explored pool that nothing seen covers)
+             * @default typical
              * @enum {string}
              */
             chooser?: "coverage" | "typical";
