@@ -1,8 +1,4 @@
-"""Fixtures of the browser tests: one server per test module, one Chromium for all of them.
-
-Every test works in a browser context of its own (fresh cookies, storage and cache), so the
-tests share the browser process without sharing anything a page can see; starting Playwright
-and Chromium again for each module only cost time."""
+"""Fixtures of the browser tests: one server and one Chromium per test module."""
 
 from __future__ import annotations
 
@@ -32,10 +28,8 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
         yield base
 
 
-@pytest.fixture(scope="package")
+@pytest.fixture(scope="module")
 def browser() -> Iterator[Any]:
-    """One Chromium for every test of this package (closed when the package is done, before
-    any other test runs with Playwright's event loop still open)."""
     if chromium_path() is None:  # scripts/test.sh installs it; in CI a missing browser is a failure
         missing = "Debian's chromium is not installed (apt-get install chromium)"
         if os.environ.get("CI"):
