@@ -44,15 +44,6 @@ THREE = {
 }
 
 
-@pytest.fixture(scope="module")
-def reader(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
-    """One server for the tests that only read and get refusals (nothing of theirs is saved,
-    which the refusals test checks): they need no fresh data folder of their own."""
-    server = Server(tmp_path_factory.mktemp("models-reader") / "data").start()
-    yield server
-    server.stop()
-
-
 @pytest.fixture
 def servers() -> Iterator[list[Server]]:
     started: list[Server] = []
@@ -82,8 +73,9 @@ def _refused(server: Server, path: str, body: Any, field: str) -> str:
     return str(r.json()["detail"])
 
 
-def test_models_are_listed_with_what_a_form_needs(reader: Server) -> None:
-    server = reader
+def test_models_are_listed_with_what_a_form_needs(servers: list[Server], tmp_path: Path) -> None:
+    server = Server(tmp_path / "data").start()
+    servers.append(server)
     listed = server.get("/api/models")
     assert listed["default"] == "paper"
     by_name = {m["name"]: m for m in listed["models"]}
@@ -100,8 +92,9 @@ def test_models_are_listed_with_what_a_form_needs(reader: Server) -> None:
     assert options["default_model"] == "paper" and "three-types" in options["models"]
 
 
-def test_bad_model_input_is_a_422_naming_the_field(reader: Server) -> None:
-    server = reader
+def test_bad_model_input_is_a_422_naming_the_field(servers: list[Server], tmp_path: Path) -> None:
+    server = Server(tmp_path / "data").start()
+    servers.append(server)
     detail = _refused(server, "/api/sessions", {**THREE, "model": "five-types"}, "model")
     assert "three-types" in detail  # the message lists the presets
     definition = server.get("/api/models")["models"][2]["definition"]
