@@ -57,10 +57,11 @@ def test_start_forms_show_the_papers_defaults(page: Any) -> None:
     assert page.get_by_label("Steps per run").input_value() == "1200"
     page.goto("/guided")
     assert page.get_by_label("Swarms to explore").input_value() == "30000"
-    assert page.get_by_label("Rounds").input_value() == "100"
+    assert page.get_by_label("Rounds", exact=True).input_value() == "100"
     assert page.get_by_label("Representation").input_value() == "ssl-aware"
     page.get_by_text("More options").click()
     assert page.get_by_label("Exploration block").input_value() == "500"
+    assert page.get_by_label("How rounds are chosen").input_value() == "typical"
 
 
 def test_start_forms_offer_the_servers_representations(page: Any) -> None:
