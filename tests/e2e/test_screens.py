@@ -6,6 +6,7 @@ import re
 from typing import Any
 
 import pytest
+from playwright.sync_api import expect
 
 from tests.e2e.support import screenshot
 
@@ -121,7 +122,8 @@ def test_playground_reads_the_papers_notation_and_names_bad_genes(page: Any) -> 
     field.fill("[0.5, -0.7, 0.9, -0.5, 0.7, 1.0, 1.0, 0.5, 6/24]")
     assert page.locator("#gene-1").input_value() == "-0.7"
     assert page.locator("#gene-8").input_value() == "6"
-    assert "6 type-A (red) and 18 type-B" in page.locator(".gene-group").last.inner_text()
+    # the sentence follows the edit once the page has re-read the genome: wait for it
+    expect(page.locator(".gene-group").last).to_contain_text("6 type-A (red) and 18 type-B")
     field.fill("[0.5, -0.7, 0.9, -0.5, 0.7, 1.0, 1.0, 1.5, 6/24]")
     assert field.get_attribute("aria-invalid") == "true"
     error = page.locator(".field-error").inner_text()

@@ -193,9 +193,16 @@ def test_worker_killed_mid_generation_does_not_lose_it(
     os.kill(victim, signal.SIGKILL)
     _wait_ready(server, sid)
     server.post(f"/api/sessions/{sid}/next")
-    final = _wait_ready(server, sid)
+    # the second generation is computed after the first one is shown: wait for it to be done
+    # (the session shows tiles the whole time, so "shows tiles" alone can be read before it)
+    final = wait_for(
+        lambda: (
+            (b := server.get(f"/api/sessions/{sid}"))["progress"]["generations_done"] == 2 and b
+        ),
+        timeout=120,
+        what=f"session {sid} finishes its second generation",
+    )
     assert final["status"] != "failed"
-    assert final["progress"]["generations_done"] == 2
     assert server.get("/api/health")["worker_restarts"] >= 1
     assert victim not in server.worker_pids()
     # the numbers are those of a run without the failure (vectors depend on genome and seed)
