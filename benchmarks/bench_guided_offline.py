@@ -12,7 +12,7 @@ Methods (all choose among the same pool rows, in the same space):
 - ``extremes``: greedily the member farthest from everything shown (HIL-NS-like extremes);
 - ``typical``: :func:`swarmatlas.learning.guided.choose_round` with the interest model (Guided's
   ``chooser: "typical"``, the rule before coverage);
-- ``coverage``: Guided's default chooser, played as the session plays it
+- ``coverage``: Guided's ``chooser: "coverage"``, played as the session plays it
   (:func:`swarmatlas.sessions.guided_pool.plan_round`: the interest model refit after each round
   from what was judged, the round's draws from the seed and the round).
 

@@ -23,9 +23,10 @@ DEFAULT_GUIDED_REPRESENTATION = "ssl-aware"
 FIRST_BLOCKS = 1
 BLOCKS_PER_ROUND = 2
 
-#: How a round is chosen: ``coverage`` (:func:`~swarmatlas.learning.guided_cover.cover_round`,
-#: the default) or ``typical`` (:func:`~swarmatlas.learning.guided.choose_round`, the rule before
-#: it). "More like this" always uses ``choose_round``'s focus path.
+#: How a round is chosen: ``typical`` (:func:`~swarmatlas.learning.guided.choose_round`, the
+#: default; rows stored before the option existed were chosen so) or ``coverage``
+#: (:func:`~swarmatlas.learning.guided_cover.cover_round`). "More like this" always uses
+#: ``choose_round``'s focus path.
 Chooser = Literal["coverage", "typical"]
 
 TILES = (1, 64)

@@ -187,6 +187,9 @@ def plan_round(
         prepared: the pool's per-member quantities (``prepare_pool(points, seed=seed)``); only
             ``typical`` and a focus need them (computed here when None).
     """
+    if chooser not in get_args(Chooser):
+        choosers = ", ".join(get_args(Chooser))
+        raise ValueError(f"chooser must be one of {choosers}, got {chooser!r}")
     p = np.asarray(points, dtype=np.float64)
     allowed = np.ones(len(p), dtype=bool)
     shown_idx = np.asarray(sorted(set(shown)), dtype=np.int64)
@@ -200,9 +203,6 @@ def plan_round(
         rng = derive_rng(seed, Purpose.GUIDED_COVERAGE, round_index)
         picks = cover_round(p, p[shown_idx], n=n, rng=rng, weight=interest, allowed=allowed)
         return RoundPlan(picks, model)
-    if chooser not in get_args(Chooser):
-        choosers = ", ".join(get_args(Chooser))
-        raise ValueError(f"chooser must be one of {choosers}, got {chooser!r}")
     picks = choose_round(
         p,
         p[shown_idx],

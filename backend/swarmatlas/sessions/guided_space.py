@@ -5,28 +5,21 @@ its genomes or its features). So its vectors are standardised by the mean and sp
 session's first explored block (the random reservoir's first ``block`` swarms: a pure function
 of the seed), not by the gallery's runs as the other modes' label suggestions are. Once the
 taxonomy holds labels to learn from (2 labels with 2 discoveries each), the metric learned from
-them (:func:`swarmatlas.learning.metric.fit_metric`, NCA blended with the identity) maps the
-standardised vectors. The space is captured in the round's spec, so a restart replays it.
+them (``Knowledge.metric`` in this scale: NCA blended with the identity, cached per labels'
+version and scale) maps the standardised vectors. The space is captured in the round's spec,
+so a restart replays it.
 """
 
 from __future__ import annotations
 
 import asyncio
-import threading
 
 import numpy as np
 
 from swarmatlas.capability import PAPER_MODEL, CapabilityModel
-from swarmatlas.learning import Metric, Scale
-from swarmatlas.learning.metric import fit_metric
+from swarmatlas.learning import Scale
 from swarmatlas.sessions.knowledge import Knowledge
 from swarmatlas.sessions.learned import Space
-
-#: Fitted metrics by (taxonomy, representation, seed, the labels' version, the scale's bytes):
-#: a metric is a pure function of them, so keeping the last few changes no round.
-_METRICS: dict[tuple[object, ...], Metric | None] = {}
-_KEEP = 16
-_LOCK = threading.Lock()
 
 
 def pool_scale(first_block: np.ndarray) -> Scale:
@@ -48,26 +41,8 @@ async def guided_space(
     if not model.is_paper:
         return Space()
     scale = pool_scale(first_block)
-    examples = await knowledge.refresh(taxonomy_id, representation)
-    if not examples.labels:
-        return Space(scale)
-    key = (
-        taxonomy_id,
-        representation,
-        seed,
-        examples.version,
-        scale.mean.tobytes(),
-        scale.std.tobytes(),
+    await knowledge.refresh(taxonomy_id, representation)
+    metric = await asyncio.to_thread(
+        knowledge.metric, taxonomy_id, representation, seed=seed, scale=scale
     )
-    with _LOCK:
-        known = key in _METRICS
-        metric = _METRICS.get(key)
-    if not known:
-        metric = await asyncio.to_thread(
-            fit_metric, scale.apply(examples.vectors), examples.labels, seed=seed
-        )
-        with _LOCK:
-            if len(_METRICS) >= _KEEP:
-                _METRICS.pop(next(iter(_METRICS)))
-            _METRICS[key] = metric
     return Space(scale, metric)

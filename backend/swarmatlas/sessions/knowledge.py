@@ -73,7 +73,7 @@ class Knowledge:
         #: every (taxonomy, representation) asked for, its first refresh maybe still running
         self._followed: set[tuple[int, str]] = set()
         self._models: dict[tuple[int, str, str, object], LabelModel | None] = {}
-        self._metrics: dict[tuple[int, str, int, object], Metric | None] = {}
+        self._metrics: dict[tuple[int, str, int, object, object], Metric | None] = {}
         self._locks: dict[object, asyncio.Lock] = {}
         self._tasks: set[asyncio.Task[None]] = set()
 
@@ -250,16 +250,21 @@ class Knowledge:
         return self._models[key]
 
     # --- the learned metric --------------------------------------------------------------------
-    def metric(self, taxonomy_id: int, representation: str, *, seed: int) -> Metric | None:
-        """NCA on the taxonomy's labelled discoveries (None until 2 labels have 2 each); fitted
-        once per version of the examples. Call it off the event loop (it fits)."""
+    def metric(
+        self, taxonomy_id: int, representation: str, *, seed: int, scale: Scale | None = None
+    ) -> Metric | None:
+        """NCA on the taxonomy's labelled discoveries (None until 2 labels have 2 each), in
+        ``scale`` (default: the representation's gallery scale; Guided passes its own); fitted
+        once per version of the examples and scale. Call it off the event loop (it fits)."""
         ex = self._examples.get((taxonomy_id, representation))
-        scale = self.scale(representation)
+        own = scale is not None
+        scale = scale if own else self.scale(representation)
         if ex is None or scale is None or not ex.labels:
             return None
-        key = (taxonomy_id, representation, seed, ex.version)
+        which = (scale.mean.tobytes(), scale.std.tobytes()) if own else None
+        key = (taxonomy_id, representation, seed, which, ex.version)
         if key not in self._metrics:
-            for old in [k for k in self._metrics if k[:3] == key[:3]]:
+            for old in [k for k in self._metrics if k[:4] == key[:4]]:
                 del self._metrics[old]  # only the latest version is asked for
             self._metrics[key] = fit_metric(scale.apply(ex.vectors), ex.labels, seed=seed)
         return self._metrics[key]

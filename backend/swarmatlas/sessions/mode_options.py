@@ -14,7 +14,7 @@ SessionBase)`` with its ``mode`` literal).
 
 from __future__ import annotations
 
-from typing import Annotated, Any, ClassVar, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, ValidationError, model_validator
 
@@ -179,9 +179,6 @@ class GuidedOptions(SessionOptions):
         "nothing seen covers)",
     )
 
-    #: What a row stored before ``chooser`` existed was chosen with (it replays so).
-    LEGACY: ClassVar[dict[str, Any]] = {"chooser": "typical"}
-
     @property
     def space(self) -> str:
         return self.representation
@@ -200,9 +197,7 @@ def stored_options(mode: Mode | str, params: dict[str, Any]) -> SessionOptions:
     """The typed options of a stored session row's ``params``.
 
     Keys that are not options of the mode are left in the row and not read here (the sweep's
-    ``sweep`` identity); a missing option takes its default (rows written before it existed),
-    or the value such rows were made with when the default changed since (a model's
-    ``LEGACY``: Guided's ``chooser``);
+    ``sweep`` identity); a missing option takes its default (rows written before it existed);
     a value the model rejects is an error naming the field, never replaced by a default.
 
     Raises:
@@ -217,7 +212,6 @@ def stored_options(mode: Mode | str, params: dict[str, Any]) -> SessionOptions:
             f"a stored session's mode must be one of {modes}, got {mode!r}"
         ) from None
     known = {k: v for k, v in params.items() if k in model.model_fields}
-    known = {**getattr(model, "LEGACY", {}), **known}
     try:
         return model.model_validate(known)
     except ValidationError as exc:
