@@ -33,7 +33,7 @@ RUN pip install --no-cache-dir ".[dask]" \
     && chown -R swarm /data "$NUMBA_CACHE_DIR"
 USER swarm
 # compile the numba kernels once at build time so the first request does not pay for it
-RUN python -c "from swarmatlas.capability import PRESETS; from swarmatlas.workers.tasks import warm_up; warm_up(models=tuple(PRESETS)[1:])"
+RUN python -c "from swarmatlas.capability import PRESETS; from swarmatlas.workers.tasks import warm_up; warm_up(models=tuple(PRESETS)[1:]); from swarmatlas.learning import guided; guided.warm_up()"
 VOLUME ["/data"]
 EXPOSE 8000
 HEALTHCHECK --interval=30s --timeout=5s --start-period=60s \

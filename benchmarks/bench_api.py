@@ -5,7 +5,8 @@
    running ahead (goal p50 < 0.3 s) and without a generation ready in advance (goal < 2 s).
 3. 8 clients advancing 8 Swarm Chemistry sessions at once: latency distribution, failures.
 4. Guided: ``next`` ("something else") until the new round's 8 GIFs are pushed and fetchable,
-   with the background exploration running (its default pool: 30,000; goal p50 < 0.5 s).
+   with the background exploration running (its default pool: 30,000; goal p50 < 0.5 s);
+   ``--blocks-per-round 2`` measures the schedule of sessions made before that option existed.
 
 Run: ``python benchmarks/bench_api.py [--workers 2] [--rounds 15]`` (paper-size runs: 24 agents,
 1200 steps, 300 px GIFs every 10 ticks; HIL-NS population 100).
@@ -52,11 +53,24 @@ def bench_chemistry(url: str, rounds: int) -> list[float]:
     return times
 
 
-def _next_until_pushed(c: httpx.Client, ws_url: str, sid: int, think: float) -> float:
-    """One person step: wait ``think`` s, POST next, wait for the generation and its GIFs."""
+def _next_until_pushed(
+    c: httpx.Client,
+    ws_url: str,
+    sid: int,
+    think: float,
+    before: Any = None,
+    lead: float = 0.0,
+) -> float:
+    """One person step: look ``think`` s (``before()``, e.g. a save, ``lead`` s before its end),
+    POST next, wait for the generation and its GIFs (timed from the POST)."""
     with connect(f"{ws_url}/api/sessions/{sid}/events") as ws:
         ws.recv()  # hello
-        time.sleep(think)
+        if before is None:
+            time.sleep(think)
+        else:
+            time.sleep(max(think - lead, 0.0))
+            before()
+            time.sleep(min(lead, think))
         t0 = time.perf_counter()
         body = c.post(f"/api/sessions/{sid}/next").json()
         tiles = body["current"]["tiles"] if body["current"] else None
@@ -84,26 +98,54 @@ def bench_hil_ns(url: str, ws_url: str, rounds: int, think: float) -> list[float
     return times
 
 
-def bench_guided(url: str, ws_url: str, rounds: int, think: float) -> tuple[list[float], int]:
-    """Guided rounds after ``think`` s each; returns the times and the swarms explored by the
-    end (fewer than the pool: exploration ran throughout)."""
+def bench_guided(
+    url: str,
+    ws_url: str,
+    rounds: int,
+    think: float,
+    per_round: int | None = None,
+    saves: float | None = None,
+) -> tuple[list[float], int]:
+    """Guided rounds after ``think`` s each (``per_round``: the schedule's new blocks a round,
+    None the default; ``saves``: the person saves one tile each look, labelled or "Random" in
+    turn, that many seconds before asking for the next round); returns the times and the
+    swarms explored by the end (fewer than the pool: exploration ran throughout)."""
     times = []
+    body: dict[str, Any] = {"mode": "guided", "seed": 3}
+    if per_round is not None:
+        body["blocks_per_round"] = per_round
     with httpx.Client(base_url=url, timeout=300) as c:
-        sid = c.post("/api/sessions", json={"mode": "guided", "seed": 3}).json()["id"]
+        sid = c.post("/api/sessions", json=body).json()["id"]
         deadline = time.monotonic() + 300
         while c.get(f"/api/sessions/{sid}").json()["current"] is None:
             if time.monotonic() > deadline:
                 raise RuntimeError("the first round never came")
             time.sleep(0.05)
-        for _ in range(rounds):
-            times.append(_next_until_pushed(c, ws_url, sid, think))
+        tax = c.get(f"/api/sessions/{sid}").json()["taxonomy_id"]
+        for r in range(rounds):
+
+            def save(r: int = r) -> None:
+                label = "Random" if r % 2 else f"Behaviour {r // 4}"  # each label saved twice
+                body = {"session_id": sid, "generation": r, "tile": r % 8, "label": label}
+                c.post(f"/api/taxonomies/{tax}/discoveries", json=body).raise_for_status()
+
+            step = (save, saves) if saves is not None else (None, 0.0)
+            times.append(_next_until_pushed(c, ws_url, sid, think, *step))
         explored = c.get(f"/api/sessions/{sid}").json()["progress"]["simulations_done"]
     return times, int(explored)
 
 
-def print_guided(server: Any, rounds: int, think: float) -> None:
-    times, explored = bench_guided(server.url, server.ws_url, rounds, think)
-    name = f"Guided next -> 8 GIFs pushed+fetched (exploring, think {think}s)"
+def print_guided(
+    server: Any,
+    rounds: int,
+    think: float,
+    per_round: int | None = None,
+    saves: float | None = None,
+) -> None:
+    times, explored = bench_guided(server.url, server.ws_url, rounds, think, per_round, saves)
+    blocks = "" if per_round is None else f", {per_round} blocks a round"
+    blocks += "" if saves is None else f", a save {saves}s before each next"
+    name = f"Guided next -> 8 GIFs pushed+fetched (exploring, think {think}s{blocks})"
     print(f"{summary(name, times)}; {explored} of 30000 explored by the end")
 
 
@@ -149,6 +191,20 @@ def main() -> None:
     parser.add_argument(
         "--think", type=float, default=1.5, help="seconds the person looks at a HIL-NS generation"
     )
+    parser.add_argument(
+        "--blocks-per-round",
+        type=int,
+        default=None,
+        help="Guided's new exploration blocks per round (default: the session's default, 1)",
+    )
+    parser.add_argument(
+        "--saves",
+        type=float,
+        default=None,
+        metavar="LEAD",
+        help="Guided: the person saves a tile (labelled or Random) LEAD s before each next "
+        "(0: just before it; the round chosen ahead is then chosen again while they wait)",
+    )
     args = parser.parse_args()
     print(
         f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cpus, "
@@ -158,7 +214,7 @@ def main() -> None:
         server = BenchServer(Path(tmp) / "a", args.workers)
         if args.only == "guided":
             try:
-                print_guided(server, args.rounds, args.think)
+                print_guided(server, args.rounds, args.think, args.blocks_per_round, args.saves)
             finally:
                 server.stop()
             return
@@ -175,7 +231,7 @@ def main() -> None:
                     bench_hil_ns(server.url, server.ws_url, args.rounds, args.think),
                 )
             )
-            print_guided(server, args.rounds, args.think)
+            print_guided(server, args.rounds, args.think, args.blocks_per_round, args.saves)
             adv, gifs, fails = bench_concurrent(server.url, 8, 5)
             print(summary("8 concurrent clients: advance response", adv))
             print(summary("8 concurrent clients: advance -> 8 GIFs", gifs))

@@ -163,21 +163,25 @@ def drive(
     seed: int,
     rep: str | None,
     chooser: str | None = None,
+    blocks_per_round: int | None = None,
 ) -> Run:
     """One session of ``mode`` worked to 150 shown (``rep`` None: the mode's default; for
-    HIL-NS and Automated the hand-crafted aware representation; ``chooser``: Guided's, None its
-    default)."""
+    HIL-NS and Automated the hand-crafted aware representation; ``chooser`` and
+    ``blocks_per_round``: Guided's, None its default)."""
     from swarmatlas.sessions.guided_options import DEFAULT_GUIDED_REPRESENTATION
 
     tax = c.post("/api/taxonomies", json={"name": f"{mode} seed {seed}", "labels": []}).json()["id"]
     body: dict[str, Any] = {"seed": seed, "taxonomy_id": tax, "suggestions": "off"}
     if mode == "guided":
-        # 150 shown take 19 rounds, which choose among the first 37 blocks of 500 (the schedule):
-        # a pool of 20,000 gives the rounds the default pool of 30,000 gives, sooner
+        # 150 shown take 19 rounds, which choose among the first 19 blocks of 500 (the default
+        # schedule; 37 at two blocks a round): a pool of 20,000 gives the rounds the default
+        # pool of 30,000 gives, sooner
         body |= {"mode": "guided", "pool_size": 20_000}
         body["representation"] = rep or DEFAULT_GUIDED_REPRESENTATION
         if chooser is not None:
             body["chooser"] = chooser
+        if blocks_per_round is not None:
+            body["blocks_per_round"] = blocks_per_round
     elif mode.startswith("hil-ns"):
         # the budget is 150 shown swarms: the paper's 3 a generation take 50 generations; a
         # session that hides some (as like "Random") may go on for more to show its 150
@@ -268,6 +272,12 @@ def main() -> None:
         choices=("coverage", "typical"),
         help="Guided's chooser (default: the session's default, typical)",
     )
+    parser.add_argument(
+        "--blocks-per-round",
+        type=int,
+        default=None,
+        help="Guided's new exploration blocks per round (default: the session's default, 1)",
+    )
     parser.add_argument("--json", default=None, help="also write the results to this file")
     args = parser.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
@@ -288,7 +298,15 @@ def main() -> None:
             for mode in modes:
                 for seed in seeds:
                     person.rng = np.random.default_rng([seed, 4242])  # the same person each run
-                    run = drive(c, person, mode, seed, args.representation, args.chooser)
+                    run = drive(
+                        c,
+                        person,
+                        mode,
+                        seed,
+                        args.representation,
+                        args.chooser,
+                        args.blocks_per_round,
+                    )
                     results.setdefault(mode, []).append(
                         {
                             "seed": seed,
@@ -309,7 +327,8 @@ def main() -> None:
         server.stop()
     print(
         f"\nrepresentation {args.representation or 'each mode default'}, Guided chooser "
-        f"{args.chooser or 'default'}, lookahead "
+        f"{args.chooser or 'default'}, blocks per round "
+        f"{args.blocks_per_round or 'default'}, lookahead "
         f"{args.lookahead}; distinct "
         f"behaviours found within {SHOWN} shown, seeds {args.seeds}:"
     )

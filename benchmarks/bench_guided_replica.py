@@ -3,8 +3,9 @@
 ``bench_guided_offline.py`` plays on a pool of random genomes that exists whole from the first
 round. A Guided session does not: its pool alternates blocks of a random reservoir and of a
 novelty search in ``ssl-aware`` (``sessions/guided_pool.GuidedPool``, built here exactly as the
-session builds it, cached in ``--cache``), and round r chooses among only the first 1 + 2r
-blocks of 500 (``sessions/guided_options.blocks_for_round``). This replica plays that: the
+session builds it, cached in ``--cache``), and round r chooses among only the first 1 + r x
+``--blocks-per-round`` blocks of 500 (``sessions/guided_options.blocks_for_round``; the
+session's default is 1). This replica plays that: the
 session's pool and schedule, its space (the representation standardised by the first block's
 scale, ``sessions/guided_space.pool_scale``), and ``sessions/guided_pool.plan_round`` with the
 judged tiles as the session passes them, for each chooser. The people are
@@ -15,6 +16,7 @@ same genomes HIL-Rand would draw) and ``pool-random`` (150 of the whole pool, no
 included). Building one seed's pool of 30,000 takes 1-5 minutes here (cached after).
 
     python benchmarks/bench_guided_replica.py [--seeds 0,...,9] [--methods typical,coverage]
+        [--blocks-per-round 2]
 """
 
 from __future__ import annotations
@@ -30,7 +32,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 import guided_pool  # noqa: E402
 from bench_guided_offline import SHOWN, Play, judge  # noqa: E402
 from swarmatlas.learning.guided import prepare_pool  # noqa: E402
-from swarmatlas.sessions.guided_options import blocks_for_round  # noqa: E402
+from swarmatlas.sessions.guided_options import BLOCKS_PER_ROUND, blocks_for_round  # noqa: E402
 from swarmatlas.sessions.guided_pool import GuidedPool, plan_round  # noqa: E402
 from swarmatlas.sessions.guided_space import pool_scale  # noqa: E402
 
@@ -64,12 +66,14 @@ def session_pool(seed: int, cache: Path) -> dict[str, np.ndarray]:
     return out
 
 
-def play(points: np.ndarray, person: guided_pool.Person, seed: int, chooser: str) -> Play:
+def play(
+    points: np.ndarray, person: guided_pool.Person, seed: int, chooser: str, per_round: int
+) -> Play:
     """Rounds of 8 as the session chooses them until 150 were shown."""
     played, prepared = Play(), {}
     r = 0
     while len(played.shown) < SHOWN:
-        size = blocks_for_round(r, TOTAL) * BLOCK
+        size = blocks_for_round(r, TOTAL, per_round) * BLOCK
         if chooser == "typical" and size not in prepared:
             prepared[size] = prepare_pool(points[:size], seed=seed)
         plan = plan_round(
@@ -93,6 +97,12 @@ def main() -> None:
     parser.add_argument("--seeds", default="0,1,2,3,4,5,6,7,8,9")
     parser.add_argument("--methods", default="typical,coverage,hil-rand,pool-random")
     parser.add_argument("--cache", default="/tmp/guided-cache")
+    parser.add_argument(
+        "--blocks-per-round",
+        type=int,
+        default=BLOCKS_PER_ROUND,
+        help=f"the schedule's new blocks per round (the session's default: {BLOCKS_PER_ROUND})",
+    )
     args = parser.parse_args()
     cache = Path(args.cache)
     seeds = [int(s) for s in args.seeds.split(",")]
@@ -112,9 +122,12 @@ def main() -> None:
                     played = Play()
                     judge(person, played, [int(i) for i in picked])
                 else:
-                    played = play(points, person, seed, method)
+                    played = play(points, person, seed, method, args.blocks_per_round)
                 found.setdefault((person.label, method), []).append(len(played.found))
-    print(f"session pools of seeds {args.seeds}: distinct behaviours in {SHOWN} shown")
+    print(
+        f"session pools of seeds {args.seeds}, {args.blocks_per_round} new block(s) a round: "
+        f"distinct behaviours in {SHOWN} shown"
+    )
     for (label, method), xs in found.items():
         se = statistics.stdev(xs) / len(xs) ** 0.5 if len(xs) > 1 else 0.0
         print(f"  {label:5s} {method:12s} {statistics.fmean(xs):5.2f} ± {se:.2f}  per seed {xs}")

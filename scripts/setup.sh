@@ -29,9 +29,10 @@ fi
 
 # numba compiles each kernel once into its cache (the paper's, and the general kernel's paths
 # for every preset capability model: most of a minute when the cache is cold, ~2 s to check
-# when warm), so the first session under a model does not wait for a compiler
+# when warm; and Guided's density kernel), so the first session under a model does not wait
+# for a compiler
 echo "==> loading the simulator's compiled kernels (compiled on the first run only)"
-.venv/bin/python -c "from swarmatlas.capability import PRESETS; from swarmatlas.workers.tasks import warm_up; warm_up(models=tuple(PRESETS)[1:])"
+.venv/bin/python -c "from swarmatlas.capability import PRESETS; from swarmatlas.workers.tasks import warm_up; warm_up(models=tuple(PRESETS)[1:]); from swarmatlas.learning import guided; guided.warm_up()"
 
 if ! command -v npm >/dev/null 2>&1; then
   echo "npm is needed to build the frontend (apt-get install nodejs npm)" >&2

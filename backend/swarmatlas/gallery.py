@@ -123,4 +123,3 @@ def model_gallery(model: str) -> tuple[ModelBehaviour, ...]:
         )
         for r in data["behaviours"]
     )
-

@@ -127,3 +127,17 @@ def test_reference_sample_is_bounded_and_seeded() -> None:
     a, b = reference_sample(points, seed=1), reference_sample(points, seed=1)
     assert len(a) == guided.DENSITY_SAMPLE and np.array_equal(a, b)
     assert not np.array_equal(a, reference_sample(points, seed=2))
+
+
+@pytest.mark.parametrize("k", [1, 11, 40])
+def test_nearest_distances_are_the_k_smallest_of_each_row_ties_and_twins_included(k: int) -> None:
+    rng = np.random.default_rng(3)
+    ref = np.round(rng.standard_normal((40, 5)), 1)  # coarse values: many equal distances
+    points = np.concatenate([ref[:7], np.round(rng.standard_normal((2100, 5)), 1)])  # twins
+    got = guided._knn_distances(points, ref, k)
+    d2 = ((points[:, None, :] - ref[None, :, :]) ** 2).sum(axis=2)
+    want = np.sort(np.sqrt(d2), axis=1)[:, :k]
+    assert got.shape == (len(points), k)
+    np.testing.assert_allclose(got, want, atol=1e-6)  # |x|^2 + |y|^2 - 2xy rounds near 0
+    assert np.all(np.diff(got, axis=1) >= 0)
+    assert np.all(got[:7, 0] <= 1e-6)  # a twin of a reference row is at distance 0

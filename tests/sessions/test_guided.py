@@ -104,7 +104,8 @@ def test_a_session_shows_rounds_of_8_with_their_reasons_in_the_default_represent
     assert [t["reason"] for t in proposed[1]["detail"]["tiles"]] == [
         t["reason"] for t in second["current"]["tiles"]
     ]
-    assert proposed[0]["detail"]["pool"] == 100 and proposed[1]["detail"]["pool"] == 300
+    # round r chooses among 1 + r blocks
+    assert proposed[0]["detail"]["pool"] == 100 and proposed[1]["detail"]["pool"] == 200
 
 
 def _explored(client: TestClient, sid: int) -> int:
@@ -142,7 +143,9 @@ def _points(client: TestClient, sid: int, index: int) -> tuple[np.ndarray, Space
 
 
 def test_more_like_this_looks_near_the_tile(client: TestClient) -> None:
-    more, other = _create(client), _create(client)
+    # round 1 chooses among 300 (2 blocks a round): a pool of this test's size where a tenth of
+    # it is 30 members, several times the 8 tiles
+    more, other = _create(client, blocks_per_round=2), _create(client, blocks_per_round=2)
     _round(client, more), _round(client, other)
     near = _act(client, more, "more", {"tile": 3})
     _act(client, other, "next")
@@ -163,6 +166,26 @@ def test_more_like_this_looks_near_the_tile(client: TestClient) -> None:
     assert d_more < 0.8 * d_next
     rec = _record(client, more, 1)
     assert rec["action"] == "more" and rec["focus"] == [0, 3]
+
+
+def test_the_round_chosen_ahead_is_chosen_again_after_a_save(client: TestClient) -> None:
+    sid = _create(client)
+    _round(client, sid)
+    runner = client.app.state.swarmatlas.sessions._live[sid]  # type: ignore[attr-defined]
+    members = _record(client, sid, 0)["members"]
+
+    def guessed_judged() -> dict[int, bool] | None:
+        guess = runner._guess
+        return None if guess is None else {int(m): bool(y) for m, y in guess[1]["judged"]}
+
+    # first chosen as if every tile were passed over, then with tile 2 saved
+    assert wait_for(lambda: guessed_judged() == {m: False for m in members}, timeout=120)
+    _save(client, sid, 0, 2, "Dipole")
+    saved = {m: t == 2 for t, m in enumerate(members)}
+    assert wait_for(lambda: guessed_judged() == saved, timeout=120)
+    guess = runner._guess[1]
+    _act(client, sid, "next")
+    assert _record(client, sid, 1)["members"] == guess["members"]
 
 
 def test_random_marks_and_passes_train_the_interest_model(client: TestClient) -> None:
@@ -266,6 +289,8 @@ def test_exploration_runs_in_the_background_behind_the_renders_of_shown_tiles(
         ("representation", "nope"),
         ("block", 2000),
         ("chooser", "nearest"),
+        ("blocks_per_round", 0),
+        ("blocks_per_round", 21),
     ],
 )
 def test_options_out_of_range_are_a_422_naming_the_field(
@@ -325,3 +350,25 @@ def test_a_guided_row_stored_before_the_chooser_existed_replays_with_the_typical
     assert stored_options("guided", old).chooser == "typical"
     assert stored_options("guided", {**old, "chooser": "coverage"}).chooser == "coverage"
     assert GuidedOptions().chooser == "typical"
+
+
+def test_a_guided_row_stored_before_the_schedule_option_replays_two_blocks_a_round() -> None:
+    old = {"pool_size": 1000, "block": 100, "tiles": 8, "rounds": 100, "chooser": "typical"}
+    assert stored_options("guided", old).blocks_per_round == 2
+    assert stored_options("guided", {**old, "blocks_per_round": 1}).blocks_per_round == 1
+    assert GuidedOptions().blocks_per_round == 1
+    assert GuidedOptions().stored()["blocks_per_round"] == 1  # a new row says what it was made with
+
+
+@pytest.mark.parametrize(("per_round", "chosen_among"), [(None, [1, 2, 3]), (3, [1, 4, 7])])
+def test_each_round_chooses_among_the_blocks_the_schedule_names(
+    client: TestClient, per_round: int | None, chosen_among: list[int]
+) -> None:
+    over = {} if per_round is None else {"blocks_per_round": per_round}
+    sid = _create(client, **over)
+    _round(client, sid)
+    _act(client, sid, "next")
+    _act(client, sid, "next")
+    recs = [_record(client, sid, r) for r in range(3)]
+    assert [rec["blocks"] for rec in recs] == chosen_among
+    assert [rec["pool"] for rec in recs] == [100 * b for b in chosen_among]

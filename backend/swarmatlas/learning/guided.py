@@ -24,6 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from swarmatlas.learning.suggest import pairwise
 from swarmatlas.rng import Purpose, derive_rng
@@ -164,31 +165,50 @@ def member_density(points: np.ndarray, reference: np.ndarray) -> np.ndarray:
     if len(p) == 0 or len(ref) == 0:
         return np.zeros(len(p))
     k = min(DENSITY_NEIGHBOURS + 1, len(ref))
-    dist, _ = _knn(p, ref, k)
+    dist = _knn_distances(p, ref, k)
     own = dist[:, 0] <= 1e-12  # the point itself (or a twin) is not its own neighbour
     kept = np.where(own[:, None], np.roll(dist, -1, axis=1), dist)[:, : max(k - 1, 1)]
     return -np.log(kept.mean(axis=1) + 1e-12)
 
 
-def _knn(p: np.ndarray, ref: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """``(P, k)`` distances to and rows of each point's ``k`` nearest reference rows, nearest
-    first (brute force, 1024 points per matrix product: faster than a tree in 15-32 dims)."""
+def _knn_distances(p: np.ndarray, ref: np.ndarray, k: int) -> np.ndarray:
+    """``(P, k)`` distances of each point to its ``k`` nearest reference rows, nearest first
+    (brute force, 1024 points per matrix product: faster than a tree in 15-32 dims)."""
     ref_sq = (ref * ref).sum(axis=1)
     dist = np.empty((len(p), k))
-    idx = np.empty((len(p), k), dtype=np.int64)
     for a in range(0, len(p), 1024):
         x = p[a : a + 1024]
         d2 = (x * x).sum(axis=1)[:, None] + ref_sq[None, :] - 2.0 * (x @ ref.T)
-        part = (
-            np.argpartition(d2, k - 1, axis=1)[:, :k]
-            if k < len(ref)
-            else np.tile(np.arange(len(ref)), (len(x), 1))
-        )
-        near = np.take_along_axis(d2, part, axis=1)
-        order = np.lexsort((part, near), axis=1)  # by distance, ties by row
-        idx[a : a + 1024] = np.take_along_axis(part, order, axis=1)
-        dist[a : a + 1024] = np.sqrt(np.maximum(np.take_along_axis(near, order, axis=1), 0.0))
-    return dist, idx
+        dist[a : a + 1024] = np.sqrt(np.maximum(_k_smallest(d2, k), 0.0))
+    return dist
+
+
+@njit(cache=True)
+def _k_smallest(d2: np.ndarray, k: int) -> np.ndarray:  # pragma: no cover - compiled
+    """``(n, k)`` the ``k`` smallest values of each row of ``d2 (n, m)``, ascending (``k <=
+    m``): one pass with a sorted buffer, 4-5x faster than ``argpartition`` and a sort, and the
+    same values (the k smallest of a row are one multiset, whichever of equal values is kept)."""
+    n, m = d2.shape
+    out = np.empty((n, k))
+    for i in range(n):
+        buf = np.full(k, np.inf)
+        for j in range(m):
+            v = d2[i, j]
+            if v < buf[k - 1]:
+                pos = k - 1
+                while pos > 0 and buf[pos - 1] > v:
+                    buf[pos] = buf[pos - 1]
+                    pos -= 1
+                buf[pos] = v
+        out[i] = buf
+    return out
+
+
+def warm_up() -> None:
+    """Load :func:`_k_smallest` from numba's cache, compiling it when the cache is cold (a few
+    seconds, once per install): the set-up script and a Guided session's start call it, so
+    no round waits for the compiler."""
+    _k_smallest(np.zeros((1, 2)), 1)
 
 
 def region_scale(reference: np.ndarray) -> float:
@@ -197,7 +217,7 @@ def region_scale(reference: np.ndarray) -> float:
     if len(ref) < 2:
         return 1.0
     k = min(DENSITY_NEIGHBOURS + 1, len(ref))
-    dist, _ = _knn(ref, ref, k)
+    dist = _knn_distances(ref, ref, k)
     r = float(np.median(dist[:, -1]))
     return REGION_FACTOR * r if r > 0 else 1.0
 

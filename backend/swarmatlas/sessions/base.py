@@ -271,6 +271,11 @@ class BaseSession:
         if self.suggestion_mode != "off":  # what the labels say, ready for the first views
             self.services.knowledge.refresh_later(self.taxonomy_id, self.representation)
 
+    def discoveries_changed(self) -> None:
+        """One of this session's discoveries was saved, relabelled or deleted (called on the
+        event loop, after the change is stored). Nothing by default: a mode that prepares its
+        next step from what the person judged (Guided) prepares it again."""
+
     def spawn(self, coro: Coroutine[Any, Any, Any]) -> asyncio.Task[Any]:
         task = asyncio.create_task(coro)
         self._tasks.add(task)

@@ -205,5 +205,10 @@ class Discoveries:
         self.services.knowledge.refresh_soon(taxonomy_id)
 
     def _announce(self, db: Session, session_id: int) -> None:
+        """A discovery of the session was saved, relabelled or deleted: the browser's count,
+        and the session itself if it runs (Guided re-reads what the person judged)."""
         count = taxonomies.discovery_count(taxonomies.distinct_labels(db, session_id=session_id))
         self.services.hub.publish(DiscoveriesEvent(session_id=session_id, discovery_count=count))
+        runner = self.sessions.live(session_id)
+        if runner is not None:
+            runner.discoveries_changed()

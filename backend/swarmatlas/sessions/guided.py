@@ -20,18 +20,21 @@ from __future__ import annotations
 import asyncio
 import json
 import logging
-import threading
 from typing import Any, Literal
 
 import numpy as np
-from sqlalchemy.exc import IntegrityError
 
 from swarmatlas.errors import ConflictError, NotFoundError
-from swarmatlas.learning.guided import PreparedPool, prepare_pool
+from swarmatlas.learning.guided import warm_up
 from swarmatlas.sessions.base import BaseSession
 from swarmatlas.sessions.compute import Priority
 from swarmatlas.sessions.guided_options import blocks_for_round, total_blocks
-from swarmatlas.sessions.guided_pool import GuidedPool, judged_members, plan_round
+from swarmatlas.sessions.guided_pool import (
+    GuidedPool,
+    PreparedCache,
+    judged_members,
+    plan_round,
+)
 from swarmatlas.sessions.guided_space import guided_space
 from swarmatlas.sessions.learned import Space
 from swarmatlas.sessions.mode_options import GuidedOptions
@@ -82,11 +85,9 @@ class GuidedSession(BaseSession):
         self._grown = asyncio.Event()
         self._members: list[list[int]] = []  # each round's pool members, tile by tile
         self._focus: dict[int, int] = {}  # round -> the tile "more like this" was asked of
-        # the pool's per-member densities for (space, blocks): computed once, shared by the
-        # round chosen ahead and the round the person asks for (both run in threads)
-        self._prepared: dict[tuple[str, int], PreparedPool] = {}
-        self._prepared_lock = threading.Lock()
+        self._prepared = PreparedCache(self.seed)  # densities by (space, blocks)
         self._guess: tuple[str, dict[str, Any]] | None = None  # (spec_key, the round's payload)
+        self._guessing = 0  # the latest guess asked for (an older one finishing is dropped)
 
     # --- the store: every access of this mode -------------------------------------------------
     def _save_block(self, index: int, payload: dict[str, Any]) -> None:
@@ -113,22 +114,14 @@ class GuidedSession(BaseSession):
 
     def _keep_vectors(self, tiles: list[StoredTile], vectors: np.ndarray) -> None:
         """The shown tiles' vectors into the vector store: the knowledge service (labels,
-        metric) finds them there instead of simulating them again. Another session (same
-        seed) or the knowledge service may be writing the same keys: a lost race is retried
-        (the rows then exist) and at worst leaves them to be computed again."""
+        metric) finds them there instead of simulating them again."""
         rep = self.representation
         keys = {
             vector_rows.vector_key(t["genome"], t["seed"], self.n_agents, self.steps, rep): v
             for t, v in zip(tiles, vectors.tolist(), strict=True)
         }
-        for _ in range(3):
-            try:
-                with self.db() as db:
-                    vector_rows.save_vectors(db, representation=rep, vectors=keys)
-                return
-            except IntegrityError:
-                continue
-        log.warning("session %s: the shown tiles' vectors were not kept", self.id)
+        if not vector_rows.save_vectors_racing(self.db, representation=rep, vectors=keys):
+            log.warning("session %s: the shown tiles' vectors were not kept", self.id)
 
     # --- lifecycle -----------------------------------------------------------------------
     async def load(self) -> None:
@@ -136,6 +129,7 @@ class GuidedSession(BaseSession):
 
     async def start(self) -> None:
         await super().start()
+        self.spawn(asyncio.to_thread(warm_up))  # the density kernel, while the first block runs
         rounds, blocks = await asyncio.to_thread(self._records)
         await asyncio.to_thread(self._replay, blocks)
         self._made, self._explored = len(rounds), self.pool.blocks
@@ -219,7 +213,7 @@ class GuidedSession(BaseSession):
 
     async def _make_round(self, spec: dict[str, Any]) -> None:
         r = int(spec["round"])
-        n_blocks = blocks_for_round(r, self.pool.total)
+        n_blocks = blocks_for_round(r, self.pool.total, self.options.blocks_per_round)
         space = Space.from_json(spec["space"]) if spec["space"] else await self._space_now()
         guess, self._guess = self._guess, None
         if guess is not None and guess[0] == spec_key(spec):
@@ -249,17 +243,22 @@ class GuidedSession(BaseSession):
             self.spawn(self._guess_next(r + 1))
 
     async def _guess_next(self, r: int) -> None:
-        """While the person looks: choose the round "something else" with nothing more saved
-        would give (what a person does most), and render it behind all other work. It is used
-        only if the step they take has exactly its inputs (:func:`spec_key`), so it changes no
-        round; it makes the usual step immediate."""
+        """While the person looks: choose the round "something else" would give with what they
+        have judged so far (chosen again after each save, relabel or delete:
+        :meth:`discoveries_changed`), and render it behind all other work. It is used only if
+        the step they take has exactly its inputs (:func:`spec_key`), so it changes no round;
+        it makes the usual step immediate."""
+        self._guessing += 1
+        mine = self._guessing
         spec = await self._spec("next", None)
-        n_blocks = blocks_for_round(r, self.pool.total)
+        n_blocks = blocks_for_round(r, self.pool.total, self.options.blocks_per_round)
         await self._pool_reached(n_blocks, urgent=False)
         space = Space.from_json(spec["space"])
+        if self._guess is not None and self._guess[0] == spec_key(spec):
+            return  # already chosen from exactly these inputs
         payload = await asyncio.to_thread(self._choose, spec, space, n_blocks)
-        if self._made != r or "pending" in self.state:
-            return  # the person moved on first
+        if self._made != r or "pending" in self.state or mine != self._guessing:
+            return  # the person moved on first, or judged more since
         self._guess = (spec_key(spec), payload)
         renders = self.services.renders
         for job in tile_jobs(
@@ -279,7 +278,9 @@ class GuidedSession(BaseSession):
         dense = (chooser := self.options.chooser) == "typical" or focus_member is not None
         plan = plan_round(
             points,
-            prepared=self._prepared_pool(space, n_blocks, points) if dense else None,
+            prepared=self._prepared.get(json.dumps(space.to_json()), n_blocks, points)
+            if dense
+            else None,
             shown=shown,
             judged=[(int(m), bool(y)) for m, y in judged],
             focus=focus_member,
@@ -308,17 +309,6 @@ class GuidedSession(BaseSession):
             if interest is None
             else {"judged": int(len(interest.votes)), "bandwidth": interest.bandwidth},
         }
-
-    def _prepared_pool(self, space: Space, n_blocks: int, points: np.ndarray) -> PreparedPool:
-        """The pool's per-member quantities in ``space`` over its first ``n_blocks`` (a pure
-        function of both, so caching them changes no round)."""
-        key = (json.dumps(space.to_json(), sort_keys=True), n_blocks)
-        with self._prepared_lock:
-            if key not in self._prepared:
-                if len(self._prepared) >= 2:  # the current space and the one before it
-                    self._prepared.pop(next(iter(self._prepared)))
-                self._prepared[key] = prepare_pool(points, seed=self.seed)
-            return self._prepared[key]
 
     def _finish_round(self, r: int, payload: dict[str, Any]) -> None:
         self.round_records.save(r, payload)
@@ -358,6 +348,11 @@ class GuidedSession(BaseSession):
         if shown + 1 >= self.rounds:
             raise ConflictError(f"round {shown} is the last of {self.rounds}; there is no next")
         return shown
+
+    def discoveries_changed(self) -> None:
+        """What the person judged changed: the round chosen ahead is chosen again."""
+        if self.status != "failed" and self._made < self.rounds and "pending" not in self.state:
+            self.spawn(self._guess_next(self._made))
 
     # --- the view --------------------------------------------------------------------------
     def _phase(self) -> Phase:

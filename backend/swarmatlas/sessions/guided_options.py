@@ -5,8 +5,11 @@ A Guided session explores a pool of ``pool_size`` swarms in blocks of ``block`` 
 whole blocks), alternating a seeded random reservoir and a novelty search; round ``r`` chooses
 among exactly the first :func:`blocks_for_round` blocks, whatever the machine's speed, so the
 same seed and actions give the same rounds. The schedule asks for one block before the first
-round and two more per round: a person looks at a round for seconds, in which the workers
-explore several blocks, so a round rarely waits.
+round and ``blocks_per_round`` more for each round after it (one by default: the workers explore a
+block of 500 in under a second here, so the round a person asks for is chosen and rendered while
+they look; two, the schedule of sessions stored before the option existed, made a round wait for
+exploration at a quick person's pace). Exploration does not stop at the schedule: it runs on in
+the background to the whole pool, which later rounds choose among.
 """
 
 from __future__ import annotations
@@ -21,7 +24,9 @@ from swarmatlas.sessions.fields import JsonNumber
 DEFAULT_GUIDED_REPRESENTATION = "ssl-aware"
 #: Blocks explored before the first round, and more for each round after it.
 FIRST_BLOCKS = 1
-BLOCKS_PER_ROUND = 2
+BLOCKS_PER_ROUND = 1
+#: What a session stored before ``blocks_per_round`` existed was made with (it replays so).
+LEGACY_BLOCKS_PER_ROUND = 2
 
 #: How a round is chosen: ``typical`` (:func:`~swarmatlas.learning.guided.choose_round`, the
 #: default; rows stored before the option existed were chosen so) or ``coverage``
@@ -33,6 +38,7 @@ TILES = (1, 64)
 POOL_SIZE = (100, 100_000)
 BLOCK = (10, 1000)  # a novelty generation holds at most 1000
 ROUNDS = (1, 500)
+PER_ROUND = (1, 20)
 
 
 Number = JsonNumber
@@ -54,6 +60,17 @@ Block = Annotated[
 Rounds = Annotated[
     int, Field(ge=ROUNDS[0], le=ROUNDS[1], description="rounds the session may show"), Number
 ]
+BlocksPerRound = Annotated[
+    int,
+    Field(
+        ge=PER_ROUND[0],
+        le=PER_ROUND[1],
+        description="exploration blocks each round adds to what it chooses among (round r "
+        "chooses among the first 1 + r x this): 1 keeps a round immediate at a person's pace; "
+        "more makes a round choose among more of the pool and wait for it to be explored",
+    ),
+    Number,
+]
 
 
 def total_blocks(pool_size: int, block: int) -> int:
@@ -61,7 +78,7 @@ def total_blocks(pool_size: int, block: int) -> int:
     return max(1, pool_size // block)
 
 
-def blocks_for_round(round_index: int, total: int) -> int:
-    """How many blocks round ``round_index`` (0-based) chooses among: 1, 3, 5, ... up to
-    ``total``."""
-    return min(total, FIRST_BLOCKS + BLOCKS_PER_ROUND * round_index)
+def blocks_for_round(round_index: int, total: int, per_round: int = BLOCKS_PER_ROUND) -> int:
+    """How many blocks round ``round_index`` (0-based) chooses among: ``1 + per_round * r`` up
+    to ``total`` (1, 2, 3, ... by default)."""
+    return min(total, FIRST_BLOCKS + per_round * round_index)

@@ -11,6 +11,7 @@ were explored, and a stored block is replayed exactly (:meth:`GuidedPool.absorb`
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, get_args
@@ -24,6 +25,7 @@ from swarmatlas.learning.guided import (
     PreparedPool,
     choose_round,
     fit_interest,
+    prepare_pool,
 )
 from swarmatlas.learning.guided_cover import cover_round
 from swarmatlas.rng import Purpose, derive_rng
@@ -241,3 +243,25 @@ def judged_members(
             real = [x for x in labels if x.strip().lower() != random_label.lower()]
             out.append((int(member), bool(real) or focus.get(r) == t))
     return out
+
+
+class PreparedCache:
+    """A session's pool densities (:func:`~swarmatlas.learning.guided.prepare_pool`) by space
+    and blocks: a pure function of both, so caching them changes no round. Computed once and
+    shared by the round chosen ahead and the round the person asks for (both run in threads);
+    the current space and the one before it are kept."""
+
+    def __init__(self, seed: int) -> None:
+        self.seed = seed
+        self._by: dict[tuple[str, int], PreparedPool] = {}
+        self._lock = threading.Lock()
+
+    def get(self, space_key: str, n_blocks: int, points: np.ndarray) -> PreparedPool:
+        """``points``: the pool's first ``n_blocks`` blocks in the space ``space_key`` names."""
+        key = (space_key, n_blocks)
+        with self._lock:
+            if key not in self._by:
+                if len(self._by) >= 2:
+                    self._by.pop(next(iter(self._by)))
+                self._by[key] = prepare_pool(points, seed=self.seed)
+            return self._by[key]

@@ -149,6 +149,10 @@ class SessionManager:
         await self._start(runner, why="start failed")
         return runner
 
+    def live(self, session_id: int) -> BaseSession | None:
+        """The session if it runs in this server (None: not started, or finished)."""
+        return self._live.get(session_id)
+
     async def get(self, session_id: int) -> BaseSession:
         """The session, for reading: live if it runs, otherwise loaded (never started here).
 

@@ -14,7 +14,7 @@ SessionBase)`` with its ``mode`` literal).
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import Field, ValidationError, model_validator
 
@@ -35,8 +35,11 @@ from swarmatlas.sessions.fields import (
     limited,
 )
 from swarmatlas.sessions.guided_options import (
+    BLOCKS_PER_ROUND,
     DEFAULT_GUIDED_REPRESENTATION,
+    LEGACY_BLOCKS_PER_ROUND,
     Block,
+    BlocksPerRound,
     Chooser,
     PoolSize,
     Rounds,
@@ -178,6 +181,11 @@ class GuidedOptions(SessionOptions):
         'what was seen) or "coverage" (one exemplar per region of the explored pool that '
         "nothing seen covers)",
     )
+    blocks_per_round: BlocksPerRound = BLOCKS_PER_ROUND
+
+    #: What a row stored before an option existed was made with, where that is not the
+    #: option's default (it replays so): the schedule was two blocks a round.
+    LEGACY: ClassVar[dict[str, Any]] = {"blocks_per_round": LEGACY_BLOCKS_PER_ROUND}
 
     @property
     def space(self) -> str:
@@ -197,8 +205,10 @@ def stored_options(mode: Mode | str, params: dict[str, Any]) -> SessionOptions:
     """The typed options of a stored session row's ``params``.
 
     Keys that are not options of the mode are left in the row and not read here (the sweep's
-    ``sweep`` identity); a missing option takes its default (rows written before it existed);
-    a value the model rejects is an error naming the field, never replaced by a default.
+    ``sweep`` identity); a missing option takes its default (rows written before it existed),
+    or the value such rows were made with when that is not the default (a model's ``LEGACY``:
+    Guided's ``blocks_per_round``); a value the model rejects is an error naming the field,
+    never replaced by a default.
 
     Raises:
         ConflictError: ``mode`` is not a mode, or a stored value is not allowed (the row is as
@@ -212,6 +222,7 @@ def stored_options(mode: Mode | str, params: dict[str, Any]) -> SessionOptions:
             f"a stored session's mode must be one of {modes}, got {mode!r}"
         ) from None
     known = {k: v for k, v in params.items() if k in model.model_fields}
+    known = {**getattr(model, "LEGACY", {}), **known}
     try:
         return model.model_validate(known)
     except ValidationError as exc:

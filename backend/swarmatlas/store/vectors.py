@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import hashlib
 import json
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from contextlib import AbstractContextManager
 
+from sqlalchemy.exc import IntegrityError
 from sqlmodel import Session, col, select
 
 from swarmatlas.store.models import BehaviourVector
@@ -52,3 +54,23 @@ def save_vectors(
         added += 1
     db.commit()
     return added
+
+
+def save_vectors_racing(
+    db: Callable[[], AbstractContextManager[Session]],
+    *,
+    representation: str,
+    vectors: Mapping[str, Sequence[float]],
+    tries: int = 3,
+) -> bool:
+    """:func:`save_vectors` in a session of its own from ``db()``, when another writer (a
+    session of the same seed, the knowledge service) may be adding the same keys: a lost race
+    is retried (the rows then exist). False: every try lost (they are computed again later)."""
+    for _ in range(tries):
+        try:
+            with db() as session:
+                save_vectors(session, representation=representation, vectors=vectors)
+            return True
+        except IntegrityError:
+            continue
+    return False

@@ -2211,6 +2211,12 @@ export interface components {
              * @enum {string}
              */
             chooser?: "coverage" | "typical";
+            /**
+             * Blocks Per Round
+             * @description exploration blocks each round adds to what it chooses among (round r chooses among the first 1 + r x this): 1 keeps a round immediate at a person's pace; more makes a round choose among more of the pool and wait for it to be explored
+             * @default 1
+             */
+            blocks_per_round?: number;
         };
         /** GuidedCreate */
         GuidedCreate: {
@@ -2292,6 +2298,12 @@ export interface components {
              * @enum {string}
              */
             chooser?: "coverage" | "typical";
+            /**
+             * Blocks Per Round
+             * @description exploration blocks each round adds to what it chooses among (round r chooses among the first 1 + r x this): 1 keeps a round immediate at a person's pace; more makes a round choose among more of the pool and wait for it to be explored
+             * @default 1
+             */
+            blocks_per_round?: number;
             /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}

@@ -53,7 +53,7 @@ describe("modeFields", () => {
     expect(labels("swarm-chemistry")).toEqual(["seed:Seed", "vary_types:Let types be added or removed", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
     expect(labels("hil-rand")).toEqual(["seed:Seed", "samples:Swarms", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
     expect(labels("automated")).toEqual(["seed:Seed", "source:Archive", "representation:Representation", "clustering:Clustering", "k:Clusters (k)", "samples:Archive size", "population:Population+", "learn_from_labels:Learn from my labels+", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
-    expect(labels("guided")).toEqual(["seed:Seed", "representation:Representation", "pool_size:Swarms to explore", "rounds:Rounds", "block:Exploration block+", "chooser:How rounds are chosen+", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
+    expect(labels("guided")).toEqual(["seed:Seed", "representation:Representation", "pool_size:Swarms to explore", "rounds:Rounds", "block:Exploration block+", "chooser:How rounds are chosen+", "blocks_per_round:New blocks per round+", "suggestions:Label suggestions+", "n_agents:Agents+", "steps:Steps per run+"]);
     expect(FIELDS.guided.find((f) => f.name === "pool_size")!.help).toMatch(/explored in the background/);
     const chooser = FIELDS.guided.find((f) => f.name === "chooser")!;
     expect([chooser.kind, chooser.choices!.map((c) => c.value)]).toEqual(["select", ["coverage", "typical"]]);

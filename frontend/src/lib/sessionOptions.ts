@@ -96,7 +96,7 @@ const LABELS: Record<string, string> = {
 const MODE_LABELS: Partial<Record<SessionMode, Record<string, string>>> = {
   "hil-rand": { samples: "Swarms" },
   automated: { samples: "Archive size" },
-  guided: { pool_size: "Swarms to explore", rounds: "Rounds", block: "Exploration block", chooser: "How rounds are chosen" },
+  guided: { pool_size: "Swarms to explore", rounds: "Rounds", block: "Exploration block", chooser: "How rounds are chosen", blocks_per_round: "New blocks per round" },
 };
 const HELP: Record<string, string> = { seed: "same seed, same session" };
 const MODE_HELP: Partial<Record<SessionMode, Record<string, string>>> = {
@@ -109,7 +109,7 @@ const CHECKBOXES = new Set(["vary_types"]);
 /** Known fields with no help of their own (their schema description is for API users). */
 const KNOWN = new Set([...Object.keys(LABELS), "samples"]);
 const ADVANCED = ["show", "learn_from_labels", "suggestions", "n_agents", "steps"];
-const MODE_ADVANCED: Partial<Record<SessionMode, string[]>> = { automated: ["population"], guided: ["block", "chooser"] };
+const MODE_ADVANCED: Partial<Record<SessionMode, string[]>> = { automated: ["population"], guided: ["block", "chooser", "blocks_per_round"] };
 /** Set elsewhere (mode, the taxonomy chooser) or left to the server's default (Guided's
  *  ``tiles``: its screen is a grid of 8 driven by the keys 1-8); ``model`` is the model picker's
  *  (ui/modelPicker.ts). */
