@@ -205,9 +205,13 @@ def _k_smallest(d2: np.ndarray, k: int) -> np.ndarray:  # pragma: no cover - com
 
 
 def warm_up() -> None:
-    """Load :func:`_k_smallest` from numba's cache, compiling it when the cache is cold (a few
-    seconds, once per install): the set-up script and a Guided session's start call it, so
-    no round waits for the compiler."""
+    """Load what a Guided round needs before it is asked for: :func:`_k_smallest` from numba's
+    cache (compiled when the cache is cold: a few seconds, once per install) and scikit-learn's
+    NCA, which the learned metric fits once the person has labels (about 2 s to import the
+    first time in a process). The set-up script and a Guided session's start call it, so no
+    round waits for a compiler or an import."""
+    from sklearn.neighbors import NeighborhoodComponentsAnalysis  # noqa: F401
+
     _k_smallest(np.zeros((1, 2)), 1)
 
 

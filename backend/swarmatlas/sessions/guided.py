@@ -129,7 +129,7 @@ class GuidedSession(BaseSession):
 
     async def start(self) -> None:
         await super().start()
-        self.spawn(asyncio.to_thread(warm_up))  # the density kernel, while the first block runs
+        self.spawn(asyncio.to_thread(warm_up))  # kernel and NCA, while the first block runs
         rounds, blocks = await asyncio.to_thread(self._records)
         await asyncio.to_thread(self._replay, blocks)
         self._made, self._explored = len(rounds), self.pool.blocks
