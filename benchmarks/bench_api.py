@@ -65,12 +65,10 @@ def _next_until_pushed(
     POST next, wait for the generation and its GIFs (timed from the POST)."""
     with connect(f"{ws_url}/api/sessions/{sid}/events") as ws:
         ws.recv()  # hello
-        if before is None:
-            time.sleep(think)
-        else:
-            time.sleep(max(think - lead, 0.0))
+        time.sleep(max(think - lead, 0.0))
+        if before is not None:
             before()
-            time.sleep(min(lead, think))
+        time.sleep(min(lead, think))
         t0 = time.perf_counter()
         body = c.post(f"/api/sessions/{sid}/next").json()
         tiles = body["current"]["tiles"] if body["current"] else None

@@ -278,9 +278,7 @@ class GuidedSession(BaseSession):
         dense = (chooser := self.options.chooser) == "typical" or focus_member is not None
         plan = plan_round(
             points,
-            prepared=self._prepared.get(json.dumps(space.to_json()), n_blocks, points)
-            if dense
-            else None,
+            prepared=self._prepared.get(space.to_json(), n_blocks, points) if dense else None,
             shown=shown,
             judged=[(int(m), bool(y)) for m, y in judged],
             focus=focus_member,

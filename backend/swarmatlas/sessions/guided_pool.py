@@ -11,6 +11,7 @@ were explored, and a stored block is replayed exactly (:meth:`GuidedPool.absorb`
 
 from __future__ import annotations
 
+import json
 import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -256,9 +257,10 @@ class PreparedCache:
         self._by: dict[tuple[str, int], PreparedPool] = {}
         self._lock = threading.Lock()
 
-    def get(self, space_key: str, n_blocks: int, points: np.ndarray) -> PreparedPool:
-        """``points``: the pool's first ``n_blocks`` blocks in the space ``space_key`` names."""
-        key = (space_key, n_blocks)
+    def get(self, space: Any, n_blocks: int, points: np.ndarray) -> PreparedPool:
+        """``points``: the pool's first ``n_blocks`` blocks in the space whose JSON (``Space.
+        to_json()``) is ``space``."""
+        key = (json.dumps(space, sort_keys=True), n_blocks)
         with self._lock:
             if key not in self._by:
                 if len(self._by) >= 2:
